@@ -1,0 +1,124 @@
+cmake_minimum_required(VERSION 3.22)
+project(emonav VERSION 0.1.0
+        DESCRIPTION "Social robot navigation with emotion-adaptive proxemics"
+        LANGUAGES CXX)
+
+# Options are prefixed and default ON only when emonav is the top-level project, so that a parent project
+# pulling emonav in with add_subdirectory/FetchContent gets the library alone.
+set(_emonav_top OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_emonav_top ON)
+endif()
+option(EMONAV_BUILD_TESTS "Build the unit tests (Catch2) and register them with ctest" ${_emonav_top})
+option(EMONAV_BUILD_EXAMPLES "Build the example programs in examples/" ${_emonav_top})
+option(EMONAV_BUILD_BENCHMARKS "Build the benchmarks in bench/ (ctest label 'bench')" OFF)
+option(EMONAV_BUILD_CLI "Build the emonav command-line tool" ${_emonav_top})
+option(EMONAV_WITH_SIM "Build emonav::sim, the Box2D world" ON)
+option(EMONAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EMONAV_WERROR "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+if(_emonav_top)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(EmonavCompilerOptions)
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.6 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# ---------------------------------------------------------------------------------------------- library
+# Core through metrics. Headers live in include/emonav/<module>/, compiled parts in src/<module>/.
+file(GLOB _emonav_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/src/core/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/perception/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/proxemics/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/costmap/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/planning/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/metrics/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/report/*.cpp)
+add_library(emonav ${_emonav_sources})
+add_library(emonav::emonav ALIAS emonav)
+target_compile_features(emonav PUBLIC cxx_std_17)
+target_include_directories(emonav PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(emonav PUBLIC Eigen3::Eigen PRIVATE fcl yaml-cpp)
+set_target_properties(emonav PROPERTIES EXPORT_NAME emonav POSITION_INDEPENDENT_CODE ON
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+emonav_set_warnings(emonav)
+
+file(GLOB _emonav_sim_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
+if(EMONAV_WITH_SIM AND NOT _emonav_sim_sources)
+  set(EMONAV_WITH_SIM OFF)  # the simulator's sources are not in this tree yet
+endif()
+if(EMONAV_WITH_SIM)
+  find_package(box2d 2.4 REQUIRED)
+  add_library(emonav_sim ${_emonav_sim_sources})
+  add_library(emonav::sim ALIAS emonav_sim)
+  target_link_libraries(emonav_sim PUBLIC emonav PRIVATE box2d::box2d yaml-cpp)
+  set_target_properties(emonav_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON
+                        VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  target_compile_definitions(emonav_sim PUBLIC EMONAV_WITH_SIM=1)
+  emonav_set_warnings(emonav_sim)
+endif()
+
+# ---------------------------------------------------------------------------------------------- CLI
+if(EMONAV_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  file(GLOB _emonav_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+  add_executable(emonav_cli ${_emonav_cli_sources})
+  target_compile_definitions(emonav_cli PRIVATE EMONAV_VERSION_STRING="${PROJECT_VERSION}")
+  set_target_properties(emonav_cli PROPERTIES OUTPUT_NAME emonav)
+  target_link_libraries(emonav_cli PRIVATE emonav CLI11::CLI11 yaml-cpp)
+  if(EMONAV_WITH_SIM)
+    target_link_libraries(emonav_cli PRIVATE emonav_sim)
+  endif()
+  emonav_set_warnings(emonav_cli)
+endif()
+
+# ---------------------------------------------------------------------------------------------- install
+include(CMakePackageConfigHelpers)
+set(_emonav_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/emonav)
+set(_emonav_targets emonav)
+if(EMONAV_WITH_SIM)
+  list(APPEND _emonav_targets emonav_sim)
+endif()
+install(TARGETS ${_emonav_targets} EXPORT emonavTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(EMONAV_BUILD_CLI)
+  install(TARGETS emonav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(DIRECTORY include/emonav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT emonavTargets NAMESPACE emonav:: DESTINATION ${_emonav_cmake_dir})
+set(EMONAV_CONFIG_WITH_SIM ${EMONAV_WITH_SIM})
+configure_package_config_file(cmake/emonavConfig.cmake.in ${PROJECT_BINARY_DIR}/emonavConfig.cmake
+                              INSTALL_DESTINATION ${_emonav_cmake_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/emonavConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/emonavConfig.cmake ${PROJECT_BINARY_DIR}/emonavConfigVersion.cmake
+        DESTINATION ${_emonav_cmake_dir})
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/emonav)
+
+# ---------------------------------------------------------------------------------------------- tests etc.
+if(EMONAV_BUILD_TESTS OR EMONAV_BUILD_EXAMPLES OR EMONAV_BUILD_BENCHMARKS)
+  enable_testing()
+endif()
+if(EMONAV_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(EMONAV_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(EMONAV_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,38 @@
+# Benchmarks: every bench/*.cpp becomes bench_<name> (bench/sim_*.cpp link the simulator). Each is
+# registered twice: a full run (label 'bench', excluded from scripts/test) and a short smoke pass
+# (label 'smoke', run by scripts/test). Each prints lines
+#   BENCH name=<id> median_ns=<n> [peer=<id> ratio=<r>]
+# Peers are optional and bench-only: OpenCV (EMONAV_HAVE_OPENCV), Boost.Graph (EMONAV_HAVE_BOOST_GRAPH).
+find_package(OpenCV QUIET COMPONENTS core imgproc ml)
+find_package(Boost QUIET)
+get_filename_component(EMONAV_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(_source ${_benches})
+  get_filename_component(_name ${_source} NAME_WE)
+  if(_name MATCHES "^sim_" AND NOT EMONAV_WITH_SIM)
+    continue()
+  endif()
+  add_executable(bench_${_name} ${_source})
+  target_include_directories(bench_${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(bench_${_name} PRIVATE emonav)
+  target_compile_definitions(bench_${_name} PRIVATE EMONAV_SHARED_DIR="${EMONAV_SHARED_DIR}"
+                             EMONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(_name MATCHES "^sim_")
+    target_link_libraries(bench_${_name} PRIVATE emonav_sim)
+  endif()
+  if(OpenCV_FOUND)
+    target_link_libraries(bench_${_name} PRIVATE ${OpenCV_LIBS})
+    target_include_directories(bench_${_name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+    target_compile_definitions(bench_${_name} PRIVATE EMONAV_HAVE_OPENCV=1)
+  endif()
+  if(Boost_FOUND AND EXISTS "${Boost_INCLUDE_DIRS}/boost/graph/dijkstra_shortest_paths.hpp")
+    target_include_directories(bench_${_name} SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
+    target_compile_definitions(bench_${_name} PRIVATE EMONAV_HAVE_BOOST_GRAPH=1)
+  endif()
+  emonav_set_warnings(bench_${_name})
+  add_test(NAME bench_${_name} COMMAND bench_${_name})
+  set_tests_properties(bench_${_name} PROPERTIES LABELS "bench" TIMEOUT 1800 RUN_SERIAL TRUE)
+  add_test(NAME smoke_bench_${_name} COMMAND bench_${_name} --smoke)
+  set_tests_properties(smoke_bench_${_name} PROPERTIES LABELS "smoke" TIMEOUT 300)
+endforeach()

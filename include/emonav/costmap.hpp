@@ -1,0 +1,6 @@
+#pragma once
+/// \file
+/// Umbrella header of emonav::costmap.
+#include "emonav/costmap/cost_values.hpp"
+#include "emonav/costmap/costmap2d.hpp"
+#include "emonav/costmap/layer.hpp"

@@ -1,0 +1,3 @@
+#pragma once
+/// \file
+/// Umbrella header of emonav::perception.

@@ -1,0 +1,4 @@
+#pragma once
+/// \file
+/// Umbrella header of emonav::planning.
+#include "emonav/planning/path.hpp"

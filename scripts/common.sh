@@ -1,0 +1,41 @@
+# Shared by scripts/demo, scripts/test and scripts/bench: dependency check/installation and configuration.
+# Sourced, not run.
+set -euo pipefail
+EMONAV_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+EMONAV_JOBS="${EMONAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
+
+# Debian 12 packages the build needs, and the bench-only peers.
+EMONAV_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libfcl-dev libccd-dev libbox2d-dev catch2
+                 libyaml-cpp-dev libcli11-dev)
+EMONAV_BENCH_PACKAGES=(libopencv-dev libboost-graph-dev)
+
+# Installs whichever of the named packages is missing: with apt-get when root, otherwise prints the exact
+# command to run and stops.
+emonav_ensure_packages() {
+  local missing=()
+  local pkg
+  for pkg in "$@"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null; then
+    echo "emonav: installing ${missing[*]}"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  else
+    echo "emonav: missing packages: ${missing[*]}" >&2
+    echo "emonav: install them with:  sudo apt-get install -y ${missing[*]}" >&2
+    exit 1
+  fi
+}
+
+# emonav_configure BUILD_DIR [cmake args...]
+emonav_configure() {
+  local dir="$1"; shift
+  cmake -S "$EMONAV_ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+}
+
+emonav_build() {
+  cmake --build "$1" -j "$EMONAV_JOBS"
+}

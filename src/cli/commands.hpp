@@ -1,0 +1,11 @@
+#pragma once
+// The emonav command-line tool: each subcommand lives in its own cmd_<name>.cpp and registers itself on
+// the app with add_<name>_command. A subcommand's callback stores its exit status in `exit_code`;
+// errors go to stderr with a non-zero status.
+#include <CLI/CLI.hpp>
+
+namespace emonav::cli {
+
+// Register one line per subcommand here and in main.cpp.
+
+}  // namespace emonav::cli

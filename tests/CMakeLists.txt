@@ -1,0 +1,51 @@
+# Unit tests: one Catch2 executable per module folder tests/unit/<module>/ (test_<module>), each file a
+# set of TEST_CASEs. Tests that need the simulator live in tests/unit/sim/ and link emonav::sim.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(emonav_catch_main OBJECT catch_main.cpp)
+target_link_libraries(emonav_catch_main PUBLIC Catch2::Catch2)
+
+# Tests find optional data (the shared real scans) through this directory; they skip when it is absent.
+get_filename_component(EMONAV_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+set(EMONAV_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+file(GLOB _module_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(_dir ${_module_dirs})
+  if(NOT IS_DIRECTORY ${_dir})
+    continue()
+  endif()
+  get_filename_component(_module ${_dir} NAME)
+  if(_module STREQUAL "sim" AND NOT EMONAV_WITH_SIM)
+    continue()
+  endif()
+  file(GLOB _sources CONFIGURE_DEPENDS ${_dir}/*.cpp)
+  if(NOT _sources)
+    continue()
+  endif()
+  add_executable(test_${_module} ${_sources} $<TARGET_OBJECTS:emonav_catch_main>)
+  target_link_libraries(test_${_module} PRIVATE emonav Catch2::Catch2)
+  if(_module STREQUAL "sim" OR _module STREQUAL "cli")
+    target_link_libraries(test_${_module} PRIVATE emonav_sim)
+  endif()
+  target_include_directories(test_${_module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(test_${_module} PRIVATE
+    EMONAV_SHARED_DIR="${EMONAV_SHARED_DIR}"
+    EMONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    EMONAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  emonav_set_warnings(test_${_module})
+  catch_discover_tests(test_${_module} TEST_PREFIX "${_module}: " PROPERTIES LABELS "unit;${_module}")
+endforeach()
+
+# Downstream use: configure and build tests/consumer against a staged install of this build, then run it.
+if(NOT EMONAV_SANITIZE)
+  add_test(NAME consumer_find_package
+           COMMAND ${CMAKE_COMMAND}
+             -DEMONAV_BINARY_DIR=${PROJECT_BINARY_DIR}
+             -DEMONAV_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+             -DEMONAV_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+             -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+             -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  set_tests_properties(consumer_find_package PROPERTIES LABELS "consumer" TIMEOUT 600)
+endif()

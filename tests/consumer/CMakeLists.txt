@@ -1,0 +1,13 @@
+# A tiny downstream project: finds the installed emonav package and uses both targets.
+cmake_minimum_required(VERSION 3.22)
+project(emonav_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+find_package(emonav 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE emonav::emonav)
+if(TARGET emonav::sim)
+  add_executable(consumer_sim sim_main.cpp)
+  target_link_libraries(consumer_sim PRIVATE emonav::sim)
+endif()

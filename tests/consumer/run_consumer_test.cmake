@@ -1,0 +1,24 @@
+# Stages an install of the emonav build, then configures, builds and runs tests/consumer against it.
+# Called by ctest (test consumer_find_package) with EMONAV_BINARY_DIR, EMONAV_CONSUMER_SOURCE,
+# EMONAV_WORK_DIR, CMAKE_BUILD_TYPE and CMAKE_CXX_COMPILER.
+set(prefix "${EMONAV_WORK_DIR}/prefix")
+set(build "${EMONAV_WORK_DIR}/build")
+file(REMOVE_RECURSE "${EMONAV_WORK_DIR}")
+
+function(run_step)
+  execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "consumer test step failed (${rc}): ${ARGV}")
+  endif()
+endfunction()
+
+run_step(${CMAKE_COMMAND} --install "${EMONAV_BINARY_DIR}" --prefix "${prefix}")
+run_step(${CMAKE_COMMAND} -S "${EMONAV_CONSUMER_SOURCE}" -B "${build}"
+         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+         -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+run_step(${CMAKE_COMMAND} --build "${build}" -j 2)
+run_step("${build}/consumer")
+if(EXISTS "${build}/consumer_sim")
+  run_step("${build}/consumer_sim")
+endif()
+message(STATUS "consumer project built and ran against the installed emonav package")

@@ -1,0 +1,4 @@
+// Downstream use of emonav::sim through find_package(emonav).
+#include <emonav/emonav.hpp>
+
+int main() { return 0; }
