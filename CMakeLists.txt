@@ -32,6 +32,7 @@ include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.6 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # header-only; used privately (JSON output), never in public headers
 
 # ---------------------------------------------------------------------------------------------- library
 # Core through metrics. Headers live in include/emonav/<module>/, compiled parts in src/<module>/.
@@ -49,7 +50,7 @@ target_compile_features(emonav PUBLIC cxx_std_17)
 target_include_directories(emonav PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(emonav PUBLIC Eigen3::Eigen PRIVATE fcl yaml-cpp)
+target_link_libraries(emonav PUBLIC Eigen3::Eigen PRIVATE fcl yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 set_target_properties(emonav PROPERTIES EXPORT_NAME emonav POSITION_INDEPENDENT_CODE ON
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 emonav_set_warnings(emonav)
@@ -62,7 +63,7 @@ if(EMONAV_WITH_SIM)
   find_package(box2d 2.4 REQUIRED)
   add_library(emonav_sim ${_emonav_sim_sources})
   add_library(emonav::sim ALIAS emonav_sim)
-  target_link_libraries(emonav_sim PUBLIC emonav PRIVATE box2d::box2d yaml-cpp)
+  target_link_libraries(emonav_sim PUBLIC emonav PRIVATE box2d::box2d yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
   set_target_properties(emonav_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON
                         VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   target_compile_definitions(emonav_sim PUBLIC EMONAV_WITH_SIM=1)
@@ -76,7 +77,7 @@ if(EMONAV_BUILD_CLI)
   add_executable(emonav_cli ${_emonav_cli_sources})
   target_compile_definitions(emonav_cli PRIVATE EMONAV_VERSION_STRING="${PROJECT_VERSION}")
   set_target_properties(emonav_cli PROPERTIES OUTPUT_NAME emonav)
-  target_link_libraries(emonav_cli PRIVATE emonav CLI11::CLI11 yaml-cpp)
+  target_link_libraries(emonav_cli PRIVATE emonav CLI11::CLI11 yaml-cpp nlohmann_json::nlohmann_json)
   if(EMONAV_WITH_SIM)
     target_link_libraries(emonav_cli PRIVATE emonav_sim)
   endif()

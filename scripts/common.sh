@@ -6,7 +6,7 @@ EMONAV_JOBS="${EMONAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 
 # Debian 12 packages the build needs, and the bench-only peers.
 EMONAV_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libfcl-dev libccd-dev libbox2d-dev catch2
-                 libyaml-cpp-dev libcli11-dev)
+                 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev)
 EMONAV_BENCH_PACKAGES=(libopencv-dev libboost-graph-dev)
 
 # Installs whichever of the named packages is missing: with apt-get when root, otherwise prints the exact
