@@ -48,6 +48,11 @@ SocialLayer::SocialLayer(const SocialLayerParams& params) : params_(params) {
         level_e_[static_cast<std::size_t>(level_count_)] = std::sqrt(2.0 * params_.covariance * std::min(q, q_max_));
         ++level_count_;
     }
+    for (std::size_t i = 0; i < kBoundarySamples; ++i) {
+        const double th = 2.0 * core::kPi * static_cast<double>(i) / static_cast<double>(kBoundarySamples);
+        ray_cos_[i] = std::cos(th);
+        ray_sin_[i] = std::sin(th);
+    }
     // lut_[i]: the first level whose bound is >= the lower edge of bin i.
     int j = 0;
     for (int i = 0; i <= kLutBins; ++i) {
@@ -77,8 +82,8 @@ void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double radius, d
     e.inv2var_front = 1.0 / (2.0 * var_front);
     e.radial = !moving;
     e.stamp = time;
-    // The written set lies within ((front half-ellipse) U (rear half-disc)) (+) disc(radius), whose support
-    // in a world direction w is computed in the person's frame (x along the heading).
+    // Box of the written set. Outer bound: it lies within ((front half-ellipse) U (rear half-disc)) (+)
+    // disc(radius), whose support in a world direction is exact for a standing person.
     const double a = std::sqrt(2.0 * var_front * q_max_);           // reach ahead
     const double b = std::sqrt(2.0 * params_.covariance * q_max_);  // reach sideways and behind
     const auto support = [&](double wx, double wy) {
@@ -88,9 +93,33 @@ void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double radius, d
         const double rear = px < 0.0 ? b : b * std::abs(py);
         return std::max(front, rear) + e.radius + 1e-9;
     };
+    double max_x = support(1.0, 0.0), max_y = support(0.0, 1.0);
+    double min_x = support(-1.0, 0.0), min_y = support(0.0, -1.0);
+    if (moving) {
+        // Tighter for a lobe: the boundary r + rho(theta) sampled on kBoundarySamples rays, padded by 1 % of
+        // the longest reach (far more than the sampling error), never beyond the outer bound.
+        double sx_max = 0.0, sy_max = 0.0, sx_min = 0.0, sy_min = 0.0;
+        const double k = 2.0 * q_max_;
+        for (std::size_t i = 0; i < kBoundarySamples; ++i) {
+            const double c = ray_cos_[i], s = ray_sin_[i];
+            const double rho = c > 0.0 ? std::sqrt(k / (c * c / var_front + s * s / params_.covariance)) : b;
+            const double len = e.radius + rho;
+            const double wx = len * (e.cos_h * c - e.sin_h * s);
+            const double wy = len * (e.sin_h * c + e.cos_h * s);
+            sx_max = std::max(sx_max, wx);
+            sy_max = std::max(sy_max, wy);
+            sx_min = std::max(sx_min, -wx);
+            sy_min = std::max(sy_min, -wy);
+        }
+        const double pad = 0.01 * (e.radius + a) + 1e-9;
+        max_x = std::min(max_x, sx_max + pad);
+        max_y = std::min(max_y, sy_max + pad);
+        min_x = std::min(min_x, sx_min + pad);
+        min_y = std::min(min_y, sy_min + pad);
+    }
     e.box = WorldBounds{};
-    e.box.expand(e.position.x() + support(1.0, 0.0), e.position.y() + support(0.0, 1.0));
-    e.box.expand(e.position.x() - support(-1.0, 0.0), e.position.y() - support(0.0, -1.0));
+    e.box.expand(e.position.x() + max_x, e.position.y() + max_y);
+    e.box.expand(e.position.x() - min_x, e.position.y() - min_y);
 }
 
 void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const proxemics::ProxemicsPolicy& policy,

@@ -142,6 +142,10 @@ private:
     static constexpr int kLutBins = 1024;
     std::array<std::uint8_t, kLutBins + 1> lut_{};  ///< first level index for q at each bin's lower edge
 
+    static constexpr std::size_t kBoundarySamples = 128;
+    std::array<double, kBoundarySamples> ray_cos_{};  ///< unit rays for bounding a front lobe
+    std::array<double, kBoundarySamples> ray_sin_{};
+
     std::vector<Entry> entries_;
     std::vector<double> scratch_radii_;
     WorldBounds previous_;
