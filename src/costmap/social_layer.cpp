@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "emonav/core/error.hpp"
 
@@ -48,6 +49,10 @@ SocialLayer::SocialLayer(const SocialLayerParams& params) : params_(params) {
         level_e_[static_cast<std::size_t>(level_count_)] = std::sqrt(2.0 * params_.covariance * std::min(q, q_max_));
         ++level_count_;
     }
+    const std::size_t table_cells = static_cast<std::size_t>(kTableSlots) * (kTableBins + 1);
+    table_thr_.assign(table_cells, 0.0);
+    table_lo_.assign(table_cells, 0);
+    table_hi_.assign(table_cells, 0);
     for (std::size_t i = 0; i < kBoundarySamples; ++i) {
         const double th = 2.0 * core::kPi * static_cast<double>(i) / static_cast<double>(kBoundarySamples);
         ray_cos_[i] = std::cos(th);
@@ -167,6 +172,7 @@ void SocialLayer::update_bounds(const UpdateContext& context, WorldBounds& bound
 
 void SocialLayer::reset() {
     entries_.clear();
+    for (TableSlot& t : tables_) t = TableSlot{};
     previous_ = WorldBounds{};
 }
 
@@ -267,23 +273,138 @@ void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const CellWindo
     }
 }
 
-void SocialLayer::draw_general(const Entry& e, Costmap2D& master, const CellWindow& w) const {
+void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double ox = master.origin().x() + 0.5 * res - e.position.x();
     const double oy = master.origin().y() + 0.5 * res - e.position.y();
     const unsigned stride = master.size_x();
     std::uint8_t* data = master.data();
+    // Behind the person (mx <= 0) the cost depends on the distance only: the radial table when there is one.
+    const TableSlot* t = slot >= 0 ? &tables_[static_cast<std::size_t>(slot)] : nullptr;
+    const std::size_t base = static_cast<std::size_t>(std::max(slot, 0)) * (kTableBins + 1);
+    const double* thr = table_thr_.data() + base;
+    const std::uint8_t* lo = table_lo_.data() + base;
+    const std::uint8_t* hi = table_hi_.data() + base;
+    const double a = std::sqrt(q_max_ / e.inv2var_front) + e.radius;  // reach ahead, the largest
+    const double outer2 = a * a;
     for (int y = w.min_y; y < w.max_y; ++y) {
         const double dy = oy + y * res;
         std::uint8_t* row = data + static_cast<std::size_t>(y) * stride;
         for (int x = w.min_x; x < w.max_x; ++x) {
-            const std::uint8_t v = entry_cost(e, ox + x * res, dy);
+            const double dx = ox + x * res;
+            const double d2 = dx * dx + dy * dy;
+            if (d2 > outer2) continue;
+            std::uint8_t v;
+            if (t && e.cos_h * dx + e.sin_h * dy <= 0.0) {
+                if (d2 > t->max_d2) continue;
+                const int i = std::min(kTableBins, static_cast<int>(d2 * t->inv_bin));
+                v = d2 > thr[i] ? hi[i] : lo[i];
+            } else {
+                v = entry_cost(e, dx, dy);
+            }
             if (v != 0) combine(row[x], v, params_.overwrite_unknown);
         }
     }
 }
 
+int SocialLayer::table_for(double radius) {
+    int victim = -1;
+    for (int i = 0; i < kTableSlots; ++i) {
+        TableSlot& t = tables_[static_cast<std::size_t>(i)];
+        if (t.radius == radius) {
+            t.used = cycle_;
+            return t.exact ? i : -1;
+        }
+        if (t.used != cycle_ && (victim < 0 || t.used < tables_[static_cast<std::size_t>(victim)].used)) victim = i;
+    }
+    if (victim < 0) return -1;  // more distinct radii this cycle than slots
+    build_table(victim, radius);
+    return tables_[static_cast<std::size_t>(victim)].exact ? victim : -1;
+}
+
+void SocialLayer::build_table(int slot, double radius) {
+    TableSlot& t = tables_[static_cast<std::size_t>(slot)];
+    t.radius = radius;
+    t.used = cycle_;
+    // Bounds on d2, ascending, each with the value written up to (and including) it.
+    std::array<double, 258> bound{};
+    std::array<std::uint8_t, 258> value{};
+    int n = 0;
+    if (radius > 0.0) {
+        bound[0] = radius * radius;
+        value[0] = static_cast<std::uint8_t>(params_.zone_cost);
+        n = 1;
+    }
+    for (int j = 0; j < level_count_; ++j) {
+        const double r = radius + level_e_[static_cast<std::size_t>(j)];
+        const double b = r * r;
+        if (n > 0 && b <= bound[static_cast<std::size_t>(n - 1)]) continue;  // a level of zero width
+        bound[static_cast<std::size_t>(n)] = b;
+        value[static_cast<std::size_t>(n)] = level_value_[static_cast<std::size_t>(j)];
+        ++n;
+    }
+    t.max_d2 = bound[static_cast<std::size_t>(n - 1)];
+    t.inv_bin = kTableBins / t.max_d2;
+    const double width = t.max_d2 / kTableBins;
+    const std::size_t base = static_cast<std::size_t>(slot) * (kTableBins + 1);
+    t.exact = true;
+    int p = 0;
+    for (int i = 0; i <= kTableBins; ++i) {
+        const double lo = i * width, hi = (i + 1) * width;
+        while (p < n && bound[static_cast<std::size_t>(p)] < lo) ++p;
+        const std::size_t k = base + static_cast<std::size_t>(i);
+        if (p == n) {
+            table_lo_[k] = table_hi_[k] = 0;
+            table_thr_[k] = std::numeric_limits<double>::infinity();
+            continue;
+        }
+        table_lo_[k] = value[static_cast<std::size_t>(p)];
+        if (bound[static_cast<std::size_t>(p)] < hi) {
+            table_thr_[k] = bound[static_cast<std::size_t>(p)];
+            table_hi_[k] = p + 1 < n ? value[static_cast<std::size_t>(p + 1)] : 0;
+            if (p + 1 < n && bound[static_cast<std::size_t>(p + 1)] < hi) t.exact = false;
+        } else {
+            table_thr_[k] = std::numeric_limits<double>::infinity();
+            table_hi_[k] = table_lo_[k];
+        }
+    }
+}
+
+void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
+    const TableSlot& t = tables_[static_cast<std::size_t>(slot)];
+    const std::size_t base = static_cast<std::size_t>(slot) * (kTableBins + 1);
+    const double* thr = table_thr_.data() + base;
+    const std::uint8_t* lo = table_lo_.data() + base;
+    const std::uint8_t* hi = table_hi_.data() + base;
+    const double res = master.resolution();
+    const double inv_res = 1.0 / res;
+    const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
+    const double oy = master.origin().y() + 0.5 * res - e.position.y();  // dy of row 0
+    const bool overwrite = params_.overwrite_unknown;
+    const unsigned stride = master.size_x();
+    std::uint8_t* data = master.data();
+    for (int y = w.min_y; y < w.max_y; ++y) {
+        const double dy = oy + y * res;
+        const double dy2 = dy * dy;
+        if (dy2 > t.max_d2) continue;
+        // Columns whose centre lies within the reach on this row: |ox + x res| <= half.
+        const double half = std::sqrt(t.max_d2 - dy2);
+        const int x0 = std::max(w.min_x, static_cast<int>(std::ceil((-half - ox) * inv_res)));
+        const int x1 = std::min(w.max_x - 1, static_cast<int>(std::floor((half - ox) * inv_res)));
+        std::uint8_t* row = data + static_cast<std::size_t>(y) * stride;
+        for (int x = x0; x <= x1; ++x) {
+            const double dx = ox + x * res;
+            const double d2 = dx * dx + dy2;
+            const int i = std::min(kTableBins, static_cast<int>(d2 * t.inv_bin));
+            const std::uint8_t v = d2 > thr[i] ? hi[i] : lo[i];
+            const std::uint8_t c = row[x];
+            row[x] = c == cost::unknown ? ((overwrite && v) ? v : c) : std::max(c, v);
+        }
+    }
+}
+
 void SocialLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+    ++cycle_;
     const CellWindow clipped = master.clip(window);
     if (clipped.empty()) return;
     for (const Entry& e : entries_) {
@@ -291,10 +412,13 @@ void SocialLayer::update_costs(Costmap2D& master, const CellWindow& window) {
         const CellWindow w{std::max(ew.min_x, clipped.min_x), std::max(ew.min_y, clipped.min_y),
                            std::min(ew.max_x, clipped.max_x), std::min(ew.max_y, clipped.max_y)};
         if (w.empty()) continue;
-        if (e.radial)
-            draw_radial(e, master, w);
+        const int slot = table_for(e.radius);
+        if (!e.radial)
+            draw_general(e, slot, master, w);
+        else if (slot >= 0)
+            draw_table(e, slot, master, w);
         else
-            draw_general(e, master, w);
+            draw_radial(e, master, w);
     }
 }
 

@@ -126,7 +126,12 @@ private:
     void prepare(Entry& e, const proxemics::Person& p, double radius, double time) const;
     std::uint8_t entry_cost(const Entry& e, double dx, double dy) const;
     void draw_radial(const Entry& e, Costmap2D& master, const CellWindow& w) const;
-    void draw_general(const Entry& e, Costmap2D& master, const CellWindow& w) const;
+    void draw_general(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const;
+    /// The slot of a radial lookup table for `radius`, built on demand; -1 when none is free this cycle or
+    /// the table cannot be exact (then draw_radial is used).
+    int table_for(double radius);
+    void build_table(int slot, double radius);
+    void draw_table(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const;
     /// Index into levels_ for the Gaussian exponent q in [0, q_max_].
     int level_of(double q) const;
 
@@ -145,6 +150,24 @@ private:
     static constexpr std::size_t kBoundarySamples = 128;
     std::array<double, kBoundarySamples> ray_cos_{};  ///< unit rays for bounding a front lobe
     std::array<double, kBoundarySamples> ray_sin_{};
+
+    // Radial lookup tables, one per distinct zone radius (cached across cycles): the cost of a standing
+    // person as a function of the squared distance d2, on kTableBins bins of [0, reach^2]; within bin i the
+    // cost is table_lo_ up to table_thr_ and table_hi_ beyond it (exact: at most one level bound per bin).
+    static constexpr int kTableSlots = 8;
+    static constexpr int kTableBins = 4096;
+    struct TableSlot {
+        double radius = -1.0;
+        double max_d2 = 0.0;
+        double inv_bin = 0.0;
+        std::uint64_t used = 0;  ///< update_costs cycle that last used this slot
+        bool exact = false;
+    };
+    std::array<TableSlot, kTableSlots> tables_{};
+    std::vector<double> table_thr_;
+    std::vector<std::uint8_t> table_lo_;
+    std::vector<std::uint8_t> table_hi_;
+    std::uint64_t cycle_ = 0;
 
     std::vector<Entry> entries_;
     std::vector<double> scratch_radii_;

@@ -127,6 +127,42 @@ TEST_CASE("SocialLayer matches the reference formula on random people") {
     }
 }
 
+TEST_CASE("SocialLayer matches the reference with more distinct radii than tables") {
+    // Confidences blend every radius to a different value: 8 cached tables, the rest drawn directly.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> pos(-3.0, 3.0), vel(-1.0, 1.0);
+    const ProxemicsPolicy policy;
+    SocialLayerParams p;
+    SocialLayer layer(p);
+    Costmap2D map(140, 140, 0.05, Vec2(-3.5, -3.5));
+    for (int tick = 0; tick < 3; ++tick) {
+        std::vector<Person> people;
+        for (int i = 0; i < 14; ++i) {
+            Person q = person(i, Vec2(pos(rng), pos(rng)), i % 2 ? Emotion::angry : Emotion::happy,
+                              i % 3 == 0 ? Vec2(vel(rng), vel(rng)) : Vec2::Zero());
+            q.emotion_confidence = (i + 1 + tick) / 20.0;
+            people.push_back(q);
+        }
+        layer.set_people(people, policy, tick * 0.1);
+        cycle(layer, map, tick * 0.1);
+        long mismatches = 0;
+        int worst = 0;
+        for (unsigned y = 0; y < map.size_y(); ++y)
+            for (unsigned x = 0; x < map.size_x(); ++x) {
+                int expected = 0;
+                for (const Person& q : people)
+                    expected = std::max(expected, reference_cost(p, policy.radius(q), q, map.map_to_world(x, y)));
+                const int got = map.cost(x, y);
+                if (got != expected) {
+                    ++mismatches;
+                    worst = std::max(worst, std::abs(got - expected));
+                }
+            }
+        CHECK(worst <= 1);
+        CHECK(mismatches <= 2);
+    }
+}
+
 TEST_CASE("SocialLayer zone boundary lies within one cell of the radius") {
     const ProxemicsPolicy policy;
     for (Emotion e : {Emotion::happy, Emotion::neutral, Emotion::angry}) {

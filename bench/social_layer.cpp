@@ -1,0 +1,113 @@
+// Social layer update (set_people + update_bounds + reset of the dirty window + update_costs) with 1, 10
+// and 50 people on a 200 x 200 window at 0.05 m, standing (the paper's scene) and walking at 1 m/s.
+// Peer: a naive evaluation of the same cost formula at every cell of the window for every person.
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "emonav/costmap.hpp"
+#include "emonav/proxemics.hpp"
+#include "harness.hpp"
+
+namespace {
+using emonav::core::Vec2;
+using namespace emonav::costmap;
+using emonav::proxemics::Emotion;
+using emonav::proxemics::Person;
+using emonav::proxemics::ProxemicsPolicy;
+
+std::vector<Person> make_people(int n, bool walking, std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> pos(-4.5, 4.5), ang(-3.14159, 3.14159);
+    std::vector<Person> people;
+    for (int i = 0; i < n; ++i) {
+        Person p;
+        p.id = i;
+        p.position = {pos(rng), pos(rng)};
+        p.emotion = static_cast<Emotion>(i % 3);
+        if (walking) {
+            const double h = ang(rng);
+            p.velocity = {std::cos(h), std::sin(h)};
+        }
+        people.push_back(p);
+    }
+    return people;
+}
+
+/// The naive peer: every cell of the window, every person, the formula with exp (as the ROS layer does
+/// per cell), max combination.
+void naive_update(Costmap2D& map, const std::vector<Person>& people, const ProxemicsPolicy& policy,
+                  const SocialLayerParams& p) {
+    const double q_max = std::log(p.amplitude / p.cutoff);
+    for (unsigned y = 0; y < map.size_y(); ++y)
+        for (unsigned x = 0; x < map.size_x(); ++x) {
+            const Vec2 c = map.map_to_world(x, y);
+            int best = 0;
+            for (const Person& person : people) {
+                const double r = policy.radius(person);
+                const Vec2 d = c - person.position;
+                const double h = d.norm();
+                if (h <= r) {
+                    best = std::max(best, p.zone_cost);
+                    continue;
+                }
+                const double speed = person.velocity.norm();
+                const double heading = person.heading();
+                const double mx = std::cos(heading) * d.x() + std::sin(heading) * d.y();
+                const double my = -std::sin(heading) * d.x() + std::cos(heading) * d.y();
+                const double varx = mx > 0.0 ? p.covariance * (1.0 + speed * p.factor) : p.covariance;
+                const double f = (h - r) / h;
+                const double q = f * f * (mx * mx / (2 * varx) + my * my / (2 * p.covariance));
+                if (q > q_max) continue;
+                best = std::max(best, static_cast<int>(p.amplitude * std::exp(-q)));
+            }
+            map.set_cost(x, y, static_cast<std::uint8_t>(best));
+        }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const auto options = emonav::bench::parse_options(argc, argv);
+    const ProxemicsPolicy policy;
+    const SocialLayerParams params;
+    const unsigned size = options.smoke ? 60 : 200;
+    for (bool walking : {false, true}) {
+        for (int n : {1, 10, 50}) {
+            const std::vector<Person> people = make_people(n, walking, 42u + static_cast<std::uint32_t>(n));
+            Costmap2D map(size, size, 0.05, Vec2(-0.025 * size, -0.025 * size));
+            SocialLayer layer(params);
+            double t = 0.0;
+            long written = 0;
+            const auto ours = [&] {
+                t += 0.1;
+                layer.set_people(people, policy, t);
+                WorldBounds bounds;
+                UpdateContext ctx;
+                ctx.time = t;
+                layer.update_bounds(ctx, bounds);
+                const CellWindow w = map.window_of(Vec2(bounds.min_x, bounds.min_y), Vec2(bounds.max_x, bounds.max_y));
+                map.fill(w, cost::free_space);
+                layer.update_costs(map, w);
+                emonav::bench::do_not_optimize(map.data()[0]);
+            };
+            const double ours_ns = emonav::bench::median_ns(ours, options.repeats * 5, 3);
+            for (std::size_t i = 0; i < map.cell_count(); ++i) written += map.data()[i] != 0;
+            Costmap2D peer_map(size, size, 0.05, Vec2(-0.025 * size, -0.025 * size));
+            const auto peer = [&] {
+                naive_update(peer_map, people, policy, params);
+                emonav::bench::do_not_optimize(peer_map.data()[0]);
+            };
+            const double peer_ns = emonav::bench::median_ns(peer, options.smoke ? 1 : 5, 1);
+            long differ = 0;
+            for (std::size_t i = 0; i < map.cell_count(); ++i) differ += map.data()[i] != peer_map.data()[i];
+            const std::string name = std::string("social_layer_") + (walking ? "walking_" : "standing_") +
+                                     std::to_string(n) + "p_" + std::to_string(size) + "x" + std::to_string(size);
+            emonav::bench::report(name, ours_ns, "naive_per_cell", peer_ns,
+                                  "cells_written=" + std::to_string(written) + " cells_differing=" + std::to_string(differ));
+        }
+    }
+    return 0;
+}
