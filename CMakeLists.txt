@@ -108,6 +108,8 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/emonavConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/emonavConfig.cmake ${PROJECT_BINARY_DIR}/emonavConfigVersion.cmake
         DESTINATION ${_emonav_cmake_dir})
+configure_file(cmake/emonav.pc.in ${PROJECT_BINARY_DIR}/emonav.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/emonav.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/emonav)
 
 # ---------------------------------------------------------------------------------------------- tests etc.
