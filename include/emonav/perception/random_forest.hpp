@@ -1,0 +1,123 @@
+#pragma once
+/// \file
+/// A binary random-forest classifier: CART trees with Gini impurity on bootstrap samples, a random subset
+/// of features per split, class balancing, out-of-bag estimate; compact flat-array inference; a
+/// documented, versioned text file format (docs/perception.md).
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "emonav/core/error.hpp"
+
+namespace emonav::perception {
+
+/// Training samples: a row-major matrix of float features and a 0/1 label per row.
+struct TrainingSet {
+    std::size_t dims = 0;            ///< features per row
+    std::vector<float> x;            ///< rows * dims values, row-major
+    std::vector<std::uint8_t> y;     ///< 0 (negative) or 1 (positive) per row
+
+    std::size_t rows() const { return y.size(); }
+    const float* row(std::size_t i) const { return x.data() + i * dims; }
+    /// Appends one row of `dims` values.
+    void add(const float* features, std::uint8_t label) {
+        x.insert(x.end(), features, features + dims);
+        y.push_back(label);
+    }
+};
+
+/// How class imbalance is compensated.
+enum class ClassBalance : std::uint8_t {
+    none,      ///< every sample weighs 1
+    weighted,  ///< sample weight N / (2 N_c) for class c over the training set (sklearn "balanced")
+};
+
+/// Forest training parameters. Defaults follow leg_tracker's forest (angusleigh/leg_tracker,
+/// train_leg_detector.cpp: 100 trees, depth 20, min sample count 2) unless noted.
+struct ForestParams {
+    int trees = 100;                 ///< [trees] number of trees; leg_tracker 100. >= 1
+    int max_depth = 20;              ///< [levels] maximum depth (root = 0); leg_tracker 20. >= 1, <= 64
+    int min_samples_split = 2;       ///< [samples] a node with fewer distinct in-bag samples is a leaf; leg_tracker 2. >= 2
+    int min_samples_leaf = 1;        ///< [samples] each child needs at least this many; sklearn default 1. >= 1
+    /// [features] features tried per split; 0 = round(sqrt(active features)) (sklearn's default;
+    /// leg_tracker uses 2). >= 0
+    int features_per_split = 0;
+    bool bootstrap = true;           ///< draw each tree's sample with replacement (size N); else use all rows
+    ClassBalance balance = ClassBalance::weighted;  ///< emonav default; leg_tracker undersamples negatives 1/50
+    std::uint64_t seed = 42;         ///< RNG seed; tree t uses a stream derived from (seed, t)
+    int threads = 1;                 ///< worker threads (>= 1); results do not depend on it
+    bool out_of_bag = true;          ///< compute the out-of-bag estimate (needs bootstrap)
+    std::vector<int> active_features;  ///< columns the trees may split on; empty = all
+
+    /// Throws emonav::Error naming ForestParams, the field and the value when out of range.
+    void validate() const;
+};
+
+/// Out-of-bag estimate: each sample scored only by the trees that did not see it.
+struct OutOfBag {
+    std::size_t scored = 0;          ///< samples that were out of bag for at least one tree
+    double accuracy = 0.0;           ///< at p > 0.5 over the scored samples
+    std::vector<float> probability;  ///< per training row; NaN when never out of bag
+};
+
+/// A trained forest. Inference walks flat node arrays; predict() is const and thread-safe.
+class RandomForest {
+public:
+    /// One node: internal when feature >= 0 (x[feature] <= value goes to `left`, else left + 1), a leaf
+    /// when feature < 0 (value = positive-class probability in [0, 1]). `left` indexes nodes() (the whole
+    /// forest's array); in the file it is stored relative to the tree's root.
+    struct Node {
+        std::int32_t feature = -1;
+        float value = 0.0f;
+        std::uint32_t left = 0;
+    };
+
+    RandomForest() = default;
+
+    /// Trains on `data`. Throws emonav::Error on invalid params, an empty set, rows without both classes,
+    /// labels other than 0/1, non-finite features, or an active feature index out of range.
+    /// Deterministic for a given (data, params without threads).
+    static RandomForest train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob = nullptr);
+
+    /// Positive-class probability of one sample: the mean over trees of the leaf's (weighted) positive
+    /// fraction. `x` must hold input_count() values. Precondition: !empty().
+    float predict(const float* x) const;
+
+    /// Fraction of trees whose leaf probability is > 0.5 (OpenCV-style vote), for comparison.
+    float vote_fraction(const float* x) const;
+
+    bool empty() const { return roots_.empty(); }
+    std::size_t tree_count() const { return roots_.size(); }
+    std::size_t node_count() const { return nodes_.size(); }
+    /// Length of the feature vectors the forest expects.
+    std::size_t input_count() const { return inputs_; }
+    /// Free-form description stored with the model (one line, e.g. training command and seed).
+    const std::string& description() const { return description_; }
+    void set_description(std::string text);
+
+    /// Writes the forest in the emonav_forest v1 text format. Throws emonav::Error when empty.
+    void save(std::ostream& out) const;
+    /// Saves to a file; throws emonav::Error when it cannot be written.
+    void save(const std::string& path) const;
+    /// Reads a forest. `name` prefixes error messages. Throws emonav::Error (with the line number) on a
+    /// bad magic, unsupported version, truncation, malformed number, a node index or feature out of range,
+    /// a non-finite threshold, a leaf value outside [0, 1], or `expected_inputs` (when non-zero) not
+    /// matching the file's input count. The forest is built in a temporary: nothing half-loaded escapes.
+    static RandomForest load(std::istream& in, std::string_view name, std::size_t expected_inputs = 0);
+    /// Loads from a file (see above); throws emonav::Error when it cannot be opened.
+    static RandomForest load(const std::string& path, std::size_t expected_inputs = 0);
+
+    const std::vector<Node>& nodes() const { return nodes_; }
+    const std::vector<std::uint32_t>& roots() const { return roots_; }
+
+private:
+    std::size_t inputs_ = 0;
+    std::vector<Node> nodes_;            ///< all trees' nodes; tree t starts at roots_[t]
+    std::vector<std::uint32_t> roots_;   ///< offset of each tree's root in nodes_
+    std::string description_;
+};
+
+}  // namespace emonav::perception

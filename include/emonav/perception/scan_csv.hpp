@@ -1,0 +1,60 @@
+#pragma once
+/// \file
+/// Labelled laser scans in the project's scans CSV format (one row per scan, per-beam labels), the format
+/// of the leg_tracker training scans and of the simulator's recorded scans. See docs/perception.md.
+///
+/// Header (exactly):
+///   dataset,file,topic,scan_id,stamp,angle_min,angle_increment,range_min,range_max,n_beams,ranges,labels
+/// `ranges`: n_beams space-separated metres, `nan` for an invalid beam; `labels`: n_beams space-separated
+/// integers, 1 = on a leg, 0 = on something that is not a leg, -1 = unknown.
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "emonav/core/laser_scan.hpp"
+
+namespace emonav::perception {
+
+/// Beam label values of the scans CSV.
+inline constexpr std::int8_t kBeamLeg = 1;       ///< the beam hits a leg
+inline constexpr std::int8_t kBeamNotLeg = 0;    ///< the beam hits something that is not a leg
+inline constexpr std::int8_t kBeamUnknown = -1;  ///< unknown, ambiguous or invalid
+
+/// The exact header line of the scans CSV (without the line break).
+inline constexpr std::string_view kScansCsvHeader =
+    "dataset,file,topic,scan_id,stamp,angle_min,angle_increment,range_min,range_max,n_beams,ranges,labels";
+
+/// One row of the scans CSV: a scan, where it came from, and one label per beam.
+struct LabelledScan {
+    std::string dataset;             ///< data set id, e.g. "lt_train"
+    std::string file;                ///< source recording; the grouping key for cross-validation
+    std::string topic;               ///< sensor topic within the recording
+    long long scan_id = 0;           ///< index within `file` (restarts at 0 per file)
+    double stamp = 0.0;              ///< [s]
+    core::LaserScan scan;            ///< ranges are NaN for invalid beams
+    std::vector<std::int8_t> labels; ///< one of kBeamLeg, kBeamNotLeg, kBeamUnknown per beam
+};
+
+/// Reads every row of a scans CSV from `in`. `name` (usually the file path) prefixes error messages.
+/// Throws emonav::Error naming `name`, the 1-based line number and the field on: a wrong header, a wrong
+/// column count, a non-numeric or non-finite header field, n_beams not matching the number of ranges or
+/// labels, a label outside {-1, 0, 1}, or a scan whose header fields fail LaserScan::validate().
+/// Rows are parsed into a temporary: on error `out` is left unchanged. Appends to `out`.
+void read_scans_csv(std::istream& in, std::string_view name, std::vector<LabelledScan>& out);
+
+/// Reads a scans CSV file. Throws emonav::Error when the file cannot be opened or is malformed (see above).
+std::vector<LabelledScan> read_scans_csv(const std::string& path);
+
+/// Writes `scans` as a scans CSV (header line first). Ranges outside [range_min, range_max] or non-finite
+/// are written as `nan`; finite ranges with 9 significant digits (a float round-trips exactly).
+/// Throws emonav::Error when a text field contains a comma, quote or line break, or when a scan's
+/// labels are not one per beam or not in {-1, 0, 1}.
+void write_scans_csv(std::ostream& out, const std::vector<LabelledScan>& scans);
+
+/// Writes a scans CSV file; throws emonav::Error when it cannot be written (or as above).
+void write_scans_csv(const std::string& path, const std::vector<LabelledScan>& scans);
+
+}  // namespace emonav::perception

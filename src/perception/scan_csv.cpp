@@ -1,0 +1,196 @@
+// Reader and writer of the scans CSV format (see include/emonav/perception/scan_csv.hpp).
+#include "emonav/perception/scan_csv.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <istream>
+#include <limits>
+#include <ostream>
+
+namespace emonav::perception {
+namespace {
+
+constexpr std::size_t kColumns = 12;
+
+std::string where(std::string_view name, std::size_t line) {
+    return std::string(name) + ":" + std::to_string(line);
+}
+
+template <typename T>
+bool parse_number(std::string_view text, T& value) {
+    while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) text.remove_suffix(1);
+    if (text.empty()) return false;
+    const char* first = text.data();
+    if (*first == '+') ++first;
+    const char* last = text.data() + text.size();
+    const auto result = std::from_chars(first, last, value);
+    return result.ec == std::errc() && result.ptr == last;
+}
+
+/// Calls f(token, k) for each space-separated token; returns the number of tokens.
+template <typename F>
+std::size_t for_each_token(std::string_view text, F&& f) {
+    std::size_t count = 0;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        while (i < text.size() && (text[i] == ' ' || text[i] == '\r')) ++i;
+        if (i >= text.size()) break;
+        std::size_t j = i;
+        while (j < text.size() && text[j] != ' ' && text[j] != '\r') ++j;
+        f(text.substr(i, j - i), count);
+        ++count;
+        i = j;
+    }
+    return count;
+}
+
+bool is_nan_token(std::string_view t) { return t == "nan" || t == "NaN" || t == "NAN" || t == "-nan"; }
+
+LabelledScan parse_row(std::string_view line, std::string_view name, std::size_t line_no) {
+    std::array<std::string_view, kColumns> fields;
+    std::size_t count = 0;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= line.size(); ++i) {
+        if (i == line.size() || line[i] == ',') {
+            if (count < kColumns) fields[count] = line.substr(start, i - start);
+            ++count;
+            start = i + 1;
+        }
+    }
+    const std::string at = where(name, line_no);
+    require(count == kColumns, at, "columns", count, "expected 12 comma-separated columns");
+
+    LabelledScan row;
+    row.dataset = std::string(fields[0]);
+    row.file = std::string(fields[1]);
+    row.topic = std::string(fields[2]);
+    require(parse_number(fields[3], row.scan_id), at, "scan_id", fields[3], "not an integer");
+    require(parse_number(fields[4], row.stamp) && std::isfinite(row.stamp), at, "stamp", fields[4],
+            "not a finite number");
+    auto& scan = row.scan;
+    require(parse_number(fields[5], scan.angle_min), at, "angle_min", fields[5], "not a number");
+    require(parse_number(fields[6], scan.angle_increment), at, "angle_increment", fields[6], "not a number");
+    require(parse_number(fields[7], scan.range_min), at, "range_min", fields[7], "not a number");
+    require(parse_number(fields[8], scan.range_max), at, "range_max", fields[8], "not a number");
+    long long n_beams = 0;
+    require(parse_number(fields[9], n_beams) && n_beams > 0 && n_beams <= 1000000, at, "n_beams", fields[9],
+            "not an integer in [1, 1000000]");
+
+    scan.ranges.reserve(static_cast<std::size_t>(n_beams));
+    bool bad = false;
+    std::string bad_token;
+    const std::size_t n_ranges = for_each_token(fields[10], [&](std::string_view t, std::size_t) {
+        float r = std::numeric_limits<float>::quiet_NaN();
+        if (!is_nan_token(t) && !parse_number(t, r)) {
+            if (!bad) bad_token = std::string(t);
+            bad = true;
+        }
+        scan.ranges.push_back(r);
+    });
+    require(!bad, at, "ranges", bad_token, "not a number");
+    require(n_ranges == static_cast<std::size_t>(n_beams), at, "ranges", n_ranges,
+            "count does not match n_beams = " + std::to_string(n_beams));
+
+    row.labels.reserve(static_cast<std::size_t>(n_beams));
+    const std::size_t n_labels = for_each_token(fields[11], [&](std::string_view t, std::size_t) {
+        int v = 0;
+        if (!parse_number(t, v) || v < -1 || v > 1) {
+            if (!bad) bad_token = std::string(t);
+            bad = true;
+        }
+        row.labels.push_back(static_cast<std::int8_t>(v));
+    });
+    require(!bad, at, "labels", bad_token, "expected -1, 0 or 1");
+    require(n_labels == static_cast<std::size_t>(n_beams), at, "labels", n_labels,
+            "count does not match n_beams = " + std::to_string(n_beams));
+    scan.validate(at);
+    return row;
+}
+
+void check_text_field(std::string_view value, std::string_view field) {
+    for (char c : value)
+        require(c != ',' && c != '"' && c != '\n' && c != '\r', "write_scans_csv", field, value,
+                "must not contain a comma, quote or line break");
+}
+
+}  // namespace
+
+void read_scans_csv(std::istream& in, std::string_view name, std::vector<LabelledScan>& out) {
+    std::vector<LabelledScan> rows;
+    std::string line;
+    std::size_t line_no = 0;
+    if (!std::getline(in, line)) throw Error(std::string(name) + ": empty file, expected the scans CSV header");
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    require(line == kScansCsvHeader, where(name, 1), "header", line,
+            "expected '" + std::string(kScansCsvHeader) + "'");
+    while (std::getline(in, line)) {
+        ++line_no;
+        if (line.empty() || line == "\r") continue;
+        rows.push_back(parse_row(line, name, line_no));
+    }
+    if (in.bad()) throw Error(std::string(name) + ": read error after line " + std::to_string(line_no));
+    out.insert(out.end(), std::make_move_iterator(rows.begin()), std::make_move_iterator(rows.end()));
+}
+
+std::vector<LabelledScan> read_scans_csv(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path + ": cannot open scans CSV");
+    std::vector<LabelledScan> rows;
+    read_scans_csv(in, path, rows);
+    return rows;
+}
+
+void write_scans_csv(std::ostream& out, const std::vector<LabelledScan>& scans) {
+    for (const auto& s : scans) {
+        check_text_field(s.dataset, "dataset");
+        check_text_field(s.file, "file");
+        check_text_field(s.topic, "topic");
+        s.scan.validate("write_scans_csv");
+        require(s.labels.size() == s.scan.ranges.size(), "write_scans_csv", "labels.size()", s.labels.size(),
+                "must equal ranges.size()");
+        for (auto l : s.labels)
+            require(l >= -1 && l <= 1, "write_scans_csv", "label", static_cast<int>(l), "expected -1, 0 or 1");
+    }
+    out << kScansCsvHeader << '\n';
+    char buf[160];
+    for (const auto& s : scans) {
+        const auto& sc = s.scan;
+        std::snprintf(buf, sizeof buf, "%lld,", s.scan_id);
+        out << s.dataset << ',' << s.file << ',' << s.topic << ',' << buf;
+        std::snprintf(buf, sizeof buf, "%.17g,", s.stamp);
+        out << buf;
+        std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%zu,", sc.angle_min, sc.angle_increment,
+                      sc.range_min, sc.range_max, sc.ranges.size());
+        out << buf;
+        for (std::size_t i = 0; i < sc.ranges.size(); ++i) {
+            if (i) out << ' ';
+            if (sc.is_valid(i)) {
+                std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(sc.ranges[i]));
+                out << buf;
+            } else {
+                out << "nan";
+            }
+        }
+        out << ',';
+        for (std::size_t i = 0; i < s.labels.size(); ++i) {
+            if (i) out << ' ';
+            out << static_cast<int>(s.labels[i]);
+        }
+        out << '\n';
+    }
+}
+
+void write_scans_csv(const std::string& path, const std::vector<LabelledScan>& scans) {
+    std::ofstream out(path, std::ios::binary);
+    if (!out) throw Error(path + ": cannot open for writing");
+    write_scans_csv(out, scans);
+    out.flush();
+    if (!out) throw Error(path + ": write failed");
+}
+
+}  // namespace emonav::perception

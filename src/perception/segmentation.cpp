@@ -1,0 +1,120 @@
+// Scan segmentation: Euclidean connected components of the valid points (see segmentation.hpp).
+#include "emonav/perception/segmentation.hpp"
+
+#include <cmath>
+
+namespace emonav::perception {
+
+void SegmentationParams::validate() const {
+    constexpr std::string_view s = "SegmentationParams";
+    require(std::isfinite(cluster_distance) && cluster_distance > 0.0, s, "cluster_distance", cluster_distance,
+            "must be finite and > 0 [m]");
+    require(min_points >= 1, s, "min_points", min_points, "must be >= 1");
+    require(std::isfinite(max_range) && max_range > 0.0, s, "max_range", max_range, "must be finite and > 0 [m]");
+}
+
+Segmenter::Segmenter(const SegmentationParams& params) : params_(params) { params_.validate(); }
+
+std::uint32_t Segmenter::find(std::uint32_t i) {
+    while (parent_[i] != i) {
+        parent_[i] = parent_[parent_[i]];
+        i = parent_[i];
+    }
+    return i;
+}
+
+void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
+    scan.validate("Segmenter::segment: scan");
+    const std::size_t n = scan.ranges.size();
+    out.clusters.clear();
+    out.beams.clear();
+    out.points.resize(n);
+    out.valid.resize(n);
+    parent_.resize(n);
+    count_.resize(n);
+    cluster_of_root_.resize(n);
+
+    const double inc = std::abs(scan.angle_increment);
+    const double d = params_.cluster_distance;
+    const double d2 = d * d;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = scan.ranges[i];
+        const bool ok = std::isfinite(r) && r > scan.range_min && r < scan.range_max;
+        out.valid[i] = ok ? 1 : 0;
+        if (ok) {
+            const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
+            out.points[i] = core::Vec2(r * std::cos(a), r * std::sin(a));
+        } else {
+            out.points[i] = core::Vec2::Zero();
+        }
+        parent_[i] = static_cast<std::uint32_t>(i);
+        count_[i] = 0;
+        cluster_of_root_[i] = -1;
+    }
+
+    // Any point within d of p_i lies within asin(d / r_i) of beam i's angle, so the window below is
+    // exhaustive: the components are exactly those of the "closer than d" graph.
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!out.valid[i]) continue;
+        const double r = scan.ranges[i];
+        std::size_t window = n;
+        if (d < r) {
+            const double w = std::floor(std::asin(d / r) / inc) + 1.0;
+            if (w < static_cast<double>(n)) window = static_cast<std::size_t>(w);
+        }
+        const std::size_t end = (window >= n - i) ? n : i + window + 1;
+        const core::Vec2& p = out.points[i];
+        for (std::size_t j = i + 1; j < end; ++j) {
+            if (!out.valid[j]) continue;
+            if ((out.points[j] - p).squaredNorm() < d2) {
+                const std::uint32_t a = find(static_cast<std::uint32_t>(i));
+                const std::uint32_t b = find(static_cast<std::uint32_t>(j));
+                if (a != b) parent_[b > a ? b : a] = (b > a ? a : b);  // root = lowest beam
+            }
+        }
+    }
+
+    // Sizes and centroids per component (the root is the component's lowest beam).
+    for (std::size_t i = 0; i < n; ++i)
+        if (out.valid[i]) ++count_[find(static_cast<std::uint32_t>(i))];
+    std::uint32_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!out.valid[i] || parent_[i] != i) continue;
+        if (count_[i] < static_cast<std::uint32_t>(params_.min_points)) continue;
+        Cluster c;
+        c.begin = total;
+        c.count = 0;
+        c.first_beam = static_cast<std::uint32_t>(i);
+        c.last_beam = static_cast<std::uint32_t>(i);
+        cluster_of_root_[i] = static_cast<std::int32_t>(out.clusters.size());
+        total += count_[i];
+        out.clusters.push_back(c);
+    }
+    out.beams.resize(total);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!out.valid[i]) continue;
+        const std::int32_t k = cluster_of_root_[find(static_cast<std::uint32_t>(i))];
+        if (k < 0) continue;
+        Cluster& c = out.clusters[static_cast<std::size_t>(k)];
+        out.beams[c.begin + c.count] = static_cast<std::uint32_t>(i);
+        ++c.count;
+        c.last_beam = static_cast<std::uint32_t>(i);
+        c.centroid += out.points[i];
+    }
+    // Drop clusters beyond max_range (centroid range), compacting in place.
+    std::size_t kept = 0;
+    std::uint32_t write = 0;
+    for (std::size_t k = 0; k < out.clusters.size(); ++k) {
+        Cluster c = out.clusters[k];
+        c.centroid /= static_cast<double>(c.count);
+        if (c.centroid.norm() > params_.max_range) continue;
+        for (std::uint32_t m = 0; m < c.count; ++m) out.beams[write + m] = out.beams[c.begin + m];
+        c.begin = write;
+        write += c.count;
+        out.clusters[kept++] = c;
+    }
+    out.clusters.resize(kept);
+    out.beams.resize(write);
+}
+
+}  // namespace emonav::perception
