@@ -7,3 +7,5 @@
 #include "emonav/perception/random_forest.hpp"
 #include "emonav/perception/scan_csv.hpp"
 #include "emonav/perception/segmentation.hpp"
+#include "emonav/perception/leg_detector.hpp"
+#include "emonav/perception/people_tracker.hpp"

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int exit_code = 0;
     // Subcommands (one line each):
+    emonav::cli::add_legs_command(app, exit_code);
 
     try {
         app.parse(argc, argv);
