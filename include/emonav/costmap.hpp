@@ -4,3 +4,4 @@
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/costmap/costmap2d.hpp"
 #include "emonav/costmap/layer.hpp"
+#include "emonav/costmap/map_io.hpp"
