@@ -5,3 +5,4 @@
 #include "emonav/costmap/costmap2d.hpp"
 #include "emonav/costmap/layer.hpp"
 #include "emonav/costmap/occupancy_grid.hpp"
+#include "emonav/costmap/map_io.hpp"
