@@ -6,3 +6,4 @@
 #include "emonav/costmap/layer.hpp"
 #include "emonav/costmap/occupancy_grid.hpp"
 #include "emonav/costmap/map_io.hpp"
+#include "emonav/costmap/social_layer.hpp"
