@@ -2,3 +2,4 @@
 /// \file
 /// Umbrella header of emonav::planning.
 #include "emonav/planning/path.hpp"
+#include "emonav/planning/dijkstra_planner.hpp"

@@ -1,0 +1,129 @@
+// DijkstraPlanner: from the optimal cell path to a smooth world-frame path (cost-bounded line-of-sight
+// shortcuts), then to poses.
+#include <algorithm>
+#include <cmath>
+
+#include "emonav/planning/detail/grid_segment.hpp"
+#include "emonav/planning/dijkstra_planner.hpp"
+
+namespace emonav::planning {
+namespace {
+
+/// Greedy string pulling over `pts` with prefix costs `prefix`: from each anchor, the farthest later vertex
+/// (found by doubling, then bisection) whose straight segment is traversable and costs at most the
+/// replaced part of the polyline times (1 + tol). Writes the kept vertices and their prefix costs.
+void pull_string(const costmap::Costmap2D& map, const double* lut, bool check_corners, double tol,
+                 const std::vector<core::Vec2>& pts, const std::vector<double>& prefix, std::vector<core::Vec2>& out,
+                 std::vector<double>& out_prefix) {
+    out.clear();
+    out_prefix.clear();
+    const std::size_t n = pts.size();
+    if (n == 0) return;
+    out.push_back(pts[0]);
+    out_prefix.push_back(0.0);
+    std::size_t i = 0;
+    while (i + 1 < n) {
+        double seg = 0.0;
+        auto shortcut = [&](std::size_t j, double& c) {
+            const double replaced = prefix[j] - prefix[i];
+            return detail::segment_cost(map, lut, pts[i], pts[j], check_corners, c) &&
+                   c <= replaced * (1.0 + tol) + 1e-9 * std::max(1.0, replaced);
+        };
+        std::size_t lo = i + 1;  // the polyline's own segment is always acceptable
+        double lo_cost = prefix[i + 1] - prefix[i];
+        std::size_t hi = n;      // first index known to fail (or n)
+        for (std::size_t step = 2; i + step < n; step *= 2) {
+            if (shortcut(i + step, seg)) {
+                lo = i + step;
+                lo_cost = seg;
+            } else {
+                hi = i + step;
+                break;
+            }
+        }
+        if (hi == n && lo != n - 1) {
+            if (shortcut(n - 1, seg)) {
+                lo = n - 1;
+                lo_cost = seg;
+            } else {
+                hi = n - 1;
+            }
+        }
+        while (hi > lo + 1 && lo != n - 1) {
+            const std::size_t mid = lo + (hi - lo) / 2;
+            if (shortcut(mid, seg)) {
+                lo = mid;
+                lo_cost = seg;
+            } else {
+                hi = mid;
+            }
+        }
+        out.push_back(pts[lo]);
+        out_prefix.push_back(out_prefix.back() + lo_cost);
+        i = lo;
+    }
+}
+
+}  // namespace
+
+void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::Pose2& start,
+                                 const core::Pose2& goal, const core::Vec2& end_point, PlanResult& result) {
+    const bool corners = !params_.allow_corner_cutting;
+    // The staircase polyline: start point, the cell centres, the end point, with its exact cost integral.
+    points_.clear();
+    prefix_cost_.clear();
+    auto push_point = [&](const core::Vec2& p, double cost_from_previous) {
+        if (!points_.empty() && (p - points_.back()).squaredNorm() == 0.0) return;
+        prefix_cost_.push_back(points_.empty() ? 0.0 : prefix_cost_.back() + cost_from_previous);
+        points_.push_back(p);
+    };
+    double c = 0.0;
+    push_point(start.position, 0.0);
+    for (std::size_t k = 0; k < cell_path_.size(); ++k) {
+        const std::size_t idx = cell_path_[k];
+        const core::Vec2 centre = costmap.map_to_world(static_cast<long>(idx % stride_) - 1,
+                                                       static_cast<long>(idx / stride_) - 1);
+        if (k == 0) {
+            detail::segment_cost(costmap, cost_lut_, points_.back(), centre, corners, c);  // inside the start cell
+        } else {
+            c = potential_[idx] - potential_[cell_path_[k - 1]];
+        }
+        push_point(centre, c);
+    }
+    c = 0.0;
+    detail::segment_cost(costmap, cost_lut_, points_.back(), end_point, corners, c);  // inside the end cell
+    push_point(end_point, c);
+
+    const std::vector<core::Vec2>* verts = &points_;
+    const std::vector<double>* vprefix = &prefix_cost_;
+    if (params_.smooth_path && points_.size() > 2) {
+        const double tol = params_.smoothing_cost_tolerance;
+        pull_string(costmap, cost_lut_, corners, tol, points_, prefix_cost_, smooth_, smooth_prefix_);
+        // A second pass over the kept vertices removes kinks the first, greedy pass left.
+        pull_string(costmap, cost_lut_, corners, tol, smooth_, smooth_prefix_, points_, prefix_cost_);
+    }
+    result.path_cost = vprefix->back();
+
+    // Poses along the vertices, at most pose_spacing_cells apart.
+    auto& poses = result.path.poses;
+    poses.clear();
+    double length = 0.0;
+    const double spacing = params_.pose_spacing_cells * costmap.resolution();
+    const std::size_t n = verts->size();
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+        const core::Vec2& a = (*verts)[k];
+        const core::Vec2& b = (*verts)[k + 1];
+        const core::Vec2 d = b - a;
+        const double len = d.norm();
+        length += len;
+        const double yaw = std::atan2(d.y(), d.x());
+        const std::size_t pieces = spacing > 0.0 ? std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / spacing))) : 1;
+        for (std::size_t p = 0; p < pieces; ++p)
+            poses.emplace_back(a + d * (static_cast<double>(p) / static_cast<double>(pieces)), yaw);
+    }
+    if (poses.empty()) poses.emplace_back(verts->front(), start.yaw);
+    poses.emplace_back(verts->back(), goal.yaw);
+    result.length_m = length;
+}
+
+}  // namespace emonav::planning

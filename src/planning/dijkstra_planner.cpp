@@ -1,0 +1,390 @@
+#include "emonav/planning/dijkstra_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "emonav/core/error.hpp"
+#include "emonav/costmap/cost_values.hpp"
+#include "emonav/planning/detail/grid_segment.hpp"
+
+namespace emonav::planning {
+namespace {
+
+constexpr double kSqrt2 = 1.41421356237309504880;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::size_t next_pow2(std::size_t v) {
+    std::size_t p = 1;
+    while (p < v) p <<= 1;
+    return p;
+}
+
+}  // namespace
+
+std::string_view to_string(PlanStatus status) {
+    switch (status) {
+        case PlanStatus::ok: return "ok";
+        case PlanStatus::start_off_map: return "start_off_map";
+        case PlanStatus::goal_off_map: return "goal_off_map";
+        case PlanStatus::start_in_obstacle: return "start_in_obstacle";
+        case PlanStatus::goal_in_obstacle: return "goal_in_obstacle";
+        case PlanStatus::no_path: return "no_path";
+        case PlanStatus::invalid_input: return "invalid_input";
+    }
+    return "unknown";
+}
+
+void DijkstraParams::validate() const {
+    constexpr std::string_view where = "DijkstraParams";
+    require(std::isfinite(neutral_cost) && neutral_cost > 0.0, where, "neutral_cost", neutral_cost,
+            "must be finite and > 0");
+    require(std::isfinite(cost_factor) && cost_factor >= 0.0, where, "cost_factor", cost_factor,
+            "must be finite and >= 0");
+    require(std::isfinite(unknown_cost) && unknown_cost > 0.0, where, "unknown_cost", unknown_cost,
+            "must be finite and > 0");
+    require(std::isfinite(tolerance_m) && tolerance_m >= 0.0, where, "tolerance_m", tolerance_m,
+            "must be finite and >= 0");
+    require(std::isfinite(smoothing_cost_tolerance) && smoothing_cost_tolerance >= 0.0, where,
+            "smoothing_cost_tolerance", smoothing_cost_tolerance, "must be finite and >= 0");
+    require(std::isfinite(pose_spacing_cells) && pose_spacing_cells >= 0.0, where, "pose_spacing_cells",
+            pose_spacing_cells, "must be finite and >= 0");
+}
+
+DijkstraPlanner::DijkstraPlanner(const DijkstraParams& params) {
+    params.validate();
+    params_ = params;
+    rebuild_lut();
+}
+
+void DijkstraPlanner::set_params(const DijkstraParams& params) {
+    params.validate();
+    params_ = params;
+    rebuild_lut();
+}
+
+void DijkstraPlanner::rebuild_lut() {
+    min_cell_cost_ = kInf;
+    max_cell_cost_ = 0.0;
+    for (int v = 0; v < 256; ++v) {
+        double c = -1.0;
+        if (v < costmap::cost::inscribed) {
+            c = params_.neutral_cost + params_.cost_factor * v;
+        } else if (v == costmap::cost::unknown && params_.allow_unknown) {
+            c = params_.unknown_cost;
+        }
+        cost_lut_[v] = c;
+        half_cost_lut_[v] = c >= 0.0 ? 0.5 * c : -1.0;
+        if (c >= 0.0) {
+            min_cell_cost_ = std::min(min_cell_cost_, c);
+            max_cell_cost_ = std::max(max_cell_cost_, c);
+        }
+    }
+    // Bucket width = min edge cost = min_cell_cost_; an edge spans at most sqrt(2) * max / min buckets.
+    const auto span = static_cast<std::size_t>(std::ceil(kSqrt2 * max_cell_cost_ / min_cell_cost_)) + 2;
+    const std::size_t count = next_pow2(span);
+    if (buckets_.size() != count) buckets_.assign(count, {});
+}
+
+void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
+    nx_ = costmap.size_x();
+    ny_ = costmap.size_y();
+    stride_ = static_cast<std::size_t>(nx_) + 2;
+    const std::size_t total = stride_ * (static_cast<std::size_t>(ny_) + 2);
+    grid_.resize(total);
+    potential_.resize(total);
+    std::memset(grid_.data(), costmap::cost::lethal, stride_);
+    std::memset(grid_.data() + total - stride_, costmap::cost::lethal, stride_);
+    const std::uint8_t* src = costmap.data();
+    for (std::size_t y = 0; y < ny_; ++y) {
+        std::uint8_t* row = grid_.data() + (y + 1) * stride_;
+        row[0] = costmap::cost::lethal;
+        std::memcpy(row + 1, src + y * nx_, nx_);
+        row[nx_ + 1] = costmap::cost::lethal;
+    }
+    std::fill(potential_.begin(), potential_.end(), kInf);
+    have_potentials_ = true;
+}
+
+double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
+    if (!have_potentials_ || mx >= nx_ || my >= ny_) return kInf;
+    return potential_[(static_cast<std::size_t>(my) + 1) * stride_ + mx + 1];
+}
+
+// Dijkstra with Dinitz's bucket rule: buckets of width w = the smallest edge cost. A cell taken from bucket
+// k has a potential in [k w, (k+1) w); relaxing any edge from it lands in bucket k+1 or later, so no cell of
+// bucket k can improve another one: all of them are final and the order inside a bucket does not matter.
+bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, bool stop_at_target) {
+    for (auto& b : buckets_) b.clear();
+    const std::size_t mask = buckets_.size() - 1;
+    const double inv_width = 1.0 / min_cell_cost_;
+    const bool cut = params_.allow_corner_cutting;
+    const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
+    double* pot = potential_.data();
+    const std::uint8_t* grid = grid_.data();
+    const double* half = half_cost_lut_;
+
+    pot[start] = 0.0;
+    buckets_[0].push_back({0.0, static_cast<std::uint32_t>(start)});
+    std::size_t pending = 1;
+    std::size_t expanded = 0;
+    bool found = false;
+
+    auto relax = [&](std::size_t v, double nd) {
+        if (nd < pot[v]) {
+            pot[v] = nd;
+            buckets_[static_cast<std::size_t>(nd * inv_width) & mask].push_back(
+                {nd, static_cast<std::uint32_t>(v)});
+            ++pending;
+        }
+    };
+
+    for (std::size_t k = 0; pending > 0 && !found; ++k) {
+        auto& bucket = buckets_[k & mask];
+        // Index loop: a push rounded into this very bucket (possible only at rounding level) is still seen.
+        for (std::size_t i = 0; i < bucket.size(); ++i) {
+            const BucketEntry e = bucket[i];
+            const std::size_t u = e.cell;
+            const double du = pot[u];
+            if (du != e.key) continue;  // stale: improved since it was pushed
+            ++expanded;
+            if (stop_at_target && u == target) {
+                found = true;
+                break;
+            }
+            const double hu = half[grid[u]];
+            const double he = half[grid[u + 1]];
+            const double hw = half[grid[u - 1]];
+            const double hn = half[grid[u + s]];
+            const double hs = half[grid[u - s]];
+            if (he >= 0.0) relax(u + 1, du + (hu + he));
+            if (hw >= 0.0) relax(u - 1, du + (hu + hw));
+            if (hn >= 0.0) relax(u + s, du + (hu + hn));
+            if (hs >= 0.0) relax(u - s, du + (hu + hs));
+            const double hne = half[grid[u + s + 1]];
+            const double hnw = half[grid[u + s - 1]];
+            const double hse = half[grid[u - s + 1]];
+            const double hsw = half[grid[u - s - 1]];
+            if (hne >= 0.0 && (cut || (hn >= 0.0 && he >= 0.0))) relax(u + s + 1, du + kSqrt2 * (hu + hne));
+            if (hnw >= 0.0 && (cut || (hn >= 0.0 && hw >= 0.0))) relax(u + s - 1, du + kSqrt2 * (hu + hnw));
+            if (hse >= 0.0 && (cut || (hs >= 0.0 && he >= 0.0))) relax(u - s + 1, du + kSqrt2 * (hu + hse));
+            if (hsw >= 0.0 && (cut || (hs >= 0.0 && hw >= 0.0))) relax(u - s - 1, du + kSqrt2 * (hu + hsw));
+        }
+        if (!found) {
+            pending -= bucket.size();
+            bucket.clear();
+        }
+    }
+    expanded_ = expanded;
+    return found;
+}
+
+// A* with the octile heuristic scaled by the cheapest cell cost (admissible and consistent: an orthogonal
+// edge costs at least min_c, a diagonal one at least sqrt(2) min_c). Binary heap, lazy deletion.
+bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
+    heap_.clear();
+    const bool cut = params_.allow_corner_cutting;
+    const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
+    double* pot = potential_.data();
+    const std::uint8_t* grid = grid_.data();
+    const double* half = half_cost_lut_;
+    const double hscale = min_cell_cost_;
+    const long tx = static_cast<long>(target % stride_);
+    const long ty = static_cast<long>(target / stride_);
+    auto heuristic = [&](long x, long y) {
+        const double ddx = static_cast<double>(std::labs(x - tx));
+        const double ddy = static_cast<double>(std::labs(y - ty));
+        return hscale * (std::max(ddx, ddy) + (kSqrt2 - 1.0) * std::min(ddx, ddy));
+    };
+    auto later = [](const HeapEntry& a, const HeapEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
+
+    pot[start] = 0.0;
+    heap_.push_back({heuristic(static_cast<long>(start % stride_), static_cast<long>(start / stride_)), 0.0,
+                     static_cast<std::uint32_t>(start)});
+    std::size_t expanded = 0;
+    while (!heap_.empty()) {
+        std::pop_heap(heap_.begin(), heap_.end(), later);
+        const HeapEntry e = heap_.back();
+        heap_.pop_back();
+        const std::size_t u = e.cell;
+        if (e.g != pot[u]) continue;  // stale
+        ++expanded;
+        if (u == target) {
+            expanded_ = expanded;
+            return true;
+        }
+        const long ux = static_cast<long>(u % stride_);
+        const long uy = static_cast<long>(u / stride_);
+        const double du = e.g;
+        const double hu = half[grid[u]];
+        auto relax = [&](std::ptrdiff_t off, long ox, long oy, double w) {
+            const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off);
+            const double nd = du + w;
+            if (nd < pot[v]) {
+                pot[v] = nd;
+                heap_.push_back({nd + heuristic(ux + ox, uy + oy), nd, static_cast<std::uint32_t>(v)});
+                std::push_heap(heap_.begin(), heap_.end(), later);
+            }
+        };
+        const double he = half[grid[u + 1]];
+        const double hw = half[grid[u - 1]];
+        const double hn = half[grid[u + s]];
+        const double hs = half[grid[u - s]];
+        if (he >= 0.0) relax(1, 1, 0, hu + he);
+        if (hw >= 0.0) relax(-1, -1, 0, hu + hw);
+        if (hn >= 0.0) relax(s, 0, 1, hu + hn);
+        if (hs >= 0.0) relax(-s, 0, -1, hu + hs);
+        const double hne = half[grid[u + s + 1]];
+        const double hnw = half[grid[u + s - 1]];
+        const double hse = half[grid[u - s + 1]];
+        const double hsw = half[grid[u - s - 1]];
+        if (hne >= 0.0 && (cut || (hn >= 0.0 && he >= 0.0))) relax(s + 1, 1, 1, kSqrt2 * (hu + hne));
+        if (hnw >= 0.0 && (cut || (hn >= 0.0 && hw >= 0.0))) relax(s - 1, -1, 1, kSqrt2 * (hu + hnw));
+        if (hse >= 0.0 && (cut || (hs >= 0.0 && he >= 0.0))) relax(-s + 1, 1, -1, kSqrt2 * (hu + hse));
+        if (hsw >= 0.0 && (cut || (hs >= 0.0 && hw >= 0.0))) relax(-s - 1, -1, -1, kSqrt2 * (hu + hsw));
+    }
+    expanded_ = expanded;
+    return false;
+}
+
+// Walks from `end` down the potential to the start: each step goes to the neighbour u (over an edge of the
+// graph) minimising pot[u] + w(u, v), which for an expanded cell is its optimal predecessor.
+void DijkstraPlanner::extract_cell_path(std::size_t end) {
+    cell_path_.clear();
+    const bool cut = params_.allow_corner_cutting;
+    const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
+    const double* pot = potential_.data();
+    const std::uint8_t* grid = grid_.data();
+    const double* half = half_cost_lut_;
+    std::size_t v = end;
+    cell_path_.push_back(static_cast<std::uint32_t>(v));
+    const std::size_t max_steps = grid_.size();
+    for (std::size_t step = 0; pot[v] > 0.0 && step < max_steps; ++step) {
+        const double hv = half[grid[v]];
+        const double he = half[grid[v + 1]];
+        const double hw = half[grid[v - 1]];
+        const double hn = half[grid[v + s]];
+        const double hs = half[grid[v - s]];
+        std::size_t best = v;
+        double best_value = pot[v];
+        auto consider = [&](std::ptrdiff_t off, double hu, double len) {
+            if (hu < 0.0) return;
+            const std::size_t u = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + off);
+            const double value = pot[u] + len * (hu + hv);
+            if (value < best_value || (best == v && value <= best_value)) {
+                best_value = value;
+                best = u;
+            }
+        };
+        consider(1, he, 1.0);
+        consider(-1, hw, 1.0);
+        consider(s, hn, 1.0);
+        consider(-s, hs, 1.0);
+        if (cut || (hn >= 0.0 && he >= 0.0)) consider(s + 1, half[grid[v + s + 1]], kSqrt2);
+        if (cut || (hn >= 0.0 && hw >= 0.0)) consider(s - 1, half[grid[v + s - 1]], kSqrt2);
+        if (cut || (hs >= 0.0 && he >= 0.0)) consider(-s + 1, half[grid[v - s + 1]], kSqrt2);
+        if (cut || (hs >= 0.0 && hw >= 0.0)) consider(-s - 1, half[grid[v - s - 1]], kSqrt2);
+        if (best == v || !(pot[best] < pot[v])) break;  // cannot happen for an expanded cell; guards a loop
+        v = best;
+        cell_path_.push_back(static_cast<std::uint32_t>(v));
+    }
+    std::reverse(cell_path_.begin(), cell_path_.end());
+}
+
+PlanResult DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start,
+                                 const core::Pose2& goal) {
+    PlanResult result;
+    plan(costmap, start, goal, result);
+    return result;
+}
+
+void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start, const core::Pose2& goal,
+                           PlanResult& result) {
+    start.validate("DijkstraPlanner::plan start");
+    goal.validate("DijkstraPlanner::plan goal");
+    const auto t0 = std::chrono::steady_clock::now();
+    auto finish = [&](PlanStatus status) {
+        result.status = status;
+        if (status != PlanStatus::ok) {
+            result.path.poses.clear();
+            result.length_m = 0.0;
+            result.cost = 0.0;
+            result.path_cost = 0.0;
+        }
+        result.time_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    };
+    result.expanded = 0;
+    result.end_cell = {};
+    if (costmap.cell_count() == 0) return finish(PlanStatus::invalid_input);
+    costmap::Cell sc, gc;
+    if (!costmap.world_to_map(start.position, sc)) return finish(PlanStatus::start_off_map);
+    if (!costmap.world_to_map(goal.position, gc)) return finish(PlanStatus::goal_off_map);
+    if (cost_lut_[costmap.cost(sc.x, sc.y)] < 0.0) return finish(PlanStatus::start_in_obstacle);
+    const bool goal_free = cost_lut_[costmap.cost(gc.x, gc.y)] >= 0.0;
+    if (!goal_free && params_.tolerance_m <= 0.0) return finish(PlanStatus::goal_in_obstacle);
+
+    prepare_grid(costmap);
+    auto padded = [&](unsigned x, unsigned y) { return (static_cast<std::size_t>(y) + 1) * stride_ + x + 1; };
+    const std::size_t start_idx = padded(sc.x, sc.y);
+    const std::size_t goal_idx = padded(gc.x, gc.y);
+
+    // Cells within tolerance, nearest centre first (the goal cell itself first when traversable).
+    candidates_.clear();
+    if (goal_free) candidates_.push_back(static_cast<std::uint32_t>(goal_idx));
+    if (params_.tolerance_m > 0.0) {
+        const double res = costmap.resolution();
+        const long r = static_cast<long>(std::ceil(params_.tolerance_m / res)) + 1;
+        const double tol2 = params_.tolerance_m * params_.tolerance_m;
+        const std::size_t first_extra = candidates_.size();
+        for (long y = static_cast<long>(gc.y) - r; y <= static_cast<long>(gc.y) + r; ++y) {
+            for (long x = static_cast<long>(gc.x) - r; x <= static_cast<long>(gc.x) + r; ++x) {
+                if (!costmap.in_bounds(x, y)) continue;
+                if (cost_lut_[costmap.cost(x, y)] < 0.0) continue;
+                const std::size_t idx = padded(static_cast<unsigned>(x), static_cast<unsigned>(y));
+                if (idx == goal_idx) continue;
+                if ((costmap.map_to_world(x, y) - goal.position).squaredNorm() <= tol2)
+                    candidates_.push_back(static_cast<std::uint32_t>(idx));
+            }
+        }
+        auto dist2 = [&](std::uint32_t idx) {
+            const long x = static_cast<long>(idx % stride_) - 1;
+            const long y = static_cast<long>(idx / stride_) - 1;
+            return (costmap.map_to_world(x, y) - goal.position).squaredNorm();
+        };
+        std::sort(candidates_.begin() + static_cast<std::ptrdiff_t>(first_extra), candidates_.end(),
+                  [&](std::uint32_t a, std::uint32_t b) {
+                      const double da = dist2(a), db = dist2(b);
+                      return da < db || (da == db && a < b);
+                  });
+    }
+    if (candidates_.empty()) return finish(PlanStatus::goal_in_obstacle);
+
+    const std::size_t target = candidates_.front();
+    const bool reached =
+        params_.use_astar ? search_astar(start_idx, target) : search_dijkstra(start_idx, target, true);
+    result.expanded = expanded_;
+    std::size_t end = target;
+    if (!reached) {
+        // The search exhausted the start's component: every finite potential is final.
+        end = grid_.size();
+        for (std::uint32_t c : candidates_) {
+            if (potential_[c] < kInf) {
+                end = c;
+                break;
+            }
+        }
+        if (end == grid_.size()) return finish(goal_free ? PlanStatus::no_path : PlanStatus::goal_in_obstacle);
+    }
+    const unsigned ex = static_cast<unsigned>(end % stride_ - 1);
+    const unsigned ey = static_cast<unsigned>(end / stride_ - 1);
+    result.end_cell = {ex, ey};
+    result.cost = potential_[end];
+    extract_cell_path(end);
+    const core::Vec2 end_point = end == goal_idx ? goal.position : costmap.map_to_world(ex, ey);
+    build_path(costmap, start, goal, end_point, result);
+    finish(PlanStatus::ok);
+}
+
+}  // namespace emonav::planning
