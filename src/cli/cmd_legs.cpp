@@ -156,7 +156,20 @@ void run_eval(const std::string& model, const std::vector<std::string>& files, b
     else print_metrics(m, "eval");
 }
 
-void run_cv(const TrainOptions& o, int folds, bool json, double threshold) {
+/// Keeps the rows whose cluster distance (median point range) lies in [lo, hi].
+void keep_range(ep::TrainingSet& set, double lo, double hi) {
+    ep::TrainingSet out;
+    out.dims = set.dims;
+    for (std::size_t i = 0; i < set.rows(); ++i) {
+        const double d = set.row(i)[ep::kDistance];
+        if (d >= lo && d <= hi) out.add(set.row(i), set.y[i]);
+    }
+    set = std::move(out);
+}
+
+void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const std::vector<double>& range) {
+    require(range.empty() || (range.size() == 2 && range[0] <= range[1]), "--eval-range", "values", range.size(),
+            "expected two values LO HI with LO <= HI");
     const ep::ForestParams params = forest_params(o);
     const auto scans = read_all(o.scans);
     ep::LegSamples samples;
@@ -173,6 +186,7 @@ void run_cv(const TrainOptions& o, int folds, bool json, double threshold) {
             dst.add(samples.set.row(i), samples.set.y[i]);
         }
         const auto forest = ep::RandomForest::train(undersample(train, o.negative_keep_every), params);
+        if (!range.empty()) keep_range(test, range[0], range[1]);
         const auto p = predict_all(forest, test);
         const auto m = ep::evaluate_binary(p, test.y, threshold);
         if (!json) print_metrics(m, "fold " + std::to_string(k));
@@ -224,13 +238,15 @@ void add_legs_command(CLI::App& app, int& exit_code) {
     auto folds = std::make_shared<int>(3);
     auto cv_json = std::make_shared<bool>(false);
     auto cv_threshold = std::make_shared<double>(0.5);
+    auto cv_range = std::make_shared<std::vector<double>>();
     auto* cv = legs->add_subcommand("cv", "cross-validate grouped by recording (never by random scans)");
     add_train_options(cv, *cv_opts);
     cv->add_option("--folds", *folds, "number of folds")->capture_default_str();
     cv->add_flag("--json", *cv_json, "print one JSON object (pooled metrics and per-fold list)");
     cv->add_option("--threshold", *cv_threshold, "probability threshold")->capture_default_str();
-    cv->callback([cv_opts, folds, cv_json, cv_threshold, &exit_code]() {
-        run_cv(*cv_opts, *folds, *cv_json, *cv_threshold);
+    cv->add_option("--eval-range", *cv_range, "score only test clusters with distance in [LO, HI] m")->expected(2);
+    cv->callback([cv_opts, folds, cv_json, cv_threshold, cv_range, &exit_code]() {
+        run_cv(*cv_opts, *folds, *cv_json, *cv_threshold, *cv_range);
         exit_code = 0;
     });
 }

@@ -33,11 +33,10 @@ const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan
     features_.resize(n * kLegFeatureCount);
     probabilities_.resize(n);
     candidates_.clear();
+    for (std::size_t k = 0; k < n; ++k) extractor_.compute(scan, seg_, k, features_.data() + k * kLegFeatureCount);
+    forest_.predict_batch(features_.data(), n, kLegFeatureCount, probabilities_.data());
     for (std::size_t k = 0; k < n; ++k) {
-        float* f = features_.data() + k * kLegFeatureCount;
-        extractor_.compute(scan, seg_, k, f);
-        const float p = forest_.predict(f);
-        probabilities_[k] = p;
+        const float p = probabilities_[k];
         if (p < params_.min_probability) continue;
         const Cluster& c = seg_.clusters[k];
         candidates_.push_back({c.centroid, p, c.first_beam, c.last_beam, c.count});

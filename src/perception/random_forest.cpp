@@ -258,6 +258,7 @@ RandomForest RandomForest::train(const TrainingSet& data, const ForestParams& pa
     require(data.rows() >= 2, s, "rows", data.rows(), "need at least 2 samples");
     require(data.x.size() == data.rows() * data.dims, s, "x.size()", data.x.size(), "must be rows * dims");
     require(data.rows() < (1ULL << 31), s, "rows", data.rows(), "too many samples");
+    require(data.dims <= 255, s, "dims", data.dims, "at most 255 features");
     std::size_t positives = 0;
     for (std::size_t i = 0; i < data.rows(); ++i) {
         require(data.y[i] <= 1, s, "y", static_cast<int>(data.y[i]), "labels must be 0 or 1");
@@ -315,6 +316,7 @@ RandomForest RandomForest::train(const TrainingSet& data, const ForestParams& pa
     for (const auto& t : trees) total += t.size();
     forest.nodes_.reserve(total);
     for (const auto& t : trees) {
+        require(t.size() < (1u << 24), s, "tree nodes", t.size(), "a tree exceeds 2^24 nodes; limit max_depth");
         const auto offset = static_cast<std::uint32_t>(forest.nodes_.size());
         forest.roots_.push_back(offset);
         for (Node node : t) {
@@ -322,6 +324,7 @@ RandomForest RandomForest::train(const TrainingSet& data, const ForestParams& pa
             forest.nodes_.push_back(node);
         }
     }
+    forest.build_walk();
 
     if (oob) {
         *oob = OutOfBag{};
@@ -348,11 +351,72 @@ RandomForest RandomForest::train(const TrainingSet& data, const ForestParams& pa
     return forest;
 }
 
+void RandomForest::build_walk() {
+    walk_.resize(nodes_.size());
+    leaf_value_.resize(nodes_.size());
+    depth_.assign(roots_.size(), 0);
+    std::vector<std::uint32_t> level(nodes_.size(), 0);
+    for (std::size_t t = 0; t < roots_.size(); ++t) {
+        const std::size_t begin = roots_[t];
+        const std::size_t end = t + 1 < roots_.size() ? roots_[t + 1] : nodes_.size();
+        level[begin] = 0;
+        for (std::size_t i = begin; i < end; ++i) {  // children always follow their parent
+            const Node& n = nodes_[i];
+            if (n.feature >= 0) {
+                walk_[i] = {n.value, static_cast<std::uint32_t>(n.feature) | ((n.left - static_cast<std::uint32_t>(i)) << 8)};
+                level[n.left] = level[n.left + 1] = level[i] + 1;
+                leaf_value_[i] = 0.0f;
+            } else {
+                walk_[i] = {std::numeric_limits<float>::infinity(), 0u};
+                leaf_value_[i] = n.value;
+                depth_[t] = std::max(depth_[t], level[i]);
+            }
+        }
+    }
+}
+
+namespace {
+/// One branch-free step: a leaf (threshold +inf, offset 0) stays put; NaN features go left.
+template <typename WalkNodeT>
+inline std::uint32_t step(const WalkNodeT* w, std::uint32_t i, const float* x) {
+    const std::uint32_t link = w[i].link;
+    return i + (link >> 8) + (x[link & 0xFFu] > w[i].threshold ? 1u : 0u);
+}
+}  // namespace
+
 float RandomForest::predict(const float* x) const {
     float sum = 0.0f;
-    const Node* nodes = nodes_.data();
-    for (std::uint32_t r : roots_) sum += walk(nodes, r, x);
+    const WalkNode* w = walk_.data();
+    for (std::size_t t = 0; t < roots_.size(); ++t) {
+        std::uint32_t i = roots_[t];
+        for (std::uint32_t d = depth_[t]; d > 0; --d) i = step(w, i, x);
+        sum += leaf_value_[i];
+    }
     return sum / static_cast<float>(roots_.size());
+}
+
+void RandomForest::predict_batch(const float* x, std::size_t rows, std::size_t stride, float* out) const {
+    constexpr std::size_t kLanes = 8;
+    const WalkNode* w = walk_.data();
+    for (std::size_t r = 0; r < rows; ++r) out[r] = 0.0f;
+    for (std::size_t t = 0; t < roots_.size(); ++t) {
+        const std::uint32_t root = roots_[t], depth = depth_[t];
+        for (std::size_t r = 0; r < rows; r += kLanes) {
+            // The last block repeats its final row in the unused lanes (their results are dropped).
+            std::uint32_t i[kLanes];
+            const float* xs[kLanes];
+            for (std::size_t k = 0; k < kLanes; ++k) {
+                i[k] = root;
+                xs[k] = x + std::min(r + k, rows - 1) * stride;
+            }
+            for (std::uint32_t d = 0; d < depth; ++d)
+                for (std::size_t k = 0; k < kLanes; ++k) i[k] = step(w, i[k], xs[k]);
+            const std::size_t lanes = std::min(kLanes, rows - r);
+            for (std::size_t k = 0; k < lanes; ++k) out[r + k] += leaf_value_[i[k]];
+        }
+    }
+    const float n = static_cast<float>(roots_.size());
+    for (std::size_t r = 0; r < rows; ++r) out[r] /= n;
 }
 
 float RandomForest::vote_fraction(const float* x) const {
@@ -403,7 +467,7 @@ RandomForest RandomForest::load(std::istream& in, std::string_view name, std::si
         const auto& t = lr.next("'inputs N'");
         if (t.size() != 2 || t[0] != "inputs") throw field_error(lr.at(), "inputs", lr.line(), "expected 'inputs N'");
         f.inputs_ = parse_int<std::size_t>(t[1], lr.at(), "inputs");
-        require(f.inputs_ >= 1 && f.inputs_ < 1000000, lr.at(), "inputs", f.inputs_, "must be in [1, 1e6)");
+        require(f.inputs_ >= 1 && f.inputs_ <= 255, lr.at(), "inputs", f.inputs_, "must be in [1, 255]");
         if (expected_inputs != 0)
             require(f.inputs_ == expected_inputs, lr.at(), "inputs", f.inputs_,
                     "does not match the expected feature count " + std::to_string(expected_inputs));
@@ -427,10 +491,11 @@ RandomForest RandomForest::load(std::istream& in, std::string_view name, std::si
         const auto index = parse_int<std::size_t>(t[1], lr.at(), "tree index");
         require(index == k, lr.at(), "tree index", index, "expected " + std::to_string(k));
         const auto count = parse_int<std::size_t>(t[2], lr.at(), "node count");
-        require(count >= 1 && f.nodes_.size() + count <= kMaxNodes, lr.at(), "node count", count,
-                "must be >= 1 and the forest at most 5e7 nodes");
+        require(count >= 1 && count < (1u << 24) && f.nodes_.size() + count <= kMaxNodes, lr.at(), "node count",
+                count, "must be in [1, 2^24) and the forest at most 5e7 nodes");
         const auto begin = static_cast<std::uint32_t>(f.nodes_.size());
         f.roots_.push_back(begin);
+        std::vector<std::uint8_t> referenced(count, 0);
         for (std::size_t i = 0; i < count; ++i) {
             const auto& nt = lr.next("a node line 'FEATURE VALUE LEFT'");
             if (nt.size() != 3) throw field_error(lr.at(), "node", lr.line(), "expected 'FEATURE VALUE LEFT'");
@@ -444,6 +509,9 @@ RandomForest RandomForest::load(std::istream& in, std::string_view name, std::si
                 require(std::isfinite(node.value), lr.at(), "threshold", node.value, "must be finite");
                 require(left > i && static_cast<std::size_t>(left) + 1 < count, lr.at(), "left", left,
                         "child index must follow its parent within the tree");
+                require(!referenced[left] && !referenced[left + 1], lr.at(), "left", left,
+                        "child already has a parent");
+                referenced[left] = referenced[left + 1] = 1;
                 node.left = begin + left;
             } else {
                 require(node.feature == -1, lr.at(), "feature", node.feature, "must be -1 for a leaf or >= 0");
@@ -458,6 +526,7 @@ RandomForest RandomForest::load(std::istream& in, std::string_view name, std::si
         const auto& t = lr.next("'end'");
         if (t.size() != 1 || t[0] != "end") throw field_error(lr.at(), "end", lr.line(), "expected 'end'");
     }
+    f.build_walk();
     return f;
 }
 

@@ -2,6 +2,7 @@
 #include "emonav/perception/segmentation.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace emonav::perception {
 
@@ -34,6 +35,17 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     count_.resize(n);
     cluster_of_root_.resize(n);
 
+    if (n != cos_.size() || scan.angle_min != cached_angle_min_ || scan.angle_increment != cached_increment_) {
+        cos_.resize(n);
+        sin_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
+            cos_[i] = std::cos(a);
+            sin_[i] = std::sin(a);
+        }
+        cached_angle_min_ = scan.angle_min;
+        cached_increment_ = scan.angle_increment;
+    }
     const double inc = std::abs(scan.angle_increment);
     const double d = params_.cluster_distance;
     const double d2 = d * d;
@@ -42,8 +54,7 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
         const bool ok = std::isfinite(r) && r > scan.range_min && r < scan.range_max;
         out.valid[i] = ok ? 1 : 0;
         if (ok) {
-            const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-            out.points[i] = core::Vec2(r * std::cos(a), r * std::sin(a));
+            out.points[i] = core::Vec2(r * cos_[i], r * sin_[i]);
         } else {
             out.points[i] = core::Vec2::Zero();
         }
@@ -52,24 +63,29 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
         cluster_of_root_[i] = -1;
     }
 
-    // Any point within d of p_i lies within asin(d / r_i) of beam i's angle, so the window below is
-    // exhaustive: the components are exactly those of the "closer than d" graph.
+    // Any point within d of p_i lies within asin(d / r_i) <= x / sqrt(1 - x^2) (x = d / r_i) of beam i's
+    // angle, so the window below is exhaustive: the components are exactly those of the "closer than d"
+    // graph (the bound avoids an asin per beam and is within 1% of it for x <= 0.13).
     for (std::size_t i = 0; i < n; ++i) {
         if (!out.valid[i]) continue;
         const double r = scan.ranges[i];
         std::size_t window = n;
-        if (d < r) {
-            const double w = std::floor(std::asin(d / r) / inc) + 1.0;
+        if (d < 0.99 * r) {
+            const double x = d / r;
+            const double w = std::floor(x / std::sqrt(1.0 - x * x) / inc) + 1.0;
             if (w < static_cast<double>(n)) window = static_cast<std::size_t>(w);
         }
         const std::size_t end = (window >= n - i) ? n : i + window + 1;
         const core::Vec2& p = out.points[i];
+        std::uint32_t a = find(static_cast<std::uint32_t>(i));
         for (std::size_t j = i + 1; j < end; ++j) {
             if (!out.valid[j]) continue;
             if ((out.points[j] - p).squaredNorm() < d2) {
-                const std::uint32_t a = find(static_cast<std::uint32_t>(i));
-                const std::uint32_t b = find(static_cast<std::uint32_t>(j));
-                if (a != b) parent_[b > a ? b : a] = (b > a ? a : b);  // root = lowest beam
+                // j > i has only been linked from beams before i, so its root is usually itself or a.
+                std::uint32_t b = find(static_cast<std::uint32_t>(j));
+                if (a == b) continue;
+                if (b < a) std::swap(a, b);
+                parent_[b] = a;  // root = lowest beam of the component
             }
         }
     }

@@ -77,7 +77,7 @@ public:
 
     RandomForest() = default;
 
-    /// Trains on `data`. Throws emonav::Error on invalid params, an empty set, rows without both classes,
+    /// Trains on `data` (at most 255 features). Throws emonav::Error on invalid params, an empty set, rows without both classes,
     /// labels other than 0/1, non-finite features, or an active feature index out of range.
     /// Deterministic for a given (data, params without threads).
     static RandomForest train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob = nullptr);
@@ -85,6 +85,11 @@ public:
     /// Positive-class probability of one sample: the mean over trees of the leaf's (weighted) positive
     /// fraction. `x` must hold input_count() values. Precondition: !empty().
     float predict(const float* x) const;
+
+    /// predict() for `rows` samples at x + r * stride (stride >= input_count()), into out[0 .. rows).
+    /// Faster than repeated predict() (trees outer, samples inner, several samples walked together) and
+    /// bit-identical to it. `out` is caller-owned; no allocation.
+    void predict_batch(const float* x, std::size_t rows, std::size_t stride, float* out) const;
 
     /// Fraction of trees whose leaf probability is > 0.5 (OpenCV-style vote), for comparison.
     float vote_fraction(const float* x) const;
@@ -104,7 +109,7 @@ public:
     void save(const std::string& path) const;
     /// Reads a forest. `name` prefixes error messages. Throws emonav::Error (with the line number) on a
     /// bad magic, unsupported version, truncation, malformed number, a node index or feature out of range,
-    /// a non-finite threshold, a leaf value outside [0, 1], or `expected_inputs` (when non-zero) not
+    /// a non-finite threshold, a leaf value outside [0, 1], more than 255 inputs, or `expected_inputs` (when non-zero) not
     /// matching the file's input count. The forest is built in a temporary: nothing half-loaded escapes.
     static RandomForest load(std::istream& in, std::string_view name, std::size_t expected_inputs = 0);
     /// Loads from a file (see above); throws emonav::Error when it cannot be opened.
@@ -114,7 +119,18 @@ public:
     const std::vector<std::uint32_t>& roots() const { return roots_; }
 
 private:
+    /// Inference layout: leaves loop onto themselves (threshold +inf), so a sample walks exactly
+    /// depth(tree) steps without branches; leaf probabilities live in leaf_value_.
+    struct WalkNode {
+        float threshold;     ///< +inf for a leaf
+        std::uint32_t link;  ///< feature in the low 8 bits, offset from this node to its left child above
+    };
+    void build_walk();
+
     std::size_t inputs_ = 0;
+    std::vector<WalkNode> walk_;
+    std::vector<float> leaf_value_;
+    std::vector<std::uint32_t> depth_;   ///< depth of each tree (edges from the root to its deepest leaf)
     std::vector<Node> nodes_;            ///< all trees' nodes; tree t starts at roots_[t]
     std::vector<std::uint32_t> roots_;   ///< offset of each tree's root in nodes_
     std::string description_;

@@ -45,10 +45,11 @@ struct Segmentation {
     std::vector<std::uint8_t> valid;    ///< 1 when the beam carries a return (see Segmenter::segment)
 };
 
-/// Splits scans into clusters. A beam is valid when its range r is finite and
-/// range_min < r < range_max. Two valid beams i < j are linked when j - i < w(r_i) and their points are
-/// closer than cluster_distance, with the window w(r) = max(1, floor(asin(min(1, d / r)) / |angle_increment|)) + 1
-/// (the set of beams that can lie within d of beam i); clusters are the connected components.
+/// Splits scans into clusters. A beam is valid when its range r is finite and range_min < r < range_max.
+/// Clusters are the connected components of the graph linking valid points closer than cluster_distance
+/// (exact: every pair of points that close is found, see docs/perception.md; leg_tracker's region growing
+/// checks a slightly narrower beam window). Clusters with fewer than min_points points or a centroid
+/// farther than max_range are dropped.
 /// Not thread-safe (scratch buffers); one Segmenter per thread.
 class Segmenter {
 public:
@@ -68,6 +69,9 @@ private:
     std::vector<std::uint32_t> parent_;
     std::vector<std::uint32_t> count_;
     std::vector<std::int32_t> cluster_of_root_;
+    std::vector<double> cos_, sin_;  // beam directions of the last scan geometry
+    double cached_angle_min_ = 0.0;
+    double cached_increment_ = 0.0;
 };
 
 }  // namespace emonav::perception
