@@ -2,3 +2,7 @@
 /// \file
 /// Umbrella header of emonav::metrics.
 #include "emonav/metrics/statistics.hpp"
+#include "emonav/metrics/episode.hpp"
+#include "emonav/metrics/human_state.hpp"
+#include "emonav/metrics/physical_safety.hpp"
+#include "emonav/metrics/social_indices.hpp"

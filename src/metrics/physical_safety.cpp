@@ -21,6 +21,7 @@ void RobotBodyParams::validate() const {
 
 struct ClearanceChecker::Impl {
     RobotBodyParams params;
+    ClearanceBackend backend = ClearanceBackend::fcl;
     fcl::Cylinderd robot_cylinder;
     fcl::Boxd robot_box;
     fcl::Cylinderd person;
@@ -43,15 +44,17 @@ struct ClearanceChecker::Impl {
     }
 };
 
-ClearanceChecker::ClearanceChecker(const RobotBodyParams& robot) {
+ClearanceChecker::ClearanceChecker(const RobotBodyParams& robot, ClearanceBackend backend) {
     robot.validate();
     impl_ = std::make_unique<Impl>(robot);
+    impl_->backend = backend;
 }
 ClearanceChecker::~ClearanceChecker() = default;
 ClearanceChecker::ClearanceChecker(ClearanceChecker&&) noexcept = default;
 ClearanceChecker& ClearanceChecker::operator=(ClearanceChecker&&) noexcept = default;
 
 const RobotBodyParams& ClearanceChecker::robot() const { return impl_->params; }
+ClearanceBackend ClearanceChecker::backend() const { return impl_->backend; }
 
 Clearance ClearanceChecker::query(const core::Pose2& robot, const core::Vec2& person, double body_radius) {
     robot.validate("ClearanceChecker robot pose");
@@ -59,6 +62,7 @@ Clearance ClearanceChecker::query(const core::Pose2& robot, const core::Vec2& pe
     require(std::isfinite(body_radius) && body_radius > 0.0, "ClearanceChecker", "body_radius", body_radius,
             "must be finite and > 0");
     Impl& m = *impl_;
+    if (m.backend == ClearanceBackend::analytic) return analytic_clearance(m.params, robot, person, body_radius);
     if (m.person.radius != body_radius) {
         m.person.radius = body_radius;
         m.person.computeLocalAABB();
@@ -78,9 +82,11 @@ Clearance ClearanceChecker::query(const core::Pose2& robot, const core::Vec2& pe
     fcl::collide(robot_geom, tf_robot, &m.person, tf_person, m.collision_request, collision_result);
     Clearance out;
     if (collision_result.isCollision()) {
-        double depth = 0.0;
-        if (collision_result.numContacts() > 0) depth = collision_result.getContact(0).penetration_depth;
-        out.distance = -std::abs(depth);
+        // FCL decides the overlap; its depth comes from libccd's EPA, which is exact for two cylinders but
+        // approximate for the box (measured up to 0.31 m too deep at the centre). Both solids are primitives,
+        // so the depth reported is the exact minimum translation distance of the pair (the closed form).
+        const Clearance exact = analytic_clearance(m.params, robot, person, body_radius);
+        out.distance = std::min(exact.distance, 0.0);
         out.collision = true;
         return out;
     }

@@ -15,6 +15,10 @@ namespace emonav::metrics {
 /// The robot base's shape for clearance.
 enum class RobotShape { cylinder, box };
 
+/// How surface distances are computed: FCL's GJK/EPA (the reference; FCL's narrowphase allocates a few
+/// small objects per query internally), or the exact closed forms for these primitive shapes (no allocation).
+enum class ClearanceBackend { fcl, analytic };
+
 /// Geometry of the robot base for physical safety.
 struct RobotBodyParams {
     RobotShape shape = RobotShape::cylinder;  ///< cylinder (default) or box
@@ -35,12 +39,14 @@ struct Clearance {
 };
 
 /// Surface distance between a robot base and person bodies (upright cylinders) in the plane, using FCL's
-/// GJK/EPA (libccd). Owns its FCL geometries (pimpl); one query allocates nothing. Not thread-safe (the
-/// person cylinder is reused); use one instance per thread. Movable, not copyable.
+/// GJK/EPA (libccd) or the analytic closed forms (see ClearanceBackend). Owns its FCL geometries (pimpl);
+/// emonav allocates nothing per query, but FCL's narrowphase itself allocates about 4-5 small blocks per
+/// query (measured with FCL 0.7; the analytic backend allocates none). Not thread-safe (the person cylinder
+/// is reused); use one instance per thread. Movable, not copyable.
 class ClearanceChecker {
 public:
     /// Throws emonav::Error when `robot` is invalid.
-    explicit ClearanceChecker(const RobotBodyParams& robot = {});
+    explicit ClearanceChecker(const RobotBodyParams& robot = {}, ClearanceBackend backend = ClearanceBackend::fcl);
     ~ClearanceChecker();
     ClearanceChecker(ClearanceChecker&&) noexcept;
     ClearanceChecker& operator=(ClearanceChecker&&) noexcept;
@@ -48,11 +54,13 @@ public:
     ClearanceChecker& operator=(const ClearanceChecker&) = delete;
 
     /// Clearance between the robot at `robot` (map frame; the box turns with yaw) and a person's body, a
-    /// cylinder of `body_radius` [m] > 0 centred at `person` [m]. Overlap gives the negative penetration
-    /// depth. Throws emonav::Error on non-finite input or a non-positive radius.
+    /// cylinder of `body_radius` [m] > 0 centred at `person` [m]. FCL decides overlap and computes positive
+    /// distances; on overlap the distance is minus the exact penetration depth of the primitive pair (closed
+    /// form, since libccd's EPA depth is approximate for boxes). Throws emonav::Error on non-finite input or a non-positive radius.
     Clearance query(const core::Pose2& robot, const core::Vec2& person, double body_radius);
 
     const RobotBodyParams& robot() const;
+    ClearanceBackend backend() const;
 
 private:
     struct Impl;
