@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "emonav/costmap.hpp"
+#include "emonav/costmap/social_layer.hpp"
 #include "emonav/proxemics.hpp"
 #include "harness.hpp"
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "emonav/costmap.hpp"
+#include "emonav/costmap/social_layer.hpp"
 #include "emonav/proxemics.hpp"
 
 using namespace emonav::costmap;
