@@ -36,32 +36,40 @@ std::vector<Person> make_people(int n, bool walking, std::uint32_t seed) {
     return people;
 }
 
-/// The naive peer: every cell of the window, every person, the formula with exp (as the ROS layer does
-/// per cell), max combination.
+/// The naive peer: every cell of the window, every person, the formula with exp (as the ROS layer does per
+/// cell), max combination. Per-person constants (radius, heading, variances) are computed once per update.
+struct NaivePerson {
+    Vec2 position;
+    double radius, cos_h, sin_h, inv2var_front, inv2var;
+};
+
 void naive_update(Costmap2D& map, const std::vector<Person>& people, const ProxemicsPolicy& policy,
-                  const SocialLayerParams& p) {
+                  const SocialLayerParams& p, std::vector<NaivePerson>& scratch) {
     const double q_max = std::log(p.amplitude / p.cutoff);
+    scratch.clear();
+    for (const Person& person : people) {
+        const double heading = person.heading();
+        const double varx = p.covariance * (1.0 + person.velocity.norm() * p.factor);
+        scratch.push_back({person.position, policy.radius(person), std::cos(heading), std::sin(heading),
+                           1.0 / (2.0 * varx), 1.0 / (2.0 * p.covariance)});
+    }
     for (unsigned y = 0; y < map.size_y(); ++y)
         for (unsigned x = 0; x < map.size_x(); ++x) {
             const Vec2 c = map.map_to_world(x, y);
             int best = 0;
-            for (const Person& person : people) {
-                const double r = policy.radius(person);
-                const Vec2 d = c - person.position;
+            for (const NaivePerson& q : scratch) {
+                const Vec2 d = c - q.position;
                 const double h = d.norm();
-                if (h <= r) {
+                if (h <= q.radius) {
                     best = std::max(best, p.zone_cost);
                     continue;
                 }
-                const double speed = person.velocity.norm();
-                const double heading = person.heading();
-                const double mx = std::cos(heading) * d.x() + std::sin(heading) * d.y();
-                const double my = -std::sin(heading) * d.x() + std::cos(heading) * d.y();
-                const double varx = mx > 0.0 ? p.covariance * (1.0 + speed * p.factor) : p.covariance;
-                const double f = (h - r) / h;
-                const double q = f * f * (mx * mx / (2 * varx) + my * my / (2 * p.covariance));
-                if (q > q_max) continue;
-                best = std::max(best, static_cast<int>(p.amplitude * std::exp(-q)));
+                const double mx = q.cos_h * d.x() + q.sin_h * d.y();
+                const double my = -q.sin_h * d.x() + q.cos_h * d.y();
+                const double f = (h - q.radius) / h;
+                const double e = f * f * (mx * mx * (mx > 0.0 ? q.inv2var_front : q.inv2var) + my * my * q.inv2var);
+                if (e > q_max) continue;
+                best = std::max(best, static_cast<int>(p.amplitude * std::exp(-e)));
             }
             map.set_cost(x, y, static_cast<std::uint8_t>(best));
         }
@@ -96,8 +104,9 @@ int main(int argc, char** argv) {
             const double ours_ns = emonav::bench::median_ns(ours, options.repeats * 5, 3);
             for (std::size_t i = 0; i < map.cell_count(); ++i) written += map.data()[i] != 0;
             Costmap2D peer_map(size, size, 0.05, Vec2(-0.025 * size, -0.025 * size));
+            std::vector<NaivePerson> scratch;
             const auto peer = [&] {
-                naive_update(peer_map, people, policy, params);
+                naive_update(peer_map, people, policy, params, scratch);
                 emonav::bench::do_not_optimize(peer_map.data()[0]);
             };
             const double peer_ns = emonav::bench::median_ns(peer, options.smoke ? 1 : 5, 1);

@@ -287,6 +287,9 @@ void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, cons
     const std::uint8_t* hi = table_hi_.data() + base;
     const double a = std::sqrt(q_max_ / e.inv2var_front) + e.radius;  // reach ahead, the largest
     const double outer2 = a * a;
+    const double r = e.radius, r2 = r * r;
+    const auto zone = static_cast<std::uint8_t>(params_.zone_cost);
+    const double bins_per_q = kLutBins / q_max_;
     for (int y = w.min_y; y < w.max_y; ++y) {
         const double dy = oy + y * res;
         std::uint8_t* row = data + static_cast<std::size_t>(y) * stride;
@@ -294,13 +297,25 @@ void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, cons
             const double dx = ox + x * res;
             const double d2 = dx * dx + dy * dy;
             if (d2 > outer2) continue;
+            const double mx = e.cos_h * dx + e.sin_h * dy;
             std::uint8_t v;
-            if (t && e.cos_h * dx + e.sin_h * dy <= 0.0) {
+            if (mx <= 0.0 && t) {
                 if (d2 > t->max_d2) continue;
                 const int i = std::min(kTableBins, static_cast<int>(d2 * t->inv_bin));
                 v = d2 > thr[i] ? hi[i] : lo[i];
+            } else if (r > 0.0 && d2 <= r2) {
+                v = zone;
             } else {
-                v = entry_cost(e, dx, dy);
+                const double my = -e.sin_h * dx + e.cos_h * dy;
+                double q = mx * mx * (mx > 0.0 ? e.inv2var_front : inv2var_) + my * my * inv2var_;
+                if (r > 0.0) {
+                    const double f = 1.0 - r / std::sqrt(d2);
+                    q *= f * f;
+                }
+                if (!(q <= q_max_)) continue;
+                int j = lut_[static_cast<std::size_t>(std::min(kLutBins, static_cast<int>(q * bins_per_q)))];
+                while (j < level_count_ - 1 && q > level_q_[static_cast<std::size_t>(j)]) ++j;
+                v = level_value_[static_cast<std::size_t>(j)];
             }
             if (v != 0) combine(row[x], v, params_.overwrite_unknown);
         }
@@ -381,6 +396,7 @@ void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const 
     const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
     const double oy = master.origin().y() + 0.5 * res - e.position.y();  // dy of row 0
     const bool overwrite = params_.overwrite_unknown;
+    const auto zone = static_cast<std::uint8_t>(params_.zone_cost);
     const unsigned stride = master.size_x();
     std::uint8_t* data = master.data();
     for (int y = w.min_y; y < w.max_y; ++y) {
@@ -392,14 +408,34 @@ void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const 
         const int x0 = std::max(w.min_x, static_cast<int>(std::ceil((-half - ox) * inv_res)));
         const int x1 = std::min(w.max_x - 1, static_cast<int>(std::floor((half - ox) * inv_res)));
         std::uint8_t* row = data + static_cast<std::size_t>(y) * stride;
-        for (int x = x0; x <= x1; ++x) {
-            const double dx = ox + x * res;
-            const double d2 = dx * dx + dy2;
-            const int i = std::min(kTableBins, static_cast<int>(d2 * t.inv_bin));
-            const std::uint8_t v = d2 > thr[i] ? hi[i] : lo[i];
-            const std::uint8_t c = row[x];
-            row[x] = c == cost::unknown ? ((overwrite && v) ? v : c) : std::max(c, v);
+        const auto graded = [&](int from, int to) {  // [from, to]
+            for (int x = from; x <= to; ++x) {
+                const double dx = ox + x * res;
+                const double d2 = dx * dx + dy2;
+                const int i = std::min(kTableBins, static_cast<int>(d2 * t.inv_bin));
+                const std::uint8_t v = d2 > thr[i] ? hi[i] : lo[i];
+                const std::uint8_t c = row[x];
+                row[x] = c == cost::unknown ? ((overwrite && v) ? v : c) : std::max(c, v);
+            }
+        };
+        // The zone's columns on this row, well inside r (a margin of 1e-9 of a cell keeps ties for the
+        // table), get zone_cost without a lookup; the rest through the table.
+        const double zone2 = t.radius * t.radius - dy2;
+        if (t.radius > 0.0 && zone2 > 0.0) {
+            const double zhalf = std::sqrt(zone2) - 1e-9 * res;
+            const int z0 = std::max(x0, static_cast<int>(std::ceil((-zhalf - ox) * inv_res)));
+            const int z1 = std::min(x1, static_cast<int>(std::floor((zhalf - ox) * inv_res)));
+            if (z0 <= z1) {
+                graded(x0, z0 - 1);
+                for (int x = z0; x <= z1; ++x) {
+                    const std::uint8_t c = row[x];
+                    row[x] = c == cost::unknown ? (overwrite ? zone : c) : std::max(c, zone);
+                }
+                graded(z1 + 1, x1);
+                continue;
+            }
         }
+        graded(x0, x1);
     }
 }
 
