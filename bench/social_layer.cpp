@@ -1,6 +1,9 @@
 // Social layer update (set_people + update_bounds + reset of the dirty window + update_costs) with 1, 10
 // and 50 people on a 200 x 200 window at 0.05 m, standing (the paper's scene) and walking at 1 m/s.
 // Peer: a naive evaluation of the same cost formula at every cell of the window for every person.
+#include <time.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -75,6 +78,22 @@ void naive_update(Costmap2D& map, const std::vector<Person>& people, const Proxe
         }
 }
 
+/// Median thread CPU time of `repeats` calls of `f` [ns]: unlike wall time it leaves out the time the thread
+/// was descheduled, which dominates on a shared, overloaded machine.
+template <typename F>
+double median_cpu_ns(F&& f, int repeats) {
+    std::vector<double> samples;
+    for (int i = 0; i < repeats; ++i) {
+        timespec a{}, b{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
+        f();
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
+        samples.push_back(static_cast<double>(b.tv_sec - a.tv_sec) * 1e9 + static_cast<double>(b.tv_nsec - a.tv_nsec));
+    }
+    std::nth_element(samples.begin(), samples.begin() + static_cast<long>(samples.size() / 2), samples.end());
+    return samples[samples.size() / 2];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -102,6 +121,7 @@ int main(int argc, char** argv) {
                 emonav::bench::do_not_optimize(map.data()[0]);
             };
             const double ours_ns = emonav::bench::median_ns(ours, options.repeats * 5, 3);
+            const double ours_cpu_ns = median_cpu_ns(ours, options.repeats * 5);
             for (std::size_t i = 0; i < map.cell_count(); ++i) written += map.data()[i] != 0;
             Costmap2D peer_map(size, size, 0.05, Vec2(-0.025 * size, -0.025 * size));
             std::vector<NaivePerson> scratch;
@@ -115,7 +135,9 @@ int main(int argc, char** argv) {
             const std::string name = std::string("social_layer_") + (walking ? "walking_" : "standing_") +
                                      std::to_string(n) + "p_" + std::to_string(size) + "x" + std::to_string(size);
             emonav::bench::report(name, ours_ns, "naive_per_cell", peer_ns,
-                                  "cells_written=" + std::to_string(written) + " cells_differing=" + std::to_string(differ));
+                                  "cpu_ns=" + std::to_string(static_cast<long>(ours_cpu_ns)) +
+                                      " cells_written=" + std::to_string(written) +
+                                      " cells_differing=" + std::to_string(differ));
         }
     }
     return 0;
