@@ -59,6 +59,13 @@ struct SocialLayerParams {
     double front_reach(double speed) const;
 };
 
+/// Parses a YAML mapping with any of the SocialLayerParams fields as keys, e.g.
+///     {amplitude: 77, cutoff: 10, covariance: 0.25, factor: 5, keep_time: 0.75, still_speed: 0,
+///      use_personal_zone: true, zone_cost: 253, overwrite_unknown: false}
+/// Missing keys keep their defaults; the result is validated. Throws emonav::Error naming `where` and the key
+/// on malformed YAML, an unknown key, a value of the wrong type, or a value validate() rejects.
+SocialLayerParams social_layer_params_from_yaml(std::string_view yaml_text, std::string_view where = "social_layer");
+
 /// A Layer that writes people into the master grid with max combination (costmap_2d updateWithMax; cells
 /// that are NO_INFORMATION stay so unless overwrite_unknown). Usable in local (rolling) and global costmaps:
 /// people are kept in world coordinates and drawn on whatever grid update_costs is given.

@@ -423,3 +423,21 @@ TEST_CASE("SocialLayer radii follow the policy for age and confidence") {
     CHECK(plain.radius_of(1) == 0.0);
     CHECK(plain.cost_at(Vec2(0.0, 0.0)) == 77);
 }
+
+TEST_CASE("SocialLayer params from YAML") {
+    const SocialLayerParams p = social_layer_params_from_yaml(
+        "amplitude: 100\ncutoff: 5\ncovariance: 0.3\nuse_personal_zone: false\nzone_cost: 254\n");
+    CHECK(p.amplitude == Approx(100.0));
+    CHECK(p.cutoff == Approx(5.0));
+    CHECK(p.covariance == Approx(0.3));
+    CHECK_FALSE(p.use_personal_zone);
+    CHECK(p.zone_cost == 254);
+    CHECK(p.factor == Approx(5.0));
+    CHECK(social_layer_params_from_yaml("").amplitude == Approx(77.0));
+    CHECK_THROWS_WITH(social_layer_params_from_yaml("amplitud: 70", "local.yaml"),
+                      Catch::Contains("local.yaml") && Catch::Contains("amplitud"));
+    CHECK_THROWS_WITH(social_layer_params_from_yaml("covariance: -0.25"), Catch::Contains("covariance"));
+    CHECK_THROWS_WITH(social_layer_params_from_yaml("use_personal_zone: maybe"), Catch::Contains("use_personal_zone"));
+    CHECK_THROWS_WITH(social_layer_params_from_yaml("zone_cost: 253.5"), Catch::Contains("zone_cost"));
+    CHECK_THROWS_WITH(social_layer_params_from_yaml("cutoff: [1]"), Catch::Contains("cutoff"));
+}
