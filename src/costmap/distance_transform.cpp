@@ -14,7 +14,7 @@ void DistanceTransform::squared(const Costmap2D& map, std::vector<std::uint32_t>
     const unsigned cap = static_cast<unsigned>(std::min<unsigned long long>(span, 65535));
     const std::uint64_t limit = static_cast<std::uint64_t>(cap) * cap;
     const std::size_t w = map.size_x();
-    detail::squared_edt_rows(map, obstacles.table(), map.full_window(), map.full_window(), cap, scratch_,
+    detail::squared_edt_rows(map, obstacles.rule(), map.full_window(), map.full_window(), cap, scratch_,
                              [&](int y, const std::uint32_t* d2) {
                                  std::uint32_t* row = out.data() + static_cast<std::size_t>(y) * w;
                                  if (d2 == nullptr) {
@@ -34,7 +34,7 @@ void DistanceTransform::metres(const Costmap2D& map, std::vector<float>& out, co
     const std::size_t w = map.size_x();
     const double res = map.resolution();
     constexpr float inf = std::numeric_limits<float>::infinity();
-    detail::squared_edt_rows(map, obstacles.table(), map.full_window(), map.full_window(), cap, scratch_,
+    detail::squared_edt_rows(map, obstacles.rule(), map.full_window(), map.full_window(), cap, scratch_,
                              [&](int y, const std::uint32_t* d2) {
                                  float* row = out.data() + static_cast<std::size_t>(y) * w;
                                  if (d2 == nullptr) {

@@ -33,9 +33,7 @@ void Inflator::set_parameters(const InflationParams& params, double inscribed_ra
     params_ = params;
     inscribed_radius_ = inscribed_radius;
     table_resolution_ = 0.0;
-    sites_.fill(false);
-    sites_[cost::lethal] = true;
-    sites_[cost::unknown] = params.inflate_around_unknown;
+    sites_ = detail::SiteRule{cost::lethal, params.inflate_around_unknown};
 }
 
 int Inflator::cell_radius(double resolution) const {

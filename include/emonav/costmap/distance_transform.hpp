@@ -17,13 +17,8 @@ struct ObstacleCells {
     std::uint8_t min_cost = cost::lethal;  ///< known cells with cost >= this (and != 255) are obstacles
     bool unknown = false;                  ///< unknown (255) cells are obstacles too
 
-    /// The 256-entry lookup table of the rule above.
-    detail::SiteTable table() const {
-        detail::SiteTable site{};
-        for (unsigned c = 0; c < 255; ++c) site[c] = c >= min_cost;
-        site[cost::unknown] = unknown;
-        return site;
-    }
+    /// The rule above in the form the transform uses.
+    detail::SiteRule rule() const { return {min_cost, unknown}; }
 };
 
 /// Marks "no obstacle" in the outputs of squared_distance_transform.

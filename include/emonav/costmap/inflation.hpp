@@ -65,7 +65,7 @@ private:
     std::uint32_t max_d2_ = 0;          ///< largest squared cell distance that is inflated
     unsigned cell_radius_ = 0;          ///< floor(sqrt(max_d2_))
     std::vector<std::uint8_t> costs_;   ///< cost by squared cell distance, 0..max_d2_
-    detail::SiteTable sites_{};
+    detail::SiteRule sites_{};
     detail::EdtScratch scratch_;
 };
 

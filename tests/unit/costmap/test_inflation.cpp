@@ -220,3 +220,17 @@ TEST_CASE("InflationParams validate names the field") {
     Costmap2D fine(10, 10, 0.001, Vec2(0, 0));
     CHECK_THROWS_WITH(inflate(fine, huge, 0.1), Catch::Contains("inflation_radius"));
 }
+
+TEST_CASE("inflate with a radius of many cells uses the envelope path and stays exact") {
+    std::mt19937 rng(13);
+    for (int trial = 0; trial < 6; ++trial) {
+        const Costmap2D map = random_grid(rng, 70, 55, 0.003, 0.01, 0.02);
+        InflationParams p;
+        p.inflation_radius = 0.7 + 0.1 * trial;  // 35..60 cells: above detail::kSmallCap
+        p.cost_scaling_factor = 3.0;
+        p.inflate_around_unknown = trial % 2 == 1;
+        Costmap2D ours = map;
+        inflate(ours, p, 0.2);
+        REQUIRE(same_cells(ours, brute_inflate(map, p, 0.2)));
+    }
+}
