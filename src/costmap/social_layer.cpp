@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "emonav/core/error.hpp"
 
@@ -48,6 +49,15 @@ SocialLayer::SocialLayer(const SocialLayerParams& params) : params_(params) {
         level_e_[static_cast<std::size_t>(level_count_)] = std::sqrt(2.0 * params_.covariance * std::min(q, q_max_));
         ++level_count_;
     }
+    const std::size_t table_cells = static_cast<std::size_t>(kTableSlots) * (kTableBins + 1);
+    table_thr_.assign(table_cells, 0.0);
+    table_lo_.assign(table_cells, 0);
+    table_hi_.assign(table_cells, 0);
+    for (std::size_t i = 0; i < kBoundarySamples; ++i) {
+        const double th = 2.0 * core::kPi * static_cast<double>(i) / static_cast<double>(kBoundarySamples);
+        ray_cos_[i] = std::cos(th);
+        ray_sin_[i] = std::sin(th);
+    }
     // lut_[i]: the first level whose bound is >= the lower edge of bin i.
     int j = 0;
     for (int i = 0; i <= kLutBins; ++i) {
@@ -77,8 +87,8 @@ void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double radius, d
     e.inv2var_front = 1.0 / (2.0 * var_front);
     e.radial = !moving;
     e.stamp = time;
-    // The written set lies within ((front half-ellipse) U (rear half-disc)) (+) disc(radius), whose support
-    // in a world direction w is computed in the person's frame (x along the heading).
+    // Box of the written set. Outer bound: it lies within ((front half-ellipse) U (rear half-disc)) (+)
+    // disc(radius), whose support in a world direction is exact for a standing person.
     const double a = std::sqrt(2.0 * var_front * q_max_);           // reach ahead
     const double b = std::sqrt(2.0 * params_.covariance * q_max_);  // reach sideways and behind
     const auto support = [&](double wx, double wy) {
@@ -88,9 +98,33 @@ void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double radius, d
         const double rear = px < 0.0 ? b : b * std::abs(py);
         return std::max(front, rear) + e.radius + 1e-9;
     };
+    double max_x = support(1.0, 0.0), max_y = support(0.0, 1.0);
+    double min_x = support(-1.0, 0.0), min_y = support(0.0, -1.0);
+    if (moving) {
+        // Tighter for a lobe: the boundary r + rho(theta) sampled on kBoundarySamples rays, padded by 1 % of
+        // the longest reach (far more than the sampling error), never beyond the outer bound.
+        double sx_max = 0.0, sy_max = 0.0, sx_min = 0.0, sy_min = 0.0;
+        const double k = 2.0 * q_max_;
+        for (std::size_t i = 0; i < kBoundarySamples; ++i) {
+            const double c = ray_cos_[i], s = ray_sin_[i];
+            const double rho = c > 0.0 ? std::sqrt(k / (c * c / var_front + s * s / params_.covariance)) : b;
+            const double len = e.radius + rho;
+            const double wx = len * (e.cos_h * c - e.sin_h * s);
+            const double wy = len * (e.sin_h * c + e.cos_h * s);
+            sx_max = std::max(sx_max, wx);
+            sy_max = std::max(sy_max, wy);
+            sx_min = std::max(sx_min, -wx);
+            sy_min = std::max(sy_min, -wy);
+        }
+        const double pad = 0.01 * (e.radius + a) + 1e-9;
+        max_x = std::min(max_x, sx_max + pad);
+        max_y = std::min(max_y, sy_max + pad);
+        min_x = std::min(min_x, sx_min + pad);
+        min_y = std::min(min_y, sy_min + pad);
+    }
     e.box = WorldBounds{};
-    e.box.expand(e.position.x() + support(1.0, 0.0), e.position.y() + support(0.0, 1.0));
-    e.box.expand(e.position.x() - support(-1.0, 0.0), e.position.y() - support(0.0, -1.0));
+    e.box.expand(e.position.x() + max_x, e.position.y() + max_y);
+    e.box.expand(e.position.x() - min_x, e.position.y() - min_y);
 }
 
 void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const proxemics::ProxemicsPolicy& policy,
@@ -138,6 +172,7 @@ void SocialLayer::update_bounds(const UpdateContext& context, WorldBounds& bound
 
 void SocialLayer::reset() {
     entries_.clear();
+    for (TableSlot& t : tables_) t = TableSlot{};
     previous_ = WorldBounds{};
 }
 
@@ -238,23 +273,174 @@ void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const CellWindo
     }
 }
 
-void SocialLayer::draw_general(const Entry& e, Costmap2D& master, const CellWindow& w) const {
+void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double ox = master.origin().x() + 0.5 * res - e.position.x();
     const double oy = master.origin().y() + 0.5 * res - e.position.y();
     const unsigned stride = master.size_x();
     std::uint8_t* data = master.data();
+    // Behind the person (mx <= 0) the cost depends on the distance only: the radial table when there is one.
+    const TableSlot* t = slot >= 0 ? &tables_[static_cast<std::size_t>(slot)] : nullptr;
+    const std::size_t base = static_cast<std::size_t>(std::max(slot, 0)) * (kTableBins + 1);
+    const double* thr = table_thr_.data() + base;
+    const std::uint8_t* lo = table_lo_.data() + base;
+    const std::uint8_t* hi = table_hi_.data() + base;
+    const double a = std::sqrt(q_max_ / e.inv2var_front) + e.radius;  // reach ahead, the largest
+    const double outer2 = a * a;
+    const double r = e.radius, r2 = r * r;
+    const auto zone = static_cast<std::uint8_t>(params_.zone_cost);
+    const double bins_per_q = kLutBins / q_max_;
     for (int y = w.min_y; y < w.max_y; ++y) {
         const double dy = oy + y * res;
         std::uint8_t* row = data + static_cast<std::size_t>(y) * stride;
         for (int x = w.min_x; x < w.max_x; ++x) {
-            const std::uint8_t v = entry_cost(e, ox + x * res, dy);
+            const double dx = ox + x * res;
+            const double d2 = dx * dx + dy * dy;
+            if (d2 > outer2) continue;
+            const double mx = e.cos_h * dx + e.sin_h * dy;
+            std::uint8_t v;
+            if (mx <= 0.0 && t) {
+                if (d2 > t->max_d2) continue;
+                const int i = std::min(kTableBins, static_cast<int>(d2 * t->inv_bin));
+                v = d2 > thr[i] ? hi[i] : lo[i];
+            } else if (r > 0.0 && d2 <= r2) {
+                v = zone;
+            } else {
+                const double my = -e.sin_h * dx + e.cos_h * dy;
+                double q = mx * mx * (mx > 0.0 ? e.inv2var_front : inv2var_) + my * my * inv2var_;
+                if (r > 0.0) {
+                    const double f = 1.0 - r / std::sqrt(d2);
+                    q *= f * f;
+                }
+                if (!(q <= q_max_)) continue;
+                int j = lut_[static_cast<std::size_t>(std::min(kLutBins, static_cast<int>(q * bins_per_q)))];
+                while (j < level_count_ - 1 && q > level_q_[static_cast<std::size_t>(j)]) ++j;
+                v = level_value_[static_cast<std::size_t>(j)];
+            }
             if (v != 0) combine(row[x], v, params_.overwrite_unknown);
         }
     }
 }
 
+int SocialLayer::table_for(double radius) {
+    int victim = -1;
+    for (int i = 0; i < kTableSlots; ++i) {
+        TableSlot& t = tables_[static_cast<std::size_t>(i)];
+        if (t.radius == radius) {
+            t.used = cycle_;
+            return t.exact ? i : -1;
+        }
+        if (t.used != cycle_ && (victim < 0 || t.used < tables_[static_cast<std::size_t>(victim)].used)) victim = i;
+    }
+    if (victim < 0) return -1;  // more distinct radii this cycle than slots
+    build_table(victim, radius);
+    return tables_[static_cast<std::size_t>(victim)].exact ? victim : -1;
+}
+
+void SocialLayer::build_table(int slot, double radius) {
+    TableSlot& t = tables_[static_cast<std::size_t>(slot)];
+    t.radius = radius;
+    t.used = cycle_;
+    // Bounds on d2, ascending, each with the value written up to (and including) it.
+    std::array<double, 258> bound{};
+    std::array<std::uint8_t, 258> value{};
+    int n = 0;
+    if (radius > 0.0) {
+        bound[0] = radius * radius;
+        value[0] = static_cast<std::uint8_t>(params_.zone_cost);
+        n = 1;
+    }
+    for (int j = 0; j < level_count_; ++j) {
+        const double r = radius + level_e_[static_cast<std::size_t>(j)];
+        const double b = r * r;
+        if (n > 0 && b <= bound[static_cast<std::size_t>(n - 1)]) continue;  // a level of zero width
+        bound[static_cast<std::size_t>(n)] = b;
+        value[static_cast<std::size_t>(n)] = level_value_[static_cast<std::size_t>(j)];
+        ++n;
+    }
+    t.max_d2 = bound[static_cast<std::size_t>(n - 1)];
+    t.inv_bin = kTableBins / t.max_d2;
+    const double width = t.max_d2 / kTableBins;
+    const std::size_t base = static_cast<std::size_t>(slot) * (kTableBins + 1);
+    t.exact = true;
+    int p = 0;
+    for (int i = 0; i <= kTableBins; ++i) {
+        const double lo = i * width, hi = (i + 1) * width;
+        while (p < n && bound[static_cast<std::size_t>(p)] < lo) ++p;
+        const std::size_t k = base + static_cast<std::size_t>(i);
+        if (p == n) {
+            table_lo_[k] = table_hi_[k] = 0;
+            table_thr_[k] = std::numeric_limits<double>::infinity();
+            continue;
+        }
+        table_lo_[k] = value[static_cast<std::size_t>(p)];
+        if (bound[static_cast<std::size_t>(p)] < hi) {
+            table_thr_[k] = bound[static_cast<std::size_t>(p)];
+            table_hi_[k] = p + 1 < n ? value[static_cast<std::size_t>(p + 1)] : 0;
+            if (p + 1 < n && bound[static_cast<std::size_t>(p + 1)] < hi) t.exact = false;
+        } else {
+            table_thr_[k] = std::numeric_limits<double>::infinity();
+            table_hi_[k] = table_lo_[k];
+        }
+    }
+}
+
+void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
+    const TableSlot& t = tables_[static_cast<std::size_t>(slot)];
+    const std::size_t base = static_cast<std::size_t>(slot) * (kTableBins + 1);
+    const double* thr = table_thr_.data() + base;
+    const std::uint8_t* lo = table_lo_.data() + base;
+    const std::uint8_t* hi = table_hi_.data() + base;
+    const double res = master.resolution();
+    const double inv_res = 1.0 / res;
+    const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
+    const double oy = master.origin().y() + 0.5 * res - e.position.y();  // dy of row 0
+    const bool overwrite = params_.overwrite_unknown;
+    const auto zone = static_cast<std::uint8_t>(params_.zone_cost);
+    const unsigned stride = master.size_x();
+    std::uint8_t* data = master.data();
+    for (int y = w.min_y; y < w.max_y; ++y) {
+        const double dy = oy + y * res;
+        const double dy2 = dy * dy;
+        if (dy2 > t.max_d2) continue;
+        // Columns whose centre lies within the reach on this row: |ox + x res| <= half.
+        const double half = std::sqrt(t.max_d2 - dy2);
+        const int x0 = std::max(w.min_x, static_cast<int>(std::ceil((-half - ox) * inv_res)));
+        const int x1 = std::min(w.max_x - 1, static_cast<int>(std::floor((half - ox) * inv_res)));
+        std::uint8_t* row = data + static_cast<std::size_t>(y) * stride;
+        const auto graded = [&](int from, int to) {  // [from, to]
+            for (int x = from; x <= to; ++x) {
+                const double dx = ox + x * res;
+                const double d2 = dx * dx + dy2;
+                const int i = std::min(kTableBins, static_cast<int>(d2 * t.inv_bin));
+                const std::uint8_t v = d2 > thr[i] ? hi[i] : lo[i];
+                const std::uint8_t c = row[x];
+                row[x] = c == cost::unknown ? ((overwrite && v) ? v : c) : std::max(c, v);
+            }
+        };
+        // The zone's columns on this row, well inside r (a margin of 1e-9 of a cell keeps ties for the
+        // table), get zone_cost without a lookup; the rest through the table.
+        const double zone2 = t.radius * t.radius - dy2;
+        if (t.radius > 0.0 && zone2 > 0.0) {
+            const double zhalf = std::sqrt(zone2) - 1e-9 * res;
+            const int z0 = std::max(x0, static_cast<int>(std::ceil((-zhalf - ox) * inv_res)));
+            const int z1 = std::min(x1, static_cast<int>(std::floor((zhalf - ox) * inv_res)));
+            if (z0 <= z1) {
+                graded(x0, z0 - 1);
+                for (int x = z0; x <= z1; ++x) {
+                    const std::uint8_t c = row[x];
+                    row[x] = c == cost::unknown ? (overwrite ? zone : c) : std::max(c, zone);
+                }
+                graded(z1 + 1, x1);
+                continue;
+            }
+        }
+        graded(x0, x1);
+    }
+}
+
 void SocialLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+    ++cycle_;
     const CellWindow clipped = master.clip(window);
     if (clipped.empty()) return;
     for (const Entry& e : entries_) {
@@ -262,10 +448,13 @@ void SocialLayer::update_costs(Costmap2D& master, const CellWindow& window) {
         const CellWindow w{std::max(ew.min_x, clipped.min_x), std::max(ew.min_y, clipped.min_y),
                            std::min(ew.max_x, clipped.max_x), std::min(ew.max_y, clipped.max_y)};
         if (w.empty()) continue;
-        if (e.radial)
-            draw_radial(e, master, w);
+        const int slot = table_for(e.radius);
+        if (!e.radial)
+            draw_general(e, slot, master, w);
+        else if (slot >= 0)
+            draw_table(e, slot, master, w);
         else
-            draw_general(e, master, w);
+            draw_radial(e, master, w);
     }
 }
 
