@@ -78,6 +78,7 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
         points_.push_back(p);
     };
     double c = 0.0;
+    double grid_cost = 0.0;
     push_point(start.position, 0.0);
     for (std::size_t k = 0; k < cell_path_.size(); ++k) {
         const std::size_t idx = cell_path_[k];
@@ -86,7 +87,12 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
         if (k == 0) {
             detail::segment_cost(costmap, cost_lut_, points_.back(), centre, corners, c);  // inside the start cell
         } else {
-            c = potential_[idx] - potential_[cell_path_[k - 1]];
+            // The exact edge cost len * (c(a) + c(b)) / 2, in double precision.
+            const std::size_t prev = cell_path_[k - 1];
+            const std::size_t step = idx > prev ? idx - prev : prev - idx;
+            const double len = (step == 1 || step == stride_) ? 1.0 : 1.41421356237309504880;
+            c = len * (half_cost_lut_[grid_[idx]] + half_cost_lut_[grid_[prev]]);
+            grid_cost += c;
         }
         push_point(centre, c);
     }
@@ -94,6 +100,7 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
     detail::segment_cost(costmap, cost_lut_, points_.back(), end_point, corners, c);  // inside the end cell
     push_point(end_point, c);
 
+    result.cost = grid_cost;
     const std::vector<core::Vec2>* verts = &points_;
     const std::vector<double>* vprefix = &prefix_cost_;
     if (params_.smooth_path && points_.size() > 2) {

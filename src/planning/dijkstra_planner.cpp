@@ -14,6 +14,8 @@ namespace {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+constexpr float kSqrt2F = 1.41421356f;
 
 std::size_t next_pow2(std::size_t v) {
     std::size_t p = 1;
@@ -76,13 +78,16 @@ void DijkstraPlanner::rebuild_lut() {
         }
         cost_lut_[v] = c;
         half_cost_lut_[v] = c >= 0.0 ? 0.5 * c : -1.0;
+        half_f_[v] = static_cast<float>(half_cost_lut_[v]);
         if (c >= 0.0) {
             min_cell_cost_ = std::min(min_cell_cost_, c);
             max_cell_cost_ = std::max(max_cell_cost_, c);
         }
     }
-    // Bucket width = min edge cost = min_cell_cost_; an edge spans at most sqrt(2) * max / min buckets.
-    const auto span = static_cast<std::size_t>(std::ceil(kSqrt2 * max_cell_cost_ / min_cell_cost_)) + 2;
+    // Bucket width = min edge cost = min_cell_cost_. A Dijkstra edge spans at most sqrt(2) max / min buckets;
+    // an A* edge changes f = g + h by at most sqrt(2) (max + min).
+    const auto span =
+        static_cast<std::size_t>(std::ceil(kSqrt2 * (max_cell_cost_ + min_cell_cost_) / min_cell_cost_)) + 2;
     const std::size_t count = next_pow2(span);
     if (buckets_.size() != count) buckets_.assign(count, {});
 }
@@ -103,13 +108,13 @@ void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
         std::memcpy(row + 1, src + y * nx_, nx_);
         row[nx_ + 1] = costmap::cost::lethal;
     }
-    std::fill(potential_.begin(), potential_.end(), kInf);
+    std::fill(potential_.begin(), potential_.end(), kInfF);
     have_potentials_ = true;
 }
 
 double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
     if (!have_potentials_ || mx >= nx_ || my >= ny_) return kInf;
-    return potential_[(static_cast<std::size_t>(my) + 1) * stride_ + mx + 1];
+    return static_cast<double>(potential_[(static_cast<std::size_t>(my) + 1) * stride_ + mx + 1]);
 }
 
 // Dijkstra with Dinitz's bucket rule: buckets of width w = the smallest edge cost. A cell taken from bucket
@@ -118,20 +123,20 @@ double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
 bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, bool stop_at_target) {
     for (auto& b : buckets_) b.clear();
     const std::size_t mask = buckets_.size() - 1;
-    const double inv_width = 1.0 / min_cell_cost_;
+    const float inv_width = static_cast<float>(1.0 / min_cell_cost_);
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
-    double* pot = potential_.data();
+    float* pot = potential_.data();
     const std::uint8_t* grid = grid_.data();
-    const double* half = half_cost_lut_;
+    const float* half = half_f_;
 
     pot[start] = 0.0;
-    buckets_[0].push_back({0.0, static_cast<std::uint32_t>(start)});
+    buckets_[0].push_back({0.0f, static_cast<std::uint32_t>(start)});
     std::size_t pending = 1;
     std::size_t expanded = 0;
     bool found = false;
 
-    auto relax = [&](std::size_t v, double nd) {
+    auto relax = [&](std::size_t v, float nd) {
         if (nd < pot[v]) {
             pot[v] = nd;
             buckets_[static_cast<std::size_t>(nd * inv_width) & mask].push_back(
@@ -146,30 +151,30 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
         for (std::size_t i = 0; i < bucket.size(); ++i) {
             const BucketEntry e = bucket[i];
             const std::size_t u = e.cell;
-            const double du = pot[u];
+            const float du = pot[u];
             if (du != e.key) continue;  // stale: improved since it was pushed
             ++expanded;
             if (stop_at_target && u == target) {
                 found = true;
                 break;
             }
-            const double hu = half[grid[u]];
-            const double he = half[grid[u + 1]];
-            const double hw = half[grid[u - 1]];
-            const double hn = half[grid[u + s]];
-            const double hs = half[grid[u - s]];
-            if (he >= 0.0) relax(u + 1, du + (hu + he));
-            if (hw >= 0.0) relax(u - 1, du + (hu + hw));
-            if (hn >= 0.0) relax(u + s, du + (hu + hn));
-            if (hs >= 0.0) relax(u - s, du + (hu + hs));
-            const double hne = half[grid[u + s + 1]];
-            const double hnw = half[grid[u + s - 1]];
-            const double hse = half[grid[u - s + 1]];
-            const double hsw = half[grid[u - s - 1]];
-            if (hne >= 0.0 && (cut || (hn >= 0.0 && he >= 0.0))) relax(u + s + 1, du + kSqrt2 * (hu + hne));
-            if (hnw >= 0.0 && (cut || (hn >= 0.0 && hw >= 0.0))) relax(u + s - 1, du + kSqrt2 * (hu + hnw));
-            if (hse >= 0.0 && (cut || (hs >= 0.0 && he >= 0.0))) relax(u - s + 1, du + kSqrt2 * (hu + hse));
-            if (hsw >= 0.0 && (cut || (hs >= 0.0 && hw >= 0.0))) relax(u - s - 1, du + kSqrt2 * (hu + hsw));
+            const float hu = half[grid[u]];
+            const float he = half[grid[u + 1]];
+            const float hw = half[grid[u - 1]];
+            const float hn = half[grid[u + s]];
+            const float hs = half[grid[u - s]];
+            if (he > 0.0f) relax(u + 1, du + (hu + he));
+            if (hw > 0.0f) relax(u - 1, du + (hu + hw));
+            if (hn > 0.0f) relax(u + s, du + (hu + hn));
+            if (hs > 0.0f) relax(u - s, du + (hu + hs));
+            const float hne = half[grid[u + s + 1]];
+            const float hnw = half[grid[u + s - 1]];
+            const float hse = half[grid[u - s + 1]];
+            const float hsw = half[grid[u - s - 1]];
+            if (hne > 0.0f && (cut || (hn > 0.0f && he > 0.0f))) relax(u + s + 1, du + kSqrt2F * (hu + hne));
+            if (hnw > 0.0f && (cut || (hn > 0.0f && hw > 0.0f))) relax(u + s - 1, du + kSqrt2F * (hu + hnw));
+            if (hse > 0.0f && (cut || (hs > 0.0f && he > 0.0f))) relax(u - s + 1, du + kSqrt2F * (hu + hse));
+            if (hsw > 0.0f && (cut || (hs > 0.0f && hw > 0.0f))) relax(u - s - 1, du + kSqrt2F * (hu + hsw));
         }
         if (!found) {
             pending -= bucket.size();
@@ -181,71 +186,85 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
 }
 
 // A* with the octile heuristic scaled by the cheapest cell cost (admissible and consistent: an orthogonal
-// edge costs at least min_c, a diagonal one at least sqrt(2) min_c). Binary heap, lazy deletion.
+// edge costs at least min_c, a diagonal one at least sqrt(2) min_c), on a bucket queue keyed by
+// f = g + h (bucket width min_c), each bucket worked as a stack. Inside a bucket a cell may be expanded
+// before its potential is final; it is then improved, pushed and expanded again (label correcting). The
+// search stops once the target's potential is at most the lower f bound of the current bucket: every
+// remaining path through an unexpanded cell costs at least that, so the target's potential is optimal.
 bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
-    heap_.clear();
+    for (auto& b : buckets_) b.clear();
+    const std::size_t mask = buckets_.size() - 1;
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
-    double* pot = potential_.data();
+    float* pot = potential_.data();
     const std::uint8_t* grid = grid_.data();
-    const double* half = half_cost_lut_;
-    const double hscale = min_cell_cost_;
+    const float* half = half_f_;
+    const float width = static_cast<float>(min_cell_cost_);
+    const float inv_width = 1.0f / width;
+    // Scaled down by 1e-5 so that single-precision rounding never lets it exceed the true remaining cost.
+    const float hscale = width * (1.0f - 1e-5f);
+    const auto stride32 = static_cast<std::uint32_t>(stride_);
     const long tx = static_cast<long>(target % stride_);
     const long ty = static_cast<long>(target / stride_);
     auto heuristic = [&](long x, long y) {
-        const double ddx = static_cast<double>(std::labs(x - tx));
-        const double ddy = static_cast<double>(std::labs(y - ty));
-        return hscale * (std::max(ddx, ddy) + (kSqrt2 - 1.0) * std::min(ddx, ddy));
+        const float ddx = static_cast<float>(std::labs(x - tx));
+        const float ddy = static_cast<float>(std::labs(y - ty));
+        return hscale * (std::max(ddx, ddy) + (kSqrt2F - 1.0f) * std::min(ddx, ddy));
     };
-    auto later = [](const HeapEntry& a, const HeapEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
 
-    pot[start] = 0.0;
-    heap_.push_back({heuristic(static_cast<long>(start % stride_), static_cast<long>(start / stride_)), 0.0,
-                     static_cast<std::uint32_t>(start)});
+    pot[start] = 0.0f;
+    const float h0 = heuristic(static_cast<long>(start % stride_), static_cast<long>(start / stride_));
+    std::size_t k = static_cast<std::size_t>(h0 * inv_width);
+    buckets_[k & mask].push_back({0.0f, static_cast<std::uint32_t>(start)});
+    std::size_t pending = 1;
     std::size_t expanded = 0;
-    while (!heap_.empty()) {
-        std::pop_heap(heap_.begin(), heap_.end(), later);
-        const HeapEntry e = heap_.back();
-        heap_.pop_back();
-        const std::size_t u = e.cell;
-        if (e.g != pot[u]) continue;  // stale
-        ++expanded;
-        if (u == target) {
-            expanded_ = expanded;
-            return true;
+    for (; pending > 0; ++k) {
+        if (pot[target] <= static_cast<float>(k) * width) break;  // nothing left can improve the target
+        auto& bucket = buckets_[k & mask];
+        while (!bucket.empty()) {
+            const BucketEntry e = bucket.back();
+            bucket.pop_back();
+            --pending;
+            const std::size_t u = e.cell;
+            const float du = pot[u];
+            if (du != e.key) continue;  // stale
+            ++expanded;
+            const auto u32 = static_cast<std::uint32_t>(u);
+            const long ux = static_cast<long>(u32 % stride32);
+            const long uy = static_cast<long>(u32 / stride32);
+            const float hu = half[grid[u]];
+            auto relax = [&](std::ptrdiff_t off, long ox, long oy, float w) {
+                const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off);
+                const float nd = du + w;
+                if (nd < pot[v]) {
+                    pot[v] = nd;
+                    const float f = nd + heuristic(ux + ox, uy + oy);
+                    // Rounding may place f a hair below the current bucket: keep it in the current one.
+                    const std::size_t kb = std::max(k, static_cast<std::size_t>(f * inv_width));
+                    buckets_[kb & mask].push_back({nd, static_cast<std::uint32_t>(v)});
+                    ++pending;
+                }
+            };
+            const float he = half[grid[u + 1]];
+            const float hw = half[grid[u - 1]];
+            const float hn = half[grid[u + s]];
+            const float hs = half[grid[u - s]];
+            if (he > 0.0f) relax(1, 1, 0, hu + he);
+            if (hw > 0.0f) relax(-1, -1, 0, hu + hw);
+            if (hn > 0.0f) relax(s, 0, 1, hu + hn);
+            if (hs > 0.0f) relax(-s, 0, -1, hu + hs);
+            const float hne = half[grid[u + s + 1]];
+            const float hnw = half[grid[u + s - 1]];
+            const float hse = half[grid[u - s + 1]];
+            const float hsw = half[grid[u - s - 1]];
+            if (hne > 0.0f && (cut || (hn > 0.0f && he > 0.0f))) relax(s + 1, 1, 1, kSqrt2F * (hu + hne));
+            if (hnw > 0.0f && (cut || (hn > 0.0f && hw > 0.0f))) relax(s - 1, -1, 1, kSqrt2F * (hu + hnw));
+            if (hse > 0.0f && (cut || (hs > 0.0f && he > 0.0f))) relax(-s + 1, 1, -1, kSqrt2F * (hu + hse));
+            if (hsw > 0.0f && (cut || (hs > 0.0f && hw > 0.0f))) relax(-s - 1, -1, -1, kSqrt2F * (hu + hsw));
         }
-        const long ux = static_cast<long>(u % stride_);
-        const long uy = static_cast<long>(u / stride_);
-        const double du = e.g;
-        const double hu = half[grid[u]];
-        auto relax = [&](std::ptrdiff_t off, long ox, long oy, double w) {
-            const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off);
-            const double nd = du + w;
-            if (nd < pot[v]) {
-                pot[v] = nd;
-                heap_.push_back({nd + heuristic(ux + ox, uy + oy), nd, static_cast<std::uint32_t>(v)});
-                std::push_heap(heap_.begin(), heap_.end(), later);
-            }
-        };
-        const double he = half[grid[u + 1]];
-        const double hw = half[grid[u - 1]];
-        const double hn = half[grid[u + s]];
-        const double hs = half[grid[u - s]];
-        if (he >= 0.0) relax(1, 1, 0, hu + he);
-        if (hw >= 0.0) relax(-1, -1, 0, hu + hw);
-        if (hn >= 0.0) relax(s, 0, 1, hu + hn);
-        if (hs >= 0.0) relax(-s, 0, -1, hu + hs);
-        const double hne = half[grid[u + s + 1]];
-        const double hnw = half[grid[u + s - 1]];
-        const double hse = half[grid[u - s + 1]];
-        const double hsw = half[grid[u - s - 1]];
-        if (hne >= 0.0 && (cut || (hn >= 0.0 && he >= 0.0))) relax(s + 1, 1, 1, kSqrt2 * (hu + hne));
-        if (hnw >= 0.0 && (cut || (hn >= 0.0 && hw >= 0.0))) relax(s - 1, -1, 1, kSqrt2 * (hu + hnw));
-        if (hse >= 0.0 && (cut || (hs >= 0.0 && he >= 0.0))) relax(-s + 1, 1, -1, kSqrt2 * (hu + hse));
-        if (hsw >= 0.0 && (cut || (hs >= 0.0 && hw >= 0.0))) relax(-s - 1, -1, -1, kSqrt2 * (hu + hsw));
     }
     expanded_ = expanded;
-    return false;
+    return pot[target] < kInfF;
 }
 
 // Walks from `end` down the potential to the start: each step goes to the neighbour u (over an edge of the
@@ -254,37 +273,37 @@ void DijkstraPlanner::extract_cell_path(std::size_t end) {
     cell_path_.clear();
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
-    const double* pot = potential_.data();
+    const float* pot = potential_.data();
     const std::uint8_t* grid = grid_.data();
-    const double* half = half_cost_lut_;
+    const float* half = half_f_;
     std::size_t v = end;
     cell_path_.push_back(static_cast<std::uint32_t>(v));
     const std::size_t max_steps = grid_.size();
     for (std::size_t step = 0; pot[v] > 0.0 && step < max_steps; ++step) {
-        const double hv = half[grid[v]];
-        const double he = half[grid[v + 1]];
-        const double hw = half[grid[v - 1]];
-        const double hn = half[grid[v + s]];
-        const double hs = half[grid[v - s]];
+        const float hv = half[grid[v]];
+        const float he = half[grid[v + 1]];
+        const float hw = half[grid[v - 1]];
+        const float hn = half[grid[v + s]];
+        const float hs = half[grid[v - s]];
         std::size_t best = v;
-        double best_value = pot[v];
-        auto consider = [&](std::ptrdiff_t off, double hu, double len) {
-            if (hu < 0.0) return;
+        float best_value = pot[v];
+        auto consider = [&](std::ptrdiff_t off, float hu, float len) {
+            if (hu < 0.0f) return;
             const std::size_t u = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + off);
-            const double value = pot[u] + len * (hu + hv);
+            const float value = pot[u] + len * (hu + hv);
             if (value < best_value || (best == v && value <= best_value)) {
                 best_value = value;
                 best = u;
             }
         };
-        consider(1, he, 1.0);
-        consider(-1, hw, 1.0);
-        consider(s, hn, 1.0);
-        consider(-s, hs, 1.0);
-        if (cut || (hn >= 0.0 && he >= 0.0)) consider(s + 1, half[grid[v + s + 1]], kSqrt2);
-        if (cut || (hn >= 0.0 && hw >= 0.0)) consider(s - 1, half[grid[v + s - 1]], kSqrt2);
-        if (cut || (hs >= 0.0 && he >= 0.0)) consider(-s + 1, half[grid[v - s + 1]], kSqrt2);
-        if (cut || (hs >= 0.0 && hw >= 0.0)) consider(-s - 1, half[grid[v - s - 1]], kSqrt2);
+        consider(1, he, 1.0f);
+        consider(-1, hw, 1.0f);
+        consider(s, hn, 1.0f);
+        consider(-s, hs, 1.0f);
+        if (cut || (hn > 0.0f && he > 0.0f)) consider(s + 1, half[grid[v + s + 1]], kSqrt2F);
+        if (cut || (hn > 0.0f && hw > 0.0f)) consider(s - 1, half[grid[v + s - 1]], kSqrt2F);
+        if (cut || (hs > 0.0f && he > 0.0f)) consider(-s + 1, half[grid[v - s + 1]], kSqrt2F);
+        if (cut || (hs > 0.0f && hw > 0.0f)) consider(-s - 1, half[grid[v - s - 1]], kSqrt2F);
         if (best == v || !(pot[best] < pot[v])) break;  // cannot happen for an expanded cell; guards a loop
         v = best;
         cell_path_.push_back(static_cast<std::uint32_t>(v));
@@ -370,7 +389,7 @@ void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2&
         // The search exhausted the start's component: every finite potential is final.
         end = grid_.size();
         for (std::uint32_t c : candidates_) {
-            if (potential_[c] < kInf) {
+            if (potential_[c] < kInfF) {
                 end = c;
                 break;
             }
@@ -380,7 +399,6 @@ void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2&
     const unsigned ex = static_cast<unsigned>(end % stride_ - 1);
     const unsigned ey = static_cast<unsigned>(end / stride_ - 1);
     result.end_cell = {ex, ey};
-    result.cost = potential_[end];
     extract_cell_path(end);
     const core::Vec2 end_point = end == goal_idx ? goal.position : costmap.map_to_world(ex, ey);
     build_path(costmap, start, goal, end_point, result);

@@ -145,18 +145,14 @@ private:
                     const core::Vec2& end_point, PlanResult& result);
 
     struct BucketEntry {
-        double key;          ///< the potential when pushed (stale entries no longer match)
+        float key;           ///< the potential when pushed (stale entries no longer match)
         std::uint32_t cell;  ///< padded index
-    };
-    struct HeapEntry {
-        double f;
-        double g;
-        std::uint32_t cell;
     };
 
     DijkstraParams params_;
     double cost_lut_[256] = {};     ///< c per costmap value, < 0 when not traversable
-    double half_cost_lut_[256] = {};
+    double half_cost_lut_[256] = {};  ///< c / 2, < 0 when not traversable
+    float half_f_[256] = {};          ///< c / 2 in single precision, < 0 when not traversable
     double min_cell_cost_ = 50.0;
     double max_cell_cost_ = 50.0;
 
@@ -164,9 +160,8 @@ private:
     unsigned nx_ = 0, ny_ = 0;       ///< size of the last map [cells]
     std::size_t stride_ = 0;         ///< padded row length
     std::vector<std::uint8_t> grid_;  ///< padded copy of the costmap values (border: lethal)
-    std::vector<double> potential_;   ///< padded potentials
+    std::vector<float> potential_;    ///< padded potentials (single precision: half the memory traffic)
     std::vector<std::vector<BucketEntry>> buckets_;
-    std::vector<HeapEntry> heap_;
     std::size_t goal_x_ = 0, goal_y_ = 0;  ///< A* target (padded coordinates)
     std::size_t expanded_ = 0;
     bool have_potentials_ = false;

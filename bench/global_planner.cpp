@@ -1,0 +1,189 @@
+// Global planner on the navfn reference grid (mt19937 seed 42, 5x5 lethal blocks on ~9.5% of the cells;
+// start cell (10, 10), goal cell (N-10, N-10)): a full DijkstraPlanner::plan against Boost.Graph's
+// dijkstra_shortest_paths_no_color_map on the same 8-connected graph (compressed_sparse_row_graph, edge
+// weights 1 and sqrt 2 = emonav's free-space costs / 50, no corner cutting, stopping at the goal), in the
+// same run. navfn's measured figures on this grid (-O2: 30.8 / 146.5 / 845.6 ms total; interpolated path
+// 1398.1 / 2820.3 / 5668.5 cells) are printed as the anchor.
+#include <emonav/planning.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "harness.hpp"
+
+#ifdef EMONAV_HAVE_BOOST_GRAPH
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
+#endif
+
+namespace {
+
+namespace en = emonav;
+
+/// The reference grid of costmap-planning.md section 7.2 (0 free, 254 lethal, row-major y * N + x).
+std::vector<std::uint8_t> reference_grid(unsigned n) {
+    std::vector<std::uint8_t> grid(static_cast<std::size_t>(n) * n, 0);
+    std::mt19937 rng(42);
+    const std::size_t blocks = (static_cast<std::size_t>(n) * n / 10) / 25;
+    for (std::size_t b = 0; b < blocks; ++b) {
+        const unsigned x = rng() % (n - 4);
+        const unsigned y = rng() % (n - 4);
+        for (unsigned dy = 0; dy < 5; ++dy)
+            for (unsigned dx = 0; dx < 5; ++dx) grid[static_cast<std::size_t>(y + dy) * n + x + dx] = 254;
+    }
+    for (unsigned c : {10u, n - 10}) {
+        for (unsigned y = c - 5; y <= c + 5; ++y)
+            for (unsigned x = c - 5; x <= c + 5; ++x) grid[static_cast<std::size_t>(y) * n + x] = 0;
+    }
+    return grid;
+}
+
+struct Navfn {
+    double total_ms;
+    double path_cells;
+};
+
+#ifdef EMONAV_HAVE_BOOST_GRAPH
+struct EdgeWeight {
+    double w;
+};
+using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, EdgeWeight,
+                                                 boost::no_property, std::uint32_t, std::uint32_t>;
+struct GoalReached {};
+struct StopAtGoal : boost::default_dijkstra_visitor {
+    std::uint32_t goal;
+    explicit StopAtGoal(std::uint32_t g) : goal(g) {}
+    template <typename V, typename G>
+    void examine_vertex(V v, const G&) const {
+        if (v == goal) throw GoalReached{};
+    }
+};
+
+/// The 8-connected graph of the free cells (diagonals need both orthogonal neighbours free), CSR.
+Graph build_graph(const std::vector<std::uint8_t>& grid, unsigned n) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    std::vector<EdgeWeight> weights;
+    edges.reserve(static_cast<std::size_t>(n) * n * 8);
+    weights.reserve(static_cast<std::size_t>(n) * n * 8);
+    auto free_at = [&](long x, long y) {
+        return x >= 0 && y >= 0 && x < static_cast<long>(n) && y < static_cast<long>(n) &&
+               grid[static_cast<std::size_t>(y) * n + x] == 0;
+    };
+    for (long y = 0; y < static_cast<long>(n); ++y) {
+        for (long x = 0; x < static_cast<long>(n); ++x) {
+            if (!free_at(x, y)) continue;
+            for (long dy = -1; dy <= 1; ++dy) {
+                for (long dx = -1; dx <= 1; ++dx) {
+                    if ((dx == 0 && dy == 0) || !free_at(x + dx, y + dy)) continue;
+                    if (dx != 0 && dy != 0 && (!free_at(x + dx, y) || !free_at(x, y + dy))) continue;
+                    edges.emplace_back(static_cast<std::uint32_t>(y * n + x),
+                                       static_cast<std::uint32_t>((y + dy) * n + x + dx));
+                    weights.push_back({dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0});
+                }
+            }
+        }
+    }
+    return Graph(boost::edges_are_sorted, edges.begin(), edges.end(), weights.begin(),
+                 static_cast<std::uint32_t>(static_cast<std::size_t>(n) * n));
+}
+#endif
+
+void run(unsigned n, const std::vector<std::uint8_t>& grid, const en::bench::Options& options, int repeats,
+         bool with_peer, const Navfn* navfn) {
+    en::costmap::Costmap2D map(n, n, 1.0, en::core::Vec2(0.0, 0.0));
+    std::copy(grid.begin(), grid.end(), map.data());
+    const en::core::Pose2 start(map.map_to_world(10, 10), 0.0);
+    const en::core::Pose2 goal(map.map_to_world(n - 10, n - 10), 0.0);
+    std::size_t blocked = 0;
+    for (auto v : grid) blocked += v != 0;
+
+    en::planning::DijkstraPlanner planner;
+    en::planning::PlanResult result;
+    const double ours = en::bench::median_ns([&] { planner.plan(map, start, goal, result); }, repeats);
+    en::planning::DijkstraParams astar_params;
+    astar_params.use_astar = true;
+    en::planning::DijkstraPlanner astar(astar_params);
+    en::planning::PlanResult astar_result;
+    const double ours_astar = en::bench::median_ns([&] { astar.plan(map, start, goal, astar_result); }, repeats);
+
+    const std::string size = std::to_string(n);
+    char extra[512];
+    std::snprintf(extra, sizeof extra,
+                  "status=%s blocked=%zu path_cells=%.1f cost=%.2f cost_per_50=%.2f expanded=%zu cells_per_s=%.3g",
+                  std::string(en::planning::to_string(result.status)).c_str(), blocked, result.length_m,
+                  result.cost, result.cost / 50.0, result.expanded,
+                  static_cast<double>(result.expanded) / (ours * 1e-9));
+    double peer = 0.0;
+    std::string peer_extra;
+#ifdef EMONAV_HAVE_BOOST_GRAPH
+    if (with_peer) {
+        const Graph g = build_graph(grid, n);
+        const std::size_t nv = static_cast<std::size_t>(n) * n;
+        std::vector<double> dist(nv);
+        std::vector<std::uint32_t> pred(nv);
+        const auto s = static_cast<std::uint32_t>(10 * n + 10);
+        const auto t = static_cast<std::uint32_t>((n - 10) * n + (n - 10));
+        auto solve = [&] {
+            try {
+                boost::dijkstra_shortest_paths_no_color_map(
+                    g, s,
+                    boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), get(boost::vertex_index, g)))
+                        .distance_map(boost::make_iterator_property_map(dist.begin(), get(boost::vertex_index, g)))
+                        .weight_map(get(&EdgeWeight::w, g))
+                        .visitor(StopAtGoal(t)));
+            } catch (const GoalReached&) {
+            }
+        };
+        peer = en::bench::median_ns(solve, std::max(1, repeats / 3));
+        std::size_t cells = 1;
+        for (std::uint32_t v = t; v != s && cells <= nv; v = pred[v]) ++cells;
+        char buf[256];
+        std::snprintf(buf, sizeof buf, " peer_cost=%.2f peer_path_cell_count=%zu cost_match=%d", dist[t], cells,
+                      std::fabs(dist[t] * 50.0 - result.cost) <= 1e-9 * result.cost ? 1 : 0);
+        peer_extra = buf;
+    }
+#else
+    (void)with_peer;
+#endif
+    en::bench::report("global_dijkstra_" + size, ours, peer > 0.0 ? "boost_graph_dijkstra_csr" : "", peer,
+                      std::string(extra) + peer_extra);
+    if (navfn != nullptr) {
+        char anchor[256];
+        std::snprintf(anchor, sizeof anchor,
+                      "navfn_total_ms=%.1f navfn_path_cells=%.1f speedup_vs_navfn=%.2f path_vs_navfn=%.4f",
+                      navfn->total_ms, navfn->path_cells, navfn->total_ms / (ours * 1e-6),
+                      result.length_m / navfn->path_cells);
+        en::bench::report("global_dijkstra_" + size + "_vs_navfn", ours, "navfn_o2_reference",
+                          navfn->total_ms * 1e6, anchor);
+    }
+    std::snprintf(extra, sizeof extra, "status=%s path_cells=%.1f cost=%.2f expanded=%zu",
+                  std::string(en::planning::to_string(astar_result.status)).c_str(), astar_result.length_m,
+                  astar_result.cost, astar_result.expanded);
+    en::bench::report("global_astar_" + size, ours_astar, "emonav_dijkstra", ours, extra);
+    (void)options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const auto options = en::bench::parse_options(argc, argv);
+    if (options.smoke) {
+        // The top-left 200 x 200 crop of the 1000 grid, goal (190, 190) cleared as in the spec.
+        const auto big = reference_grid(1000);
+        std::vector<std::uint8_t> crop(200 * 200);
+        for (unsigned y = 0; y < 200; ++y)
+            for (unsigned x = 0; x < 200; ++x) crop[y * 200 + x] = big[y * 1000 + x];
+        for (unsigned y = 185; y <= 195; ++y)
+            for (unsigned x = 185; x <= 195; ++x) crop[y * 200 + x] = 0;
+        run(200, crop, options, options.repeats, true, nullptr);
+        return 0;
+    }
+    const Navfn navfn1000{30.8, 1398.1}, navfn2000{146.5, 2820.3}, navfn4000{845.6, 5668.5};
+    run(1000, reference_grid(1000), options, std::min(options.repeats, 11), true, &navfn1000);
+    run(2000, reference_grid(2000), options, std::min(options.repeats, 9), true, &navfn2000);
+    run(4000, reference_grid(4000), options, std::min(options.repeats, 5), false, &navfn4000);
+    return 0;
+}
