@@ -64,6 +64,46 @@ void pull_string(const costmap::Costmap2D& map, const double* lut, bool check_co
     }
 }
 
+/// Slides each interior vertex of `pts` by a shrinking step (1/2 to 1/16 cell, 8 directions) whenever that
+/// lowers the cost integral of its two segments, both staying traversable; so the corners of the pulled
+/// string move from cell centres towards the obstacle corners they wrap. Every accepted move lowers the
+/// cost, so the polyline's cost never increases. Rewrites `prefix` to the new prefix costs.
+void refine_vertices(const costmap::Costmap2D& map, const double* lut, bool check_corners,
+                     std::vector<core::Vec2>& pts, std::vector<double>& prefix, std::vector<double>& seg) {
+    const std::size_t n = pts.size();
+    if (n < 3) return;
+    seg.resize(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) seg[i] = prefix[i + 1] - prefix[i];
+    const double res = map.resolution();
+    static constexpr double dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071067811865476, 0.7071067811865476},
+                                          {-0.7071067811865476, 0.7071067811865476}, {0.7071067811865476, -0.7071067811865476},
+                                          {-0.7071067811865476, -0.7071067811865476}};
+    for (double step = 0.5; step >= 1.0 / 16.0; step *= 0.5) {
+        for (std::size_t i = 1; i + 1 < n; ++i) {
+            const double base = seg[i - 1] + seg[i];
+            double best = base - 1e-9 * std::max(1.0, base);
+            core::Vec2 best_point = pts[i];
+            double best_a = 0.0, best_b = 0.0;
+            for (const auto& d : dirs) {
+                const core::Vec2 q = pts[i] + core::Vec2(d[0], d[1]) * (step * res);
+                double ca = 0.0, cb = 0.0;
+                if (!detail::segment_cost(map, lut, pts[i - 1], q, check_corners, ca) || ca >= best) continue;
+                if (!detail::segment_cost(map, lut, q, pts[i + 1], check_corners, cb) || ca + cb >= best) continue;
+                best = ca + cb;
+                best_point = q;
+                best_a = ca;
+                best_b = cb;
+            }
+            if (best_point != pts[i]) {
+                pts[i] = best_point;
+                seg[i - 1] = best_a;
+                seg[i] = best_b;
+            }
+        }
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i) prefix[i + 1] = prefix[i] + seg[i];
+}
+
 }  // namespace
 
 void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::Pose2& start,
@@ -108,6 +148,10 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
         pull_string(costmap, cost_lut_, corners, tol, points_, prefix_cost_, smooth_, smooth_prefix_);
         // A second pass over the kept vertices removes kinks the first, greedy pass left.
         pull_string(costmap, cost_lut_, corners, tol, smooth_, smooth_prefix_, points_, prefix_cost_);
+        refine_vertices(costmap, cost_lut_, corners, points_, prefix_cost_, smooth_prefix_);
+        pull_string(costmap, cost_lut_, corners, tol, points_, prefix_cost_, smooth_, smooth_prefix_);
+        points_.swap(smooth_);
+        prefix_cost_.swap(smooth_prefix_);
     }
     result.path_cost = vprefix->back();
 
