@@ -14,8 +14,8 @@ namespace {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr float kInfF = std::numeric_limits<float>::infinity();
-constexpr float kSqrt2F = 1.41421356f;
+constexpr double kInfF = kInf;
+constexpr double kSqrt2F = kSqrt2;
 
 std::size_t next_pow2(std::size_t v) {
     std::size_t p = 1;
@@ -78,7 +78,7 @@ void DijkstraPlanner::rebuild_lut() {
         }
         cost_lut_[v] = c;
         half_cost_lut_[v] = c >= 0.0 ? 0.5 * c : -1.0;
-        half_f_[v] = static_cast<float>(half_cost_lut_[v]);
+        half_f_[v] = half_cost_lut_[v];
         if (c >= 0.0) {
             min_cell_cost_ = std::min(min_cell_cost_, c);
             max_cell_cost_ = std::max(max_cell_cost_, c);
@@ -123,20 +123,20 @@ double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
 bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, bool stop_at_target) {
     for (auto& b : buckets_) b.clear();
     const std::size_t mask = buckets_.size() - 1;
-    const float inv_width = static_cast<float>(1.0 / min_cell_cost_);
+    const double inv_width = static_cast<double>(1.0 / min_cell_cost_);
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
-    float* pot = potential_.data();
+    double* pot = potential_.data();
     const std::uint8_t* grid = grid_.data();
-    const float* half = half_f_;
+    const double* half = half_f_;
 
     pot[start] = 0.0;
-    buckets_[0].push_back({0.0f, static_cast<std::uint32_t>(start)});
+    buckets_[0].push_back({0.0, static_cast<std::uint32_t>(start)});
     std::size_t pending = 1;
     std::size_t expanded = 0;
     bool found = false;
 
-    auto relax = [&](std::size_t v, float nd) {
+    auto relax = [&](std::size_t v, double nd) {
         if (nd < pot[v]) {
             pot[v] = nd;
             buckets_[static_cast<std::size_t>(nd * inv_width) & mask].push_back(
@@ -151,30 +151,30 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
         for (std::size_t i = 0; i < bucket.size(); ++i) {
             const BucketEntry e = bucket[i];
             const std::size_t u = e.cell;
-            const float du = pot[u];
+            const double du = pot[u];
             if (du != e.key) continue;  // stale: improved since it was pushed
             ++expanded;
             if (stop_at_target && u == target) {
                 found = true;
                 break;
             }
-            const float hu = half[grid[u]];
-            const float he = half[grid[u + 1]];
-            const float hw = half[grid[u - 1]];
-            const float hn = half[grid[u + s]];
-            const float hs = half[grid[u - s]];
-            if (he > 0.0f) relax(u + 1, du + (hu + he));
-            if (hw > 0.0f) relax(u - 1, du + (hu + hw));
-            if (hn > 0.0f) relax(u + s, du + (hu + hn));
-            if (hs > 0.0f) relax(u - s, du + (hu + hs));
-            const float hne = half[grid[u + s + 1]];
-            const float hnw = half[grid[u + s - 1]];
-            const float hse = half[grid[u - s + 1]];
-            const float hsw = half[grid[u - s - 1]];
-            if (hne > 0.0f && (cut || (hn > 0.0f && he > 0.0f))) relax(u + s + 1, du + kSqrt2F * (hu + hne));
-            if (hnw > 0.0f && (cut || (hn > 0.0f && hw > 0.0f))) relax(u + s - 1, du + kSqrt2F * (hu + hnw));
-            if (hse > 0.0f && (cut || (hs > 0.0f && he > 0.0f))) relax(u - s + 1, du + kSqrt2F * (hu + hse));
-            if (hsw > 0.0f && (cut || (hs > 0.0f && hw > 0.0f))) relax(u - s - 1, du + kSqrt2F * (hu + hsw));
+            const double hu = half[grid[u]];
+            const double he = half[grid[u + 1]];
+            const double hw = half[grid[u - 1]];
+            const double hn = half[grid[u + s]];
+            const double hs = half[grid[u - s]];
+            if (he > 0.0) relax(u + 1, du + (hu + he));
+            if (hw > 0.0) relax(u - 1, du + (hu + hw));
+            if (hn > 0.0) relax(u + s, du + (hu + hn));
+            if (hs > 0.0) relax(u - s, du + (hu + hs));
+            const double hne = half[grid[u + s + 1]];
+            const double hnw = half[grid[u + s - 1]];
+            const double hse = half[grid[u - s + 1]];
+            const double hsw = half[grid[u - s - 1]];
+            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(u + s + 1, du + kSqrt2F * (hu + hne));
+            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(u + s - 1, du + kSqrt2F * (hu + hnw));
+            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(u - s + 1, du + kSqrt2F * (hu + hse));
+            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(u - s - 1, du + kSqrt2F * (hu + hsw));
         }
         if (!found) {
             pending -= bucket.size();
@@ -196,71 +196,71 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
     const std::size_t mask = buckets_.size() - 1;
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
-    float* pot = potential_.data();
+    double* pot = potential_.data();
     const std::uint8_t* grid = grid_.data();
-    const float* half = half_f_;
-    const float width = static_cast<float>(min_cell_cost_);
-    const float inv_width = 1.0f / width;
-    // Scaled down by 1e-5 so that single-precision rounding never lets it exceed the true remaining cost.
-    const float hscale = width * (1.0f - 1e-5f);
+    const double* half = half_f_;
+    const double width = static_cast<double>(min_cell_cost_);
+    const double inv_width = 1.0 / width;
+    // Scaled down by 1e-9 so that rounding never lets it exceed the true remaining cost.
+    const double hscale = width * (1.0 - 1e-9);
     const auto stride32 = static_cast<std::uint32_t>(stride_);
     const long tx = static_cast<long>(target % stride_);
     const long ty = static_cast<long>(target / stride_);
     auto heuristic = [&](long x, long y) {
-        const float ddx = static_cast<float>(std::labs(x - tx));
-        const float ddy = static_cast<float>(std::labs(y - ty));
-        return hscale * (std::max(ddx, ddy) + (kSqrt2F - 1.0f) * std::min(ddx, ddy));
+        const double ddx = static_cast<double>(std::labs(x - tx));
+        const double ddy = static_cast<double>(std::labs(y - ty));
+        return hscale * (std::max(ddx, ddy) + (kSqrt2F - 1.0) * std::min(ddx, ddy));
     };
 
-    pot[start] = 0.0f;
-    const float h0 = heuristic(static_cast<long>(start % stride_), static_cast<long>(start / stride_));
+    pot[start] = 0.0;
+    const double h0 = heuristic(static_cast<long>(start % stride_), static_cast<long>(start / stride_));
     std::size_t k = static_cast<std::size_t>(h0 * inv_width);
-    buckets_[k & mask].push_back({0.0f, static_cast<std::uint32_t>(start)});
+    buckets_[k & mask].push_back({0.0, static_cast<std::uint32_t>(start)});
     std::size_t pending = 1;
     std::size_t expanded = 0;
     for (; pending > 0; ++k) {
-        if (pot[target] <= static_cast<float>(k) * width) break;  // nothing left can improve the target
+        if (pot[target] <= static_cast<double>(k) * width) break;  // nothing left can improve the target
         auto& bucket = buckets_[k & mask];
         while (!bucket.empty()) {
             const BucketEntry e = bucket.back();
             bucket.pop_back();
             --pending;
             const std::size_t u = e.cell;
-            const float du = pot[u];
+            const double du = pot[u];
             if (du != e.key) continue;  // stale
             ++expanded;
             const auto u32 = static_cast<std::uint32_t>(u);
             const long ux = static_cast<long>(u32 % stride32);
             const long uy = static_cast<long>(u32 / stride32);
-            const float hu = half[grid[u]];
-            auto relax = [&](std::ptrdiff_t off, long ox, long oy, float w) {
+            const double hu = half[grid[u]];
+            auto relax = [&](std::ptrdiff_t off, long ox, long oy, double w) {
                 const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off);
-                const float nd = du + w;
+                const double nd = du + w;
                 if (nd < pot[v]) {
                     pot[v] = nd;
-                    const float f = nd + heuristic(ux + ox, uy + oy);
+                    const double f = nd + heuristic(ux + ox, uy + oy);
                     // Rounding may place f a hair below the current bucket: keep it in the current one.
                     const std::size_t kb = std::max(k, static_cast<std::size_t>(f * inv_width));
                     buckets_[kb & mask].push_back({nd, static_cast<std::uint32_t>(v)});
                     ++pending;
                 }
             };
-            const float he = half[grid[u + 1]];
-            const float hw = half[grid[u - 1]];
-            const float hn = half[grid[u + s]];
-            const float hs = half[grid[u - s]];
-            if (he > 0.0f) relax(1, 1, 0, hu + he);
-            if (hw > 0.0f) relax(-1, -1, 0, hu + hw);
-            if (hn > 0.0f) relax(s, 0, 1, hu + hn);
-            if (hs > 0.0f) relax(-s, 0, -1, hu + hs);
-            const float hne = half[grid[u + s + 1]];
-            const float hnw = half[grid[u + s - 1]];
-            const float hse = half[grid[u - s + 1]];
-            const float hsw = half[grid[u - s - 1]];
-            if (hne > 0.0f && (cut || (hn > 0.0f && he > 0.0f))) relax(s + 1, 1, 1, kSqrt2F * (hu + hne));
-            if (hnw > 0.0f && (cut || (hn > 0.0f && hw > 0.0f))) relax(s - 1, -1, 1, kSqrt2F * (hu + hnw));
-            if (hse > 0.0f && (cut || (hs > 0.0f && he > 0.0f))) relax(-s + 1, 1, -1, kSqrt2F * (hu + hse));
-            if (hsw > 0.0f && (cut || (hs > 0.0f && hw > 0.0f))) relax(-s - 1, -1, -1, kSqrt2F * (hu + hsw));
+            const double he = half[grid[u + 1]];
+            const double hw = half[grid[u - 1]];
+            const double hn = half[grid[u + s]];
+            const double hs = half[grid[u - s]];
+            if (he > 0.0) relax(1, 1, 0, hu + he);
+            if (hw > 0.0) relax(-1, -1, 0, hu + hw);
+            if (hn > 0.0) relax(s, 0, 1, hu + hn);
+            if (hs > 0.0) relax(-s, 0, -1, hu + hs);
+            const double hne = half[grid[u + s + 1]];
+            const double hnw = half[grid[u + s - 1]];
+            const double hse = half[grid[u - s + 1]];
+            const double hsw = half[grid[u - s - 1]];
+            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(s + 1, 1, 1, kSqrt2F * (hu + hne));
+            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(s - 1, -1, 1, kSqrt2F * (hu + hnw));
+            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(-s + 1, 1, -1, kSqrt2F * (hu + hse));
+            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(-s - 1, -1, -1, kSqrt2F * (hu + hsw));
         }
     }
     expanded_ = expanded;
@@ -273,37 +273,37 @@ void DijkstraPlanner::extract_cell_path(std::size_t end) {
     cell_path_.clear();
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
-    const float* pot = potential_.data();
+    const double* pot = potential_.data();
     const std::uint8_t* grid = grid_.data();
-    const float* half = half_f_;
+    const double* half = half_f_;
     std::size_t v = end;
     cell_path_.push_back(static_cast<std::uint32_t>(v));
     const std::size_t max_steps = grid_.size();
     for (std::size_t step = 0; pot[v] > 0.0 && step < max_steps; ++step) {
-        const float hv = half[grid[v]];
-        const float he = half[grid[v + 1]];
-        const float hw = half[grid[v - 1]];
-        const float hn = half[grid[v + s]];
-        const float hs = half[grid[v - s]];
+        const double hv = half[grid[v]];
+        const double he = half[grid[v + 1]];
+        const double hw = half[grid[v - 1]];
+        const double hn = half[grid[v + s]];
+        const double hs = half[grid[v - s]];
         std::size_t best = v;
-        float best_value = pot[v];
-        auto consider = [&](std::ptrdiff_t off, float hu, float len) {
-            if (hu < 0.0f) return;
+        double best_value = pot[v];
+        auto consider = [&](std::ptrdiff_t off, double hu, double len) {
+            if (hu < 0.0) return;
             const std::size_t u = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + off);
-            const float value = pot[u] + len * (hu + hv);
+            const double value = pot[u] + len * (hu + hv);
             if (value < best_value || (best == v && value <= best_value)) {
                 best_value = value;
                 best = u;
             }
         };
-        consider(1, he, 1.0f);
-        consider(-1, hw, 1.0f);
-        consider(s, hn, 1.0f);
-        consider(-s, hs, 1.0f);
-        if (cut || (hn > 0.0f && he > 0.0f)) consider(s + 1, half[grid[v + s + 1]], kSqrt2F);
-        if (cut || (hn > 0.0f && hw > 0.0f)) consider(s - 1, half[grid[v + s - 1]], kSqrt2F);
-        if (cut || (hs > 0.0f && he > 0.0f)) consider(-s + 1, half[grid[v - s + 1]], kSqrt2F);
-        if (cut || (hs > 0.0f && hw > 0.0f)) consider(-s - 1, half[grid[v - s - 1]], kSqrt2F);
+        consider(1, he, 1.0);
+        consider(-1, hw, 1.0);
+        consider(s, hn, 1.0);
+        consider(-s, hs, 1.0);
+        if (cut || (hn > 0.0 && he > 0.0)) consider(s + 1, half[grid[v + s + 1]], kSqrt2F);
+        if (cut || (hn > 0.0 && hw > 0.0)) consider(s - 1, half[grid[v + s - 1]], kSqrt2F);
+        if (cut || (hs > 0.0 && he > 0.0)) consider(-s + 1, half[grid[v - s + 1]], kSqrt2F);
+        if (cut || (hs > 0.0 && hw > 0.0)) consider(-s - 1, half[grid[v - s - 1]], kSqrt2F);
         if (best == v || !(pot[best] < pot[v])) break;  // cannot happen for an expanded cell; guards a loop
         v = best;
         cell_path_.push_back(static_cast<std::uint32_t>(v));

@@ -144,15 +144,17 @@ private:
     void build_path(const costmap::Costmap2D& costmap, const core::Pose2& start, const core::Pose2& goal,
                     const core::Vec2& end_point, PlanResult& result);
 
+    /// Potentials are double precision: every expanded cell holds its exact optimum to rounding (1e-12).
+    using Potential = double;
     struct BucketEntry {
-        float key;           ///< the potential when pushed (stale entries no longer match)
+        Potential key;       ///< the potential when pushed (stale entries no longer match)
         std::uint32_t cell;  ///< padded index
     };
 
     DijkstraParams params_;
     double cost_lut_[256] = {};     ///< c per costmap value, < 0 when not traversable
     double half_cost_lut_[256] = {};  ///< c / 2, < 0 when not traversable
-    float half_f_[256] = {};          ///< c / 2 in single precision, < 0 when not traversable
+    Potential half_f_[256] = {};      ///< c / 2 as used by the search, < 0 when not traversable
     double min_cell_cost_ = 50.0;
     double max_cell_cost_ = 50.0;
 
@@ -160,7 +162,7 @@ private:
     unsigned nx_ = 0, ny_ = 0;       ///< size of the last map [cells]
     std::size_t stride_ = 0;         ///< padded row length
     std::vector<std::uint8_t> grid_;  ///< padded copy of the costmap values (border: lethal)
-    std::vector<float> potential_;    ///< padded potentials (single precision: half the memory traffic)
+    std::vector<Potential> potential_;  ///< padded potentials
     std::vector<std::vector<BucketEntry>> buckets_;
     std::size_t goal_x_ = 0, goal_y_ = 0;  ///< A* target (padded coordinates)
     std::size_t expanded_ = 0;

@@ -17,7 +17,7 @@ using core::Vec2;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kRelTol = 1e-6;  // documented: single-precision search, exact double cost of its path
+constexpr double kRelTol = 1e-9;  // documented: the planner's cost equals the textbook optimum to rounding
 
 double navfn_cost(std::uint8_t v, const DijkstraParams& p) {
     if (v < costmap::cost::inscribed) return p.neutral_cost + p.cost_factor * v;
@@ -121,7 +121,7 @@ TEST_CASE("Dijkstra cost equals a textbook Dijkstra on random maps") {
         // Every expanded cell's potential is exact; check all finite potentials are upper bounds.
         for (unsigned y = 0; y < ny; ++y)
             for (unsigned x = 0; x < nx; ++x)
-                if (dijkstra.potential(x, y) < kInf) CHECK(dijkstra.potential(x, y) >= ref[y * nx + x] * (1 - 1e-6));
+                if (dijkstra.potential(x, y) < kInf) CHECK(dijkstra.potential(x, y) >= ref[y * nx + x] * (1 - 1e-12));
         // The path: from start to goal, clear of lethal/inscribed (and here unknown is allowed).
         REQUIRE(result.path.size() >= 2);
         CHECK((result.path.poses.front().position - start.position).norm() < 1e-12);
