@@ -1,4 +1,7 @@
 #pragma once
 /// \file
 /// Umbrella header of emonav::planning.
+#include "emonav/planning/dwa_params.hpp"
+#include "emonav/planning/dwa_planner.hpp"
+#include "emonav/planning/dwa_types.hpp"
 #include "emonav/planning/path.hpp"

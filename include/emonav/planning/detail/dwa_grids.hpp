@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// Internal grids of the DWA planner, each over a window of the local costmap: a geodesic distance field
+/// (chamfer 5-7 metric, Dial's bucket queue) for the path and goal critics, and an exact squared
+/// Euclidean distance transform to the nearest obstacle cell for the footprint check. Buffers grow to the
+/// largest window seen and are reused, so that steady-state cycles do not allocate.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "emonav/costmap/costmap2d.hpp"
+
+namespace emonav::planning::detail {
+
+/// Geodesic distance over the free cells of a window (cost below `block_from`), in chamfer units: 5 per
+/// orthogonal step and 7 per diagonal step (1 cell = 5 units; error against the Euclidean distance in
+/// free space below 2% along the axes and diagonals and at most about 6% in between). Diagonal steps
+/// may not cut a blocked corner. Not thread-safe.
+class ChamferField {
+public:
+    /// Distance of a cell that no seed reaches.
+    static constexpr std::int32_t kUnreachable = INT32_MAX;
+    /// Chamfer units per cell.
+    static constexpr int kUnitsPerCell = 5;
+
+    /// Prepares the field over `window` (already clipped to `map`) and marks every cell unreached.
+    /// Cells whose cost is >= `block_from` are blocked. Grows buffers only when the window is larger than
+    /// any before.
+    void reset(const costmap::Costmap2D& map, const costmap::CellWindow& window, std::uint8_t block_from);
+    /// Adds a seed (distance 0) at map cell (mx, my). Returns false, adding nothing, when the cell is
+    /// outside the window or blocked.
+    bool add_seed(int mx, int my);
+    /// Number of seeds added since reset().
+    int seed_count() const { return seeds_; }
+    /// Runs the propagation from the seeds.
+    void propagate();
+    /// Distance at map cell (mx, my) in chamfer units; kUnreachable outside the window, blocked or unreached.
+    std::int32_t at(int mx, int my) const {
+        if (!window_.contains(mx, my)) return kUnreachable;
+        return dist_[local(mx, my)];
+    }
+    /// The window the field covers.
+    const costmap::CellWindow& window() const { return window_; }
+
+private:
+    std::size_t local(int mx, int my) const {
+        return static_cast<std::size_t>(my - window_.min_y) * static_cast<std::size_t>(window_.width()) +
+               static_cast<std::size_t>(mx - window_.min_x);
+    }
+    costmap::CellWindow window_;
+    std::vector<std::int32_t> dist_;
+    std::vector<std::uint8_t> blocked_;
+    std::array<std::vector<std::int32_t>, 8> buckets_;  // circular: max edge weight 7 < 8
+    int seeds_ = 0;
+};
+
+/// Squared Euclidean distance, in cells^2 between cell centres, from every cell of a window to the
+/// nearest obstacle cell of the window (Felzenszwalb-Huttenlocher lower envelope, exact). Obstacle cells
+/// are those with cost == lethal, and unknown (255) when `unknown_is_obstacle`. Callers make the window
+/// large enough that obstacles outside it cannot matter. Not thread-safe.
+class ClearanceField {
+public:
+    /// Squared distance of a cell with no obstacle in the window.
+    static constexpr float kFar = 1e18f;
+
+    /// Computes the transform over `window` (already clipped to `map`).
+    void compute(const costmap::Costmap2D& map, const costmap::CellWindow& window, bool unknown_is_obstacle);
+    /// Squared distance [cells^2] at map cell (mx, my); kFar outside the window or without obstacles.
+    float at(int mx, int my) const {
+        if (!window_.contains(mx, my)) return kFar;
+        return d2_[static_cast<std::size_t>(my - window_.min_y) * static_cast<std::size_t>(window_.width()) +
+                   static_cast<std::size_t>(mx - window_.min_x)];
+    }
+    const costmap::CellWindow& window() const { return window_; }
+
+private:
+    costmap::CellWindow window_;
+    std::vector<float> d2_;
+    std::vector<float> f_, z_;
+    std::vector<int> v_;
+};
+
+}  // namespace emonav::planning::detail

@@ -1,0 +1,620 @@
+#include "emonav/planning/dwa_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "emonav/core/error.hpp"
+#include "emonav/costmap/cost_values.hpp"
+
+namespace emonav::planning {
+namespace {
+
+constexpr double kEps = 1e-9;
+
+double move_toward(double value, double target, double step) {
+    if (std::abs(target - value) <= step) return target;
+    return value + (target > value ? step : -step);
+}
+
+int sign_of(double v) { return v > 1e-6 ? 1 : (v < -1e-6 ? -1 : 0); }
+
+// The distance from zero to the closest value of [lo, hi].
+double closest_to_zero(double lo, double hi) {
+    if (lo <= 0.0 && hi >= 0.0) return 0.0;
+    return std::min(std::abs(lo), std::abs(hi));
+}
+
+// The window [lo, hi] of one axis: current +- acc * period, clipped to [vmin, vmax]. When the current
+// velocity lies outside the limits the velocity limits win: the window collapses onto the nearest limit.
+void axis_window(double current, double acc, double period, double vmin, double vmax, double& lo, double& hi) {
+    lo = std::max(vmin, current - acc * period);
+    hi = std::min(vmax, current + acc * period);
+    if (lo > hi) lo = hi = std::clamp(current, vmin, vmax);
+}
+
+costmap::CellWindow square_window(const costmap::Costmap2D& map, const costmap::Cell& centre, int half) {
+    const int cx = static_cast<int>(centre.x), cy = static_cast<int>(centre.y);
+    return map.clip({cx - half, cy - half, cx + half + 1, cy + half + 1});
+}
+
+double field_metres(std::int32_t units, double resolution) {
+    return static_cast<double>(units) * resolution / detail::ChamferField::kUnitsPerCell;
+}
+
+}  // namespace
+
+std::string_view to_string(DwaStatus status) {
+    switch (status) {
+        case DwaStatus::ok: return "ok";
+        case DwaStatus::escaping: return "escaping";
+        case DwaStatus::rotating_to_goal: return "rotating_to_goal";
+        case DwaStatus::goal_reached: return "goal_reached";
+        case DwaStatus::no_valid_trajectory: return "no_valid_trajectory";
+        case DwaStatus::path_blocked: return "path_blocked";
+        case DwaStatus::off_map: return "off_map";
+        case DwaStatus::empty_path: return "empty_path";
+    }
+    return "unknown";
+}
+
+std::string_view to_string(DwaRejection rejection) {
+    switch (rejection) {
+        case DwaRejection::none: return "none";
+        case DwaRejection::off_map: return "off_map";
+        case DwaRejection::collision: return "collision";
+        case DwaRejection::inscribed: return "inscribed";
+        case DwaRejection::unreachable: return "unreachable";
+        case DwaRejection::escape_failed: return "escape_failed";
+    }
+    return "unknown";
+}
+
+std::size_t dwa_velocity_samples(double lo, double hi, int n, double* out) {
+    if (lo >= hi) {
+        out[0] = lo;
+        return 1;
+    }
+    const int count = std::max(2, n);
+    const double step = (hi - lo) / static_cast<double>(count - 1);
+    std::size_t k = 0;
+    bool zero_done = !(lo < 0.0 && hi > 0.0);
+    for (int i = 0; i < count; ++i) {
+        const double v = i == count - 1 ? hi : lo + step * static_cast<double>(i);
+        if (!zero_done && v >= 0.0) {
+            if (v > 0.0) out[k++] = 0.0;
+            zero_done = true;
+        }
+        out[k++] = std::abs(v) < 1e-12 ? 0.0 : v;
+    }
+    return k;
+}
+
+DwaPlanner::DwaPlanner() : DwaPlanner(DwaParams{}) {}
+
+DwaPlanner::DwaPlanner(const DwaParams& params) : params_(params) {
+    params_.validate();
+    prepare_buffers();
+}
+
+void DwaPlanner::set_params(const DwaParams& params) {
+    params.validate();
+    params_ = params;
+    prepare_buffers();
+    reset();
+}
+
+void DwaPlanner::reset() {
+    for (int a = 0; a < 3; ++a) last_sign_[a] = lock_[a] = 0;
+    xy_latched_ = false;
+}
+
+void DwaPlanner::prepare_buffers() {
+    vx_values_.assign(static_cast<std::size_t>(params_.vx_samples) + 2, 0.0);
+    vy_values_.assign(static_cast<std::size_t>(params_.vy_samples) + 2, 0.0);
+    wz_values_.assign(static_cast<std::size_t>(params_.vth_samples) + 2, 0.0);
+    const std::size_t max_samples = vx_values_.size() * vy_values_.size() * wz_values_.size();
+    samples_.clear();
+    samples_.reserve(max_samples);
+    heap_.clear();
+    heap_.reserve(max_samples);
+    steps_ = std::max(1, static_cast<int>(std::ceil(params_.sim_time / params_.sim_granularity - 1e-9)));
+    dt_ = params_.sim_time / steps_;
+    own_result_.trajectory.poses.reserve(static_cast<std::size_t>(steps_) + 1);
+}
+
+const DwaResult& DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local) {
+    compute(state, global_path, local, own_result_);
+    return own_result_;
+}
+
+void DwaPlanner::brake(const DwaState& state, DwaStatus status, DwaResult& out) const {
+    const double T = params_.control_period;
+    const core::Twist2& v = state.velocity;
+    out.status = status;
+    out.cmd.vx = std::clamp(move_toward(v.vx, 0.0, params_.acc_lim_x * T), params_.min_vel_x, params_.max_vel_x);
+    out.cmd.vy = std::clamp(move_toward(v.vy, 0.0, params_.acc_lim_y * T), params_.min_vel_y, params_.max_vel_y);
+    out.cmd.wz = std::clamp(move_toward(v.wz, 0.0, params_.acc_lim_theta * T), -params_.max_vel_theta,
+                            params_.max_vel_theta);
+    // Keep the planar speed cap (the braked vector only shrinks, so this is a no-op unless the robot
+    // was already above the cap).
+    const double speed = out.cmd.speed();
+    if (speed > params_.max_vel_trans) {
+        out.cmd.vx *= params_.max_vel_trans / speed;
+        out.cmd.vy *= params_.max_vel_trans / speed;
+    }
+}
+
+bool DwaPlanner::footprint_collides(const costmap::Costmap2D& local, const core::Pose2& pose, float d2) const {
+    if (d2 <= inscribed_d2_) return true;
+    const core::Footprint& fp = params_.footprint;
+    if (fp.shape() == core::Footprint::Shape::circle || d2 > circumscribed_d2_) return false;
+    // Between the inscribed and circumscribed circles: test the obstacle cells under the polygon.
+    const double r = fp.circumscribed_radius();
+    const costmap::CellWindow box = local.window_of(pose.position - core::Vec2(r, r), pose.position + core::Vec2(r, r));
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    for (int my = box.min_y; my < box.max_y; ++my) {
+        for (int mx = box.min_x; mx < box.max_x; ++mx) {
+            const std::uint8_t v = local.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my));
+            if (v != costmap::cost::lethal && !(params_.unknown_is_obstacle && v == costmap::cost::unknown)) continue;
+            const core::Vec2 d = local.map_to_world(mx, my) - pose.position;
+            if (fp.contains(core::Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y()))) return true;
+        }
+    }
+    return false;
+}
+
+bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Pose2& pose, bool& off_map, bool& collision,
+                          float& clearance_d2, std::uint8_t& centre_cost) const {
+    costmap::Cell cell;
+    off_map = !local.world_to_map(pose.position, cell);
+    collision = false;
+    if (off_map) return true;
+    centre_cost = local.cost(cell.x, cell.y);
+    clearance_d2 = clearance_.at(static_cast<int>(cell.x), static_cast<int>(cell.y));
+    collision = footprint_collides(local, pose, clearance_d2);
+    return collision || centre_cost >= costmap::cost::inscribed;
+}
+
+DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Twist2& twist,
+                                        const costmap::Costmap2D& local) const {
+    Rollout r;
+    // One step of the constant twist in the body frame (core::integrate, exact arc); the rollout composes
+    // it, turning the heading with a precomputed rotation instead of a sin/cos per step.
+    const core::Pose2 delta = core::integrate(core::Pose2(), twist, dt_);
+    const double cd = std::cos(delta.yaw), sd = std::sin(delta.yaw);
+    double x = start.x(), y = start.y(), yaw = start.yaw;
+    double c = std::cos(yaw), s = std::sin(yaw);
+    bool exited = !escape_mode_;
+    float previous_d2 = 0.0f;
+    for (int k = 0; k <= steps_; ++k) {
+        const core::Pose2 pose(x, y, yaw);
+        bool off_map = false, collision = false;
+        float d2 = 0.0f;
+        std::uint8_t cost = 0;
+        const bool bad = pose_bad(local, pose, off_map, collision, d2, cost);
+        if (off_map) {
+            r.rejection = DwaRejection::off_map;
+            return r;
+        }
+        if (exited) {
+            if (bad) {
+                r.rejection = escape_mode_ ? DwaRejection::escape_failed
+                                           : (collision ? DwaRejection::collision : DwaRejection::inscribed);
+                return r;
+            }
+            r.max_cost = std::max(r.max_cost, static_cast<double>(cost));
+        } else if (!bad) {
+            exited = true;
+            r.escape_time = k * dt_;
+            r.max_cost = static_cast<double>(cost);
+        } else if (collision && k > 0 && d2 < previous_d2) {
+            r.rejection = DwaRejection::collision;  // moving deeper into an obstacle while escaping
+            return r;
+        }
+        previous_d2 = d2;
+        // Advance: p += R(yaw) * delta.position, yaw += delta.yaw.
+        x += c * delta.x() - s * delta.y();
+        y += s * delta.x() + c * delta.y();
+        const double c2 = c * cd - s * sd;
+        s = s * cd + c * sd;
+        c = c2;
+        yaw = core::normalize_angle(yaw + delta.yaw);
+    }
+    if (!exited) r.rejection = DwaRejection::escape_failed;
+    return r;
+}
+
+void DwaPlanner::fill_trajectory(const core::Pose2& start, const core::Twist2& twist, DwaTrajectory& out) const {
+    out.twist = twist;
+    out.dt = dt_;
+    out.poses.clear();
+    const core::Pose2 delta = core::integrate(core::Pose2(), twist, dt_);
+    core::Pose2 pose = start;
+    for (int k = 0; k <= steps_; ++k) {
+        out.poses.push_back(pose);
+        pose = pose.compose(delta);
+    }
+}
+
+void DwaPlanner::update_oscillation(const core::Pose2& pose, const core::Twist2& cmd) {
+    if (lock_[0] != 0 || lock_[1] != 0 || lock_[2] != 0) {
+        if ((pose.position - lock_pose_.position).norm() > params_.oscillation_reset_dist ||
+            std::abs(core::angle_diff(pose.yaw, lock_pose_.yaw)) > params_.oscillation_reset_angle) {
+            lock_[0] = lock_[1] = lock_[2] = 0;
+        }
+    }
+    const double values[3] = {cmd.vx, cmd.vy, cmd.wz};
+    const bool slow_x = std::abs(cmd.vx) <= params_.oscillation_x_only_threshold;
+    for (int a = 0; a < 3; ++a) {
+        const int s = sign_of(values[a]);
+        if (s == 0) continue;
+        if (last_sign_[a] != 0 && s != last_sign_[a] && (a == 0 || slow_x)) {
+            lock_[a] = s;
+            lock_pose_ = pose;
+        }
+        last_sign_[a] = s;
+    }
+}
+
+bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal, const costmap::Costmap2D& local,
+                           DwaResult& out) {
+    const double T = params_.control_period;
+    const core::Twist2& v = state.velocity;
+    const double err = core::angle_diff(goal.yaw, state.pose.yaw);
+    core::Twist2 cmd;
+    cmd.vx = std::clamp(move_toward(v.vx, 0.0, params_.acc_lim_x * T), params_.min_vel_x, params_.max_vel_x);
+    cmd.vy = std::clamp(move_toward(v.vy, 0.0, params_.acc_lim_y * T), params_.min_vel_y, params_.max_vel_y);
+    double target = 0.0;
+    if (std::abs(err) > params_.yaw_goal_tolerance) {
+        // The fastest turn that can still stop on the goal heading, and no overshoot within one period.
+        const double mag = std::min({params_.max_vel_theta, std::sqrt(2.0 * params_.acc_lim_theta * std::abs(err)),
+                                     std::abs(err) / T});
+        target = err > 0.0 ? mag : -mag;
+    }
+    cmd.wz = std::clamp(move_toward(v.wz, target, params_.acc_lim_theta * T), -params_.max_vel_theta,
+                        params_.max_vel_theta);
+    const double speed = cmd.speed();
+    if (speed > params_.max_vel_trans) {
+        cmd.vx *= params_.max_vel_trans / speed;
+        cmd.vy *= params_.max_vel_trans / speed;
+    }
+    // The turn must not swing the footprint into an obstacle (matters for polygon footprints).
+    bool off = false, collision_now = false, collision_next = false;
+    float d2 = 0.0f;
+    std::uint8_t cost = 0;
+    pose_bad(local, state.pose, off, collision_now, d2, cost);
+    const core::Pose2 next = core::integrate(state.pose, cmd, T);
+    const bool next_bad = pose_bad(local, next, off, collision_next, d2, cost);
+    if (!collision_now && (off || collision_next)) {
+        (void)next_bad;
+        brake(state, DwaStatus::no_valid_trajectory, out);
+        return true;
+    }
+    out.cmd = cmd;
+    const bool stopped = cmd.vx == 0.0 && cmd.vy == 0.0 && cmd.wz == 0.0;
+    out.status = (std::abs(err) <= params_.yaw_goal_tolerance && stopped) ? DwaStatus::goal_reached
+                                                                          : DwaStatus::rotating_to_goal;
+    return true;
+}
+
+void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
+                         DwaResult& out) {
+    // ------------------------------------------------------------ input checks (nothing changed yet)
+    state.pose.validate("DwaState.pose");
+    state.velocity.validate("DwaState.velocity");
+    for (std::size_t i = 0; i < global_path.poses.size(); ++i) {
+        if (!global_path.poses[i].is_finite())
+            throw field_error("Path", "poses[" + std::to_string(i) + "]",
+                              global_path.poses[i].position.transpose(), "must be finite (x, y and yaw)");
+    }
+    require(local.cell_count() > 0, "DwaPlanner::compute", "local.cell_count()", local.cell_count(),
+            "the local costmap is empty");
+
+    out.trajectory.poses.clear();
+    out.chosen = DwaCandidate{};
+    out.best_rejected = DwaCandidate{};
+    out.samples = out.rolled_out = out.rejected = 0;
+    out.window = {};
+    out.closest_path_index = 0;
+    out.local_goal = out.carrot = state.pose.position;
+
+    if (global_path.empty()) {
+        brake(state, DwaStatus::empty_path, out);
+        return;
+    }
+    costmap::Cell robot_cell;
+    if (!local.world_to_map(state.pose.position, robot_cell)) {
+        brake(state, DwaStatus::off_map, out);
+        return;
+    }
+    const double res = local.resolution();
+    const core::Footprint& fp = params_.footprint;
+    inscribed_d2_ = static_cast<float>(std::pow(fp.inscribed_radius() / res + 1e-9, 2));
+    circumscribed_d2_ = static_cast<float>(std::pow(fp.circumscribed_radius() / res + 1e-9, 2));
+
+    // ------------------------------------------------------------ goal latch
+    const core::Pose2& goal = global_path.poses.back();
+    const double goal_dist = (goal.position - state.pose.position).norm();
+    if (xy_latched_ && (goal.position - latched_goal_).norm() > params_.xy_goal_tolerance) xy_latched_ = false;
+    if (goal_dist <= params_.xy_goal_tolerance) {
+        xy_latched_ = true;
+        latched_goal_ = goal.position;
+    }
+    if (xy_latched_) {
+        out.local_goal = out.carrot = goal.position;
+        goal_mode(state, goal, local, out);
+        return;
+    }
+
+    // ------------------------------------------------------------ dynamic window and samples
+    const double T = params_.control_period;
+    const core::Twist2& v = state.velocity;
+    double lo_x, hi_x, lo_y, hi_y, lo_w, hi_w;
+    axis_window(v.vx, params_.acc_lim_x, T, params_.min_vel_x, params_.max_vel_x, lo_x, hi_x);
+    axis_window(v.vy, params_.acc_lim_y, T, params_.min_vel_y, params_.max_vel_y, lo_y, hi_y);
+    axis_window(v.wz, params_.acc_lim_theta, T, -params_.max_vel_theta, params_.max_vel_theta, lo_w, hi_w);
+    double cap = params_.max_vel_trans;
+    if (params_.slow_down_near_goal)
+        cap = std::min(cap, std::sqrt(2.0 * std::min(params_.acc_lim_x, params_.acc_lim_y) * goal_dist));
+    // Never cap below the slowest planar speed the window can reach (the window would be empty).
+    cap = std::max(cap, std::hypot(closest_to_zero(lo_x, hi_x), closest_to_zero(lo_y, hi_y))) + kEps;
+
+    const std::size_t nx = dwa_velocity_samples(lo_x, hi_x, params_.vx_samples, vx_values_.data());
+    const std::size_t ny = dwa_velocity_samples(lo_y, hi_y, params_.vy_samples, vy_values_.data());
+    const std::size_t nw = dwa_velocity_samples(lo_w, hi_w, params_.vth_samples, wz_values_.data());
+    samples_.clear();
+    double fastest = 0.0;
+    for (std::size_t ix = 0; ix < nx; ++ix) {
+        for (std::size_t iy = 0; iy < ny; ++iy) {
+            const double speed = std::hypot(vx_values_[ix], vy_values_[iy]);
+            if (speed > cap) continue;
+            for (std::size_t iw = 0; iw < nw; ++iw) {
+                if (speed + kEps < params_.min_vel_trans && std::abs(wz_values_[iw]) + kEps < params_.min_vel_theta)
+                    continue;
+                Sample s;
+                s.twist = {vx_values_[ix], vy_values_[iy], wz_values_[iw]};
+                samples_.push_back(s);
+                fastest = std::max(fastest, speed);
+            }
+        }
+    }
+    out.samples = samples_.size();
+    if (samples_.empty()) {
+        brake(state, DwaStatus::no_valid_trajectory, out);
+        return;
+    }
+
+    // ------------------------------------------------------------ windows, clearance, escape mode
+    const double reach = fastest * params_.sim_time;
+    const int clearance_half = static_cast<int>(std::ceil((reach + fp.circumscribed_radius()) / res)) + 2;
+    const int field_half = std::max(static_cast<int>(std::ceil(params_.field_radius / res)),
+                                    static_cast<int>(std::ceil((reach + params_.forward_point_distance) / res)) + 2);
+    clearance_.compute(local, square_window(local, robot_cell, clearance_half), params_.unknown_is_obstacle);
+    const costmap::CellWindow base_window = square_window(local, robot_cell, field_half);
+    {
+        bool off = false, collision = false;
+        float d2 = 0.0f;
+        std::uint8_t cost = 0;
+        escape_mode_ = pose_bad(local, state.pose, off, collision, d2, cost);
+    }
+
+    // ------------------------------------------------------------ path: closest pose, seeds, local goal, carrot
+    const std::size_t n = global_path.poses.size();
+    std::size_t closest = 0;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double d2 = (global_path.poses[i].position - state.pose.position).squaredNorm();
+        if (d2 < best_d2) {
+            best_d2 = d2;
+            closest = i;
+        }
+    }
+    out.closest_path_index = closest;
+    // Walks the path from the closest pose in steps of half a cell until it first leaves `window`,
+    // seeding the path field with its free cells; the local goal is the last free one. `blocked_exit`
+    // tells whether the path left the window inside a blocked stretch (e.g. through a person's zone
+    // that extends past the window), and `beyond` is then the first free path point after it.
+    const double step = 0.5 * res;
+    bool have_local_goal = false;
+    core::Vec2 local_goal = state.pose.position;
+    auto walk = [&](const costmap::CellWindow& window, bool& blocked_exit, bool& have_beyond, core::Vec2& beyond) {
+        have_local_goal = false;
+        blocked_exit = have_beyond = false;
+        bool left_window = false, last_free = true;
+        auto visit = [&](const core::Vec2& p) {
+            long mx, my;
+            local.world_to_map_unbounded(p, mx, my);
+            if (left_window) {  // beyond the window: look for the first free path cell on the map
+                if (!have_beyond && local.in_bounds(mx, my) &&
+                    local.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < costmap::cost::inscribed) {
+                    have_beyond = true;
+                    beyond = p;
+                }
+                return;
+            }
+            if (!window.contains(static_cast<int>(mx), static_cast<int>(my))) {
+                left_window = true;
+                blocked_exit = !last_free;
+                return;
+            }
+            last_free = path_field_.add_seed(static_cast<int>(mx), static_cast<int>(my));
+            if (last_free) {
+                have_local_goal = true;
+                local_goal = p;
+            }
+        };
+        visit(global_path.poses[closest].position);
+        for (std::size_t i = closest; i + 1 < n && !have_beyond && !(left_window && !blocked_exit); ++i) {
+            const core::Vec2& a = global_path.poses[i].position;
+            const core::Vec2& b = global_path.poses[i + 1].position;
+            const double len = (b - a).norm();
+            const int pieces = std::max(1, static_cast<int>(std::ceil(len / step)));
+            for (int k = 1; k <= pieces && !have_beyond && !(left_window && !blocked_exit); ++k)
+                visit(a + (b - a) * (static_cast<double>(k) / pieces));
+        }
+    };
+    costmap::CellWindow field_window = base_window;
+    {
+        bool blocked_exit = false, have_beyond = false;
+        core::Vec2 beyond = core::Vec2::Zero();
+        path_field_.reset(local, field_window, costmap::cost::inscribed);
+        walk(field_window, blocked_exit, have_beyond, beyond);
+        if (blocked_exit && have_beyond) {
+            // Grow the window to take in the free path beyond the blocked stretch, so that the goal field
+            // leads around the obstacle instead of into the blocked stretch's near end.
+            costmap::Cell far_cell;
+            local.world_to_map(beyond, far_cell);
+            const costmap::CellWindow far = square_window(local, far_cell, field_half / 2);
+            field_window = local.clip({std::min(base_window.min_x, far.min_x), std::min(base_window.min_y, far.min_y),
+                                       std::max(base_window.max_x, far.max_x), std::max(base_window.max_y, far.max_y)});
+            path_field_.reset(local, field_window, costmap::cost::inscribed);
+            walk(field_window, blocked_exit, have_beyond, beyond);
+        }
+    }
+    goal_field_.reset(local, field_window, costmap::cost::inscribed);
+    out.window = field_window;
+    // Carrot: carrot_distance of arc length ahead of the closest pose.
+    {
+        core::Vec2 carrot = global_path.poses[closest].position;
+        double remaining = params_.carrot_distance;
+        for (std::size_t i = closest; i + 1 < n; ++i) {
+            const core::Vec2& a = global_path.poses[i].position;
+            const core::Vec2& b = global_path.poses[i + 1].position;
+            const double len = (b - a).norm();
+            if (len >= remaining) {
+                carrot = a + (b - a) * (len > 0.0 ? remaining / len : 0.0);
+                remaining = 0.0;
+                break;
+            }
+            remaining -= len;
+            carrot = b;
+        }
+        out.carrot = carrot;
+    }
+    if (!have_local_goal) {
+        out.local_goal = state.pose.position;
+        brake(state, DwaStatus::path_blocked, out);
+        return;
+    }
+    out.local_goal = local_goal;
+    {
+        long mx, my;
+        local.world_to_map_unbounded(local_goal, mx, my);
+        goal_field_.add_seed(static_cast<int>(mx), static_cast<int>(my));
+        // The heading critic's target is the local goal pushed forward_point_distance further along the
+        // robot-to-goal direction (ROS goal_front), so that the forward point reaches it exactly when the
+        // robot reaches the goal facing it; the goal itself when that point is blocked or off the window.
+        front_field_.reset(local, field_window, costmap::cost::inscribed);
+        const core::Vec2 to_goal = local_goal - state.pose.position;
+        const double len = to_goal.norm();
+        const core::Vec2 front =
+            len > 1e-9 ? core::Vec2(local_goal + to_goal * (params_.forward_point_distance / len)) : local_goal;
+        long fx, fy;
+        local.world_to_map_unbounded(front, fx, fy);
+        if (!front_field_.add_seed(static_cast<int>(fx), static_cast<int>(fy)))
+            front_field_.add_seed(static_cast<int>(mx), static_cast<int>(my));
+    }
+    path_field_.propagate();
+    goal_field_.propagate();
+    front_field_.propagate();
+
+    // ------------------------------------------------------------ end-point critics
+    const DwaCriticWeights& w = params_.weights;
+    const double align_scale = goal_dist <= params_.forward_point_distance ? 0.0 : 1.0;
+    heap_.clear();
+    auto field_at = [&](const detail::ChamferField& f, const core::Vec2& p) {
+        long mx, my;
+        local.world_to_map_unbounded(p, mx, my);
+        if (mx < INT32_MIN / 2 || mx > INT32_MAX / 2 || my < INT32_MIN / 2 || my > INT32_MAX / 2)
+            return detail::ChamferField::kUnreachable;
+        return f.at(static_cast<int>(mx), static_cast<int>(my));
+    };
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+        Sample& s = samples_[i];
+        const core::Pose2 end = core::integrate(state.pose, s.twist, params_.sim_time);
+        const std::int32_t pd = field_at(path_field_, end.position);
+        const std::int32_t gd = field_at(goal_field_, end.position);
+        if (pd == detail::ChamferField::kUnreachable || gd == detail::ChamferField::kUnreachable) {
+            ++out.rejected;  // the end lies in a blocked or cut-off cell, or off the window
+            continue;
+        }
+        const core::Vec2 forward =
+            end.position + params_.forward_point_distance * core::Vec2(std::cos(end.yaw), std::sin(end.yaw));
+        const std::int32_t pf = field_at(path_field_, forward);
+        const std::int32_t gf = field_at(front_field_, forward);
+        DwaCriticScores& c = s.scores;
+        c.path_distance = field_metres(pd, res);
+        c.goal_distance = field_metres(gd, res);
+        c.path_alignment = pf == detail::ChamferField::kUnreachable ? c.path_distance + params_.forward_point_distance
+                                                                    : field_metres(pf, res);
+        c.goal_heading = gf == detail::ChamferField::kUnreachable ? c.goal_distance + params_.forward_point_distance
+                                                                  : field_metres(gf, res);
+        c.progress = (end.position - out.carrot).norm();
+        const double values[3] = {s.twist.vx, s.twist.vy, s.twist.wz};
+        c.oscillation = 0.0;
+        for (int a = 0; a < 3; ++a)
+            if (lock_[a] != 0 && sign_of(values[a]) == -lock_[a]) c.oscillation += 1.0;
+        c.twirling = std::abs(s.twist.wz);
+        c.obstacle = c.escape = 0.0;
+        c.total = w.path_distance * c.path_distance + align_scale * w.path_alignment * c.path_alignment +
+                  w.goal_distance * c.goal_distance + w.goal_heading * c.goal_heading + w.progress * c.progress +
+                  w.oscillation * c.oscillation + w.twirling * c.twirling;
+        s.partial = static_cast<float>(c.total);
+        heap_.push_back(static_cast<std::uint32_t>(i));
+    }
+
+    // ------------------------------------------------------------ forward simulation in order of partial score
+    // The obstacle and escape terms are >= 0, so a sample whose partial score is not below the best total
+    // cannot win: the loop stops there (ROS's early exit, made tight by visiting the best partials first).
+    auto worse = [&](std::uint32_t a, std::uint32_t b) {
+        if (samples_[a].partial != samples_[b].partial) return samples_[a].partial > samples_[b].partial;
+        return a > b;  // deterministic ties: lower sample index first
+    };
+    std::make_heap(heap_.begin(), heap_.end(), worse);
+    double best_total = std::numeric_limits<double>::infinity();
+    std::int64_t best = -1;
+    while (!heap_.empty()) {
+        const std::uint32_t i = heap_.front();
+        std::pop_heap(heap_.begin(), heap_.end(), worse);
+        heap_.pop_back();
+        Sample& s = samples_[i];
+        if (s.scores.total >= best_total) break;
+        ++out.rolled_out;
+        const Rollout r = rollout(state.pose, s.twist, local);
+        if (r.rejection != DwaRejection::none) {
+            ++out.rejected;
+            if (!out.best_rejected.present) {
+                out.best_rejected.present = true;
+                out.best_rejected.twist = s.twist;
+                out.best_rejected.scores = s.scores;
+                out.best_rejected.rejection = r.rejection;
+            }
+            continue;
+        }
+        const double total = s.scores.total + w.obstacle * r.max_cost + w.escape * r.escape_time;
+        if (total < best_total) {
+            best_total = total;
+            best = i;
+            s.scores.obstacle = r.max_cost;
+            s.scores.escape = r.escape_time;
+        }
+    }
+    if (best < 0) {
+        brake(state, DwaStatus::no_valid_trajectory, out);
+        return;
+    }
+    Sample& chosen = samples_[static_cast<std::size_t>(best)];
+    chosen.scores.total = best_total;
+    out.chosen.present = true;
+    out.chosen.twist = chosen.twist;
+    out.chosen.scores = chosen.scores;
+    out.chosen.rejection = DwaRejection::none;
+    out.cmd = chosen.twist;
+    out.status = escape_mode_ ? DwaStatus::escaping : DwaStatus::ok;
+    fill_trajectory(state.pose, chosen.twist, out.trajectory);
+    update_oscillation(state.pose, chosen.twist);
+}
+
+}  // namespace emonav::planning
