@@ -388,8 +388,9 @@ float RandomForest::predict(const float* x) const {
     float sum = 0.0f;
     const WalkNode* w = walk_.data();
     for (std::size_t t = 0; t < roots_.size(); ++t) {
+        // One sample: stop at the leaf (offset 0) rather than walking the tree's full depth.
         std::uint32_t i = roots_[t];
-        for (std::uint32_t d = depth_[t]; d > 0; --d) i = step(w, i, x);
+        while (w[i].link >> 8) i = step(w, i, x);
         sum += leaf_value_[i];
     }
     return sum / static_cast<float>(roots_.size());
@@ -409,8 +410,15 @@ void RandomForest::predict_batch(const float* x, std::size_t rows, std::size_t s
                 i[k] = root;
                 xs[k] = x + std::min(r + k, rows - 1) * stride;
             }
-            for (std::uint32_t d = 0; d < depth; ++d)
-                for (std::size_t k = 0; k < kLanes; ++k) i[k] = step(w, i[k], xs[k]);
+            // Walk in chunks of 4 steps; stop once every lane sits on a leaf (leaves loop onto themselves,
+            // so extra steps are harmless).
+            for (std::uint32_t d = 0; d < depth; d += 4) {
+                for (int s4 = 0; s4 < 4; ++s4)
+                    for (std::size_t k = 0; k < kLanes; ++k) i[k] = step(w, i[k], xs[k]);
+                std::uint32_t open = 0;
+                for (std::size_t k = 0; k < kLanes; ++k) open |= w[i[k]].link >> 8;
+                if (open == 0) break;
+            }
             const std::size_t lanes = std::min(kLanes, rows - r);
             for (std::size_t k = 0; k < lanes; ++k) out[r + k] += leaf_value_[i[k]];
         }

@@ -49,6 +49,7 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     const double inc = std::abs(scan.angle_increment);
     const double d = params_.cluster_distance;
     const double d2 = d * d;
+    const double d_over_inc = d / inc;
     for (std::size_t i = 0; i < n; ++i) {
         const double r = scan.ranges[i];
         const bool ok = std::isfinite(r) && r > scan.range_min && r < scan.range_max;
@@ -63,16 +64,15 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
         cluster_of_root_[i] = -1;
     }
 
-    // Any point within d of p_i lies within asin(d / r_i) <= x / sqrt(1 - x^2) (x = d / r_i) of beam i's
-    // angle, so the window below is exhaustive: the components are exactly those of the "closer than d"
-    // graph (the bound avoids an asin per beam and is within 1% of it for x <= 0.13).
+    // Any point within d of p_i lies within asin(x) <= x / sqrt(1 - x^2) <= x / (1 - x) = d / (r_i - d)
+    // (x = d / r_i) of beam i's angle, so the window below is exhaustive: the components are exactly those
+    // of the "closer than d" graph (the bound costs one division per beam instead of an asin).
     for (std::size_t i = 0; i < n; ++i) {
         if (!out.valid[i]) continue;
         const double r = scan.ranges[i];
         std::size_t window = n;
         if (d < 0.99 * r) {
-            const double x = d / r;
-            const double w = std::floor(x / std::sqrt(1.0 - x * x) / inc) + 1.0;
+            const double w = d_over_inc / (r - d) + 1.0;
             if (w < static_cast<double>(n)) window = static_cast<std::size_t>(w);
         }
         const std::size_t end = (window >= n - i) ? n : i + window + 1;
