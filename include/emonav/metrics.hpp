@@ -6,3 +6,5 @@
 #include "emonav/metrics/human_state.hpp"
 #include "emonav/metrics/physical_safety.hpp"
 #include "emonav/metrics/social_indices.hpp"
+#include "emonav/metrics/metrics_json.hpp"
+#include "emonav/metrics/trajectory_csv.hpp"

@@ -76,12 +76,10 @@ TEST_CASE("Clearance query allocations are bounded for FCL and zero for the anal
     long before = allocation_count().load();
     c.query(emonav::core::Pose2(0, 0, 0), emonav::core::Vec2(1, 0), 0.3);
     const long far = allocation_count().load() - before;
-    WARN("FCL far query allocations: " << far);
     CHECK(far <= 6);
     before = allocation_count().load();
     c.query(emonav::core::Pose2(0, 0, 0), emonav::core::Vec2(0.3, 0), 0.3);
     const long overlap = allocation_count().load() - before;
-    WARN("FCL overlap query allocations: " << overlap);
     CHECK(overlap <= 6);
     m::ClearanceChecker analytic(m::RobotBodyParams{}, m::ClearanceBackend::analytic);
     before = allocation_count().load();

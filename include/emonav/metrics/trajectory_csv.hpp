@@ -1,0 +1,75 @@
+#pragma once
+/// \file
+/// The trajectory log format read by `emonav metrics` and written by the simulator, and the offline
+/// evaluation of such a log.
+///
+/// Format (UTF-8 text, comma-separated, '\n' or "\r\n" line ends, docs/metrics.md has the full spec):
+///
+///     t,robot_x,robot_y,robot_yaw,person_id,person_x,person_y,person_vx,person_vy,emotion,age
+///     0,0,0,0,1,3,0.5,-0.5,0,angry,adult
+///     0,0,0,0,2,4,-1,0,0,happy,child
+///     0.1,0.03,0,0,,,,,,,
+///
+/// - one row per time step and person; the rows of one step are consecutive and repeat the same t and
+///   robot pose; t strictly increases from step to step;
+/// - a step with no people is ONE row whose seven person fields are all empty (last line above);
+/// - units: t [s], positions [m] and yaw [rad] in the map frame, person velocity [m/s] in the map frame;
+///   emotion is the person's TRUE emotion (happy|neutral|angry|unknown), age child|adult|elderly;
+/// - the header names every column exactly once, in any order; lines starting with '#' and blank lines
+///   are ignored.
+/// Every bad row is an emonav::Error naming the file and line number; rows are never skipped.
+
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "emonav/core/geometry.hpp"
+#include "emonav/metrics/episode.hpp"
+#include "emonav/proxemics/person.hpp"
+
+namespace emonav::metrics {
+
+/// One logged step: time, robot ground-truth pose, and the people present (emotion = TRUE emotion).
+struct TrajectoryStep {
+    double t = 0.0;                          ///< [s]
+    core::Pose2 robot;                       ///< [m, rad] map frame
+    std::vector<proxemics::Person> people;   ///< map frame; only id, position, velocity, emotion, age are logged
+};
+
+/// A whole log, steps in time order.
+struct Trajectory {
+    std::vector<TrajectoryStep> steps;
+};
+
+/// The header line (without line end) of the format.
+std::string_view trajectory_csv_header();
+
+/// Parses a log from `in`; `source` names it in error messages (e.g. the file path). Throws emonav::Error
+/// naming source and line on: an empty input or a header without data rows, a missing, duplicate or
+/// unknown column, a row with the wrong number of fields, a number that is empty, malformed, NaN or
+/// infinite, an unknown emotion or age, a step whose rows disagree on the robot pose, t not increasing,
+/// a duplicate person id within a step, or a no-people row mixed with person rows.
+Trajectory parse_trajectory_csv(std::istream& in, std::string_view source = "trajectory");
+
+/// Reads a log file. Throws emonav::Error when the file cannot be opened, and as parse_trajectory_csv.
+Trajectory read_trajectory_csv(const std::string& path);
+
+/// Writes the header line.
+void write_trajectory_csv_header(std::ostream& out);
+/// Appends one step (one row per person, or the empty-person row), numbers with round-trip precision.
+/// Throws emonav::Error on non-finite values (nothing is written then).
+void write_trajectory_csv_step(std::ostream& out, double t, const core::Pose2& robot,
+                               const std::vector<proxemics::Person>& people);
+/// Writes a whole log (header and steps).
+void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory);
+/// Writes a whole log to `path`. Throws emonav::Error when the file cannot be written.
+void write_trajectory_csv(const std::string& path, const Trajectory& trajectory);
+
+/// Runs an EpisodeRecorder over every step (people's d_c from params.personal_distances, body radius
+/// params.default_body_radius). When `series` is non-null it receives the SII series. Throws like
+/// EpisodeRecorder::record (with the step index in the message).
+EpisodeMetrics evaluate_trajectory(const Trajectory& trajectory, const EpisodeParams& params,
+                                   std::vector<SiiSample>* series = nullptr);
+
+}  // namespace emonav::metrics
