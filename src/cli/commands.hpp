@@ -8,5 +8,6 @@ namespace emonav::cli {
 
 // Register one line per subcommand here and in main.cpp.
 void add_legs_command(CLI::App& app, int& exit_code);
+void add_metrics_command(CLI::App& app, int& exit_code);
 
 }  // namespace emonav::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     int exit_code = 0;
     // Subcommands (one line each):
     emonav::cli::add_legs_command(app, exit_code);
+    emonav::cli::add_metrics_command(app, exit_code);
 
     try {
         app.parse(argc, argv);
