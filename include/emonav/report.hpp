@@ -1,3 +1,6 @@
 #pragma once
 /// \file
 /// Umbrella header of emonav::report.
+#include "emonav/report/figures.hpp"
+#include "emonav/report/summary_table.hpp"
+#include "emonav/report/svg.hpp"
