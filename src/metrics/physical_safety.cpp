@@ -36,8 +36,11 @@ struct ClearanceChecker::Impl {
         robot_cylinder.computeLocalAABB();
         robot_box.computeLocalAABB();
         person.computeLocalAABB();
-        distance_request.enable_signed_distance = true;
-        distance_request.gjk_solver_type = fcl::GST_LIBCCD;
+        // Only called when the solids are apart (collide() decides overlap first): unsigned distance with
+        // FCL's own GJK, which is exact here where libccd's GJK distance was measured up to 0.31 m off for
+        // a box several metres away.
+        distance_request.enable_signed_distance = false;
+        distance_request.gjk_solver_type = fcl::GST_INDEP;
         collision_request.num_max_contacts = 1;
         collision_request.enable_contact = true;
         collision_request.gjk_solver_type = fcl::GST_LIBCCD;
@@ -91,7 +94,9 @@ Clearance ClearanceChecker::query(const core::Pose2& robot, const core::Vec2& pe
         return out;
     }
     fcl::DistanceResultd distance_result;
-    out.distance = fcl::distance(robot_geom, tf_robot, &m.person, tf_person, m.distance_request, distance_result);
+    const double d = fcl::distance(robot_geom, tf_robot, &m.person, tf_person, m.distance_request, distance_result);
+    // Grazing contact that collide() did not flag: FCL then reports <= 0 (or -1); it is touching, distance 0.
+    out.distance = std::max(d, 0.0);
     out.collision = out.distance <= 0.0;
     return out;
 }

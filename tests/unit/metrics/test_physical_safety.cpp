@@ -60,6 +60,21 @@ TEST_CASE("FCL box distances match the analytic box-disc distance") {
     }
 }
 
+TEST_CASE("FCL box distances stay exact several metres away") {
+    // libccd's GJK distance was off by up to 0.31 m here; FCL's own GJK is used for distances.
+    m::RobotBodyParams p;
+    p.shape = m::RobotShape::box;
+    m::ClearanceChecker checker(p);
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(-4.0, 4.0);
+    for (int i = 0; i < 2000; ++i) {
+        const Pose2 robot(u(rng), u(rng), u(rng));
+        const Vec2 person(u(rng), u(rng));
+        const double ref = m::analytic_clearance(p, robot, person, 0.3).distance;
+        if (std::abs(ref) > 1e-3) CHECK(checker.query(robot, person, 0.3).distance == Approx(ref).margin(1e-4));
+    }
+}
+
 TEST_CASE("Analytic cylinder distance and validation") {
     CHECK(m::cylinder_cylinder_distance(Vec2(0, 0), 0.3, Vec2(3, 4), 0.5) == Approx(4.2));
     CHECK(m::cylinder_cylinder_distance(Vec2(0, 0), 0.3, Vec2(0, 0), 0.5) == Approx(-0.8));
