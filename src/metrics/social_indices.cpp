@@ -55,7 +55,12 @@ void check_robot(const core::Vec2& robot, const char* where) {
 }
 void check_people(const HumanState* people, std::size_t count, const char* where) {
     require(count == 0 || people != nullptr, where, "people", "null", "null pointer with count > 0");
-    for (std::size_t i = 0; i < count; ++i) people[i].validate(std::string(where) + " person[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < count; ++i) {
+        const HumanState& h = people[i];
+        const bool ok = h.position.allFinite() && h.velocity.allFinite() && std::isfinite(h.personal_distance) &&
+                        h.personal_distance > 0.0 && std::isfinite(h.body_radius) && h.body_radius > 0.0;
+        if (!ok) h.validate(std::string(where) + " person[" + std::to_string(i) + "]");  // throws, naming the field
+    }
 }
 }  // namespace
 
