@@ -167,11 +167,12 @@ Trajectory read_trajectory_csv(const std::string& path) {
 
 void write_trajectory_csv_header(std::ostream& out) { out << trajectory_csv_header() << '\n'; }
 
-void write_trajectory_csv_step(std::ostream& out, double t, const core::Pose2& robot,
-                               const std::vector<proxemics::Person>& people) {
+namespace {
+template <typename PersonT>
+void write_step(std::ostream& out, double t, const core::Pose2& robot, const std::vector<PersonT>& people) {
     require(std::isfinite(t), "write_trajectory_csv", "t", t, "must be finite");
     robot.validate("write_trajectory_csv robot pose");
-    for (const proxemics::Person& p : people) {
+    for (const PersonT& p : people) {
         require(p.position.allFinite(), "write_trajectory_csv", "person position", p.position.transpose(),
                 "must be finite");
         require(p.velocity.allFinite(), "write_trajectory_csv", "person velocity", p.velocity.transpose(),
@@ -192,7 +193,7 @@ void write_trajectory_csv_step(std::ostream& out, double t, const core::Pose2& r
         out << ",,,,,,\n";
         return;
     }
-    for (const proxemics::Person& p : people) {
+    for (const PersonT& p : people) {
         prefix();
         out << p.id << ',';
         put(out, p.position.x());
@@ -204,6 +205,18 @@ void write_trajectory_csv_step(std::ostream& out, double t, const core::Pose2& r
         put(out, p.velocity.y());
         out << ',' << proxemics::to_string(p.emotion) << ',' << proxemics::to_string(p.age) << '\n';
     }
+}
+
+}  // namespace
+
+void write_trajectory_csv_step(std::ostream& out, double t, const core::Pose2& robot,
+                               const std::vector<proxemics::Person>& people) {
+    write_step(out, t, robot, people);
+}
+
+void write_trajectory_csv_step(std::ostream& out, double t, const core::Pose2& robot,
+                               const std::vector<HumanState>& people) {
+    write_step(out, t, robot, people);
 }
 
 void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory) {

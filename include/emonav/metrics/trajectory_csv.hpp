@@ -61,6 +61,9 @@ void write_trajectory_csv_header(std::ostream& out);
 /// Throws emonav::Error on non-finite values (nothing is written then).
 void write_trajectory_csv_step(std::ostream& out, double t, const core::Pose2& robot,
                                const std::vector<proxemics::Person>& people);
+/// \overload People as HumanState (the same columns; d_c and body radius are not logged).
+void write_trajectory_csv_step(std::ostream& out, double t, const core::Pose2& robot,
+                               const std::vector<HumanState>& people);
 /// Writes a whole log (header and steps).
 void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory);
 /// Writes a whole log to `path`. Throws emonav::Error when the file cannot be written.

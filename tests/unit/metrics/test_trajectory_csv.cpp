@@ -89,6 +89,27 @@ TEST_CASE("Trajectory CSV round-trips through the writer exactly") {
     CHECK(out.str().find(",,,,,,\n") != std::string::npos);
 }
 
+TEST_CASE("Trajectory CSV writes HumanState steps") {
+    std::ostringstream out;
+    m::write_trajectory_csv_header(out);
+    m::HumanState h;
+    h.id = 9;
+    h.position = Vec2(0.5, 0.25);
+    h.emotion = emonav::proxemics::Emotion::angry;
+    h.age = emonav::proxemics::AgeGroup::elderly;
+    m::write_trajectory_csv_step(out, 0.0, Pose2(0, 0, 0), std::vector<m::HumanState>{h});
+    m::write_trajectory_csv_step(out, 0.1, Pose2(0, 0, 0), std::vector<m::HumanState>{});
+    const m::Trajectory back = parse(out.str());
+    REQUIRE(back.steps.size() == 2);
+    CHECK(back.steps[0].people.at(0).age == emonav::proxemics::AgeGroup::elderly);
+    CHECK(back.steps[1].people.empty());
+    h.position.x() = NAN;
+    std::ostringstream bad;
+    CHECK_THROWS_AS(m::write_trajectory_csv_step(bad, 0.2, Pose2(0, 0, 0), std::vector<m::HumanState>{h}),
+                    emonav::Error);
+    CHECK(bad.str().empty());
+}
+
 TEST_CASE("Trajectory CSV bad input names the line") {
     CHECK_THAT(error_of(""), Catch::Contains("empty"));
     CHECK_THAT(error_of(kHeader), Catch::Contains("no data rows"));
