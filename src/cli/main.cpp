@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     // Subcommands (one line each):
     emonav::cli::add_legs_command(app, exit_code);
     emonav::cli::add_plan_command(app, exit_code);
+    emonav::cli::add_metrics_command(app, exit_code);
 
     try {
         app.parse(argc, argv);
