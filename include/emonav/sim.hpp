@@ -1,3 +1,9 @@
 #pragma once
 /// \file
-/// Umbrella header of emonav::sim.
+/// Umbrella header of emonav::sim (link emonav::sim).
+#include "emonav/sim/body_params.hpp"
+#include "emonav/sim/laser_params.hpp"
+#include "emonav/sim/scan_csv.hpp"
+#include "emonav/sim/scenario.hpp"
+#include "emonav/sim/world.hpp"
+#include "emonav/sim/straight_driver.hpp"

@@ -7,5 +7,8 @@
 namespace emonav::cli {
 
 // Register one line per subcommand here and in main.cpp.
+#ifdef EMONAV_WITH_SIM
+void add_sim_command(CLI::App& app, int& exit_code);
+#endif
 
 }  // namespace emonav::cli

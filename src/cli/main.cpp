@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int exit_code = 0;
     // Subcommands (one line each):
+#ifdef EMONAV_WITH_SIM
+    emonav::cli::add_sim_command(app, exit_code);
+#endif
 
     try {
         app.parse(argc, argv);

@@ -1,0 +1,26 @@
+# A 2.4 m wide, 12 m long corridor; a neutral adult walks towards the robot under social forces.
+# Expected: both pass each other without contact and the robot reaches the far end.
+name: corridor_oncoming
+description: "corridor, oncoming social-force walker"
+seed: 2
+duration: 80
+world:
+  bounds: [0, 0, 12, 2.4]
+  walls: true
+robot:
+  start: [1.0, 1.2, 0.0]
+  goal: [11.0, 1.2, 0.0]
+laser: dense
+people:
+  - id: 1
+    emotion: neutral
+    emotion_known: true
+    age: adult
+    behaviour: social_force
+    start: [11.0, 1.3, 3.14159265]
+    waypoints: [[1.0, 1.3]]
+    speed: 1.0
+expect:
+  reached_goal: "true"
+  max_collisions: "0"
+  min_distance_above: "0.6"

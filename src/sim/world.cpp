@@ -1,0 +1,434 @@
+// The Box2D world behind emonav::sim::World.
+#include "emonav/sim/world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "emonav/costmap/cost_values.hpp"
+#include "emonav/sim/detail/ray_caster.hpp"
+#include "emonav/sim/detail/social_force.hpp"
+
+namespace emonav::sim {
+
+using core::Vec2;
+
+proxemics::Person PersonState::as_person() const {
+    proxemics::Person p;
+    p.id = id;
+    p.position = position;
+    p.velocity = velocity;
+    p.emotion = emotion;
+    p.age = age;
+    p.emotion_confidence = 1.0;
+    p.track_confidence = 1.0;
+    return p;
+}
+
+namespace {
+
+// What a Box2D fixture belongs to (stored in its user data).
+enum class Tag : std::uintptr_t { wall = 1, furniture = 2, robot = 3, person = 4 };
+
+std::uint64_t splitmix(std::uint64_t& x) {
+    std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+class ContactCounter : public b2ContactListener {
+public:
+    int touching = 0;
+    int onsets = 0;
+    void BeginContact(b2Contact* c) override {
+        if (involves_robot(c)) {
+            ++touching;
+            ++onsets;
+        }
+    }
+    void EndContact(b2Contact* c) override {
+        if (involves_robot(c)) --touching;
+    }
+
+private:
+    static bool involves_robot(b2Contact* c) {
+        return c->GetFixtureA()->GetUserData().pointer == static_cast<std::uintptr_t>(Tag::robot) ||
+               c->GetFixtureB()->GetUserData().pointer == static_cast<std::uintptr_t>(Tag::robot);
+    }
+};
+
+b2Vec2 to_b2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
+Vec2 from_b2(const b2Vec2& v) { return Vec2(static_cast<double>(v.x), static_cast<double>(v.y)); }
+
+// Distance from p to a convex polygon (0 inside).
+double polygon_distance(const std::vector<Vec2>& poly, const Vec2& p, Vec2* nearest = nullptr) {
+    bool inside = true;
+    double best = INFINITY;
+    Vec2 best_point = p;
+    const std::size_t n = poly.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2& a = poly[i];
+        const Vec2& b = poly[(i + 1) % n];
+        const Vec2 e = b - a;
+        const Vec2 d = p - a;
+        if (e.x() * d.y() - e.y() * d.x() < 0.0) inside = false;
+        const double u = std::clamp(d.dot(e) / e.squaredNorm(), 0.0, 1.0);
+        const Vec2 q = a + u * e;
+        const double dist = (p - q).norm();
+        if (dist < best) {
+            best = dist;
+            best_point = q;
+        }
+    }
+    if (nearest) *nearest = best_point;
+    return inside ? 0.0 : best;
+}
+
+std::vector<Vec2> box_outline(const Vec2& center, const Vec2& size, double yaw) {
+    const Eigen::Rotation2Dd r(yaw);
+    const double hx = 0.5 * size.x(), hy = 0.5 * size.y();
+    return {center + r * Vec2(hx, -hy), center + r * Vec2(hx, hy), center + r * Vec2(-hx, hy),
+            center + r * Vec2(-hx, -hy)};
+}
+
+}  // namespace
+
+struct World::Impl {
+    Scenario sc;
+    b2World world{b2Vec2(0.0f, 0.0f)};
+    ContactCounter contacts;
+    b2Body* robot = nullptr;
+    std::vector<b2Body*> person_bodies;
+    std::vector<PersonState> people;
+    std::vector<detail::WalkerState> walkers;
+    std::vector<std::vector<Vec2>> solids;     // every static outline (walls, obstacles, furniture footprints)
+    std::vector<detail::Segment> segments;     // laser-visible static segments
+    std::vector<detail::Circle> circles;       // laser-visible static circles (furniture legs)
+    detail::RayCaster caster;
+    std::vector<std::uint8_t> blank;           // per beam: never returns
+    std::mt19937_64 laser_rng, odom_rng;
+    std::normal_distribution<double> normal{0.0, 1.0};
+    std::uniform_real_distribution<double> uniform{0.0, 1.0};
+    core::Twist2 velocity;                     // body frame, after the limits
+    core::Pose2 odom;
+    long ticks = 0;
+    long scans = 0;
+    double time = 0.0;
+
+    explicit Impl(const Scenario& s) : sc(s) {
+        sc.validate();
+        std::uint64_t seed = sc.seed;
+        laser_rng.seed(splitmix(seed));
+        odom_rng.seed(splitmix(seed));
+        world.SetContactListener(&contacts);
+        build_static();
+        build_robot();
+        build_people();
+        blank.assign(static_cast<std::size_t>(sc.laser.beams), 0);
+        for (const auto& r : sc.laser.blank_ranges)
+            for (int i = r.first; i < r.second; ++i) blank[static_cast<std::size_t>(i)] = 1;
+        odom = robot_pose();
+    }
+
+    void add_static_polygon(const std::vector<Vec2>& poly, Tag tag, bool laser_visible) {
+        b2BodyDef bd;
+        bd.type = b2_staticBody;
+        b2Body* body = world.CreateBody(&bd);
+        std::vector<b2Vec2> pts;
+        for (const Vec2& v : poly) pts.push_back(to_b2(v));
+        b2PolygonShape shape;
+        shape.Set(pts.data(), static_cast<int32>(pts.size()));
+        b2FixtureDef fd;
+        fd.shape = &shape;
+        fd.friction = 0.0f;
+        fd.userData.pointer = static_cast<std::uintptr_t>(tag);
+        body->CreateFixture(&fd);
+        solids.push_back(poly);
+        if (laser_visible)
+            for (std::size_t i = 0; i < poly.size(); ++i)
+                segments.push_back({poly[i], poly[(i + 1) % poly.size()], detail::HitKind::wall});
+    }
+
+    void build_static() {
+        if (sc.walls) {
+            const double t = 0.1;
+            const Vec2 lo = sc.bounds_min, hi = sc.bounds_max;
+            const double w = hi.x() - lo.x(), h = hi.y() - lo.y();
+            add_static_polygon(box_outline(Vec2(lo.x() + 0.5 * w, lo.y() - 0.5 * t), Vec2(w + 2 * t, t), 0.0), Tag::wall, true);
+            add_static_polygon(box_outline(Vec2(lo.x() + 0.5 * w, hi.y() + 0.5 * t), Vec2(w + 2 * t, t), 0.0), Tag::wall, true);
+            add_static_polygon(box_outline(Vec2(lo.x() - 0.5 * t, lo.y() + 0.5 * h), Vec2(t, h), 0.0), Tag::wall, true);
+            add_static_polygon(box_outline(Vec2(hi.x() + 0.5 * t, lo.y() + 0.5 * h), Vec2(t, h), 0.0), Tag::wall, true);
+        }
+        for (const Obstacle& o : sc.obstacles) add_static_polygon(o.vertices, Tag::wall, true);
+        for (const Furniture& f : sc.furniture) {
+            add_static_polygon(box_outline(f.center, f.size, f.yaw), Tag::furniture, false);
+            for (const Vec2& c : f.leg_centers()) circles.push_back({c, f.leg_radius, detail::HitKind::furniture});
+        }
+    }
+
+    void build_robot() {
+        b2BodyDef bd;
+        bd.type = b2_dynamicBody;
+        bd.position = to_b2(sc.robot_start.position);
+        bd.angle = static_cast<float>(sc.robot_start.yaw);
+        bd.bullet = true;
+        robot = world.CreateBody(&bd);
+        b2CircleShape shape;
+        shape.m_radius = static_cast<float>(sc.pepper.radius);
+        b2FixtureDef fd;
+        fd.shape = &shape;
+        fd.density = static_cast<float>(sc.pepper.mass / (core::kPi * sc.pepper.radius * sc.pepper.radius));
+        fd.friction = 0.0f;
+        fd.userData.pointer = static_cast<std::uintptr_t>(Tag::robot);
+        robot->CreateFixture(&fd);
+    }
+
+    void build_people() {
+        for (const PersonSpec& p : sc.people) {
+            b2BodyDef bd;
+            bd.type = b2_dynamicBody;
+            bd.position = to_b2(p.start.position);
+            bd.fixedRotation = true;
+            b2Body* body = world.CreateBody(&bd);
+            b2CircleShape shape;
+            shape.m_radius = static_cast<float>(p.body.body_radius);
+            b2FixtureDef fd;
+            fd.shape = &shape;
+            fd.density = static_cast<float>(p.body.mass / (core::kPi * p.body.body_radius * p.body.body_radius));
+            fd.friction = 0.0f;
+            fd.userData.pointer = static_cast<std::uintptr_t>(Tag::person);
+            body->CreateFixture(&fd);
+            person_bodies.push_back(body);
+            PersonState st;
+            st.id = p.id;
+            st.position = p.start.position;
+            st.yaw = p.start.yaw;
+            st.leg_radius = p.body.leg_radius;
+            st.emotion = p.emotion;
+            st.emotion_known = p.emotion_known;
+            st.age = p.age;
+            people.push_back(st);
+            detail::WalkerState w;
+            w.yaw = p.start.yaw;
+            walkers.push_back(w);
+            update_legs(people.size() - 1);
+        }
+    }
+
+    core::Pose2 robot_pose() const {
+        return {from_b2(robot->GetPosition()), core::normalize_angle(static_cast<double>(robot->GetAngle()))};
+    }
+
+    void update_legs(std::size_t i) {
+        const PersonSpec& spec = sc.people[i];
+        PersonState& st = people[i];
+        const detail::WalkerState& w = walkers[i];
+        const Vec2 h(std::cos(w.yaw), std::sin(w.yaw));
+        const Vec2 left(-h.y(), h.x());
+        const double amp = detail::gait_amplitude(w.speed, spec.body.cadence);
+        const double s = amp * std::sin(w.phase);
+        st.legs[0] = st.position + 0.5 * spec.body.leg_separation * left + s * h;
+        st.legs[1] = st.position - 0.5 * spec.body.leg_separation * left - s * h;
+        st.yaw = w.yaw;
+    }
+
+    void substep(const core::Twist2& cmd, double dt) {
+        // Pepper: acceleration limits towards the command, then velocity limits.
+        const PepperParams& pp = sc.pepper;
+        core::Twist2 target = cmd;
+        const double sp = std::hypot(target.vx, target.vy);
+        if (sp > pp.max_linear) {
+            target.vx *= pp.max_linear / sp;
+            target.vy *= pp.max_linear / sp;
+        }
+        target.wz = std::clamp(target.wz, -pp.max_angular, pp.max_angular);
+        double dvx = target.vx - velocity.vx, dvy = target.vy - velocity.vy;
+        const double dv = std::hypot(dvx, dvy), dv_max = pp.max_linear_acc * dt;
+        if (dv > dv_max) {
+            dvx *= dv_max / dv;
+            dvy *= dv_max / dv;
+        }
+        velocity.vx += dvx;
+        velocity.vy += dvy;
+        velocity.wz += std::clamp(target.wz - velocity.wz, -pp.max_angular_acc * dt, pp.max_angular_acc * dt);
+        const double yaw = static_cast<double>(robot->GetAngle());
+        const Vec2 vw = Eigen::Rotation2Dd(yaw) * Vec2(velocity.vx, velocity.vy);
+        robot->SetLinearVelocity(to_b2(vw));
+        robot->SetAngularVelocity(static_cast<float>(velocity.wz));
+
+        // Pedestrians.
+        const core::Pose2 rp = robot_pose();
+        for (std::size_t i = 0; i < people.size(); ++i) {
+            people[i].position = from_b2(person_bodies[i]->GetPosition());
+            people[i].velocity = walkers[i].velocity;
+        }
+        for (std::size_t i = 0; i < people.size(); ++i) {
+            detail::Neighbours nb{people, i, rp.position, vw, sc.pepper.radius, solids};
+            detail::advance_walker(sc.people[i], sc.social_force, walkers[i], people[i].position, nb, time, dt);
+            person_bodies[i]->SetLinearVelocity(to_b2(walkers[i].velocity));
+        }
+
+        world.Step(static_cast<float>(dt), 8, 3);
+        time += dt;
+        for (std::size_t i = 0; i < people.size(); ++i) {
+            people[i].position = from_b2(person_bodies[i]->GetPosition());
+            people[i].velocity = walkers[i].velocity;
+            update_legs(i);
+        }
+    }
+
+    void step(const core::Twist2& cmd) {
+        const core::Pose2 before = robot_pose();
+        const int n = sc.physics_substeps;
+        const double dt = sc.control_dt() / n;
+        for (int k = 0; k < n; ++k) substep(cmd, dt);
+        ++ticks;
+        time = static_cast<double>(ticks) * sc.control_dt();  // no drift from summing substeps
+        const core::Pose2 after = robot_pose();
+        core::Pose2 delta = before.inverse().compose(after);
+        if (sc.pepper.odom_noise_xy > 0.0) {
+            delta.position.x() *= 1.0 + sc.pepper.odom_noise_xy * normal(odom_rng);
+            delta.position.y() *= 1.0 + sc.pepper.odom_noise_xy * normal(odom_rng);
+        }
+        if (sc.pepper.odom_noise_yaw > 0.0) delta.yaw *= 1.0 + sc.pepper.odom_noise_yaw * normal(odom_rng);
+        odom = odom.compose(delta);
+    }
+
+    void laser_scan(core::LaserScan& scan, BeamLabels* labels) {
+        const LaserParams& lp = sc.laser;
+        const core::Pose2 sensor = robot_pose().compose(lp.mount);
+        const std::size_t n = static_cast<std::size_t>(lp.beams);
+        caster.begin(sensor.position, sensor.yaw + lp.angle_min(), lp.angle_increment(), n, lp.range_max);
+        for (const auto& s : segments) caster.add(s);
+        for (const auto& c : circles) caster.add(c);
+        for (const PersonState& p : people)
+            for (const Vec2& leg : p.legs) caster.add(detail::Circle{leg, p.leg_radius, detail::HitKind::leg});
+        caster.finish();
+        scan.angle_min = lp.angle_min();
+        scan.angle_increment = lp.angle_increment();
+        scan.range_min = lp.range_min;
+        scan.range_max = lp.range_max;
+        scan.scan_time = 1.0 / lp.rate_hz;
+        scan.time_increment = 0.0;
+        scan.ranges.resize(n);
+        scan.intensities.clear();
+        if (labels) labels->resize(n);
+        const auto& dist = caster.distances();
+        const auto& kind = caster.kinds();
+        for (std::size_t i = 0; i < n; ++i) {
+            // Draw the same number of variates per beam whatever it hits, so the stream stays aligned.
+            const double noise = lp.noise_std > 0.0 ? lp.noise_std * normal(laser_rng) : 0.0;
+            const bool drop = lp.dropout > 0.0 && uniform(laser_rng) < lp.dropout;
+            float r;
+            std::int8_t label = -1;
+            if (blank[i] || drop) {
+                r = NAN;
+            } else if (!std::isfinite(dist[i])) {
+                r = INFINITY;
+            } else {
+                const double v = dist[i] + noise;
+                if (v < lp.range_min) r = -INFINITY;
+                else if (v > lp.range_max) r = INFINITY;
+                else {
+                    r = static_cast<float>(v);
+                    label = kind[i] == detail::HitKind::leg ? 1 : 0;
+                }
+            }
+            scan.ranges[i] = r;
+            if (labels) (*labels)[i] = label;
+        }
+        ++scans;
+    }
+
+    std::uint64_t hash() const {
+        std::uint64_t h = 1469598103934665603ull;
+        auto mix = [&](const void* data, std::size_t size) {
+            const auto* b = static_cast<const unsigned char*>(data);
+            for (std::size_t i = 0; i < size; ++i) {
+                h ^= b[i];
+                h *= 1099511628211ull;
+            }
+        };
+        auto mix_body = [&](const b2Body* body) {
+            const b2Vec2 p = body->GetPosition();
+            const float a = body->GetAngle();
+            const b2Vec2 v = body->GetLinearVelocity();
+            const float w = body->GetAngularVelocity();
+            mix(&p, sizeof p);
+            mix(&a, sizeof a);
+            mix(&v, sizeof v);
+            mix(&w, sizeof w);
+        };
+        mix(&ticks, sizeof ticks);
+        mix_body(robot);
+        for (const b2Body* b : person_bodies) mix_body(b);
+        for (const PersonState& p : people)
+            for (const Vec2& l : p.legs) mix(l.data(), 2 * sizeof(double));
+        mix(odom.position.data(), 2 * sizeof(double));
+        mix(&odom.yaw, sizeof(double));
+        return h;
+    }
+};
+
+World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::step(const core::Twist2& cmd) {
+    cmd.validate("World::step cmd");
+    impl_->step(cmd);
+}
+void World::laser_scan(core::LaserScan& scan, BeamLabels* labels) { impl_->laser_scan(scan, labels); }
+bool World::scan_due() const {
+    const double period = 1.0 / impl_->sc.laser.rate_hz;
+    return impl_->time + 1e-9 >= static_cast<double>(impl_->scans) * period;
+}
+double World::time() const { return impl_->time; }
+const Scenario& World::scenario() const { return impl_->sc; }
+core::Pose2 World::robot_pose() const { return impl_->robot_pose(); }
+core::Twist2 World::robot_velocity() const { return impl_->velocity; }
+core::Pose2 World::odom_pose() const { return impl_->odom; }
+const std::vector<PersonState>& World::people() const { return impl_->people; }
+int World::collisions() const { return impl_->contacts.onsets; }
+bool World::in_contact() const { return impl_->contacts.touching > 0; }
+std::uint64_t World::state_hash() const { return impl_->hash(); }
+
+double World::robot_static_clearance() const {
+    const Vec2 p = impl_->robot_pose().position;
+    double best = INFINITY;
+    for (const auto& poly : impl_->solids) best = std::min(best, polygon_distance(poly, p));
+    return best;
+}
+
+costmap::Costmap2D World::static_map() const {
+    const Scenario& sc = impl_->sc;
+    const double res = sc.map_resolution;
+    const double pad = 0.2;
+    const Vec2 origin = sc.bounds_min - Vec2(pad, pad);
+    const Vec2 extent = sc.bounds_max - sc.bounds_min + Vec2(2 * pad, 2 * pad);
+    const auto nx = static_cast<unsigned>(std::ceil(extent.x() / res));
+    const auto ny = static_cast<unsigned>(std::ceil(extent.y() / res));
+    costmap::Costmap2D map(nx, ny, res, origin, costmap::cost::free_space);
+    for (const auto& poly : impl_->solids) {
+        Vec2 lo = poly[0], hi = poly[0];
+        for (const Vec2& v : poly) {
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+        }
+        const costmap::CellWindow w = map.window_of(lo - Vec2(res, res), hi + Vec2(res, res));
+        for (int my = w.min_y; my < w.max_y; ++my)
+            for (int mx = w.min_x; mx < w.max_x; ++mx) {
+                const Vec2 c = map.map_to_world(mx, my);
+                if (polygon_distance(poly, c) <= 0.5 * res)
+                    map.set_cost(static_cast<unsigned>(mx), static_cast<unsigned>(my), costmap::cost::lethal);
+            }
+    }
+    return map;
+}
+
+}  // namespace emonav::sim

@@ -1,0 +1,155 @@
+// Scenario YAML: the shipped scenarios load; unknown keys and bad values name the key and the file.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "emonav/sim.hpp"
+#include "test_paths.hpp"
+
+using namespace emonav;
+
+namespace {
+const char* kMinimal = R"(
+name: t
+world: {bounds: [0, 0, 5, 5]}
+robot: {start: [1, 1, 0], goal: [4, 4]}
+)";
+
+std::string error_of(const std::string& text) {
+    try {
+        sim::parse_scenario(text, "bad.yaml");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST_CASE("every shipped scenario loads and builds a world") {
+    int count = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_dir() / "examples/scenarios")) {
+        if (entry.path().extension() != ".yaml") continue;
+        INFO(entry.path());
+        const sim::Scenario s = sim::load_scenario(entry.path().string());
+        sim::World w(s);
+        w.step({});
+        CHECK(!s.expect.empty());
+        ++count;
+    }
+    CHECK(count >= 10);
+}
+
+TEST_CASE("a minimal scenario gets the documented defaults") {
+    const sim::Scenario s = sim::parse_scenario(kMinimal, "min.yaml");
+    CHECK(s.name == "t");
+    CHECK(s.seed == 1);
+    CHECK(s.duration == 60.0);
+    CHECK(s.laser.beams == 720);
+    CHECK(s.pepper.max_linear == 0.55);
+    CHECK(s.people.empty());
+}
+
+TEST_CASE("the paper scenarios put the person within 1 m of the straight line") {
+    for (const char* n : {"happy_known", "happy_unknown", "angry_known", "angry_unknown", "neutral"}) {
+        const auto s = sim::load_scenario((test::source_dir() / "examples/scenarios/paper" / (std::string(n) + ".yaml")).string());
+        REQUIRE(s.people.size() == 1);
+        const core::Vec2 a = s.robot_start.position, b = s.goal.position, p = s.people[0].start.position;
+        const core::Vec2 e = (b - a).normalized();
+        const double off = std::abs(e.x() * (p - a).y() - e.y() * (p - a).x());
+        CHECK(off < 1.0);
+        CHECK(s.people[0].behaviour == sim::Behaviour::standing);
+    }
+}
+
+TEST_CASE("people fields parse") {
+    const sim::Scenario s = sim::parse_scenario(std::string(kMinimal) + R"(
+people:
+  - {id: 3, emotion: angry, emotion_known: false, age: child, behaviour: social_force, start: [2, 2, 1.0],
+     waypoints: [[3, 3], [4, 2]], speed: 0.8, loop: true}
+laser: {preset: pepper, noise_std: 0}
+overrides: {dwa.max_vx: 0.4}
+)", "p.yaml");
+    REQUIRE(s.people.size() == 1);
+    const auto& p = s.people[0];
+    CHECK(p.id == 3);
+    CHECK(p.emotion == proxemics::Emotion::angry);
+    CHECK_FALSE(p.emotion_known);
+    CHECK(p.age == proxemics::AgeGroup::child);
+    CHECK(p.behaviour == sim::Behaviour::social_force);
+    CHECK(p.waypoints.size() == 2);
+    CHECK(p.loop);
+    CHECK(p.speed == 0.8);
+    CHECK(p.body.leg_radius == Approx(0.045));
+    CHECK(s.laser.beams == 61);
+    CHECK(s.laser.noise_std == 0.0);
+    CHECK(s.overrides.at("dwa.max_vx") == "0.4");
+}
+
+TEST_CASE("unknown keys and bad values are errors naming the file and the key") {
+    auto has = [](const std::string& msg, const std::string& part) {
+        INFO(msg);
+        CHECK(msg.find(part) != std::string::npos);
+    };
+    has(error_of(std::string(kMinimal) + "colour: red\n"), "bad.yaml");
+    has(error_of(std::string(kMinimal) + "colour: red\n"), "colour");
+    has(error_of(std::string(kMinimal) + "people: [{id: 1, emotion: sad, start: [1, 2]}]\n"), "people[0].emotion");
+    has(error_of(std::string(kMinimal) + "people: [{id: 1, age: teen, start: [1, 2]}]\n"), "people[0].age");
+    has(error_of(std::string(kMinimal) + "people: [{id: 1, start: [1, 2], hat: 1}]\n"), "people[0].hat");
+    has(error_of(std::string(kMinimal) + "people: [{id: 1, behaviour: waypoints, start: [1, 2]}]\n"), "people[0].waypoints");
+    has(error_of(std::string(kMinimal) + "people: [{id: 1, start: [1, 2]}, {id: 1, start: [2, 2]}]\n"), "duplicate id");
+    has(error_of(std::string(kMinimal) + "people: [{id: 1, start: [9, 2]}]\n"), "people[0].start");
+    has(error_of(std::string(kMinimal) + "laser: sparse\n"), "preset");
+    has(error_of(std::string(kMinimal) + "laser: {beams: 1}\n"), "laser.beams");
+    has(error_of(std::string(kMinimal) + "duration: -1\n"), "duration");
+    has(error_of(std::string(kMinimal) + "seed: abc\n"), "seed");
+    has(error_of("name: t\nrobot: {start: [1, 1], goal: [2, 2]}\n"), "world");
+    has(error_of("name: t\nworld: {bounds: [0, 0, 5, 5]}\nrobot: {start: [1, 1]}\n"), "robot.goal");
+    has(error_of("name: t\nworld: {bounds: [5, 0, 0, 5]}\nrobot: {start: [1, 1], goal: [2, 2]}\n"), "world.bounds");
+    has(error_of("name: t\nworld: {bounds: [0, 0, 5, 5], obstacles: [{polygon: [[0, 0], [1, 1], [2, 2]]}]}\n"
+                 "robot: {start: [1, 1], goal: [2, 2]}\n"), "polygon");
+    has(error_of(std::string(kMinimal) + "seed: 3\nseed: 4\n"), "duplicate key");
+    has(error_of("name: t\nworld: {bounds: [0, 0, 5, 5], furniture: [{type: sofa, center: [1, 1]}]}\n"
+                 "robot: {start: [1, 1], goal: [2, 2]}\n"), "furniture[0].type");
+    has(error_of("name: [unclosed\n"), "malformed YAML");
+    has(error_of("name: 'a b'\nworld: {bounds: [0, 0, 5, 5]}\nrobot: {start: [1, 1], goal: [2, 2]}\n"), "name");
+    CHECK_THROWS_AS(sim::load_scenario("/nonexistent/x.yaml"), Error);
+}
+
+TEST_CASE("the scans CSV has the shared format") {
+    const auto path = std::filesystem::temp_directory_path() / "emonav_test_scans.csv";
+    sim::Scenario s = sim::parse_scenario(std::string(kMinimal) + "people: [{id: 1, start: [2.5, 1, 3.14159]}]\n", "c.yaml");
+    sim::World w(s);
+    core::LaserScan scan;
+    sim::BeamLabels labels;
+    {
+        sim::ScanCsvWriter writer(path.string());
+        w.laser_scan(scan, &labels);
+        writer.write("emonav_sim", "c.yaml", "/scan", 0, w.time(), scan, labels);
+        labels.pop_back();
+        CHECK_THROWS_AS(writer.write("emonav_sim", "c.yaml", "/scan", 1, w.time(), scan, labels), Error);
+        CHECK(writer.rows() == 1);
+    }
+    std::ifstream in(path);
+    std::string header, row;
+    std::getline(in, header);
+    std::getline(in, row);
+    CHECK(header == "dataset,file,topic,scan_id,stamp,angle_min,angle_increment,range_min,range_max,n_beams,ranges,labels");
+    std::vector<std::string> cols;
+    std::stringstream ss(row);
+    for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
+    REQUIRE(cols.size() == 12);
+    CHECK(cols[9] == "720");
+    std::stringstream rs(cols[10]), ls(cols[11]);
+    int n = 0, legs = 0;
+    for (std::string r, l; rs >> r && ls >> l; ++n) {
+        if (r == "nan") CHECK(l == "-1");
+        else CHECK((l == "0" || l == "1"));
+        legs += l == "1";
+    }
+    CHECK(n == 720);
+    CHECK(legs > 0);
+    std::filesystem::remove(path);
+}
