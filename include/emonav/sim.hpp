@@ -7,3 +7,5 @@
 #include "emonav/sim/scenario.hpp"
 #include "emonav/sim/world.hpp"
 #include "emonav/sim/straight_driver.hpp"
+#include "emonav/sim/outputs.hpp"
+#include "emonav/sim/runner.hpp"

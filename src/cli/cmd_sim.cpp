@@ -7,6 +7,10 @@
 #include <vector>
 
 #include "commands.hpp"
+#include <unistd.h>
+
+#include <fstream>
+
 #include "emonav/sim.hpp"
 
 namespace emonav::cli {
@@ -18,6 +22,8 @@ struct SimOptions {
     std::string record_scans;
     std::string out_dir = "out";
     bool json = false;
+    std::string people_source = "ground_truth";
+    std::string leg_model;
 };
 
 // Drives straight at the goal and records every scan; returns the number of rows written.
@@ -52,6 +58,9 @@ void add_sim_command(CLI::App& app, int& exit_code) {
                     "the robot drives straight at its goal");
     cmd->add_option("--out", opts->out_dir, "Output folder for metrics, trajectories and figures");
     cmd->add_flag("--json", opts->json, "Print a JSON array of the metrics objects");
+    cmd->add_option("--people-source", opts->people_source,
+                    "Where the robot's people come from: ground_truth (noisy, within the laser's view) or detector");
+    cmd->add_option("--leg-model", opts->leg_model, "Forest file for --people-source detector");
     cmd->callback([opts, &exit_code]() {
         std::vector<sim::Scenario> scenarios;
         for (const auto& path : opts->scenarios) scenarios.push_back(sim::load_scenario(path));
@@ -64,8 +73,38 @@ void add_sim_command(CLI::App& app, int& exit_code) {
             exit_code = 0;
             return;
         }
-        std::cerr << "emonav sim: the closed loop is not available in this build; use --record-scans\n";
-        exit_code = 2;
+        sim::RunnerParams rp;
+        rp.people_source = sim::parse_people_source(opts->people_source, "--people-source");
+        rp.leg_model = opts->leg_model;
+        sim::Runner runner(rp);
+        const bool tty = isatty(STDERR_FILENO) != 0;
+        std::vector<sim::RunResult> results;
+        for (const auto& sc : scenarios) {
+            auto progress = [&](double f) {
+                if (!tty) return;
+                const int width = 30, filled = static_cast<int>(f * width);
+                std::cerr << "\r" << sc.name << " [" << std::string(static_cast<std::size_t>(filled), '#')
+                          << std::string(static_cast<std::size_t>(width - filled), ' ') << "] "
+                          << static_cast<int>(100 * f) << "%" << std::flush;
+            };
+            results.push_back(runner.run(sc, progress));
+            if (tty) std::cerr << "\n";
+            sim::write_episode_outputs(results.back(), (std::filesystem::path(opts->out_dir) / sc.name).string());
+        }
+        const std::string summary = sim::summary_markdown(results);
+        {
+            std::filesystem::create_directories(opts->out_dir);
+            const auto path = std::filesystem::path(opts->out_dir) / "summary.md";
+            std::ofstream f(path);
+            if (!f) throw Error(path.string() + ": cannot write");
+            f << "# emonav sim summary\n\npeople source: " << sim::to_string(rp.people_source) << "\n\n" << summary;
+        }
+        if (opts->json) {
+            std::cout << "[";
+            for (std::size_t i = 0; i < results.size(); ++i) std::cout << (i ? ",\n" : "\n") << sim::metrics_json(results[i]);
+            std::cout << "\n]\n";
+        }
+        exit_code = 0;
     });
 }
 

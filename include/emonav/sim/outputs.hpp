@@ -1,0 +1,26 @@
+#pragma once
+/// \file
+/// What an episode leaves behind: metrics.json, trajectory.csv (the `emonav metrics` log format),
+/// paths.svg (paper Fig. 2: paths, people, their true zones and the zones the robot planned with),
+/// sii.svg (paper Fig. 3: SII over time against the 0.14 / 0.54 thresholds) and a summary table.
+
+#include <string>
+#include <vector>
+
+#include "emonav/sim/runner.hpp"
+
+namespace emonav::sim {
+
+/// The metrics object of one episode as JSON text: name, reached_goal, collisions, time_s, path_length_m,
+/// min_distance_m, max_sii, sii_threshold, time_above_sii_threshold_s, psych_violation, phys_violation and
+/// more (docs/simulation.md lists every field).
+std::string metrics_json(const RunResult& result, int indent = 2);
+
+/// Writes DIR/{metrics.json, trajectory.csv, paths.svg, sii.svg}, creating DIR. Throws emonav::Error
+/// naming the file when one cannot be written.
+void write_episode_outputs(const RunResult& result, const std::string& dir);
+
+/// The Markdown summary table of several episodes (one row each).
+std::string summary_markdown(const std::vector<RunResult>& results);
+
+}  // namespace emonav::sim

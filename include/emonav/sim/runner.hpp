@@ -1,0 +1,118 @@
+#pragma once
+/// \file
+/// The closed loop: world -> laser -> people (leg detector + tracker, or noisy ground truth) -> emotion
+/// source (known / unknown per person, from the scenario) -> costmap (static + obstacle + inflation +
+/// social) -> Dijkstra (replanned on a period or when blocked) -> local controller -> Pepper. Metrics are
+/// taken on ground truth, judging each person against their TRUE zone.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "emonav/costmap/social_layer.hpp"
+#include "emonav/metrics/episode.hpp"
+#include "emonav/planning/dijkstra_planner.hpp"
+#include "emonav/proxemics/policy.hpp"
+#include "emonav/sim/scenario.hpp"
+
+namespace emonav::sim {
+
+/// Where the loop's people come from.
+enum class PeopleSource : std::uint8_t {
+    ground_truth,  ///< the world's people within the laser's range and field of view, with Gaussian noise
+    detector,      ///< LegDetector (a trained forest file) + PeopleTracker on the simulated scan
+};
+/// "ground_truth" | "detector".
+std::string_view to_string(PeopleSource s);
+/// Parses "ground_truth" | "detector"; throws emonav::Error naming `where` otherwise.
+PeopleSource parse_people_source(std::string_view text, std::string_view where = "people_source");
+
+/// Everything the loop needs besides the scenario. Scenario `overrides` (e.g. "runner.max_speed",
+/// "proxemics.angry_radius", "dijkstra.neutral_cost") are applied on top by apply_overrides().
+struct RunnerParams {
+    PeopleSource people_source = PeopleSource::ground_truth;  ///< see PeopleSource
+    std::string leg_model;                 ///< forest file for PeopleSource::detector
+    double truth_position_std = 0.03;      ///< [m] noise of ground-truth people positions (per axis, per tick)
+    double replan_period = 0.5;            ///< [s] global replanning period (also replans when the path is blocked)
+    double lookahead = 0.6;                ///< [m] carrot distance of the path follower
+    double max_speed = 0.5;                ///< [m/s] follower cruise speed (Pepper's limit is 0.55)
+    double max_yaw_rate = 1.0;             ///< [rad/s] follower yaw-rate limit
+    double slow_radius = 0.8;              ///< [m] linear slow-down towards the goal within this distance
+    double block_check_distance = 2.0;     ///< [m] path length ahead checked for new obstacles every tick
+    double inflation_radius = 0.55;        ///< [m] costmap_2d InflationLayer default
+    double cost_scaling_factor = 10.0;     ///< [1/m] costmap_2d InflationLayer default
+    double obstacle_range = 4.0;           ///< [m] scan hits farther away are not marked (costmap_2d obstacle_range 2.5, raised for 10 m lasers)
+    double zone_margin = 0.05;             ///< [m] added to every planned zone radius (tracking error of the follower)
+    proxemics::ProxemicsParams proxemics;  ///< the robot's policy (paper radii 0.5 / 1.0 / 1.5 m)
+    /// Social layer. Runner default: covariance 0.05 m^2 instead of the ROS 0.25, so that the Gaussian
+    /// tail beyond the zone reaches 0.45 m (not 1.01 m) and the clearance the robot keeps follows the zone
+    /// radius, as in the paper (planned zone = the distance kept).
+    costmap::SocialLayerParams social = default_social();
+    static costmap::SocialLayerParams default_social() {
+        costmap::SocialLayerParams p;
+        p.covariance = 0.05;
+        return p;
+    }
+    planning::DijkstraParams dijkstra;     ///< global planner
+
+    /// Throws emonav::Error naming RunnerParams and the field.
+    void validate() const;
+    /// Applies "section.field" -> value overrides (sections runner, proxemics, social, dijkstra). Throws
+    /// emonav::Error naming `source` and the key for an unknown key or a bad value; nothing is changed then.
+    void apply_overrides(const std::map<std::string, std::string>& overrides, const std::string& source);
+};
+
+/// One control tick of the episode (ground truth).
+struct TickSample {
+    double t = 0.0;                   ///< [s]
+    core::Pose2 robot;                ///< [m, rad]
+    std::vector<proxemics::Person> people;  ///< TRUE emotion, position, velocity
+    std::vector<double> planned_radius;     ///< per person (scenario order): zone radius the robot planned with [m], 0 = unseen
+};
+
+/// The outcome of one episode.
+struct RunResult {
+    std::string name;
+    metrics::EpisodeMetrics metrics;         ///< ground-truth metrics (true zones)
+    std::vector<metrics::SiiSample> sii;     ///< SII over time
+    std::vector<TickSample> ticks;           ///< the trajectory
+    std::vector<double> true_radius;         ///< per person (scenario order): true zone radius [m]
+    int world_collisions = 0;                ///< contact onsets robot vs anything (Box2D)
+    bool reached_goal = false;
+    double sim_time_s = 0.0;                 ///< simulated time [s]
+    double wall_time_s = 0.0;                ///< wall-clock time of the loop [s]
+    double real_time_factor = 0.0;           ///< sim_time / wall_time
+    int replans = 0;
+    int plan_failures = 0;
+    std::uint64_t state_hash = 0;            ///< running hash of the world states (determinism)
+    /// The static world for figures: outlines of walls/obstacles/furniture, bounds.
+    std::vector<std::vector<core::Vec2>> outlines;
+    core::Vec2 bounds_min = core::Vec2::Zero(), bounds_max = core::Vec2::Zero();
+    core::Vec2 goal = core::Vec2::Zero();
+};
+
+/// Runs scenarios. Not thread-safe; one Runner per thread.
+class Runner {
+public:
+    /// Throws emonav::Error on invalid params (and when the detector's model cannot be loaded).
+    explicit Runner(const RunnerParams& params = {});
+    ~Runner();
+    Runner(Runner&&) noexcept;
+    Runner& operator=(Runner&&) noexcept;
+
+    /// Runs one episode until the goal is reached or the scenario's duration has elapsed. `progress`
+    /// (optional) is called with the fraction of the duration done, at most every 1 % of it. The scenario's
+    /// overrides are applied on a copy of the params. Throws emonav::Error on invalid scenarios/overrides.
+    RunResult run(const Scenario& scenario, const std::function<void(double)>& progress = {});
+
+    const RunnerParams& params() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace emonav::sim
