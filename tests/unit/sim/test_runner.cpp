@@ -1,0 +1,132 @@
+// The closed loop on the paper's case studies and the wider scenario set: the expected outcomes each
+// scenario file declares under `expect`, the paper's comparisons, determinism, overrides.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "emonav/sim.hpp"
+#include "test_paths.hpp"
+
+using namespace emonav;
+
+namespace {
+
+sim::Scenario scenario(const std::string& relative) {
+    return sim::load_scenario((test::source_dir() / "examples/scenarios" / relative).string());
+}
+
+const sim::RunResult& run_cached(const std::string& relative) {
+    static std::map<std::string, sim::RunResult> cache;  // test-local memo of deterministic runs
+    auto it = cache.find(relative);
+    if (it == cache.end()) {
+        sim::Runner runner;
+        it = cache.emplace(relative, runner.run(scenario(relative))).first;
+    }
+    return it->second;
+}
+
+void check_expectations(const std::string& relative) {
+    const sim::Scenario sc = scenario(relative);
+    const sim::RunResult& r = run_cached(relative);
+    INFO(relative << ": reached " << r.reached_goal << " collisions " << r.world_collisions << " path "
+                  << r.metrics.path_length_m << " max SII " << r.metrics.max_sii_true << " min distance "
+                  << r.metrics.min_centre_distance_m);
+    REQUIRE(!sc.expect.empty());
+    for (const auto& [key, value] : sc.expect) {
+        INFO("expect " << key << ": " << value);
+        if (key == "reached_goal") CHECK(r.reached_goal == (value == "true"));
+        else if (key == "max_collisions") CHECK(r.world_collisions <= std::stoi(value));
+        else if (key == "max_sii_below") CHECK(r.metrics.max_sii_true < std::stod(value));
+        else if (key == "max_sii_above") CHECK(r.metrics.max_sii_true > std::stod(value));
+        else if (key == "min_distance_above") CHECK(r.metrics.min_centre_distance_m > std::stod(value));
+        else if (key == "shorter_than") {
+            const sim::RunResult& other = run_cached("paper/" + value + ".yaml");
+            CHECK(r.metrics.path_length_m < other.metrics.path_length_m);
+        } else FAIL("unknown expectation " << key);
+    }
+    CHECK(r.metrics.collisions == 0);  // never a surface contact with a person either
+}
+
+}  // namespace
+
+TEST_CASE("paper: known happy path is shorter than unknown happy path") {
+    const auto& known = run_cached("paper/happy_known.yaml");
+    const auto& unknown = run_cached("paper/happy_unknown.yaml");
+    CHECK(known.reached_goal);
+    CHECK(unknown.reached_goal);
+    CHECK(known.metrics.path_length_m < unknown.metrics.path_length_m);
+    // Both are detours from the straight line (5.5 m, less the 0.25 m goal tolerance).
+    CHECK(known.metrics.path_length_m > 5.25 + 0.02);
+}
+
+TEST_CASE("paper: unknown angry enters the true zone and known angry does not") {
+    const auto& known = run_cached("paper/angry_known.yaml");
+    const auto& unknown = run_cached("paper/angry_unknown.yaml");
+    CHECK(unknown.metrics.max_sii_true > 0.14);
+    CHECK(unknown.metrics.psych_violation);
+    CHECK(unknown.metrics.true_zone.entries >= 1);
+    CHECK(known.metrics.max_sii_true < 0.14);
+    CHECK_FALSE(known.metrics.psych_violation);
+    CHECK(known.metrics.true_zone.entries == 0);
+    CHECK(known.metrics.people.at(0).personal_distance == Approx(1.5));
+}
+
+TEST_CASE("paper scenarios meet their declared expectations") {
+    for (const char* n : {"happy_known", "happy_unknown", "angry_known", "angry_unknown", "neutral"})
+        check_expectations(std::string("paper/") + n + ".yaml");
+}
+
+TEST_CASE("wider scenarios meet their declared expectations") {
+    for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room"})
+        check_expectations(std::string(n) + ".yaml");
+}
+
+TEST_CASE("the closed loop is deterministic") {
+    sim::Runner a, b;
+    const auto sc = scenario("crossing.yaml");
+    const auto ra = a.run(sc), rb = b.run(sc);
+    CHECK(ra.state_hash == rb.state_hash);
+    REQUIRE(ra.ticks.size() == rb.ticks.size());
+    CHECK(ra.ticks.back().robot.x() == rb.ticks.back().robot.x());
+    CHECK(ra.metrics.path_length_m == rb.metrics.path_length_m);
+    sim::Scenario other = sc;
+    other.seed = sc.seed + 1;
+    CHECK(a.run(other).state_hash != ra.state_hash);
+}
+
+TEST_CASE("outputs are written and the JSON names the required fields") {
+    const auto& r = run_cached("paper/angry_unknown.yaml");
+    const auto dir = std::filesystem::temp_directory_path() / "emonav_test_sim_out";
+    sim::write_episode_outputs(r, dir.string());
+    for (const char* f : {"metrics.json", "trajectory.csv", "paths.svg", "sii.svg"}) CHECK(std::filesystem::exists(dir / f));
+    const std::string j = sim::metrics_json(r);
+    for (const char* k : {"\"name\"", "\"reached_goal\"", "\"collisions\"", "\"time_s\"", "\"path_length_m\"",
+                          "\"min_distance_m\"", "\"max_sii\"", "\"sii_threshold\"", "\"time_above_sii_threshold_s\"",
+                          "\"psych_violation\"", "\"phys_violation\""})
+        CHECK(j.find(k) != std::string::npos);
+    CHECK(sim::summary_markdown({r}).find("angry_unknown") != std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("overrides are applied and bad ones name the key") {
+    sim::RunnerParams p;
+    p.apply_overrides({{"runner.max_speed", "0.3"}, {"proxemics.angry_radius", "2.0"}}, "s.yaml");
+    CHECK(p.max_speed == 0.3);
+    CHECK(p.proxemics.angry_radius == 2.0);
+    sim::RunnerParams q;
+    try {
+        q.apply_overrides({{"runner.max_speed", "0.3"}, {"dwa.bogus", "1"}}, "s.yaml");
+        FAIL("no throw");
+    } catch (const Error& e) {
+        CHECK(std::string(e.what()).find("dwa.bogus") != std::string::npos);
+        CHECK(std::string(e.what()).find("s.yaml") != std::string::npos);
+    }
+    CHECK(q.max_speed == 0.5);  // unchanged
+    CHECK_THROWS_AS(q.apply_overrides({{"runner.max_speed", "fast"}}, "s.yaml"), Error);
+    CHECK_THROWS_AS(q.apply_overrides({{"runner.max_speed", "-1"}}, "s.yaml"), Error);
+    sim::RunnerParams d;
+    d.people_source = sim::PeopleSource::detector;
+    CHECK_THROWS_AS(sim::Runner(d), Error);
+}
