@@ -317,28 +317,30 @@ struct Runner::Impl {
                 if (global.cost(c.x, c.y) == costmap::cost::lethal) continue;
                 kernel.stamp(global, static_cast<int>(c.x), static_cast<int>(c.y));
             }
-            std::copy(global.data(), global.data() + global.cell_count(), local.data());
             social.set_people(seen, plan_policy, t);
-            costmap::WorldBounds bounds;
-            social.update_bounds({pose, t}, bounds);
-            if (!bounds.empty())
-                social.update_costs(local, local.window_of(Vec2(bounds.min_x, bounds.min_y), Vec2(bounds.max_x, bounds.max_y)));
 
-            // Global planning on a period, or when the path ahead is blocked.
+            // Global planning on a period, or when the path ahead is blocked (by an obstacle cell, or by a
+            // personal zone: the social layer's cost_at, so the local map is only drawn when planning).
             bool blocked = path.empty();
             if (!blocked) {
                 double along = 0.0;
                 for (std::size_t i = path_index; i + 1 < path.size() && along < rp.block_check_distance; ++i) {
                     along += (path[i + 1] - path[i]).norm();
+                    if ((path[i + 1] - pose.position).norm() <= 0.4) continue;
                     costmap::Cell c;
-                    if (local.world_to_map(path[i + 1], c) && local.cost(c.x, c.y) >= costmap::cost::inscribed &&
-                        (path[i + 1] - pose.position).norm() > 0.4) {
+                    const bool hit = global.world_to_map(path[i + 1], c) && global.cost(c.x, c.y) >= costmap::cost::inscribed;
+                    if (hit || social.cost_at(path[i + 1]) >= costmap::cost::inscribed) {
                         blocked = true;
                         break;
                     }
                 }
             }
             if (blocked || t + 1e-9 >= next_replan) {
+                std::copy(global.data(), global.data() + global.cell_count(), local.data());
+                costmap::WorldBounds bounds;
+                social.update_bounds({pose, t}, bounds);
+                if (!bounds.empty())
+                    social.update_costs(local, local.window_of(Vec2(bounds.min_x, bounds.min_y), Vec2(bounds.max_x, bounds.max_y)));
                 next_replan = t + rp.replan_period;
                 planner.plan(local, pose, sc.goal, plan);
                 if (plan.status != planning::PlanStatus::ok) planner.plan(global, pose, sc.goal, plan);

@@ -1,0 +1,24 @@
+// Runs the paper's angry-person case study twice, with the emotion known and unknown, and prints what
+// the metrics judge: with the emotion unknown the robot plans with the neutral zone and enters the
+// angry person's true 1.5 m zone (SII above 0.14). Writes the figures under ./paper_case_study/.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <emonav/sim.hpp>
+
+int main() {
+    using namespace emonav;
+    const char* src = std::getenv("EMONAV_SOURCE_DIR");
+    const std::string root = std::string(src ? src : ".") + "/examples/scenarios/paper/";
+    sim::Runner runner;  // people from noisy ground truth within the laser's view
+    for (const char* name : {"angry_known", "angry_unknown"}) {
+        const sim::Scenario sc = sim::load_scenario(root + name + ".yaml");
+        const sim::RunResult r = runner.run(sc);
+        sim::write_episode_outputs(r, std::string("paper_case_study/") + name);
+        std::printf("%-14s goal %-3s path %.2f m  min distance %.2f m  max SII %.3f (threshold 0.14)  %.0fx real time\n",
+                    name, r.reached_goal ? "yes" : "no", r.metrics.path_length_m, r.metrics.min_centre_distance_m,
+                    r.metrics.max_sii_true, r.real_time_factor);
+    }
+    return 0;
+}
