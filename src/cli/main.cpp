@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
     emonav::cli::add_legs_command(app, exit_code);
     emonav::cli::add_plan_command(app, exit_code);
     emonav::cli::add_metrics_command(app, exit_code);
+#ifdef EMONAV_WITH_SIM
+    emonav::cli::add_sim_command(app, exit_code);
+#endif
 
     try {
         app.parse(argc, argv);

@@ -1,0 +1,111 @@
+// emonav sim: run scenarios in the Box2D world; optionally record labelled scans for leg-detector training.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include <unistd.h>
+
+#include <fstream>
+
+#include "emonav/sim.hpp"
+
+namespace emonav::cli {
+
+namespace {
+
+struct SimOptions {
+    std::vector<std::string> scenarios;
+    std::string record_scans;
+    std::string out_dir = "out";
+    bool json = false;
+    std::string people_source = "ground_truth";
+    std::string leg_model;
+};
+
+// Drives straight at the goal and records every scan; returns the number of rows written.
+long record_scenario(const sim::Scenario& sc, sim::ScanCsvWriter& writer) {
+    sim::World world(sc);
+    core::LaserScan scan;
+    sim::BeamLabels labels;
+    long scan_id = 0;
+    const std::string file = std::filesystem::path(sc.source).filename().string();
+    const long ticks = static_cast<long>(std::ceil(sc.duration * sc.control_rate - 1e-9));
+    for (long k = 0; k <= ticks; ++k) {
+        if (world.scan_due()) {
+            world.laser_scan(scan, &labels);
+            writer.write("emonav_sim", file.empty() ? sc.name : file, "/scan", scan_id++, world.time(), scan, labels);
+        }
+        if (k == ticks) break;
+        const core::Pose2 pose = world.robot_pose();
+        if ((pose.position - sc.goal.position).norm() <= sc.goal_tolerance) break;
+        world.step(sim::straight_to_goal(pose, sc.goal.position, 0.4, sc.goal_tolerance));
+    }
+    return scan_id;
+}
+
+}  // namespace
+
+void add_sim_command(CLI::App& app, int& exit_code) {
+    auto opts = std::make_shared<SimOptions>();
+    CLI::App* cmd = app.add_subcommand("sim", "Run scenarios in the simulated world of Pepper among people");
+    cmd->add_option("scenarios", opts->scenarios, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--record-scans", opts->record_scans,
+                    "Write every scan, labelled per beam (1 leg, 0 other), to this CSV (the shared scans format); "
+                    "the robot drives straight at its goal");
+    cmd->add_option("--out", opts->out_dir, "Output folder for metrics, trajectories and figures");
+    cmd->add_flag("--json", opts->json, "Print a JSON array of the metrics objects");
+    cmd->add_option("--people-source", opts->people_source,
+                    "Where the robot's people come from: ground_truth (noisy, within the laser's view) or detector");
+    cmd->add_option("--leg-model", opts->leg_model, "Forest file for --people-source detector");
+    cmd->callback([opts, &exit_code]() {
+        std::vector<sim::Scenario> scenarios;
+        for (const auto& path : opts->scenarios) scenarios.push_back(sim::load_scenario(path));
+        if (!opts->record_scans.empty()) {
+            sim::ScanCsvWriter writer(opts->record_scans);
+            for (const auto& sc : scenarios) {
+                const long n = record_scenario(sc, writer);
+                std::cerr << sc.name << ": " << n << " scans\n";
+            }
+            exit_code = 0;
+            return;
+        }
+        sim::RunnerParams rp;
+        rp.people_source = sim::parse_people_source(opts->people_source, "--people-source");
+        rp.leg_model = opts->leg_model;
+        sim::Runner runner(rp);
+        const bool tty = isatty(STDERR_FILENO) != 0;
+        std::vector<sim::RunResult> results;
+        for (const auto& sc : scenarios) {
+            auto progress = [&](double f) {
+                if (!tty) return;
+                const int width = 30, filled = static_cast<int>(f * width);
+                std::cerr << "\r" << sc.name << " [" << std::string(static_cast<std::size_t>(filled), '#')
+                          << std::string(static_cast<std::size_t>(width - filled), ' ') << "] "
+                          << static_cast<int>(100 * f) << "%" << std::flush;
+            };
+            results.push_back(runner.run(sc, progress));
+            if (tty) std::cerr << "\n";
+            sim::write_episode_outputs(results.back(), (std::filesystem::path(opts->out_dir) / sc.name).string());
+        }
+        const std::string summary = sim::summary_markdown(results);
+        {
+            std::filesystem::create_directories(opts->out_dir);
+            const auto path = std::filesystem::path(opts->out_dir) / "summary.md";
+            std::ofstream f(path);
+            if (!f) throw Error(path.string() + ": cannot write");
+            f << "# emonav sim summary\n\npeople source: " << sim::to_string(rp.people_source) << "\n\n" << summary;
+        }
+        if (opts->json) {
+            std::cout << "[";
+            for (std::size_t i = 0; i < results.size(); ++i) std::cout << (i ? ",\n" : "\n") << sim::metrics_json(results[i]);
+            std::cout << "\n]\n";
+        }
+        exit_code = 0;
+    });
+}
+
+}  // namespace emonav::cli
