@@ -173,6 +173,7 @@ void SocialLayer::update_bounds(const UpdateContext& context, WorldBounds& bound
 void SocialLayer::reset() {
     entries_.clear();
     for (TableSlot& t : tables_) t = TableSlot{};
+    for (Miss& m : misses_) m = Miss{};
     previous_ = WorldBounds{};
 }
 
@@ -331,6 +332,19 @@ int SocialLayer::table_for(double radius) {
             return t.exact ? i : -1;
         }
         if (t.used != cycle_ && (victim < 0 || t.used < tables_[static_cast<std::size_t>(victim)].used)) victim = i;
+    }
+    // A table pays off only when it is reused: build it for a radius met a second time (earlier in this
+    // cycle or in the previous one). A radius seen once (continuous affect, a one-off confidence) is drawn
+    // directly, so varying radii never rebuild tables every cycle.
+    bool repeat = false;
+    std::size_t oldest = 0;
+    for (std::size_t i = 0; i < misses_.size(); ++i) {
+        if (misses_[i].radius == radius && misses_[i].cycle + 1 >= cycle_) repeat = true;
+        if (misses_[i].cycle < misses_[oldest].cycle) oldest = i;
+    }
+    if (!repeat) {
+        misses_[oldest] = {radius, cycle_};
+        return -1;
     }
     if (victim < 0) return -1;  // more distinct radii this cycle than slots
     build_table(victim, radius);

@@ -171,6 +171,11 @@ private:
         bool exact = false;
     };
     std::array<TableSlot, kTableSlots> tables_{};
+    struct Miss {
+        double radius = -1.0;
+        std::uint64_t cycle = 0;
+    };
+    std::array<Miss, 2 * kTableSlots> misses_{};  ///< radii recently drawn without a table
     std::vector<double> table_thr_;
     std::vector<std::uint8_t> table_lo_;
     std::vector<std::uint8_t> table_hi_;

@@ -104,26 +104,29 @@ TEST_CASE("SocialLayer matches the reference formula on random people") {
             const Vec2 v = (i % 2) ? Vec2(vel(rng), vel(rng)) : Vec2::Zero();
             people.push_back(person(i, Vec2(pos(rng), pos(rng)), static_cast<Emotion>(i % 4), v));
         }
-        layer.set_people(people, policy, 0.0);
-        cycle(layer, map);
-        long mismatches = 0, total = 0;
-        int worst = 0;
-        for (unsigned y = 0; y < map.size_y(); ++y)
-            for (unsigned x = 0; x < map.size_x(); ++x) {
-                int expected = 0;
-                for (const Person& q : people)
-                    expected = std::max(expected, reference_cost(p, policy.radius(q), q, map.map_to_world(x, y)));
-                const int got = map.cost(x, y);
-                CHECK(got == static_cast<int>(layer.cost_at(map.map_to_world(x, y))));
-                if (got != expected) {
-                    ++mismatches;
-                    worst = std::max(worst, std::abs(got - expected));
+        // Cycle 1 draws every radius directly; cycle 2 reads the lookup tables built for repeated radii.
+        for (int pass = 0; pass < 2; ++pass) {
+            layer.set_people(people, policy, 0.1 * pass);
+            cycle(layer, map, 0.1 * pass);
+            long mismatches = 0, total = 0;
+            int worst = 0;
+            for (unsigned y = 0; y < map.size_y(); ++y)
+                for (unsigned x = 0; x < map.size_x(); ++x) {
+                    int expected = 0;
+                    for (const Person& q : people)
+                        expected = std::max(expected, reference_cost(p, policy.radius(q), q, map.map_to_world(x, y)));
+                    const int got = map.cost(x, y);
+                    CHECK(got == static_cast<int>(layer.cost_at(map.map_to_world(x, y))));
+                    if (got != expected) {
+                        ++mismatches;
+                        worst = std::max(worst, std::abs(got - expected));
+                    }
+                    ++total;
                 }
-                ++total;
-            }
-        INFO("trial " << trial << " mismatches " << mismatches << " of " << total);
-        CHECK(worst <= 1);                   // floating-point ties at level boundaries only
-        CHECK(mismatches * 10000 <= total);  // at most 0.01 % of cells
+            INFO("trial " << trial << " pass " << pass << " mismatches " << mismatches << " of " << total);
+            CHECK(worst <= 1);                   // floating-point ties at level boundaries only
+            CHECK(mismatches * 10000 <= total);  // at most 0.01 % of cells
+        }
     }
 }
 
@@ -172,6 +175,7 @@ TEST_CASE("SocialLayer zone boundary lies within one cell of the radius") {
             const Vec2 c(0.013, -0.021);
             layer.set_people({person(7, c, e)}, policy, 0.0);
             cycle(layer, map);
+            cycle(layer, map);  // the second cycle draws from the radial table
             const double r = policy.radius(e, 1.0);
             INFO(to_string(e) << " res " << res);
             CHECK(layer.radius_of(7) == Approx(r));
