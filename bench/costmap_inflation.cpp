@@ -19,6 +19,7 @@
 #include "harness.hpp"
 
 #ifdef EMONAV_HAVE_OPENCV
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #endif
 
@@ -145,6 +146,9 @@ void bench_local_update(const std::string& id, const cm::Costmap2D& world, doubl
 
 int main(int argc, char** argv) {
     const auto options = en::bench::parse_options(argc, argv);
+#ifdef EMONAV_HAVE_OPENCV
+    cv::setNumThreads(1);  // single thread, like emonav (and the reference figures)
+#endif
     const int big = options.smoke ? 400 : 4000;
     const std::vector<std::uint8_t> grid = reference_grid(big);
     bench_inflation("costmap_inflation_" + std::to_string(big), crop(grid, big, big), options);
@@ -153,5 +157,16 @@ int main(int argc, char** argv) {
     const cm::Costmap2D world = crop(grid1000, options.smoke ? big : 1000, options.smoke ? big : 1000);
     bench_local_update("costmap_local_update_200_moving", world, 0.05, options);
     bench_local_update("costmap_local_update_200_still", world, 0.0, options);
+
+    // Rolling the 200x200 master by one cell in x and y (in place, overlap moved by memmove).
+    cm::Costmap2D rolling = crop(grid1000, options.smoke ? big : 1000, 200);
+    int direction = 1;
+    const double shift = en::bench::median_ns(
+        [&] {
+            direction = -direction;
+            rolling.shift_origin(rolling.origin() + en::core::Vec2(direction * 0.05, direction * 0.05), cm::cost::unknown);
+        },
+        options.smoke ? 3 : 201);
+    en::bench::report("costmap_shift_origin_200", shift, "", 0.0, "cells=40000");
     return 0;
 }
