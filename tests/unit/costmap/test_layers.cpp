@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "emonav/costmap.hpp"
+#include "test_paths.hpp"
 
 using namespace emonav::costmap;
 using emonav::core::LaserScan;
@@ -525,4 +526,42 @@ TEST_CASE("make_local_costmap geometry layers and the extra-layer slot") {
     gbad.inflation.inflation_radius = -1.0;
     CHECK_THROWS_WITH(make_global_costmap(map, gbad), Catch::Contains("inflation_radius"));
     CHECK_THROWS_AS(make_global_costmap(Costmap2D()), emonav::Error);
+}
+
+TEST_CASE("StaticLayer from_file loads the example map") {
+    const std::string yaml = (emonav::test::source_dir() / "examples" / "maps" / "office.yaml").string();
+    auto layer = std::make_shared<StaticLayer>(StaticLayer::from_file(yaml));
+    CHECK(layer->map().size_x() == 240);
+    CHECK(layer->name() == "static");
+    CHECK_THROWS_WITH(StaticLayer::from_file("no_such_map.yaml"), Catch::Contains("no_such_map.yaml"));
+}
+
+TEST_CASE("ObstacleLayer sources mark and clear by their own flags") {
+    ObstacleLayerParams p;
+    p.footprint_clearing_enabled = false;
+    ObservationSource marker;  // costmap_2d defaults: marking only
+    marker.name = "marker";
+    ObservationSource clearer = laser_source();
+    clearer.name = "clearer";
+    clearer.marking = false;
+    p.sources = {marker, clearer};
+    auto layer = std::make_shared<ObstacleLayer>(p);
+    LayeredCostmap layered(100, 100, 0.05, Vec2(0, 0));
+    layered.add_layer(layer);
+    LaserScan scan;
+    scan.angle_min = 0.0;
+    scan.angle_increment = 0.1;
+    scan.range_min = 0.0;
+    scan.range_max = 5.0;
+    scan.ranges = {1.0f};
+    const Pose2 sensor(1.025, 1.025, 0.0);  // cell (20, 20), beam along +x to cell 40
+    layer->add_scan(scan, sensor, 0);
+    layered.update(sensor);
+    CHECK(layer->grid().cost(40, 20) == cost::lethal);
+    CHECK(layer->grid().cost(30, 20) == cost::unknown);  // the marking source does not clear
+    scan.ranges = {2.0f};
+    layer->add_scan(scan, sensor, 1);
+    layered.update(sensor);
+    CHECK(layer->grid().cost(40, 20) == cost::free_space);  // cleared by the clearing source
+    CHECK(layer->grid().cost(60, 20) == cost::free_space);  // its end point is cleared, not marked
 }
