@@ -17,6 +17,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kInfF = kInf;
 constexpr double kSqrt2F = kSqrt2;
 
+/// A 32-bit fold of a potential's bits: the queue's staleness key.
+inline std::uint32_t fingerprint(double value) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    return static_cast<std::uint32_t>(bits ^ (bits >> 32));
+}
+
 std::size_t next_pow2(std::size_t v) {
     std::size_t p = 1;
     while (p < v) p <<= 1;
@@ -131,7 +138,7 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
     const double* half = half_f_;
 
     pot[start] = 0.0;
-    buckets_[0].push_back({0.0, static_cast<std::uint32_t>(start)});
+    buckets_[0].push_back({fingerprint(0.0), static_cast<std::uint32_t>(start)});
     std::size_t pending = 1;
     std::size_t expanded = 0;
     bool found = false;
@@ -140,7 +147,7 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
         if (nd < pot[v]) {
             pot[v] = nd;
             buckets_[static_cast<std::size_t>(nd * inv_width) & mask].push_back(
-                {nd, static_cast<std::uint32_t>(v)});
+                {fingerprint(nd), static_cast<std::uint32_t>(v)});
             ++pending;
         }
     };
@@ -152,7 +159,7 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
             const BucketEntry e = bucket[i];
             const std::size_t u = e.cell;
             const double du = pot[u];
-            if (du != e.key) continue;  // stale: improved since it was pushed
+            if (fingerprint(du) != e.key) continue;  // stale: improved since it was pushed
             ++expanded;
             if (stop_at_target && u == target) {
                 found = true;
@@ -215,7 +222,7 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
     pot[start] = 0.0;
     const double h0 = heuristic(static_cast<long>(start % stride_), static_cast<long>(start / stride_));
     std::size_t k = static_cast<std::size_t>(h0 * inv_width);
-    buckets_[k & mask].push_back({0.0, static_cast<std::uint32_t>(start)});
+    buckets_[k & mask].push_back({fingerprint(0.0), static_cast<std::uint32_t>(start)});
     std::size_t pending = 1;
     std::size_t expanded = 0;
     for (; pending > 0; ++k) {
@@ -227,7 +234,7 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
             --pending;
             const std::size_t u = e.cell;
             const double du = pot[u];
-            if (du != e.key) continue;  // stale
+            if (fingerprint(du) != e.key) continue;  // stale
             ++expanded;
             const auto u32 = static_cast<std::uint32_t>(u);
             const long ux = static_cast<long>(u32 % stride32);
@@ -241,7 +248,7 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
                     const double f = nd + heuristic(ux + ox, uy + oy);
                     // Rounding may place f a hair below the current bucket: keep it in the current one.
                     const std::size_t kb = std::max(k, static_cast<std::size_t>(f * inv_width));
-                    buckets_[kb & mask].push_back({nd, static_cast<std::uint32_t>(v)});
+                    buckets_[kb & mask].push_back({fingerprint(nd), static_cast<std::uint32_t>(v)});
                     ++pending;
                 }
             };

@@ -53,7 +53,8 @@ struct DijkstraParams {
     /// (Nav2 uses 0.5). navfn searches a square window; emonav uses a disc.
     double tolerance_m = 0.0;
     /// A* with the admissible, consistent octile heuristic (octile distance times the cheapest cell cost):
-    /// returns the same optimal cost as Dijkstra while expanding fewer cells. Nav2 use_astar = false.
+    /// returns the same optimal cost as Dijkstra while expanding far fewer cells (about 10x fewer corner to
+    /// corner on the navfn benchmark grid). Nav2 use_astar = false.
     bool use_astar = false;
     /// Whether a diagonal move may pass between two non-traversable orthogonal neighbours' corners. emonav's
     /// choice: false (a diagonal move needs both orthogonal neighbours traversable), so that no path ever
@@ -84,16 +85,18 @@ struct PlanResult {
     Path path;
     /// Length of `path` [m].
     double length_m = 0.0;
-    /// The exact optimum of the search: the minimum cost of an 8-connected cell path from the start cell's
-    /// centre to the goal cell's centre [cost units, see file comment]. Equal to a textbook Dijkstra over the
-    /// same graph up to floating-point rounding (relative 1e-12).
+    /// The optimum of the search: the minimum cost of an 8-connected cell path from the start cell's centre
+    /// to the end cell's centre [cost units, see file comment], summed in double precision along the cell path
+    /// found. Equal to a textbook Dijkstra over the same graph up to floating-point rounding (tested to 1e-9
+    /// relative; never below it by more than 1e-12 relative).
     double cost = 0.0;
     /// The cost integral along the returned (smoothed) path, from the start position to its end [cost units].
     /// At most `cost` plus the two end pieces inside the start and goal cells (with smoothing_cost_tolerance 0).
     double path_cost = 0.0;
     /// The cell where the path ends (the goal cell, or the one chosen within tolerance).
     costmap::Cell end_cell{};
-    /// Cells expanded (removed from the queue and relaxed) by the search.
+    /// Cells expanded (taken from the queue and relaxed) by the search; in A* mode a cell improved after its
+    /// expansion counts again.
     std::size_t expanded = 0;
     /// Wall time of the whole plan() call [ms].
     double time_ms = 0.0;
@@ -104,7 +107,9 @@ struct PlanResult {
 /// Dijkstra runs from the start cell with a bucket queue of width equal to the smallest edge cost
 /// (Dinitz's bucket rule): every cell taken from the current bucket already has its final, exact potential,
 /// so no heap is needed and no cell is ever dropped; the buckets grow with the wavefront (no fixed-size
-/// buffers, no cycle limit). A* mode uses a binary heap. The search stops when the goal is expanded.
+/// buffers, no cycle limit). The search stops when the goal is expanded. A* mode uses the same bucket queue
+/// keyed by g + h (octile heuristic times the cheapest cell cost), label-correcting inside a bucket, and stops
+/// once no queued cell can still improve the goal, so it returns the same optimal cost.
 ///
 /// All scratch buffers (potentials, the padded cost grid, queues, path buffers) live in the planner and are
 /// reused: after the first plan on a map of a given size, plan(costmap, start, goal, result) allocates only
@@ -147,7 +152,8 @@ private:
     /// Potentials are double precision: every expanded cell holds its exact optimum to rounding (1e-12).
     using Potential = double;
     struct BucketEntry {
-        Potential key;       ///< the potential when pushed (stale entries no longer match)
+        std::uint32_t key;   ///< 32-bit fold of the potential when pushed (stale entries no longer match;
+                             ///< a rare false match only repeats an expansion, which is harmless)
         std::uint32_t cell;  ///< padded index
     };
 
