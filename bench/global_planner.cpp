@@ -6,7 +6,10 @@
 // 1398.1 / 2820.3 / 5668.5 cells) are printed as the anchor.
 #include <emonav/planning.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -22,6 +25,34 @@
 namespace {
 
 namespace en = emonav;
+
+/// Median wall time [ns] (as bench::median_ns) and median thread CPU time [ms] of `repeats` calls after one
+/// warm-up. CPU time is what the figures in docs/performance.md quote when the shared machine is loaded:
+/// it excludes the time the thread waits for a core.
+struct Timing {
+    double wall_ns;
+    double cpu_ms;
+};
+template <typename F>
+Timing time_calls(F&& f, int repeats) {
+    f();
+    std::vector<double> wall, cpu;
+    for (int i = 0; i < repeats; ++i) {
+        timespec c0{}, c1{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+        const auto t0 = std::chrono::steady_clock::now();
+        f();
+        const auto t1 = std::chrono::steady_clock::now();
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+        wall.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+        cpu.push_back(static_cast<double>(c1.tv_sec - c0.tv_sec) * 1e3 + static_cast<double>(c1.tv_nsec - c0.tv_nsec) * 1e-6);
+    }
+    auto median = [](std::vector<double>& v) {
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+        return v[v.size() / 2];
+    };
+    return {median(wall), median(cpu)};
+}
 
 /// The reference grid of costmap-planning.md section 7.2 (0 free, 254 lethal, row-major y * N + x).
 std::vector<std::uint8_t> reference_grid(unsigned n) {
@@ -102,20 +133,21 @@ void run(unsigned n, const std::vector<std::uint8_t>& grid, const en::bench::Opt
 
     en::planning::DijkstraPlanner planner;
     en::planning::PlanResult result;
-    const double ours = en::bench::median_ns([&] { planner.plan(map, start, goal, result); }, repeats);
+    const Timing ours_t = time_calls([&] { planner.plan(map, start, goal, result); }, repeats);
+    const double ours = ours_t.wall_ns;
     en::planning::DijkstraParams astar_params;
     astar_params.use_astar = true;
     en::planning::DijkstraPlanner astar(astar_params);
     en::planning::PlanResult astar_result;
-    const double ours_astar = en::bench::median_ns([&] { astar.plan(map, start, goal, astar_result); }, repeats);
+    const Timing astar_t = time_calls([&] { astar.plan(map, start, goal, astar_result); }, repeats);
+    const double ours_astar = astar_t.wall_ns;
 
     const std::string size = std::to_string(n);
     char extra[512];
     std::snprintf(extra, sizeof extra,
-                  "status=%s blocked=%zu path_cells=%.1f cost=%.2f cost_per_50=%.2f expanded=%zu cells_per_s=%.3g",
-                  std::string(en::planning::to_string(result.status)).c_str(), blocked, result.length_m,
-                  result.cost, result.cost / 50.0, result.expanded,
-                  static_cast<double>(result.expanded) / (ours * 1e-9));
+                  "status=%s cpu_ms=%.2f blocked=%zu path_cells=%.1f cost=%.2f cost_per_50=%.2f expanded=%zu",
+                  std::string(en::planning::to_string(result.status)).c_str(), ours_t.cpu_ms, blocked,
+                  result.length_m, result.cost, result.cost / 50.0, result.expanded);
     double peer = 0.0;
     std::string peer_extra;
 #ifdef EMONAV_HAVE_BOOST_GRAPH
@@ -137,11 +169,13 @@ void run(unsigned n, const std::vector<std::uint8_t>& grid, const en::bench::Opt
             } catch (const GoalReached&) {
             }
         };
-        peer = en::bench::median_ns(solve, std::max(1, repeats / 3));
+        const Timing peer_t = time_calls(solve, std::max(1, repeats / 3));
+        peer = peer_t.wall_ns;
         std::size_t cells = 1;
         for (std::uint32_t v = t; v != s && cells <= nv; v = pred[v]) ++cells;
         char buf[256];
-        std::snprintf(buf, sizeof buf, " peer_cost=%.2f peer_path_cell_count=%zu cost_match=%d", dist[t], cells,
+        std::snprintf(buf, sizeof buf, " peer_cpu_ms=%.2f cpu_ratio=%.3f peer_cost=%.2f peer_path_cell_count=%zu cost_match=%d",
+                      peer_t.cpu_ms, ours_t.cpu_ms / peer_t.cpu_ms, dist[t], cells,
                       std::fabs(dist[t] * 50.0 - result.cost) <= 1e-9 * result.cost ? 1 : 0);
         peer_extra = buf;
     }
@@ -153,14 +187,17 @@ void run(unsigned n, const std::vector<std::uint8_t>& grid, const en::bench::Opt
     if (navfn != nullptr) {
         char anchor[256];
         std::snprintf(anchor, sizeof anchor,
-                      "navfn_total_ms=%.1f navfn_path_cells=%.1f speedup_vs_navfn=%.2f path_vs_navfn=%.4f",
+                      "navfn_total_ms=%.1f navfn_path_cells=%.1f speedup_vs_navfn=%.2f cpu_speedup_vs_navfn=%.2f "
+                      "astar_cpu_speedup_vs_navfn=%.2f path_vs_navfn=%.4f",
                       navfn->total_ms, navfn->path_cells, navfn->total_ms / (ours * 1e-6),
+                      navfn->total_ms / ours_t.cpu_ms, navfn->total_ms / astar_t.cpu_ms,
                       result.length_m / navfn->path_cells);
         en::bench::report("global_dijkstra_" + size + "_vs_navfn", ours, "navfn_o2_reference",
                           navfn->total_ms * 1e6, anchor);
     }
-    std::snprintf(extra, sizeof extra, "status=%s path_cells=%.1f cost=%.2f expanded=%zu",
-                  std::string(en::planning::to_string(astar_result.status)).c_str(), astar_result.length_m,
+    std::snprintf(extra, sizeof extra, "status=%s cpu_ms=%.2f path_cells=%.1f cost=%.2f expanded=%zu",
+                  std::string(en::planning::to_string(astar_result.status)).c_str(), astar_t.cpu_ms,
+                  astar_result.length_m,
                   astar_result.cost, astar_result.expanded);
     en::bench::report("global_astar_" + size, ours_astar, "emonav_dijkstra", ours, extra);
     (void)options;
