@@ -9,5 +9,9 @@ namespace emonav::cli {
 // Register one line per subcommand here and in main.cpp.
 void add_legs_command(CLI::App& app, int& exit_code);
 void add_plan_command(CLI::App& app, int& exit_code);
+void add_metrics_command(CLI::App& app, int& exit_code);
+#ifdef EMONAV_WITH_SIM
+void add_sim_command(CLI::App& app, int& exit_code);
+#endif
 
 }  // namespace emonav::cli
