@@ -188,6 +188,7 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
     double c = std::cos(yaw), s = std::sin(yaw);
     bool exited = !escape_mode_;
     float previous_d2 = 0.0f;
+    std::int32_t start_depth = 0, previous_depth = 0, least_depth = 0;
     for (int k = 0; k <= steps_; ++k) {
         const core::Pose2 pose(x, y, yaw);
         bool off_map = false, collision = false;
@@ -209,9 +210,23 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
             exited = true;
             r.escape_time = k * dt_;
             r.max_cost = static_cast<double>(cost);
-        } else if (collision && k > 0 && d2 < previous_d2) {
-            r.rejection = DwaRejection::collision;  // moving deeper into an obstacle while escaping
-            return r;
+        } else {
+            if (collision && k > 0 && d2 < previous_d2) {
+                r.rejection = DwaRejection::collision;  // moving deeper into an obstacle while escaping
+                return r;
+            }
+            costmap::Cell cell;
+            local.world_to_map(pose.position, cell);
+            const std::int32_t depth = escape_field_.at(static_cast<int>(cell.x), static_cast<int>(cell.y));
+            // Heading deeper in fails; one cell of slack absorbs the chamfer metric's anisotropy along
+            // a straight line through the grid.
+            if (k == 0) start_depth = least_depth = depth;
+            if (depth == detail::ChamferField::kUnreachable || depth > least_depth + detail::ChamferField::kUnitsPerCell) {
+                r.rejection = DwaRejection::escape_failed;
+                return r;
+            }
+            least_depth = std::min(least_depth, depth);
+            previous_depth = depth;
         }
         previous_d2 = d2;
         // Advance: p += R(yaw) * delta.position, yaw += delta.yaw.
@@ -222,7 +237,15 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
         c = c2;
         yaw = core::normalize_angle(yaw + delta.yaw);
     }
-    if (!exited) r.rejection = DwaRejection::escape_failed;
+    if (!exited) {
+        // Still inside at the horizon: admissible when it got closer to the way out; the time to leave is
+        // the horizon plus the remaining distance at the top speed (a lower bound).
+        if (previous_depth >= start_depth) {
+            r.rejection = DwaRejection::escape_failed;
+            return r;
+        }
+        r.escape_time = params_.sim_time + field_metres(previous_depth, local.resolution()) / params_.max_vel_trans;
+    }
     return r;
 }
 
@@ -399,6 +422,9 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
         std::uint8_t cost = 0;
         escape_mode_ = pose_bad(local, state.pose, off, collision, d2, cost);
     }
+    // In escape mode the critics' fields run through the zone (only obstacles block them), so that
+    // samples ending inside it still get path and goal scores; the escape critic rules there.
+    const std::uint8_t block_from = escape_mode_ ? costmap::cost::lethal : costmap::cost::inscribed;
 
     // ------------------------------------------------------------ path: closest pose, seeds, local goal, carrot
     const std::size_t n = global_path.poses.size();
@@ -459,7 +485,7 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     {
         bool blocked_exit = false, have_beyond = false;
         core::Vec2 beyond = core::Vec2::Zero();
-        path_field_.reset(local, field_window, costmap::cost::inscribed);
+        path_field_.reset(local, field_window, block_from);
         walk(field_window, blocked_exit, have_beyond, beyond);
         if (blocked_exit && have_beyond) {
             // Grow the window to take in the free path beyond the blocked stretch, so that the goal field
@@ -469,11 +495,11 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
             const costmap::CellWindow far = square_window(local, far_cell, field_half / 2);
             field_window = local.clip({std::min(base_window.min_x, far.min_x), std::min(base_window.min_y, far.min_y),
                                        std::max(base_window.max_x, far.max_x), std::max(base_window.max_y, far.max_y)});
-            path_field_.reset(local, field_window, costmap::cost::inscribed);
+            path_field_.reset(local, field_window, block_from);
             walk(field_window, blocked_exit, have_beyond, beyond);
         }
     }
-    goal_field_.reset(local, field_window, costmap::cost::inscribed);
+    goal_field_.reset(local, field_window, block_from);
     out.window = field_window;
     // Carrot: carrot_distance of arc length ahead of the closest pose.
     {
@@ -506,7 +532,7 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
         // The heading critic's target is the local goal pushed forward_point_distance further along the
         // robot-to-goal direction (ROS goal_front), so that the forward point reaches it exactly when the
         // robot reaches the goal facing it; the goal itself when that point is blocked or off the window.
-        front_field_.reset(local, field_window, costmap::cost::inscribed);
+        front_field_.reset(local, field_window, block_from);
         const core::Vec2 to_goal = local_goal - state.pose.position;
         const double len = to_goal.norm();
         const core::Vec2 front =
@@ -519,6 +545,15 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     path_field_.propagate();
     goal_field_.propagate();
     front_field_.propagate();
+    if (escape_mode_) {
+        // Distance to the nearest cell below 253 (the way out), through anything but obstacles.
+        escape_field_.reset(local, field_window, costmap::cost::lethal);
+        for (int my = field_window.min_y; my < field_window.max_y; ++my)
+            for (int mx = field_window.min_x; mx < field_window.max_x; ++mx)
+                if (local.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < costmap::cost::inscribed)
+                    escape_field_.add_seed(mx, my);
+        escape_field_.propagate();
+    }
 
     // ------------------------------------------------------------ end-point critics
     const DwaCriticWeights& w = params_.weights;

@@ -52,12 +52,12 @@ inline void window_of(double cur, double acc, double T, double vmin, double vmax
 
 // Chamfer 5-7 geodesic distance by Dijkstra over `w`, blocked at cost >= 253, no corner cutting.
 inline std::vector<std::int64_t> field(const costmap::Costmap2D& map, const costmap::CellWindow& w,
-                                       const std::vector<std::pair<int, int>>& seeds) {
+                                       const std::vector<std::pair<int, int>>& seeds, int block_from = 253) {
     const std::int64_t inf = std::numeric_limits<std::int64_t>::max();
     std::vector<std::int64_t> d(w.cell_count(), inf);
     auto idx = [&](int x, int y) { return static_cast<std::size_t>((y - w.min_y) * w.width() + (x - w.min_x)); };
     auto free_cell = [&](int x, int y) {
-        return w.contains(x, y) && map.cost(static_cast<unsigned>(x), static_cast<unsigned>(y)) < 253;
+        return w.contains(x, y) && map.cost(static_cast<unsigned>(x), static_cast<unsigned>(y)) < block_from;
     };
     using Item = std::pair<std::int64_t, std::pair<int, int>>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
@@ -133,6 +133,26 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
     const costmap::CellWindow w = map.clip({cx - half, cy - half, cx + half + 1, cy + half + 1});
     out.window = w;
 
+    // Escape mode: the start's centre cell costs >= 253 or its footprint touches an obstacle.
+    bool escape = false;
+    {
+        costmap::Cell c0;
+        map.world_to_map(st.pose.position, c0);
+        escape = map.cost(c0.x, c0.y) >= 253;
+        const int r = static_cast<int>(std::ceil(p.footprint.circumscribed_radius() / res)) + 1;
+        const double ri = p.footprint.inscribed_radius() / res + 1e-9;
+        for (int y = int(c0.y) - r; y <= int(c0.y) + r; ++y)
+            for (int x = int(c0.x) - r; x <= int(c0.x) + r; ++x) {
+                if (!map.in_bounds(x, y)) continue;
+                const auto v = map.cost(unsigned(x), unsigned(y));
+                if (!(v == 254 || (p.unknown_is_obstacle && v == 255))) continue;
+                if (std::pow(x - double(c0.x), 2) + std::pow(y - double(c0.y), 2) <= ri * ri) escape = true;
+                if (p.footprint.shape() == core::Footprint::Shape::polygon &&
+                    p.footprint.contains(st.pose.to_local(map.map_to_world(x, y))))
+                    escape = true;
+            }
+    }
+    const int block = escape ? 254 : 253;
     // Path walk: from the closest pose, half-cell steps, until the path first leaves the window.
     std::size_t closest = 0;
     for (std::size_t i = 0; i < path.size(); ++i)
@@ -150,7 +170,7 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
             left = true;
             return;
         }
-        if (map.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < 253) {
+        if (map.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < block) {
             seeds.push_back({static_cast<int>(mx), static_cast<int>(my)});
             have_goal = true;
             local_goal = q;
@@ -180,8 +200,14 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
     }
     long gx, gy;
     map.world_to_map_unbounded(local_goal, gx, gy);
-    const auto path_field = naive::field(map, w, seeds);
-    const auto goal_field = naive::field(map, w, {{static_cast<int>(gx), static_cast<int>(gy)}});
+    const auto path_field = naive::field(map, w, seeds, block);
+    const auto goal_field = naive::field(map, w, {{static_cast<int>(gx), static_cast<int>(gy)}}, block);
+    std::vector<std::pair<int, int>> exits;
+    if (escape)
+        for (int y = w.min_y; y < w.max_y; ++y)
+            for (int x = w.min_x; x < w.max_x; ++x)
+                if (map.cost(unsigned(x), unsigned(y)) < 253) exits.push_back({x, y});
+    const auto exit_field = naive::field(map, w, exits, 254);
     // goal_front's target: the local goal pushed forward_point_distance along robot -> goal.
     const Vec2Alias to_goal = local_goal - st.pose.position;
     const Vec2Alias front = to_goal.norm() > 1e-9 ? Vec2Alias(local_goal + to_goal * (p.forward_point_distance / to_goal.norm()))
@@ -189,8 +215,9 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
     long fx0, fy0;
     map.world_to_map_unbounded(front, fx0, fy0);
     const bool front_free = w.contains(static_cast<int>(fx0), static_cast<int>(fy0)) &&
-                            map.cost(static_cast<unsigned>(fx0), static_cast<unsigned>(fy0)) < 253;
-    const auto front_field = front_free ? naive::field(map, w, {{static_cast<int>(fx0), static_cast<int>(fy0)}}) : goal_field;
+                            map.cost(static_cast<unsigned>(fx0), static_cast<unsigned>(fy0)) < block;
+    const auto front_field =
+        front_free ? naive::field(map, w, {{static_cast<int>(fx0), static_cast<int>(fy0)}}, block) : goal_field;
     auto lookup = [&](const std::vector<std::int64_t>& f, const core::Vec2& q) -> std::int64_t {
         long mx, my;
         map.world_to_map_unbounded(q, mx, my);
@@ -236,8 +263,6 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
         if (off) return true;
         return map.cost(c.x, c.y) >= 253 || collides(pose);
     };
-    bool off0 = false;
-    const bool escape = bad(st.pose, off0);
 
     const int steps = std::max(1, static_cast<int>(std::ceil(p.sim_time / p.sim_granularity - 1e-9)));
     const double dt = p.sim_time / steps;
@@ -254,6 +279,7 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
         // Admissibility and the obstacle / escape terms.
         bool ok = true, exited = !escape;
         double max_cost = 0.0, escape_time = 0.0, prev_d2 = 0.0;
+        std::int64_t start_depth = 0, prev_depth = 0, least_depth = 0;
         for (int k = 0; k <= steps && ok; ++k) {
             bool off = false;
             const bool b = bad(traj[static_cast<std::size_t>(k)], off);
@@ -272,10 +298,18 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
                 const bool col = collides(traj[static_cast<std::size_t>(k)]);
                 const double d2 = clearance2(traj[static_cast<std::size_t>(k)]);
                 if (col && k > 0 && d2 < prev_d2) ok = false;
+                const std::int64_t depth = lookup(exit_field, traj[static_cast<std::size_t>(k)].position);
+                if (k == 0) start_depth = least_depth = depth;
+                if (depth < 0 || depth > least_depth + 5) ok = false;
+                least_depth = std::min(least_depth, depth);
+                prev_depth = depth;
             }
             if (!exited) prev_d2 = clearance2(traj[static_cast<std::size_t>(k)]);
         }
-        if (!exited) ok = false;
+        if (ok && !exited) {
+            if (prev_depth >= start_depth) ok = false;
+            else escape_time = p.sim_time + prev_depth * res / 5.0 / p.max_vel_trans;
+        }
         const core::Pose2 end = core::integrate(st.pose, tw, p.sim_time);
         const std::int64_t pd = lookup(path_field, end.position), gd = lookup(goal_field, end.position);
         if (pd < 0 || gd < 0) ok = false;

@@ -46,9 +46,10 @@ struct DwaCriticWeights {
     double oscillation = 100.0;
     /// Per rad/s of |wz| (ROS twirling_scale 0.0; DWB Twirling scale 0 by default).
     double twirling = 0.0;
-    /// Per second spent inside a high-cost zone before a trajectory leaves it, used only when the robot
-    /// starts inside one (escape mode; not in ROS) [1/s]. 50/s: leaving 0.1 s earlier is worth 0.2 m of
-    /// goal distance at goal_distance 24.
+    /// Per second until a trajectory leaves the high-cost zone the robot starts in (escape mode only; not
+    /// in ROS) [1/s]. For a trajectory still inside at the horizon the time is sim_time plus the remaining
+    /// distance to the zone's edge at max_vel_trans. 50/s: leaving 0.1 s earlier is worth 0.2 m of goal
+    /// distance at goal_distance 24.
     double escape = 50.0;
 
     /// Throws emonav::Error naming "DwaCriticWeights", the field and its value when a weight is negative

@@ -98,6 +98,7 @@ private:
     detail::ChamferField path_field_;
     detail::ChamferField goal_field_;
     detail::ChamferField front_field_;
+    detail::ChamferField escape_field_;
     detail::ClearanceField clearance_;
     DwaResult own_result_;
 

@@ -40,7 +40,7 @@ enum class DwaRejection {
     collision,      ///< the footprint touches an obstacle (lethal, or unknown when configured) cell
     inscribed,      ///< the centre enters a cell of cost >= 253 (inscribed, or a person's zone)
     unreachable,    ///< the end point is cut off from the path or the local goal
-    escape_failed,  ///< escape mode: the trajectory does not leave the zone, or re-enters it
+    escape_failed,  ///< escape mode: heads deeper into the zone, gets no closer to its edge, or re-enters it
 };
 
 /// A short name of `rejection`.
@@ -56,7 +56,9 @@ struct DwaCriticScores {
     double progress = 0.0;        ///< end point to the carrot, straight line [m]
     double oscillation = 0.0;     ///< axes sampled with a locked-out sign [count]
     double twirling = 0.0;        ///< |wz| [rad/s]
-    double escape = 0.0;          ///< time spent in the zone before leaving (escape mode only) [s]
+    /// Escape mode only: time until the trajectory leaves the zone [s]; for one still inside at the
+    /// horizon, sim_time + remaining distance to the zone's edge / max_vel_trans.
+    double escape = 0.0;
     double total = 0.0;           ///< weighted sum; for a rejected trajectory, the sum of the critics scored
 };
 
