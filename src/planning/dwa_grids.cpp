@@ -6,16 +6,23 @@
 
 namespace emonav::planning::detail {
 
+void ChamferField::reserve(std::size_t cells) {
+    dist_.reserve(cells);
+    blocked_.reserve(cells);
+    next_.reserve(cells);
+    prev_.reserve(cells);
+}
+
 void ChamferField::reset(const costmap::Costmap2D& map, const costmap::CellWindow& window, std::uint8_t block_from) {
     window_ = window;
     seeds_ = 0;
+    queued_ = 0;
+    heads_.fill(-1);
     const std::size_t n = window.cell_count();
     dist_.assign(n, kUnreachable);  // no reallocation once capacity suffices
     blocked_.resize(n);
-    for (auto& b : buckets_) {
-        b.clear();
-        if (b.capacity() < n) b.reserve(n);
-    }
+    next_.resize(n);
+    prev_.resize(n);
     const int w = window.width();
     for (int my = window.min_y; my < window.max_y; ++my) {
         const std::uint8_t* row = map.data() + map.index(static_cast<unsigned>(window.min_x), static_cast<unsigned>(my));
@@ -24,13 +31,32 @@ void ChamferField::reset(const costmap::Costmap2D& map, const costmap::CellWindo
     }
 }
 
+void ChamferField::link(std::int32_t i, std::int32_t d) {
+    const std::size_t b = static_cast<std::size_t>(d) & 7u;
+    const std::int32_t head = heads_[b];
+    next_[static_cast<std::size_t>(i)] = head;
+    prev_[static_cast<std::size_t>(i)] = -1;
+    if (head >= 0) prev_[static_cast<std::size_t>(head)] = i;
+    heads_[b] = i;
+    ++queued_;
+}
+
+void ChamferField::unlink(std::int32_t i, std::int32_t d) {
+    const std::size_t b = static_cast<std::size_t>(d) & 7u;
+    const std::int32_t p = prev_[static_cast<std::size_t>(i)], n = next_[static_cast<std::size_t>(i)];
+    if (p >= 0) next_[static_cast<std::size_t>(p)] = n;
+    else heads_[b] = n;
+    if (n >= 0) prev_[static_cast<std::size_t>(n)] = p;
+    --queued_;
+}
+
 bool ChamferField::add_seed(int mx, int my) {
     if (!window_.contains(mx, my)) return false;
     const std::size_t i = local(mx, my);
     if (blocked_[i]) return false;
     if (dist_[i] != 0) {
         dist_[i] = 0;
-        buckets_[0].push_back(static_cast<std::int32_t>(i));
+        link(static_cast<std::int32_t>(i), 0);
         ++seeds_;
     }
     return true;
@@ -39,23 +65,22 @@ bool ChamferField::add_seed(int mx, int my) {
 void ChamferField::propagate() {
     const int w = window_.width();
     const int h = window_.height();
-    std::size_t pending = buckets_[0].size();
-    for (std::int32_t current = 0; pending > 0; ++current) {
-        auto& bucket = buckets_[static_cast<std::size_t>(current) & 7u];
-        while (!bucket.empty()) {
-            const std::int32_t i = bucket.back();
-            bucket.pop_back();
-            --pending;
-            if (dist_[static_cast<std::size_t>(i)] != current) continue;  // stale: improved since pushed
+    for (std::int32_t current = 0; queued_ > 0; ++current) {
+        std::int32_t& head = heads_[static_cast<std::size_t>(current) & 7u];
+        while (head >= 0) {
+            // Every queued distance lies in [current, current + 7], so this bucket holds distance `current`.
+            const std::int32_t i = head;
+            unlink(i, current);
             const int x = i % w;
             const int y = i / w;
             const bool left = x > 0, right = x + 1 < w, down = y > 0, up = y + 1 < h;
             auto relax = [&](int j, std::int32_t step) {
                 const std::int32_t d = current + step;
-                if (blocked_[static_cast<std::size_t>(j)] || d >= dist_[static_cast<std::size_t>(j)]) return;
-                dist_[static_cast<std::size_t>(j)] = d;
-                buckets_[static_cast<std::size_t>(d) & 7u].push_back(j);
-                ++pending;
+                std::int32_t& dj = dist_[static_cast<std::size_t>(j)];
+                if (blocked_[static_cast<std::size_t>(j)] || d >= dj) return;
+                if (dj != kUnreachable) unlink(j, dj);
+                dj = d;
+                link(j, d);
             };
             if (left) relax(i - 1, 5);
             if (right) relax(i + 1, 5);
@@ -118,6 +143,13 @@ void transform_1d(const float* f, float* d, int n, int* v, float* z, std::size_t
 }
 
 }  // namespace
+
+void ClearanceField::reserve(std::size_t cells, std::size_t side) {
+    d2_.reserve(cells);
+    f_.reserve(cells);
+    v_.reserve(side);
+    z_.reserve(side + 1);
+}
 
 void ClearanceField::compute(const costmap::Costmap2D& map, const costmap::CellWindow& window, bool unknown_is_obstacle) {
     window_ = window;

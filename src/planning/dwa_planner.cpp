@@ -102,6 +102,7 @@ void DwaPlanner::set_params(const DwaParams& params) {
     params.validate();
     params_ = params;
     prepare_buffers();
+    reserved_resolution_ = 0.0;  // re-reserve the grids for the new parameters
     reset();
 }
 
@@ -122,6 +123,29 @@ void DwaPlanner::prepare_buffers() {
     steps_ = std::max(1, static_cast<int>(std::ceil(params_.sim_time / params_.sim_granularity - 1e-9)));
     dt_ = params_.sim_time / steps_;
     own_result_.trajectory.poses.reserve(static_cast<std::size_t>(steps_) + 1);
+}
+
+void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
+    // Upper bounds of the windows for this resolution, so that the grids never grow mid-run.
+    const double res = local.resolution();
+    const double top_speed =
+        std::max(params_.max_vel_trans, std::hypot(std::max(params_.max_vel_x, -params_.min_vel_x),
+                                                    std::max(params_.max_vel_y, -params_.min_vel_y)));
+    const double reach = top_speed * params_.sim_time;
+    const std::size_t half = static_cast<std::size_t>(
+        std::max(std::ceil(params_.field_radius / res), std::ceil((reach + params_.forward_point_distance) / res) + 2));
+    const std::size_t side = std::min<std::size_t>(5 * half + 1, std::max(local.size_x(), local.size_y()));
+    const std::size_t cells = std::min(side * side, local.cell_count());
+    path_field_.reserve(cells);
+    goal_field_.reserve(cells);
+    front_field_.reserve(cells);
+    escape_field_.reserve(cells);
+    const std::size_t clearance_side = std::min<std::size_t>(
+        2 * static_cast<std::size_t>(std::ceil((reach + params_.footprint.circumscribed_radius()) / res) + 2) + 1,
+        std::max(local.size_x(), local.size_y()));
+    clearance_.reserve(std::min(clearance_side * clearance_side, local.cell_count()), clearance_side);
+    reserved_resolution_ = res;
+    reserved_cells_ = local.cell_count();
 }
 
 const DwaResult& DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local) {
@@ -354,6 +378,7 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     }
     const double res = local.resolution();
     const core::Footprint& fp = params_.footprint;
+    if (res != reserved_resolution_ || local.cell_count() != reserved_cells_) reserve_for(local);
     inscribed_d2_ = static_cast<float>(std::pow(fp.inscribed_radius() / res + 1e-9, 2));
     circumscribed_d2_ = static_cast<float>(std::pow(fp.circumscribed_radius() / res + 1e-9, 2));
 
@@ -448,11 +473,16 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     auto walk = [&](const costmap::CellWindow& window, bool& blocked_exit, bool& have_beyond, core::Vec2& beyond) {
         have_local_goal = false;
         blocked_exit = have_beyond = false;
-        bool left_window = false, last_free = true;
+        bool left_window = false, last_free = true, gave_up = false;
         auto visit = [&](const core::Vec2& p) {
             long mx, my;
             local.world_to_map_unbounded(p, mx, my);
-            if (left_window) {  // beyond the window: look for the first free path cell on the map
+            if (left_window) {  // beyond the window: look for the first free path cell nearby
+                if (std::abs(mx - static_cast<long>(robot_cell.x)) > 2L * field_half ||
+                    std::abs(my - static_cast<long>(robot_cell.y)) > 2L * field_half) {
+                    gave_up = true;  // bounds the grown window to 5 field_half + 1 cells a side
+                    return;
+                }
                 if (!have_beyond && local.in_bounds(mx, my) &&
                     local.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < costmap::cost::inscribed) {
                     have_beyond = true;
@@ -472,12 +502,12 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
             }
         };
         visit(global_path.poses[closest].position);
-        for (std::size_t i = closest; i + 1 < n && !have_beyond && !(left_window && !blocked_exit); ++i) {
+        for (std::size_t i = closest; i + 1 < n && !have_beyond && !gave_up && !(left_window && !blocked_exit); ++i) {
             const core::Vec2& a = global_path.poses[i].position;
             const core::Vec2& b = global_path.poses[i + 1].position;
             const double len = (b - a).norm();
             const int pieces = std::max(1, static_cast<int>(std::ceil(len / step)));
-            for (int k = 1; k <= pieces && !have_beyond && !(left_window && !blocked_exit); ++k)
+            for (int k = 1; k <= pieces && !have_beyond && !gave_up && !(left_window && !blocked_exit); ++k)
                 visit(a + (b - a) * (static_cast<double>(k) / pieces));
         }
     };

@@ -74,6 +74,7 @@ private:
     };
 
     void prepare_buffers();
+    void reserve_for(const costmap::Costmap2D& local);
     void brake(const DwaState& state, DwaStatus status, DwaResult& out) const;
     bool goal_mode(const DwaState& state, const core::Pose2& goal, const costmap::Costmap2D& local, DwaResult& out);
     Rollout rollout(const core::Pose2& start, const core::Twist2& twist, const costmap::Costmap2D& local) const;
@@ -101,6 +102,8 @@ private:
     detail::ChamferField escape_field_;
     detail::ClearanceField clearance_;
     DwaResult own_result_;
+    double reserved_resolution_ = 0.0;
+    std::size_t reserved_cells_ = 0;
 
     // Oscillation suppression: per axis (vx, vy, wz) the last non-zero sign and the sign lock.
     int last_sign_[3] = {0, 0, 0};

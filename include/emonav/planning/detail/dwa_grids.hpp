@@ -6,6 +6,7 @@
 /// largest window seen and are reused, so that steady-state cycles do not allocate.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -16,7 +17,8 @@ namespace emonav::planning::detail {
 /// Geodesic distance over the free cells of a window (cost below `block_from`), in chamfer units: 5 per
 /// orthogonal step and 7 per diagonal step (1 cell = 5 units; error against the Euclidean distance in
 /// free space below 2% along the axes and diagonals and at most about 6% in between). Diagonal steps
-/// may not cut a blocked corner. Not thread-safe.
+/// may not cut a blocked corner. The bucket queue is intrusive (two links per cell), so memory is
+/// 13 bytes per window cell. Not thread-safe.
 class ChamferField {
 public:
     /// Distance of a cell that no seed reaches.
@@ -24,6 +26,8 @@ public:
     /// Chamfer units per cell.
     static constexpr int kUnitsPerCell = 5;
 
+    /// Reserves room for windows of up to `cells` cells, so that later reset() calls do not allocate.
+    void reserve(std::size_t cells);
     /// Prepares the field over `window` (already clipped to `map`) and marks every cell unreached.
     /// Cells whose cost is >= `block_from` are blocked. Grows buffers only when the window is larger than
     /// any before.
@@ -51,8 +55,14 @@ private:
     costmap::CellWindow window_;
     std::vector<std::int32_t> dist_;
     std::vector<std::uint8_t> blocked_;
-    std::array<std::vector<std::int32_t>, 8> buckets_;  // circular: max edge weight 7 < 8
+    // Circular bucket queue (max edge weight 7 < 8 buckets) as doubly linked lists threaded through the
+    // cells: a cell sits in the bucket of its tentative distance until it is settled.
+    std::vector<std::int32_t> next_, prev_;
+    std::array<std::int32_t, 8> heads_{};
+    std::size_t queued_ = 0;
     int seeds_ = 0;
+    void link(std::int32_t i, std::int32_t d);
+    void unlink(std::int32_t i, std::int32_t d);
 };
 
 /// Squared Euclidean distance, in cells^2 between cell centres, from every cell of a window to the
@@ -64,6 +74,8 @@ public:
     /// Squared distance of a cell with no obstacle in the window.
     static constexpr float kFar = 1e18f;
 
+    /// Reserves room for windows of up to `cells` cells (and sides of up to `side` cells).
+    void reserve(std::size_t cells, std::size_t side);
     /// Computes the transform over `window` (already clipped to `map`).
     void compute(const costmap::Costmap2D& map, const costmap::CellWindow& window, bool unknown_is_obstacle);
     /// Squared distance [cells^2] at map cell (mx, my); kFar outside the window or without obstacles.
