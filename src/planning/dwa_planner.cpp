@@ -123,6 +123,9 @@ void DwaPlanner::prepare_buffers() {
     steps_ = std::max(1, static_cast<int>(std::ceil(params_.sim_time / params_.sim_granularity - 1e-9)));
     dt_ = params_.sim_time / steps_;
     own_result_.trajectory.poses.reserve(static_cast<std::size_t>(steps_) + 1);
+    traj_x_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
+    traj_y_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
+    traj_yaw_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
 }
 
 void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
@@ -201,47 +204,88 @@ bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Pose2& po
     return collision || centre_cost >= costmap::cost::inscribed;
 }
 
+DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costmap2D& local, double x, double y, double yaw) const {
+    PoseCheck c;
+    // world_to_map, inlined: the same floor((w - origin) / resolution) cell.
+    const double fx = std::floor((x - local.origin().x()) / local.resolution());
+    const double fy = std::floor((y - local.origin().y()) / local.resolution());
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(local.size_x()) && fy < static_cast<double>(local.size_y()))) {
+        c.off_map = true;
+        return c;
+    }
+    c.mx = static_cast<int>(fx);
+    c.my = static_cast<int>(fy);
+    c.cost = local.data()[static_cast<std::size_t>(c.my) * local.size_x() + static_cast<std::size_t>(c.mx)];
+    c.d2 = clearance_.at(c.mx, c.my);
+    c.collision = c.d2 <= inscribed_d2_ ||
+                  (c.d2 <= circumscribed_d2_ && footprint_collides(local, core::Pose2(x, y, yaw), c.d2));
+    return c;
+}
+
 DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Twist2& twist,
-                                        const costmap::Costmap2D& local) const {
+                                        const costmap::Costmap2D& local) {
     Rollout r;
-    // One step of the constant twist in the body frame (core::integrate, exact arc); the rollout composes
-    // it, turning the heading with a precomputed rotation instead of a sin/cos per step.
+    // One step of the constant twist in the body frame (core::integrate, exact arc), composed steps_
+    // times; the heading turns by a precomputed rotation instead of a sin/cos per step.
     const core::Pose2 delta = core::integrate(core::Pose2(), twist, dt_);
     const double cd = std::cos(delta.yaw), sd = std::sin(delta.yaw);
     double x = start.x(), y = start.y(), yaw = start.yaw;
     double c = std::cos(yaw), s = std::sin(yaw);
-    bool exited = !escape_mode_;
+    for (int k = 0; k <= steps_; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        traj_x_[i] = x;
+        traj_y_[i] = y;
+        traj_yaw_[i] = yaw;
+        x += c * delta.x() - s * delta.y();
+        y += s * delta.x() + c * delta.y();
+        const double c2 = c * cd - s * sd;
+        s = s * cd + c * sd;
+        c = c2;
+        yaw += delta.yaw;
+    }
+    if (!escape_mode_) {
+        // Admissibility and the highest cost do not depend on the order: check from the end, where an
+        // obstacle ahead is met first, so that rejected samples cost a few poses only.
+        for (int k = steps_; k >= 0; --k) {
+            const std::size_t i = static_cast<std::size_t>(k);
+            const PoseCheck p = check_pose(local, traj_x_[i], traj_y_[i], traj_yaw_[i]);
+            if (p.off_map || p.collision || p.cost >= costmap::cost::inscribed) {
+                r.rejection = p.off_map ? DwaRejection::off_map
+                                        : (p.collision ? DwaRejection::collision : DwaRejection::inscribed);
+                return r;
+            }
+            r.max_cost = std::max(r.max_cost, static_cast<double>(p.cost));
+        }
+        return r;
+    }
+    // Escape mode, in time order: leave the zone and stay out, never heading deeper in.
+    bool exited = false;
     float previous_d2 = 0.0f;
     std::int32_t start_depth = 0, previous_depth = 0, least_depth = 0;
     for (int k = 0; k <= steps_; ++k) {
-        const core::Pose2 pose(x, y, yaw);
-        bool off_map = false, collision = false;
-        float d2 = 0.0f;
-        std::uint8_t cost = 0;
-        const bool bad = pose_bad(local, pose, off_map, collision, d2, cost);
-        if (off_map) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        const PoseCheck p = check_pose(local, traj_x_[i], traj_y_[i], traj_yaw_[i]);
+        if (p.off_map) {
             r.rejection = DwaRejection::off_map;
             return r;
         }
+        const bool bad = p.collision || p.cost >= costmap::cost::inscribed;
         if (exited) {
             if (bad) {
-                r.rejection = escape_mode_ ? DwaRejection::escape_failed
-                                           : (collision ? DwaRejection::collision : DwaRejection::inscribed);
+                r.rejection = DwaRejection::escape_failed;
                 return r;
             }
-            r.max_cost = std::max(r.max_cost, static_cast<double>(cost));
+            r.max_cost = std::max(r.max_cost, static_cast<double>(p.cost));
         } else if (!bad) {
             exited = true;
             r.escape_time = k * dt_;
-            r.max_cost = static_cast<double>(cost);
+            r.max_cost = static_cast<double>(p.cost);
         } else {
-            if (collision && k > 0 && d2 < previous_d2) {
+            if (p.collision && k > 0 && p.d2 < previous_d2) {
                 r.rejection = DwaRejection::collision;  // moving deeper into an obstacle while escaping
                 return r;
             }
-            costmap::Cell cell;
-            local.world_to_map(pose.position, cell);
-            const std::int32_t depth = escape_field_.at(static_cast<int>(cell.x), static_cast<int>(cell.y));
+            const std::int32_t depth = escape_field_.at(p.mx, p.my);
             // Heading deeper in fails; one cell of slack absorbs the chamfer metric's anisotropy along
             // a straight line through the grid.
             if (k == 0) start_depth = least_depth = depth;
@@ -252,14 +296,7 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
             least_depth = std::min(least_depth, depth);
             previous_depth = depth;
         }
-        previous_d2 = d2;
-        // Advance: p += R(yaw) * delta.position, yaw += delta.yaw.
-        x += c * delta.x() - s * delta.y();
-        y += s * delta.x() + c * delta.y();
-        const double c2 = c * cd - s * sd;
-        s = s * cd + c * sd;
-        c = c2;
-        yaw = core::normalize_angle(yaw + delta.yaw);
+        previous_d2 = p.d2;
     }
     if (!exited) {
         // Still inside at the horizon: admissible when it got closer to the way out; the time to leave is
@@ -589,12 +626,12 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     const DwaCriticWeights& w = params_.weights;
     const double align_scale = goal_dist <= params_.forward_point_distance ? 0.0 : 1.0;
     heap_.clear();
+    const double ox = local.origin().x(), oy = local.origin().y();
     auto field_at = [&](const detail::ChamferField& f, const core::Vec2& p) {
-        long mx, my;
-        local.world_to_map_unbounded(p, mx, my);
-        if (mx < INT32_MIN / 2 || mx > INT32_MAX / 2 || my < INT32_MIN / 2 || my > INT32_MAX / 2)
-            return detail::ChamferField::kUnreachable;
-        return f.at(static_cast<int>(mx), static_cast<int>(my));
+        // The floor((w - origin) / resolution) cell; far-off points are simply outside the window.
+        const double fx = std::floor((p.x() - ox) / res), fy = std::floor((p.y() - oy) / res);
+        if (!(std::abs(fx) < 1e9 && std::abs(fy) < 1e9)) return detail::ChamferField::kUnreachable;
+        return f.at(static_cast<int>(fx), static_cast<int>(fy));
     };
     for (std::size_t i = 0; i < samples_.size(); ++i) {
         Sample& s = samples_[i];
@@ -627,21 +664,21 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
                   w.goal_distance * c.goal_distance + w.goal_heading * c.goal_heading + w.progress * c.progress +
                   w.oscillation * c.oscillation + w.twirling * c.twirling;
         s.partial = static_cast<float>(c.total);
-        heap_.push_back(static_cast<std::uint32_t>(i));
+        heap_.push_back({s.partial, static_cast<std::uint32_t>(i)});
     }
 
     // ------------------------------------------------------------ forward simulation in order of partial score
     // The obstacle and escape terms are >= 0, so a sample whose partial score is not below the best total
     // cannot win: the loop stops there (ROS's early exit, made tight by visiting the best partials first).
-    auto worse = [&](std::uint32_t a, std::uint32_t b) {
-        if (samples_[a].partial != samples_[b].partial) return samples_[a].partial > samples_[b].partial;
-        return a > b;  // deterministic ties: lower sample index first
+    auto worse = [](const HeapEntry& a, const HeapEntry& b) {
+        if (a.partial != b.partial) return a.partial > b.partial;
+        return a.index > b.index;  // deterministic ties: lower sample index first
     };
     std::make_heap(heap_.begin(), heap_.end(), worse);
     double best_total = std::numeric_limits<double>::infinity();
     std::int64_t best = -1;
     while (!heap_.empty()) {
-        const std::uint32_t i = heap_.front();
+        const std::uint32_t i = heap_.front().index;
         std::pop_heap(heap_.begin(), heap_.end(), worse);
         heap_.pop_back();
         Sample& s = samples_[i];

@@ -77,7 +77,19 @@ private:
     void reserve_for(const costmap::Costmap2D& local);
     void brake(const DwaState& state, DwaStatus status, DwaResult& out) const;
     bool goal_mode(const DwaState& state, const core::Pose2& goal, const costmap::Costmap2D& local, DwaResult& out);
-    Rollout rollout(const core::Pose2& start, const core::Twist2& twist, const costmap::Costmap2D& local) const;
+    struct PoseCheck {
+        bool off_map = false;
+        bool collision = false;
+        std::uint8_t cost = 0;
+        float d2 = 0.0f;
+        int mx = 0, my = 0;
+    };
+    struct HeapEntry {
+        float partial;
+        std::uint32_t index;
+    };
+    Rollout rollout(const core::Pose2& start, const core::Twist2& twist, const costmap::Costmap2D& local);
+    PoseCheck check_pose(const costmap::Costmap2D& local, double x, double y, double yaw) const;
     bool pose_bad(const costmap::Costmap2D& local, const core::Pose2& pose, bool& off_map, bool& collision,
                   float& clearance_d2, std::uint8_t& centre_cost) const;
     bool footprint_collides(const costmap::Costmap2D& local, const core::Pose2& pose, float d2) const;
@@ -95,7 +107,8 @@ private:
     // Scratch, reused across cycles.
     std::vector<double> vx_values_, vy_values_, wz_values_;
     std::vector<Sample> samples_;
-    std::vector<std::uint32_t> heap_;
+    std::vector<HeapEntry> heap_;
+    std::vector<double> traj_x_, traj_y_, traj_yaw_;
     detail::ChamferField path_field_;
     detail::ChamferField goal_field_;
     detail::ChamferField front_field_;
