@@ -364,17 +364,27 @@ bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal, const
         cmd.vx *= params_.max_vel_trans / speed;
         cmd.vy *= params_.max_vel_trans / speed;
     }
-    // The turn must not swing the footprint into an obstacle (matters for polygon footprints).
-    bool off = false, collision_now = false, collision_next = false;
+    // The turn to the goal heading must not swing the footprint into an obstacle (a circle cannot):
+    // sweep the remaining turn in 0.05 rad steps, plus the pose one period ahead.
+    bool off = false, collision_now = false, collision = false;
     float d2 = 0.0f;
     std::uint8_t cost = 0;
     pose_bad(local, state.pose, off, collision_now, d2, cost);
-    const core::Pose2 next = core::integrate(state.pose, cmd, T);
-    const bool next_bad = pose_bad(local, next, off, collision_next, d2, cost);
-    if (!collision_now && (off || collision_next)) {
-        (void)next_bad;
-        brake(state, DwaStatus::no_valid_trajectory, out);
-        return true;
+    if (!collision_now) {
+        const core::Pose2 next = core::integrate(state.pose, cmd, T);
+        pose_bad(local, next, off, collision, d2, cost);
+        if (params_.footprint.shape() == core::Footprint::Shape::polygon && !collision && !off) {
+            const int steps = static_cast<int>(std::ceil(std::abs(err) / 0.05));
+            for (int k = 1; k <= steps && !collision; ++k) {
+                const core::Pose2 turned(next.position, state.pose.yaw + err * static_cast<double>(k) / steps);
+                bool o = false;
+                pose_bad(local, turned, o, collision, d2, cost);
+            }
+        }
+        if (off || collision) {
+            brake(state, DwaStatus::no_valid_trajectory, out);
+            return true;
+        }
     }
     out.cmd = cmd;
     const bool stopped = cmd.vx == 0.0 && cmd.vy == 0.0 && cmd.wz == 0.0;
@@ -429,6 +439,10 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     }
     if (xy_latched_) {
         out.local_goal = out.carrot = goal.position;
+        // Clearance around the robot for the in-place turn (one period of braking motion at most).
+        const int half = static_cast<int>(std::ceil((fp.circumscribed_radius() +
+                                                     state.velocity.speed() * params_.control_period) / res)) + 2;
+        clearance_.compute(local, square_window(local, robot_cell, half), params_.unknown_is_obstacle);
         goal_mode(state, goal, local, out);
         return;
     }

@@ -136,3 +136,21 @@ TEST_CASE("DWA slows down near the goal") {
     CHECK(r.cmd.speed() <= std::sqrt(2.0 * 0.55 * 0.2) + 1e-9);
     CHECK(r.cmd.vx >= 0.5 - 0.055 - 1e-9);
 }
+
+TEST_CASE("DWA refuses a turn at the goal that would swing a box footprint into an obstacle") {
+    Costmap2D map(100, 100, 0.05, Vec2(-2.5, -2.5));
+    // An obstacle cell 0.275 m ahead: clear of the 0.425 x 0.48 box now, inside it between 39 and 61 deg.
+    map.set_cost(55, 50, 254);  // centre (0.275, 0.025)
+    emonav::planning::Path path;
+    path.poses = {Pose2(-0.5, 0.025, 0.0), Pose2(0.0, 0.025, 1.0)};
+    emonav::planning::DwaParams p;
+    p.footprint = emonav::core::Footprint::pepper_box();
+    DwaPlanner planner(p);
+    const DwaResult& r = planner.compute({Pose2(0.0, 0.025, 0.0), Twist2{}}, path, map);
+    CHECK(r.status == DwaStatus::no_valid_trajectory);
+    CHECK(r.cmd.wz == 0.0);
+    // A circle of the inscribed size turns freely.
+    p.footprint = emonav::core::Footprint::circle(0.2);
+    DwaPlanner round(p);
+    CHECK(round.compute({Pose2(0.0, 0.025, 0.0), Twist2{}}, path, map).status == DwaStatus::rotating_to_goal);
+}
