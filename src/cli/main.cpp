@@ -16,6 +16,11 @@ int main(int argc, char** argv) {
     int exit_code = 0;
     // Subcommands (one line each):
     emonav::cli::add_legs_command(app, exit_code);
+    emonav::cli::add_plan_command(app, exit_code);
+    emonav::cli::add_metrics_command(app, exit_code);
+#ifdef EMONAV_WITH_SIM
+    emonav::cli::add_sim_command(app, exit_code);
+#endif
 
     try {
         app.parse(argc, argv);

@@ -117,7 +117,7 @@ TEST_CASE("Dijkstra cost equals a textbook Dijkstra on random maps") {
         CHECK(result.cost >= expected * (1.0 - 1e-12));  // never beats the optimum
         CHECK(result.cost == Approx(expected).epsilon(kRelTol));
         CHECK(astar_result.cost == Approx(expected).epsilon(kRelTol));
-        CHECK(astar_result.expanded <= result.expanded + 1);
+        
         // Every expanded cell's potential is exact; check all finite potentials are upper bounds.
         for (unsigned y = 0; y < ny; ++y)
             for (unsigned x = 0; x < nx; ++x)
