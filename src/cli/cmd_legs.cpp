@@ -167,7 +167,8 @@ void keep_range(ep::TrainingSet& set, double lo, double hi) {
     set = std::move(out);
 }
 
-void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const std::vector<double>& range) {
+void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const std::vector<double>& range,
+            const std::vector<std::string>& extra_train) {
     require(range.empty() || (range.size() == 2 && range[0] <= range[1]), "--eval-range", "values", range.size(),
             "expected two values LO HI with LO <= HI");
     const ep::ForestParams params = forest_params(o);
@@ -175,6 +176,9 @@ void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const
     ep::LegSamples samples;
     ep::extract_leg_samples(scans, {}, samples);
     const auto fold_of_scan = ep::grouped_folds(scans, folds);
+    ep::LegSamples extra;
+    extra.set.dims = ep::kLegFeatureCount;
+    if (!extra_train.empty()) ep::extract_leg_samples(read_all(extra_train), {}, extra);
     std::vector<float> pooled_p;
     std::vector<std::uint8_t> pooled_y;
     nlohmann::json per_fold = nlohmann::json::array();
@@ -185,6 +189,7 @@ void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const
             auto& dst = fold_of_scan[samples.scan[i]] == k ? test : train;
             dst.add(samples.set.row(i), samples.set.y[i]);
         }
+        for (std::size_t i = 0; i < extra.set.rows(); ++i) train.add(extra.set.row(i), extra.set.y[i]);
         const auto forest = ep::RandomForest::train(undersample(train, o.negative_keep_every), params);
         if (!range.empty()) keep_range(test, range[0], range[1]);
         const auto p = predict_all(forest, test);
@@ -239,14 +244,17 @@ void add_legs_command(CLI::App& app, int& exit_code) {
     auto cv_json = std::make_shared<bool>(false);
     auto cv_threshold = std::make_shared<double>(0.5);
     auto cv_range = std::make_shared<std::vector<double>>();
+    auto cv_extra = std::make_shared<std::vector<std::string>>();
     auto* cv = legs->add_subcommand("cv", "cross-validate grouped by recording (never by random scans)");
     add_train_options(cv, *cv_opts);
     cv->add_option("--folds", *folds, "number of folds")->capture_default_str();
     cv->add_flag("--json", *cv_json, "print one JSON object (pooled metrics and per-fold list)");
     cv->add_option("--threshold", *cv_threshold, "probability threshold")->capture_default_str();
     cv->add_option("--eval-range", *cv_range, "score only test clusters with distance in [LO, HI] m")->expected(2);
-    cv->callback([cv_opts, folds, cv_json, cv_threshold, cv_range, &exit_code]() {
-        run_cv(*cv_opts, *folds, *cv_json, *cv_threshold, *cv_range);
+    cv->add_option("--extra-train", *cv_extra, "scans CSV file(s) added to the training set of every fold")
+        ->expected(1, -1);
+    cv->callback([cv_opts, folds, cv_json, cv_threshold, cv_range, cv_extra, &exit_code]() {
+        run_cv(*cv_opts, *folds, *cv_json, *cv_threshold, *cv_range, *cv_extra);
         exit_code = 0;
     });
 }
