@@ -8,6 +8,9 @@
 
 #include "emonav/metrics/episode.hpp"
 
+// AddressSanitizer owns operator new/delete (mixing them with a replacement is reported as a mismatch), so
+// the counting replacement and these tests are compiled only without it.
+#if !defined(__SANITIZE_ADDRESS__)
 namespace {
 std::atomic<long>& allocation_count() {
     static std::atomic<long> count{0};
@@ -86,3 +89,4 @@ TEST_CASE("Clearance query allocations are bounded for FCL and zero for the anal
     analytic.query(emonav::core::Pose2(0, 0, 0), emonav::core::Vec2(0.3, 0), 0.3);
     CHECK(allocation_count().load() - before == 0);
 }
+#endif  // !__SANITIZE_ADDRESS__
