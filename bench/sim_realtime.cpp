@@ -16,17 +16,24 @@ int main(int argc, char** argv) {
                                       "group_of_three", "child_and_elderly", "cluttered_room"};
     if (opt.smoke) names.resize(2);
     const int repeats = opt.smoke ? 1 : 5;
-    for (const auto& n : names) {
-        const sim::Scenario sc = sim::load_scenario(root + n + ".yaml");
-        sim::Runner runner;
-        double sim_time = 0.0;
-        const double ns = bench::median_ns([&] { sim_time = runner.run(sc).sim_time_s; }, repeats, opt.smoke ? 0 : 1);
-        char extra[128];
-        std::snprintf(extra, sizeof extra, "sim_s=%.1f rtf=%.0f", sim_time, sim_time / (ns * 1e-9));
-        std::string id = "sim_loop_" + n;
-        for (char& c : id)
-            if (c == '/') c = '_';
-        bench::report(id, ns, "", 0.0, extra);
+    // The detector's forest: trained on the wider scenarios' labelled scans (20 trees).
+    std::vector<sim::Scenario> training;
+    for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room"})
+        training.push_back(sim::load_scenario(root + n + ".yaml"));
+    const perception::RandomForest forest = sim::train_leg_forest(opt.smoke ? std::vector<sim::Scenario>{training[2]} : training, 20);
+    for (const bool detector : {false, true}) {
+        for (const auto& n : names) {
+            const sim::Scenario sc = sim::load_scenario(root + n + ".yaml");
+            sim::Runner runner = detector ? sim::Runner({}, forest) : sim::Runner();
+            double sim_time = 0.0;
+            const double ns = bench::median_ns([&] { sim_time = runner.run(sc).sim_time_s; }, repeats, opt.smoke ? 0 : 1);
+            char extra[128];
+            std::snprintf(extra, sizeof extra, "sim_s=%.1f rtf=%.0f", sim_time, sim_time / (ns * 1e-9));
+            std::string id = std::string(detector ? "sim_loop_detector_" : "sim_loop_truth_") + n;
+            for (char& c : id)
+                if (c == '/') c = '_';
+            bench::report(id, ns, "", 0.0, extra);
+        }
     }
     for (const char* preset : {"dense", "pepper"}) {
         sim::Scenario sc = sim::load_scenario(root + "cluttered_room.yaml");

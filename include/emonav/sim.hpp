@@ -9,3 +9,4 @@
 #include "emonav/sim/straight_driver.hpp"
 #include "emonav/sim/outputs.hpp"
 #include "emonav/sim/runner.hpp"
+#include "emonav/sim/leg_training.hpp"

@@ -26,27 +26,6 @@ struct SimOptions {
     std::string leg_model;
 };
 
-// Drives straight at the goal and records every scan; returns the number of rows written.
-long record_scenario(const sim::Scenario& sc, sim::ScanCsvWriter& writer) {
-    sim::World world(sc);
-    core::LaserScan scan;
-    sim::BeamLabels labels;
-    long scan_id = 0;
-    const std::string file = std::filesystem::path(sc.source).filename().string();
-    const long ticks = static_cast<long>(std::ceil(sc.duration * sc.control_rate - 1e-9));
-    for (long k = 0; k <= ticks; ++k) {
-        if (world.scan_due()) {
-            world.laser_scan(scan, &labels);
-            writer.write("emonav_sim", file.empty() ? sc.name : file, "/scan", scan_id++, world.time(), scan, labels);
-        }
-        if (k == ticks) break;
-        const core::Pose2 pose = world.robot_pose();
-        if ((pose.position - sc.goal.position).norm() <= sc.goal_tolerance) break;
-        world.step(sim::straight_to_goal(pose, sc.goal.position, 0.4, sc.goal_tolerance));
-    }
-    return scan_id;
-}
-
 }  // namespace
 
 void add_sim_command(CLI::App& app, int& exit_code) {
@@ -60,14 +39,18 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_flag("--json", opts->json, "Print a JSON array of the metrics objects");
     cmd->add_option("--people-source", opts->people_source,
                     "Where the robot's people come from: ground_truth (noisy, within the laser's view) or detector");
-    cmd->add_option("--leg-model", opts->leg_model, "Forest file for --people-source detector");
+    cmd->add_option("--leg-model", opts->leg_model, "Forest file for --people-source detector (default: train one on the given scenarios)");
     cmd->callback([opts, &exit_code]() {
         std::vector<sim::Scenario> scenarios;
         for (const auto& path : opts->scenarios) scenarios.push_back(sim::load_scenario(path));
         if (!opts->record_scans.empty()) {
             sim::ScanCsvWriter writer(opts->record_scans);
             for (const auto& sc : scenarios) {
-                const long n = record_scenario(sc, writer);
+                long scan_id = 0;
+                const std::string file = std::filesystem::path(sc.source).filename().string();
+                const long n = sim::record_labelled_scans(sc, [&](double t, const core::LaserScan& scan, const sim::BeamLabels& labels) {
+                    writer.write("emonav_sim", file.empty() ? sc.name : file, "/scan", scan_id++, t, scan, labels);
+                });
                 std::cerr << sc.name << ": " << n << " scans\n";
             }
             exit_code = 0;
@@ -76,7 +59,11 @@ void add_sim_command(CLI::App& app, int& exit_code) {
         sim::RunnerParams rp;
         rp.people_source = sim::parse_people_source(opts->people_source, "--people-source");
         rp.leg_model = opts->leg_model;
-        sim::Runner runner(rp);
+        // Without a model file the detector uses a forest trained here on these scenarios' own labelled
+        // scans (robot driving straight at its goal, not the navigation run).
+        sim::Runner runner = rp.people_source == sim::PeopleSource::detector && rp.leg_model.empty()
+                                 ? sim::Runner(rp, sim::train_leg_forest(scenarios))
+                                 : sim::Runner(rp);
         const bool tty = isatty(STDERR_FILENO) != 0;
         std::vector<sim::RunResult> results;
         for (const auto& sc : scenarios) {

@@ -163,6 +163,12 @@ struct Runner::Impl {
         params.validate();
         if (params.people_source == PeopleSource::detector) forest = perception::RandomForest::load(params.leg_model);
     }
+    Impl(const RunnerParams& p, perception::RandomForest f) : params(p) {
+        params.people_source = PeopleSource::detector;
+        if (params.leg_model.empty()) params.leg_model = "<in-process forest>";
+        params.validate();
+        forest = std::move(f);
+    }
 
     RunResult run(const Scenario& sc, const std::function<void(double)>& progress) {
         RunnerParams rp = params;
@@ -405,6 +411,8 @@ struct Runner::Impl {
 };
 
 Runner::Runner(const RunnerParams& params) : impl_(std::make_unique<Impl>(params)) {}
+Runner::Runner(const RunnerParams& params, perception::RandomForest forest)
+    : impl_(std::make_unique<Impl>(params, std::move(forest))) {}
 Runner::~Runner() = default;
 Runner::Runner(Runner&&) noexcept = default;
 Runner& Runner::operator=(Runner&&) noexcept = default;

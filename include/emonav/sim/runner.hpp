@@ -14,6 +14,7 @@
 
 #include "emonav/costmap/social_layer.hpp"
 #include "emonav/metrics/episode.hpp"
+#include "emonav/perception/random_forest.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"
 #include "emonav/proxemics/policy.hpp"
 #include "emonav/sim/scenario.hpp"
@@ -36,7 +37,7 @@ struct RunnerParams {
     PeopleSource people_source = PeopleSource::ground_truth;  ///< see PeopleSource
     std::string leg_model;                 ///< forest file for PeopleSource::detector
     double truth_position_std = 0.03;      ///< [m] noise of ground-truth people positions (per axis, per tick)
-    double replan_period = 0.5;            ///< [s] global replanning period (also replans when the path is blocked)
+    double replan_period = 0.5;            ///< [s] global replanning period (also replans when the path is blocked); 2 Hz, twice nav2 planner_server's 1 Hz, for the walkers
     double lookahead = 0.6;                ///< [m] carrot distance of the path follower
     double max_speed = 0.5;                ///< [m/s] follower cruise speed (Pepper's limit is 0.55)
     double max_yaw_rate = 1.0;             ///< [rad/s] follower yaw-rate limit
@@ -99,6 +100,8 @@ class Runner {
 public:
     /// Throws emonav::Error on invalid params (and when the detector's model cannot be loaded).
     explicit Runner(const RunnerParams& params = {});
+    /// With PeopleSource::detector and this forest (params.leg_model is then not read).
+    Runner(const RunnerParams& params, perception::RandomForest forest);
     ~Runner();
     Runner(Runner&&) noexcept;
     Runner& operator=(Runner&&) noexcept;

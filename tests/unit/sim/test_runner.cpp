@@ -130,3 +130,24 @@ TEST_CASE("overrides are applied and bad ones name the key") {
     d.people_source = sim::PeopleSource::detector;
     CHECK_THROWS_AS(sim::Runner(d), Error);
 }
+
+TEST_CASE("paper outcomes hold with the leg detector and tracker as the people source") {
+    // The forest is trained on the wider scenarios' labelled scans only; the paper worlds are held out.
+    std::vector<sim::Scenario> training;
+    for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room"})
+        training.push_back(scenario(std::string(n) + ".yaml"));
+    sim::RunnerParams p;
+    sim::Runner runner(p, sim::train_leg_forest(training, 20));
+    const auto hk = runner.run(scenario("paper/happy_known.yaml"));
+    const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
+    const auto ak = runner.run(scenario("paper/angry_known.yaml"));
+    const auto au = runner.run(scenario("paper/angry_unknown.yaml"));
+    for (const auto* r : {&hk, &hu, &ak, &au}) {
+        INFO(r->name << " path " << r->metrics.path_length_m << " SII " << r->metrics.max_sii_true);
+        CHECK(r->reached_goal);
+        CHECK(r->world_collisions == 0);
+    }
+    CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
+    CHECK(au.metrics.max_sii_true > 0.14);
+    CHECK(ak.metrics.max_sii_true < 0.14);
+}
