@@ -61,19 +61,27 @@ inline double ray_circle(const core::Vec2& origin, const core::Vec2& dir, const 
 /// a given size). Not thread-safe (owns scratch state).
 class RayCaster {
 public:
-    /// Prepares for n beams; dist and kind are resized to n.
+    /// Prepares for n beams; dist and kind are resized to n. The fan's unit vectors relative to its first
+    /// beam are cached per (increment, n), so a scan costs one rotation per beam, not a sin/cos.
     void begin(const core::Vec2& origin, double angle0, double increment, std::size_t n, double max_range) {
         origin_ = origin;
         angle0_ = angle0;
         inc_ = increment;
         max_range_ = max_range;
+        if (fan_.size() != n || fan_inc_ != increment) {
+            fan_.resize(n);
+            fan_inc_ = increment;
+            for (std::size_t i = 0; i < n; ++i) {
+                const double a = increment * static_cast<double>(i);
+                fan_[i] = core::Vec2(std::cos(a), std::sin(a));
+            }
+        }
         dirs_.resize(n);
         dist_.assign(n, INFINITY);
         kind_.assign(n, HitKind::none);
-        for (std::size_t i = 0; i < n; ++i) {
-            const double a = angle0 + increment * static_cast<double>(i);
-            dirs_[i] = core::Vec2(std::cos(a), std::sin(a));
-        }
+        const double c = std::cos(angle0), s = std::sin(angle0);
+        for (std::size_t i = 0; i < n; ++i)
+            dirs_[i] = core::Vec2(c * fan_[i].x() - s * fan_[i].y(), s * fan_[i].x() + c * fan_[i].y());
     }
 
     /// Intersects one segment with the beams inside its angular extent.
@@ -152,6 +160,8 @@ private:
 
     core::Vec2 origin_ = core::Vec2::Zero();
     double angle0_ = 0.0, inc_ = 1.0, max_range_ = 0.0;
+    std::vector<core::Vec2> fan_;  // unit vectors at i * increment
+    double fan_inc_ = 0.0;
     std::vector<core::Vec2> dirs_;
     std::vector<double> dist_;
     std::vector<HitKind> kind_;
