@@ -3,6 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "emonav/costmap/map_io.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -158,6 +160,7 @@ public:
             if (p.is_relative() && !src_.empty() && src_.front() != '<')
                 p = std::filesystem::path(src_).parent_path() / p;
             s.map_file = p.string();
+            s.walls = false;  // the map has its own walls
         }
         if (n["resolution"]) s.map_resolution = number_in(n["resolution"], "world.resolution", 0.005, 1.0, "[0.005, 1] m");
         if (n["bounds"]) {
@@ -168,6 +171,11 @@ public:
             if ((b[2] - b[0]) * (b[3] - b[1]) > 1e6) fail("world.bounds", text(n["bounds"]), "area must be <= 1e6 m^2");
         } else if (s.map_file.empty()) {
             fail("world.bounds", "", "required when world.map is not given");
+        } else {
+            // The map's extent.
+            const costmap::Costmap2D map = costmap::load_map(s.map_file);
+            s.bounds_min = map.origin();
+            s.bounds_max = map.origin() + core::Vec2(map.size_x_m(), map.size_y_m());
         }
         if (n["walls"]) s.walls = boolean(n["walls"], "world.walls");
         if (const YAML::Node obs = n["obstacles"]) {

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "emonav/costmap/cost_values.hpp"
+#include "emonav/costmap/map_io.hpp"
 #include "emonav/sim/detail/ray_caster.hpp"
 #include "emonav/sim/detail/social_force.hpp"
 
@@ -153,7 +154,49 @@ struct World::Impl {
                 segments.push_back({poly[i], poly[(i + 1) % poly.size()], detail::HitKind::wall});
     }
 
+    // A map_server map: each row's runs of lethal cells, merged with identical runs of the rows above
+    // into rectangles, become static boxes (a straight wall is one box).
+    void build_from_map() {
+        const costmap::Costmap2D map = costmap::load_map(sc.map_file);
+        const double r = map.resolution();
+        struct Open {
+            unsigned x0, x1, y0;
+        };
+        std::vector<Open> open, next;
+        auto emit = [&](const Open& o, unsigned y_end) {
+            const Vec2 lo = map.origin() + Vec2(o.x0 * r, o.y0 * r);
+            const Vec2 hi = map.origin() + Vec2(o.x1 * r, y_end * r);
+            add_static_polygon(box_outline(0.5 * (lo + hi), hi - lo, 0.0), Tag::wall, true);
+        };
+        for (unsigned y = 0; y <= map.size_y(); ++y) {
+            next.clear();
+            if (y < map.size_y()) {
+                unsigned x = 0;
+                while (x < map.size_x()) {
+                    if (map.cost(x, y) != costmap::cost::lethal) {
+                        ++x;
+                        continue;
+                    }
+                    const unsigned x0 = x;
+                    while (x < map.size_x() && map.cost(x, y) == costmap::cost::lethal) ++x;
+                    next.push_back({x0, x, y});
+                }
+            }
+            // Runs continuing an open rectangle extend it; the others start one; unmatched ones close.
+            for (Open& n : next)
+                for (const Open& o : open)
+                    if (o.x0 == n.x0 && o.x1 == n.x1) n.y0 = o.y0;
+            for (const Open& o : open) {
+                bool continued = false;
+                for (const Open& n : next) continued = continued || (n.x0 == o.x0 && n.x1 == o.x1);
+                if (!continued) emit(o, y);
+            }
+            open.swap(next);
+        }
+    }
+
     void build_static() {
+        if (!sc.map_file.empty()) build_from_map();
         if (sc.walls) {
             const double t = 0.1;
             const Vec2 lo = sc.bounds_min, hi = sc.bounds_max;
@@ -424,7 +467,7 @@ costmap::Costmap2D World::static_map() const {
         for (int my = w.min_y; my < w.max_y; ++my)
             for (int mx = w.min_x; mx < w.max_x; ++mx) {
                 const Vec2 c = map.map_to_world(mx, my);
-                if (polygon_distance(poly, c) <= 0.5 * res)
+                if (polygon_distance(poly, c) < 0.5 * res - 1e-9)
                     map.set_cost(static_cast<unsigned>(mx), static_cast<unsigned>(my), costmap::cost::lethal);
             }
     }

@@ -79,7 +79,8 @@ TEST_CASE("paper scenarios meet their declared expectations") {
 }
 
 TEST_CASE("wider scenarios meet their declared expectations") {
-    for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room"})
+    for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room",
+                          "office_visit"})
         check_expectations(std::string(n) + ".yaml");
 }
 

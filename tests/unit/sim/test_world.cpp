@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "emonav/sim.hpp"
+#include "emonav/costmap/map_io.hpp"
 #include "test_paths.hpp"
 
 using namespace emonav;
@@ -231,4 +232,33 @@ TEST_CASE("same scenario and seed give a bit-identical trajectory") {
     const std::uint64_t a = run(7), b = run(7), c = run(8);
     CHECK(a == b);
     CHECK(a != c);
+}
+
+TEST_CASE("a map_server map becomes static boxes that rasterise back to the same lethal cells") {
+    const auto path = emonav::test::source_dir() / "examples/scenarios/office_visit.yaml";
+    const sim::Scenario s = sim::load_scenario(path.string());
+    REQUIRE(!s.map_file.empty());
+    CHECK_FALSE(s.walls);
+    const costmap::Costmap2D original = costmap::load_map(s.map_file);
+    CHECK(s.bounds_max.x() == Approx(original.origin().x() + original.size_x_m()));
+    sim::World w(s);
+    const costmap::Costmap2D m = w.static_map();
+    long lethal = 0, mismatched = 0;
+    for (unsigned y = 0; y < original.size_y(); ++y)
+        for (unsigned x = 0; x < original.size_x(); ++x) {
+            costmap::Cell c;
+            REQUIRE(m.world_to_map(original.map_to_world(x, y), c));
+            const bool a = original.cost(x, y) == costmap::cost::lethal;
+            const bool b = m.cost(c.x, c.y) == costmap::cost::lethal;
+            lethal += a;
+            mismatched += a != b;
+        }
+    CHECK(lethal > 500);
+    CHECK(mismatched == 0);
+    // The laser sees the map's walls: a scan from the start has returns.
+    core::LaserScan scan;
+    w.laser_scan(scan);
+    int valid = 0;
+    for (std::size_t i = 0; i < scan.size(); ++i) valid += scan.is_valid(i);
+    CHECK(valid > 600);
 }
