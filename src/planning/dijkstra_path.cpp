@@ -64,6 +64,46 @@ void pull_string(const costmap::Costmap2D& map, const double* lut, bool check_co
     }
 }
 
+/// Slides each interior vertex of `pts` by a shrinking step (1/2 to 1/16 cell, 8 directions) whenever that
+/// lowers the cost integral of its two segments, both staying traversable; so the corners of the pulled
+/// string move from cell centres towards the obstacle corners they wrap. Every accepted move lowers the
+/// cost, so the polyline's cost never increases. Rewrites `prefix` to the new prefix costs.
+void refine_vertices(const costmap::Costmap2D& map, const double* lut, bool check_corners,
+                     std::vector<core::Vec2>& pts, std::vector<double>& prefix, std::vector<double>& seg) {
+    const std::size_t n = pts.size();
+    if (n < 3) return;
+    seg.resize(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) seg[i] = prefix[i + 1] - prefix[i];
+    const double res = map.resolution();
+    static constexpr double dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071067811865476, 0.7071067811865476},
+                                          {-0.7071067811865476, 0.7071067811865476}, {0.7071067811865476, -0.7071067811865476},
+                                          {-0.7071067811865476, -0.7071067811865476}};
+    for (double step = 0.5; step >= 1.0 / 16.0; step *= 0.5) {
+        for (std::size_t i = 1; i + 1 < n; ++i) {
+            const double base = seg[i - 1] + seg[i];
+            double best = base - 1e-9 * std::max(1.0, base);
+            core::Vec2 best_point = pts[i];
+            double best_a = 0.0, best_b = 0.0;
+            for (const auto& d : dirs) {
+                const core::Vec2 q = pts[i] + core::Vec2(d[0], d[1]) * (step * res);
+                double ca = 0.0, cb = 0.0;
+                if (!detail::segment_cost(map, lut, pts[i - 1], q, check_corners, ca) || ca >= best) continue;
+                if (!detail::segment_cost(map, lut, q, pts[i + 1], check_corners, cb) || ca + cb >= best) continue;
+                best = ca + cb;
+                best_point = q;
+                best_a = ca;
+                best_b = cb;
+            }
+            if (best_point != pts[i]) {
+                pts[i] = best_point;
+                seg[i - 1] = best_a;
+                seg[i] = best_b;
+            }
+        }
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i) prefix[i + 1] = prefix[i] + seg[i];
+}
+
 }  // namespace
 
 void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::Pose2& start,
@@ -78,6 +118,7 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
         points_.push_back(p);
     };
     double c = 0.0;
+    double grid_cost = 0.0;
     push_point(start.position, 0.0);
     for (std::size_t k = 0; k < cell_path_.size(); ++k) {
         const std::size_t idx = cell_path_[k];
@@ -86,7 +127,12 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
         if (k == 0) {
             detail::segment_cost(costmap, cost_lut_, points_.back(), centre, corners, c);  // inside the start cell
         } else {
-            c = potential_[idx] - potential_[cell_path_[k - 1]];
+            // The exact edge cost len * (c(a) + c(b)) / 2, in double precision.
+            const std::size_t prev = cell_path_[k - 1];
+            const std::size_t step = idx > prev ? idx - prev : prev - idx;
+            const double len = (step == 1 || step == stride_) ? 1.0 : 1.41421356237309504880;
+            c = len * (half_cost_lut_[grid_[idx]] + half_cost_lut_[grid_[prev]]);
+            grid_cost += c;
         }
         push_point(centre, c);
     }
@@ -94,6 +140,7 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
     detail::segment_cost(costmap, cost_lut_, points_.back(), end_point, corners, c);  // inside the end cell
     push_point(end_point, c);
 
+    result.cost = grid_cost;
     const std::vector<core::Vec2>* verts = &points_;
     const std::vector<double>* vprefix = &prefix_cost_;
     if (params_.smooth_path && points_.size() > 2) {
@@ -101,6 +148,10 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
         pull_string(costmap, cost_lut_, corners, tol, points_, prefix_cost_, smooth_, smooth_prefix_);
         // A second pass over the kept vertices removes kinks the first, greedy pass left.
         pull_string(costmap, cost_lut_, corners, tol, smooth_, smooth_prefix_, points_, prefix_cost_);
+        refine_vertices(costmap, cost_lut_, corners, points_, prefix_cost_, smooth_prefix_);
+        pull_string(costmap, cost_lut_, corners, tol, points_, prefix_cost_, smooth_, smooth_prefix_);
+        points_.swap(smooth_);
+        prefix_cost_.swap(smooth_prefix_);
     }
     result.path_cost = vprefix->back();
 
