@@ -24,6 +24,7 @@ struct SimOptions {
     bool json = false;
     std::string people_source = "ground_truth";
     std::string leg_model;
+    std::string local_planner = "follower";
 };
 
 }  // namespace
@@ -39,6 +40,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_flag("--json", opts->json, "Print a JSON array of the metrics objects");
     cmd->add_option("--people-source", opts->people_source,
                     "Where the robot's people come from: ground_truth (noisy, within the laser's view) or detector");
+    cmd->add_option("--local-planner", opts->local_planner, "Local controller: follower (default) or dwa");
     cmd->add_option("--leg-model", opts->leg_model, "Forest file for --people-source detector (default: train one on the given scenarios)");
     cmd->callback([opts, &exit_code]() {
         std::vector<sim::Scenario> scenarios;
@@ -59,6 +61,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
         sim::RunnerParams rp;
         rp.people_source = sim::parse_people_source(opts->people_source, "--people-source");
         rp.leg_model = opts->leg_model;
+        rp.local_planner = sim::parse_local_planner(opts->local_planner, "--local-planner");
         // Without a model file the detector uses a forest trained here on these scenarios' own labelled
         // scans (robot driving straight at its goal, not the navigation run).
         sim::Runner runner = rp.people_source == sim::PeopleSource::detector && rp.leg_model.empty()

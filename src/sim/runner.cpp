@@ -9,6 +9,7 @@
 
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/perception/leg_detector.hpp"
+#include "emonav/planning/dwa_planner.hpp"
 #include "emonav/perception/people_tracker.hpp"
 #include "emonav/perception/random_forest.hpp"
 #include "emonav/proxemics/emotion_source.hpp"
@@ -26,6 +27,14 @@ PeopleSource parse_people_source(std::string_view text, std::string_view where) 
     if (text == "ground_truth") return PeopleSource::ground_truth;
     if (text == "detector") return PeopleSource::detector;
     throw field_error(where, "people_source", text, "expected ground_truth or detector");
+}
+
+std::string_view to_string(LocalPlanner p) { return p == LocalPlanner::dwa ? "dwa" : "follower"; }
+
+LocalPlanner parse_local_planner(std::string_view text, std::string_view where) {
+    if (text == "follower") return LocalPlanner::follower;
+    if (text == "dwa") return LocalPlanner::dwa;
+    throw field_error(where, "local_planner", text, "expected follower or dwa");
 }
 
 void RunnerParams::validate() const {
@@ -48,6 +57,7 @@ void RunnerParams::validate() const {
     proxemics.validate();
     social.validate();
     dijkstra.validate();
+    dwa.validate();
 }
 
 void RunnerParams::apply_overrides(const std::map<std::string, std::string>& overrides, const std::string& source) {
@@ -89,6 +99,11 @@ void RunnerParams::apply_overrides(const std::map<std::string, std::string>& ove
         else if (key == "social.covariance") p.social.covariance = num();
         else if (key == "social.factor") p.social.factor = num();
         else if (key == "social.use_personal_zone") p.social.use_personal_zone = boolean();
+        else if (key == "runner.local_planner") p.local_planner = parse_local_planner(text, source + ": overrides." + key);
+        else if (key == "dwa.sim_time") p.dwa.sim_time = num();
+        else if (key == "dwa.path_distance") p.dwa.weights.path_distance = num();
+        else if (key == "dwa.goal_distance") p.dwa.weights.goal_distance = num();
+        else if (key == "dwa.obstacle") p.dwa.weights.obstacle = num();
         else if (key == "dijkstra.neutral_cost") p.dijkstra.neutral_cost = num();
         else if (key == "dijkstra.cost_factor") p.dijkstra.cost_factor = num();
         else if (key == "dijkstra.use_astar") p.dijkstra.use_astar = boolean();
@@ -212,6 +227,15 @@ struct Runner::Impl {
         planning::DijkstraPlanner planner(rp.dijkstra);
         planning::PlanResult plan;
         std::vector<Vec2> path;
+        planning::DwaParams dwa_params = rp.dwa;
+        dwa_params.max_vel_x = std::min(dwa_params.max_vel_x, sc.pepper.max_linear);
+        dwa_params.max_vel_trans = std::min(dwa_params.max_vel_trans, sc.pepper.max_linear);
+        dwa_params.control_period = sc.control_dt();
+        dwa_params.xy_goal_tolerance = std::min(dwa_params.xy_goal_tolerance, 0.5 * sc.goal_tolerance);
+        planning::DwaPlanner dwa(dwa_params);
+        planning::DwaResult dwa_result;
+        planning::Path dwa_path;
+        dwa_path.poses.reserve(4096);
 
         std::optional<perception::LegDetector> detector;
         std::optional<perception::PeopleTracker> tracker;
@@ -341,12 +365,15 @@ struct Runner::Impl {
                     }
                 }
             }
-            if (blocked || t + 1e-9 >= next_replan) {
+            const bool use_dwa = rp.local_planner == LocalPlanner::dwa;
+            if (use_dwa || blocked || t + 1e-9 >= next_replan) {
                 std::copy(global.data(), global.data() + global.cell_count(), local.data());
                 costmap::WorldBounds bounds;
                 social.update_bounds({pose, t}, bounds);
                 if (!bounds.empty())
                     social.update_costs(local, local.window_of(Vec2(bounds.min_x, bounds.min_y), Vec2(bounds.max_x, bounds.max_y)));
+            }
+            if (blocked || t + 1e-9 >= next_replan) {
                 next_replan = t + rp.replan_period;
                 planner.plan(local, pose, sc.goal, plan);
                 if (plan.status != planning::PlanStatus::ok) planner.plan(global, pose, sc.goal, plan);
@@ -363,7 +390,23 @@ struct Runner::Impl {
 
             // Local control: follow the path's carrot (holonomic), facing the direction of travel.
             core::Twist2 cmd;
-            if (!path.empty()) {
+            if (use_dwa && !path.empty()) {
+                dwa_path.poses.clear();
+                for (std::size_t i = path_index; i < path.size(); ++i) dwa_path.poses.push_back(plan.path.poses[std::min(i, plan.path.poses.size() - 1)]);
+                dwa_path.poses.back().yaw = sc.goal.yaw;
+                dwa.compute({pose, world.robot_velocity()}, dwa_path, local, dwa_result);
+                cmd = dwa_result.cmd;
+                if (dwa_result.status == planning::DwaStatus::no_valid_trajectory ||
+                    dwa_result.status == planning::DwaStatus::path_blocked)
+                    next_replan = t;  // replan at the next tick
+                // Keep path_index near the robot for the path trimming above.
+                double best = INFINITY;
+                const std::size_t end = std::min(path.size(), path_index + 40);
+                for (std::size_t i = path_index; i < end; ++i) {
+                    const double d = (path[i] - pose.position).squaredNorm();
+                    if (d < best) best = d, path_index = i;
+                }
+            } else if (!path.empty()) {
                 double best = INFINITY;
                 const std::size_t end = std::min(path.size(), path_index + 40);
                 for (std::size_t i = path_index; i < end; ++i) {

@@ -16,6 +16,7 @@
 #include "emonav/metrics/episode.hpp"
 #include "emonav/perception/random_forest.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"
+#include "emonav/planning/dwa_params.hpp"
 #include "emonav/proxemics/policy.hpp"
 #include "emonav/sim/scenario.hpp"
 
@@ -31,11 +32,31 @@ std::string_view to_string(PeopleSource s);
 /// Parses "ground_truth" | "detector"; throws emonav::Error naming `where` otherwise.
 PeopleSource parse_people_source(std::string_view text, std::string_view where = "people_source");
 
+/// The local controller.
+enum class LocalPlanner : std::uint8_t {
+    follower,  ///< holonomic carrot follower on the global path (the social detour comes from the plan)
+    dwa,       ///< planning::DwaPlanner on the 4-layer costmap, following the global path
+};
+/// "follower" | "dwa".
+std::string_view to_string(LocalPlanner p);
+/// Parses "follower" | "dwa"; throws emonav::Error naming `where` otherwise.
+LocalPlanner parse_local_planner(std::string_view text, std::string_view where = "local_planner");
+
 /// Everything the loop needs besides the scenario. Scenario `overrides` (e.g. "runner.max_speed",
 /// "proxemics.angry_radius", "dijkstra.neutral_cost") are applied on top by apply_overrides().
 struct RunnerParams {
     PeopleSource people_source = PeopleSource::ground_truth;  ///< see PeopleSource
     std::string leg_model;                 ///< forest file for PeopleSource::detector
+    LocalPlanner local_planner = LocalPlanner::follower;  ///< see LocalPlanner
+    planning::DwaParams dwa = default_dwa();  ///< for LocalPlanner::dwa
+    /// DwaParams defaults with 8 x 5 x 8 velocity samples (the ROS 20 x 10 x 20 costs 10x more per tick).
+    static planning::DwaParams default_dwa() {
+        planning::DwaParams p;
+        p.vx_samples = 8;
+        p.vy_samples = 5;
+        p.vth_samples = 8;
+        return p;
+    }
     double truth_position_std = 0.03;      ///< [m] noise of ground-truth people positions (per axis, per tick)
     double replan_period = 0.5;            ///< [s] global replanning period (also replans when the path is blocked); 2 Hz, twice nav2 planner_server's 1 Hz, for the walkers
     double lookahead = 0.6;                ///< [m] carrot distance of the path follower

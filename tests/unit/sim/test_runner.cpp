@@ -116,6 +116,10 @@ TEST_CASE("overrides are applied and bad ones name the key") {
     p.apply_overrides({{"runner.max_speed", "0.3"}, {"proxemics.angry_radius", "2.0"}}, "s.yaml");
     CHECK(p.max_speed == 0.3);
     CHECK(p.proxemics.angry_radius == 2.0);
+    p.apply_overrides({{"runner.local_planner", "dwa"}, {"dwa.sim_time", "1.5"}}, "s.yaml");
+    CHECK(p.local_planner == sim::LocalPlanner::dwa);
+    CHECK(p.dwa.sim_time == 1.5);
+    CHECK_THROWS_AS(p.apply_overrides({{"runner.local_planner", "teb"}}, "s.yaml"), Error);
     sim::RunnerParams q;
     try {
         q.apply_overrides({{"runner.max_speed", "0.3"}, {"dwa.bogus", "1"}}, "s.yaml");
@@ -139,6 +143,24 @@ TEST_CASE("paper outcomes hold with the leg detector and tracker as the people s
         training.push_back(scenario(std::string(n) + ".yaml"));
     sim::RunnerParams p;
     sim::Runner runner(p, sim::train_leg_forest(training, 20));
+    const auto hk = runner.run(scenario("paper/happy_known.yaml"));
+    const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
+    const auto ak = runner.run(scenario("paper/angry_known.yaml"));
+    const auto au = runner.run(scenario("paper/angry_unknown.yaml"));
+    for (const auto* r : {&hk, &hu, &ak, &au}) {
+        INFO(r->name << " path " << r->metrics.path_length_m << " SII " << r->metrics.max_sii_true);
+        CHECK(r->reached_goal);
+        CHECK(r->world_collisions == 0);
+    }
+    CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
+    CHECK(au.metrics.max_sii_true > 0.14);
+    CHECK(ak.metrics.max_sii_true < 0.14);
+}
+
+TEST_CASE("paper outcomes hold with the DWA local planner") {
+    sim::RunnerParams p;
+    p.local_planner = sim::LocalPlanner::dwa;
+    sim::Runner runner(p);
     const auto hk = runner.run(scenario("paper/happy_known.yaml"));
     const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
     const auto ak = runner.run(scenario("paper/angry_known.yaml"));
