@@ -1,17 +1,17 @@
-# A 2.4 m wide, 12 m long corridor; a neutral adult walks towards the robot under social forces.
+# A 3.0 m wide, 12 m long corridor; a neutral adult walks towards the robot under social forces.
 # Expected: both pass each other without contact and the robot reaches the far end. The corridor is
-# too narrow for the walker's 1.0 m neutral zone: the robot squeezes by (centre distance > 0.5 m, no
-# contact), so a comfort violation is expected here.
+# narrow for the walker's 1.0 m neutral zone plus the robot: the robot keeps to one side (centre
+# distance > 0.6 m, no contact); a short comfort violation is possible.
 name: corridor_oncoming
 description: "corridor, oncoming social-force walker"
 seed: 2
 duration: 80
 world:
-  bounds: [0, 0, 12, 2.4]
+  bounds: [0, 0, 12, 3.0]
   walls: true
 robot:
-  start: [1.0, 1.2, 0.0]
-  goal: [11.0, 1.2, 0.0]
+  start: [1.0, 1.5, 0.0]
+  goal: [11.0, 1.5, 0.0]
 laser: dense
 people:
   - id: 1
@@ -19,10 +19,10 @@ people:
     emotion_known: true
     age: adult
     behaviour: social_force
-    start: [11.0, 1.3, 3.14159265]
-    waypoints: [[1.0, 1.3]]
+    start: [11.0, 1.6, 3.14159265]
+    waypoints: [[1.0, 1.6]]
     speed: 1.0
 expect:
   reached_goal: "true"
   max_collisions: "0"
-  min_distance_above: "0.5"
+  min_distance_above: "0.6"

@@ -67,7 +67,7 @@ struct RunnerParams {
     double inflation_radius = 0.55;        ///< [m] costmap_2d InflationLayer default
     double cost_scaling_factor = 10.0;     ///< [1/m] costmap_2d InflationLayer default
     double obstacle_range = 4.0;           ///< [m] scan hits farther away are not marked (costmap_2d obstacle_range 2.5, raised for 10 m lasers)
-    double zone_margin = 0.05;             ///< [m] added to every planned zone radius (tracking error of the follower)
+    double zone_margin = 0.0;              ///< [m] added to every planned zone radius (e.g. for tracking error); the Gaussian tail already keeps the robot beyond the zone
     proxemics::ProxemicsParams proxemics;  ///< the robot's policy (paper radii 0.5 / 1.0 / 1.5 m)
     /// Social layer. Runner default: covariance 0.05 m^2 instead of the ROS 0.25, so that the Gaussian
     /// tail beyond the zone reaches 0.45 m (not 1.01 m) and the clearance the robot keeps follows the zone
