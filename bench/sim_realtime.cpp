@@ -1,6 +1,7 @@
 // Real-time factor of the whole closed loop (laser, people source, costmaps, Dijkstra, controller,
 // physics, metrics) per scenario on one core, and the cost of one dense laser scan.
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,21 @@ int main(int argc, char** argv) {
             const sim::Scenario sc = sim::load_scenario(root + n + ".yaml");
             sim::Runner runner = detector ? sim::Runner({}, forest) : sim::Runner();
             double sim_time = 0.0;
-            const double ns = bench::median_ns([&] { sim_time = runner.run(sc).sim_time_s; }, repeats, opt.smoke ? 0 : 1);
-            char extra[128];
-            std::snprintf(extra, sizeof extra, "sim_s=%.1f rtf=%.0f", sim_time, sim_time / (ns * 1e-9));
+            double cpu_total = 0.0;
+            int runs = 0;
+            const double ns = bench::median_ns(
+                [&] {
+                    const std::clock_t c0 = std::clock();
+                    sim_time = runner.run(sc).sim_time_s;
+                    cpu_total += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+                    ++runs;
+                },
+                repeats, opt.smoke ? 0 : 1);
+            // rtf: simulated / median wall time; rtf_cpu: simulated / mean process CPU time (robust to a
+            // machine shared with other jobs).
+            char extra[160];
+            std::snprintf(extra, sizeof extra, "sim_s=%.1f rtf=%.0f rtf_cpu=%.0f", sim_time, sim_time / (ns * 1e-9),
+                          sim_time / (cpu_total / runs));
             std::string id = std::string(detector ? "sim_loop_detector_" : "sim_loop_truth_") + n;
             for (char& c : id)
                 if (c == '/') c = '_';
