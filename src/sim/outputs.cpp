@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "emonav/report/figures.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,21 +22,6 @@ std::ofstream open_out(const std::filesystem::path& p) {
     if (!f) throw Error(p.string() + ": cannot write");
     f.precision(10);
     return f;
-}
-
-// Maps world coordinates to SVG pixels (y up in the world, down in SVG).
-struct View {
-    double x0, y0, scale, height;
-    double x(double wx) const { return 20.0 + (wx - x0) * scale; }
-    double y(double wy) const { return 20.0 + height - (wy - y0) * scale; }
-};
-
-std::string color_of(proxemics::Emotion e) {
-    switch (e) {
-        case proxemics::Emotion::happy: return "#2a9d2a";
-        case proxemics::Emotion::angry: return "#d62728";
-        default: return "#1f5fbf";
-    }
 }
 
 }  // namespace
@@ -109,72 +96,46 @@ void write_episode_outputs(const RunResult& r, const std::string& dir) {
                   << proxemics::to_string(p.emotion) << "," << proxemics::to_string(p.age) << "\n";
         }
     }
-    const double wx = r.bounds_max.x() - r.bounds_min.x(), wy = r.bounds_max.y() - r.bounds_min.y();
-    const double scale = 720.0 / std::max(wx, wy);
-    const View v{r.bounds_min.x(), r.bounds_min.y(), scale, wy * scale};
-    {
-        auto f = open_out(d / "paths.svg");
-        f << "<svg xmlns='http://www.w3.org/2000/svg' width='" << wx * scale + 40 << "' height='" << wy * scale + 70
-          << "' font-family='sans-serif' font-size='13'>\n";
-        f << "<rect x='20' y='20' width='" << wx * scale << "' height='" << wy * scale
-          << "' fill='#fafafa' stroke='#333' stroke-width='3'/>\n";
-        for (const auto& poly : r.outlines) {
-            f << "<polygon fill='#888' points='";
-            for (const auto& p : poly) f << v.x(p.x()) << "," << v.y(p.y()) << " ";
-            f << "'/>\n";
+    // paths.svg (paper Fig. 2) and sii.svg (Fig. 3) through the report module.
+    report::PathsFigureInput fig;
+    char title[256];
+    std::snprintf(title, sizeof title, "%s: path %.2f m, max SII %.3f, goal %s", r.name.c_str(),
+                  r.metrics.path_length_m, r.metrics.max_sii_true, r.reached_goal ? "reached" : "not reached");
+    fig.title = title;
+    fig.costmap = &r.static_map;
+    report::FigurePath robot_path;
+    robot_path.label = "Pepper";
+    for (const auto& s : r.ticks) robot_path.points.push_back(s.robot.position);
+    fig.paths.push_back(robot_path);
+    if (!r.ticks.empty()) {
+        const auto& first = r.ticks.front();
+        for (std::size_t i = 0; i < first.people.size(); ++i) {
+            report::FigurePath pp;
+            pp.label = "person " + std::to_string(first.people[i].id);
+            for (const auto& s : r.ticks) pp.points.push_back(s.people[i].position);
+            double moved = 0.0;
+            for (std::size_t k = 1; k < pp.points.size(); ++k) moved += (pp.points[k] - pp.points[k - 1]).norm();
+            if (moved > 0.05) fig.paths.push_back(pp);
+            double used = 0.0;
+            for (const auto& s : r.ticks)
+                if (i < s.planned_radius.size()) used = std::max(used, s.planned_radius[i]);
+            report::FigurePerson fp;
+            fp.position = first.people[i].position;
+            fp.true_radius = i < r.true_radius.size() ? r.true_radius[i] : 1.0;
+            fp.planned_radius = used;
+            fp.label = std::string(proxemics::to_string(first.people[i].emotion)) + " (planned " +
+                       (used > 0.0 ? std::to_string(used).substr(0, 4) + " m)" : "unseen)");
+            fig.people.push_back(fp);
         }
-        if (!r.ticks.empty()) {
-            const auto& first = r.ticks.front();
-            for (std::size_t i = 0; i < first.people.size(); ++i) {
-                // Person path, true zone (solid) and the largest zone the robot planned with (dashed).
-                f << "<polyline fill='none' stroke='" << color_of(first.people[i].emotion) << "' stroke-width='1.5' points='";
-                for (const auto& s : r.ticks) f << v.x(s.people[i].position.x()) << "," << v.y(s.people[i].position.y()) << " ";
-                f << "'/>\n";
-                double used = 0.0;
-                for (const auto& s : r.ticks)
-                    if (i < s.planned_radius.size()) used = std::max(used, s.planned_radius[i]);
-                const auto& p = first.people[i];
-                const double tz = i < r.true_radius.size() ? r.true_radius[i] : 0.0;
-                f << "<circle cx='" << v.x(p.position.x()) << "' cy='" << v.y(p.position.y()) << "' r='" << tz * scale
-                  << "' fill='" << color_of(p.emotion) << "' fill-opacity='0.12' stroke='" << color_of(p.emotion) << "'/>\n";
-                if (used > 0.0)
-                    f << "<circle cx='" << v.x(p.position.x()) << "' cy='" << v.y(p.position.y()) << "' r='" << used * scale
-                      << "' fill='none' stroke='#000' stroke-dasharray='6,4'/>\n";
-                f << "<circle cx='" << v.x(p.position.x()) << "' cy='" << v.y(p.position.y()) << "' r='" << 0.2 * scale
-                  << "' fill='" << color_of(p.emotion) << "'/>\n";
-                f << "<text x='" << v.x(p.position.x()) + 0.25 * scale << "' y='" << v.y(p.position.y()) << "'>"
-                  << proxemics::to_string(p.emotion) << "</text>\n";
-            }
-        }
-        f << "<polyline fill='none' stroke='#ff7f0e' stroke-width='3' points='";
-        for (const auto& s : r.ticks) f << v.x(s.robot.x()) << "," << v.y(s.robot.y()) << " ";
-        f << "'/>\n";
-        f << "<circle cx='" << v.x(r.goal.x()) << "' cy='" << v.y(r.goal.y()) << "' r='6' fill='none' stroke='#ff7f0e' stroke-width='2'/>\n";
-        char caption[256];
-        std::snprintf(caption, sizeof caption,
-                      "%s: path %.2f m, max SII %.3f, goal %s. Filled: true zone; dashed: zone the robot planned with.",
-                      r.name.c_str(), r.metrics.path_length_m, r.metrics.max_sii_true, r.reached_goal ? "reached" : "NOT reached");
-        f << "<text x='20' y='" << wy * scale + 50 << "'>" << caption << "</text>\n</svg>\n";
+        fig.has_start = true;
+        fig.start = first.robot.position;
     }
-    {
-        auto f = open_out(d / "sii.svg");
-        const double W = 720, H = 300, T = std::max(1.0, r.sim_time_s);
-        auto px = [&](double t) { return 50.0 + t / T * W; };
-        auto py = [&](double s) { return 20.0 + H - s * H; };
-        f << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W + 80 << "' height='" << H + 80
-          << "' font-family='sans-serif' font-size='13'>\n";
-        f << "<rect x='50' y='20' width='" << W << "' height='" << H << "' fill='none' stroke='#333'/>\n";
-        f << "<line x1='50' x2='" << 50 + W << "' y1='" << py(0.14) << "' y2='" << py(0.14)
-          << "' stroke='#e6a000' stroke-dasharray='6,4'/><text x='" << 55 + W << "' y='" << py(0.14) << "'>Tc 0.14</text>\n";
-        f << "<line x1='50' x2='" << 50 + W << "' y1='" << py(0.54) << "' y2='" << py(0.54)
-          << "' stroke='#d62728' stroke-dasharray='6,4'/><text x='" << 55 + W << "' y='" << py(0.54) << "'>Tp 0.54</text>\n";
-        f << "<polyline fill='none' stroke='#1f5fbf' stroke-width='2' points='";
-        for (const auto& s : r.sii) f << px(s.t) << "," << py(std::min(1.0, s.sii_true)) << " ";
-        f << "'/>\n";
-        f << "<text x='50' y='" << H + 45 << "'>" << r.name << ": SII (true zones) over time, 0 to " << T
-          << " s; max " << r.metrics.max_sii_true << "</text>\n";
-        f << "<text x='10' y='" << py(1.0) + 4 << "'>1</text><text x='10' y='" << py(0.0) << "'>0</text>\n</svg>\n";
-    }
+    fig.has_goal = true;
+    fig.goal = r.goal;
+    report::write_text_file((d / "paths.svg").string(), report::paths_figure_svg(fig));
+    report::write_text_file((d / "sii.svg").string(),
+                            report::sii_figure_svg(r.sii, r.metrics.sii_comfort_threshold, r.metrics.sii_safety_threshold,
+                                                   r.name + ": SII with the true zones"));
 }
 
 std::string summary_markdown(const std::vector<RunResult>& results) {

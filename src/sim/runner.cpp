@@ -212,6 +212,7 @@ struct Runner::Impl {
         // social layer are combined on a copy ("local": 4 layers). The planner falls back to the 3-layer map
         // without the social layer when the robot already stands inside a zone.
         const costmap::Costmap2D static_map = world.static_map();
+        out.static_map = static_map;
         const double res = static_map.resolution();
         Kernel kernel;
         kernel.build(res, sc.pepper.radius, std::max(rp.inflation_radius, sc.pepper.radius), rp.cost_scaling_factor);

@@ -110,6 +110,8 @@ struct RunResult {
     int replans = 0;
     int plan_failures = 0;
     std::uint64_t state_hash = 0;            ///< running hash of the world states (determinism)
+    /// The static map (walls, obstacles, furniture footprints) for figures.
+    costmap::Costmap2D static_map;
     /// The static world for figures: outlines of walls/obstacles/furniture, bounds.
     std::vector<std::vector<core::Vec2>> outlines;
     core::Vec2 bounds_min = core::Vec2::Zero(), bounds_max = core::Vec2::Zero();
