@@ -80,7 +80,7 @@ TEST_CASE("paper scenarios meet their declared expectations") {
 
 TEST_CASE("wider scenarios meet their declared expectations") {
     for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room",
-                          "office_visit"})
+                          "office_visit", "pepper_laser_angry"})
         check_expectations(std::string(n) + ".yaml");
 }
 
@@ -155,6 +155,11 @@ TEST_CASE("paper outcomes hold with the leg detector and tracker as the people s
     CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
     CHECK(au.metrics.max_sii_true > 0.14);
     CHECK(ak.metrics.max_sii_true < 0.14);
+    // Pepper's own sparse laser: the detector never finds the person, so even a known angry person's zone
+    // is entered (with ground-truth people the same scenario stays below 0.14, see its expectations).
+    const auto sparse = runner.run(scenario("pepper_laser_angry.yaml"));
+    CHECK(sparse.metrics.max_sii_true > 0.14);
+    CHECK(sparse.world_collisions == 0);
 }
 
 TEST_CASE("paper outcomes hold with the DWA local planner") {
