@@ -79,7 +79,8 @@ TEST_CASE("paper scenarios meet their declared expectations") {
 }
 
 TEST_CASE("wider scenarios meet their declared expectations") {
-    for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room"})
+    for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room",
+                          "office_visit", "pepper_laser_angry"})
         check_expectations(std::string(n) + ".yaml");
 }
 
@@ -115,6 +116,10 @@ TEST_CASE("overrides are applied and bad ones name the key") {
     p.apply_overrides({{"runner.max_speed", "0.3"}, {"proxemics.angry_radius", "2.0"}}, "s.yaml");
     CHECK(p.max_speed == 0.3);
     CHECK(p.proxemics.angry_radius == 2.0);
+    p.apply_overrides({{"runner.local_planner", "dwa"}, {"dwa.sim_time", "1.5"}}, "s.yaml");
+    CHECK(p.local_planner == sim::LocalPlanner::dwa);
+    CHECK(p.dwa.sim_time == 1.5);
+    CHECK_THROWS_AS(p.apply_overrides({{"runner.local_planner", "teb"}}, "s.yaml"), Error);
     sim::RunnerParams q;
     try {
         q.apply_overrides({{"runner.max_speed", "0.3"}, {"dwa.bogus", "1"}}, "s.yaml");
@@ -129,4 +134,48 @@ TEST_CASE("overrides are applied and bad ones name the key") {
     sim::RunnerParams d;
     d.people_source = sim::PeopleSource::detector;
     CHECK_THROWS_AS(sim::Runner(d), Error);
+}
+
+TEST_CASE("paper outcomes hold with the leg detector and tracker as the people source") {
+    // The forest is trained on the wider scenarios' labelled scans only; the paper worlds are held out.
+    std::vector<sim::Scenario> training;
+    for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room"})
+        training.push_back(scenario(std::string(n) + ".yaml"));
+    sim::RunnerParams p;
+    sim::Runner runner(p, sim::train_leg_forest(training, 20));
+    const auto hk = runner.run(scenario("paper/happy_known.yaml"));
+    const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
+    const auto ak = runner.run(scenario("paper/angry_known.yaml"));
+    const auto au = runner.run(scenario("paper/angry_unknown.yaml"));
+    for (const auto* r : {&hk, &hu, &ak, &au}) {
+        INFO(r->name << " path " << r->metrics.path_length_m << " SII " << r->metrics.max_sii_true);
+        CHECK(r->reached_goal);
+        CHECK(r->world_collisions == 0);
+    }
+    CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
+    CHECK(au.metrics.max_sii_true > 0.14);
+    CHECK(ak.metrics.max_sii_true < 0.14);
+    // Pepper's own sparse laser: the detector never finds the person, so even a known angry person's zone
+    // is entered (with ground-truth people the same scenario stays below 0.14, see its expectations).
+    const auto sparse = runner.run(scenario("pepper_laser_angry.yaml"));
+    CHECK(sparse.metrics.max_sii_true > 0.14);
+    CHECK(sparse.world_collisions == 0);
+}
+
+TEST_CASE("paper outcomes hold with the DWA local planner") {
+    sim::RunnerParams p;
+    p.local_planner = sim::LocalPlanner::dwa;
+    sim::Runner runner(p);
+    const auto hk = runner.run(scenario("paper/happy_known.yaml"));
+    const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
+    const auto ak = runner.run(scenario("paper/angry_known.yaml"));
+    const auto au = runner.run(scenario("paper/angry_unknown.yaml"));
+    for (const auto* r : {&hk, &hu, &ak, &au}) {
+        INFO(r->name << " path " << r->metrics.path_length_m << " SII " << r->metrics.max_sii_true);
+        CHECK(r->reached_goal);
+        CHECK(r->world_collisions == 0);
+    }
+    CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
+    CHECK(au.metrics.max_sii_true > 0.14);
+    CHECK(ak.metrics.max_sii_true < 0.14);
 }
