@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "emonav/core/error.hpp"
 #include "emonav/costmap/cost_values.hpp"
+#include "emonav/costmap/inflation.hpp"
 #include "emonav/costmap/map_io.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"
 
@@ -58,52 +59,6 @@ core::Pose2 parse_pose(const std::string& text, const char* option) {
     return core::Pose2(values[0], values[1], values.size() == 3 ? values[2] : 0.0);
 }
 
-/// costmap_2d's inflation (inflation_layer.cpp computeCost) around every lethal cell, by exact Euclidean
-/// distance between cell centres: 253 within the robot radius, 252 exp(-w (d - r)) up to the inflation
-/// radius (truncated), max-combined; an unknown cell is only overwritten by 253 or 254 (inflate_unknown
-/// false). Only lethal cells with a non-lethal 4-neighbour are sources (the nearest lethal cell to any other
-/// cell is one of them).
-void inflate(costmap::Costmap2D& map, double robot_radius, double inflation_radius, double cost_scaling) {
-    namespace cv = costmap::cost;
-    const double res = map.resolution();
-    const long r = static_cast<long>(std::ceil(inflation_radius / res));
-    struct Offset {
-        long dx, dy;
-        std::uint8_t cost;
-    };
-    std::vector<Offset> stencil;
-    for (long dy = -r; dy <= r; ++dy) {
-        for (long dx = -r; dx <= r; ++dx) {
-            const double d = std::hypot(static_cast<double>(dx), static_cast<double>(dy)) * res;
-            if (d > inflation_radius || (dx == 0 && dy == 0)) continue;
-            std::uint8_t c = cv::inscribed;
-            if (d > robot_radius)
-                c = static_cast<std::uint8_t>((cv::inscribed - 1) * std::exp(-cost_scaling * (d - robot_radius)));
-            if (c > 0) stencil.push_back({dx, dy, c});
-        }
-    }
-    const costmap::Costmap2D source = map;
-    const long nx = map.size_x(), ny = map.size_y();
-    auto lethal = [&](long x, long y) { return source.in_bounds(x, y) && source.cost(x, y) == cv::lethal; };
-    for (long y = 0; y < ny; ++y) {
-        for (long x = 0; x < nx; ++x) {
-            if (!lethal(x, y)) continue;
-            if (lethal(x + 1, y) && lethal(x - 1, y) && lethal(x, y + 1) && lethal(x, y - 1)) continue;
-            for (const Offset& o : stencil) {
-                const long qx = x + o.dx, qy = y + o.dy;
-                if (!map.in_bounds(qx, qy)) continue;
-                const std::uint8_t old = map.cost(qx, qy);
-                if (old == cv::lethal) continue;
-                if (old == cv::unknown) {
-                    if (o.cost >= cv::inscribed) map.set_cost(qx, qy, o.cost);
-                } else if (o.cost > old) {
-                    map.set_cost(qx, qy, o.cost);
-                }
-            }
-        }
-    }
-}
-
 int run_plan(const PlanOptions& o) {
     require(std::isfinite(o.robot_radius) && o.robot_radius >= 0.0, "plan", "--robot-radius", o.robot_radius,
             "must be finite and >= 0");
@@ -120,7 +75,10 @@ int run_plan(const PlanOptions& o) {
     planning::DijkstraPlanner planner(params);  // validates
 
     costmap::Costmap2D map = costmap::load_map(o.map);
-    inflate(map, o.robot_radius, o.inflation_radius, o.cost_scaling);
+    costmap::InflationParams inflation;
+    inflation.inflation_radius = o.inflation_radius;
+    inflation.cost_scaling_factor = o.cost_scaling;
+    costmap::inflate(map, inflation, o.robot_radius);  // the robot radius is the inscribed radius
     const planning::PlanResult result = planner.plan(map, start, goal);
 
     if (o.json) {
