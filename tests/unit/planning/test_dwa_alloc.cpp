@@ -1,6 +1,8 @@
 // Counts heap allocations made by DwaPlanner::compute in steady state. The replaced global operator new
-// below only counts (and only while a DwaAllocationProbe is armed); it allocates through malloc as usual.
+// below only counts (and only while counting is switched on); it allocates through malloc as usual.
+// AddressSanitizer replaces operator new itself, so under it this file compiles to nothing.
 #include <catch2/catch.hpp>
+#ifndef __SANITIZE_ADDRESS__
 
 #include <atomic>
 #include <cstdlib>
@@ -62,3 +64,5 @@ TEST_CASE("DWA compute does not allocate in steady state") {
     CHECK(ok_cycles > 50);
     CHECK(during == 0);
 }
+
+#endif  // __SANITIZE_ADDRESS__
