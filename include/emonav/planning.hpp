@@ -5,3 +5,4 @@
 #include "emonav/planning/dwa_planner.hpp"
 #include "emonav/planning/dwa_types.hpp"
 #include "emonav/planning/path.hpp"
+#include "emonav/planning/dijkstra_planner.hpp"
