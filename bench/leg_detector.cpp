@@ -170,6 +170,16 @@ int main(int argc, char** argv) {
     en::bench::report("legs_features_scan768", feat_ns, "", 0.0, extra);
     en::bench::report("legs_forest_scan768", forest_ns, "", 0.0, extra);
 
+    // 1b. The same scan through the shipped default model (models/legs_default.forest, 100 trees).
+    const std::filesystem::path model = std::filesystem::path(EMONAV_SOURCE_DIR) / "models/legs_default.forest";
+    if (std::filesystem::exists(model)) {
+        ep::LegDetector shipped(ep::RandomForest::load(model.string(), ep::kLegFeatureCount));
+        const double shipped_ns = en::bench::median_ns([&] { sink += shipped.detect(scan).size(); }, repeats, 200);
+        std::snprintf(extra, sizeof extra, "source=%s beams=%zu clusters=%zu trees=%zu nodes=%zu model=legs_default",
+                      source.c_str(), scan.size(), clusters, shipped.forest().tree_count(), shipped.forest().node_count());
+        en::bench::report("legs_detect_scan768_default_model", shipped_ns, "", 0.0, extra);
+    }
+
     // 2. Forest inference on 1000 held-out samples, one predict() call per sample as OpenCV's predict()
     //    below (per-sample time = median / 1000), and with predict_batch.
     const std::size_t batch = std::min<std::size_t>(1000, test.rows());
