@@ -102,6 +102,7 @@ void DwaPlanner::set_params(const DwaParams& params) {
     params.validate();
     params_ = params;
     prepare_buffers();
+    reserved_resolution_ = 0.0;  // re-reserve the grids for the new parameters
     reset();
 }
 
@@ -122,6 +123,32 @@ void DwaPlanner::prepare_buffers() {
     steps_ = std::max(1, static_cast<int>(std::ceil(params_.sim_time / params_.sim_granularity - 1e-9)));
     dt_ = params_.sim_time / steps_;
     own_result_.trajectory.poses.reserve(static_cast<std::size_t>(steps_) + 1);
+    traj_x_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
+    traj_y_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
+    traj_yaw_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
+}
+
+void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
+    // Upper bounds of the windows for this resolution, so that the grids never grow mid-run.
+    const double res = local.resolution();
+    const double top_speed =
+        std::max(params_.max_vel_trans, std::hypot(std::max(params_.max_vel_x, -params_.min_vel_x),
+                                                    std::max(params_.max_vel_y, -params_.min_vel_y)));
+    const double reach = top_speed * params_.sim_time;
+    const std::size_t half = static_cast<std::size_t>(
+        std::max(std::ceil(params_.field_radius / res), std::ceil((reach + params_.forward_point_distance) / res) + 2));
+    const std::size_t side = std::min<std::size_t>(5 * half + 1, std::max(local.size_x(), local.size_y()));
+    const std::size_t cells = std::min(side * side, local.cell_count());
+    path_field_.reserve(cells);
+    goal_field_.reserve(cells);
+    front_field_.reserve(cells);
+    escape_field_.reserve(cells);
+    const std::size_t clearance_side = std::min<std::size_t>(
+        2 * static_cast<std::size_t>(std::ceil((reach + params_.footprint.circumscribed_radius()) / res) + 2) + 1,
+        std::max(local.size_x(), local.size_y()));
+    clearance_.reserve(std::min(clearance_side * clearance_side, local.cell_count()), clearance_side);
+    reserved_resolution_ = res;
+    reserved_cells_ = local.cell_count();
 }
 
 const DwaResult& DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local) {
@@ -177,52 +204,109 @@ bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Pose2& po
     return collision || centre_cost >= costmap::cost::inscribed;
 }
 
+DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costmap2D& local, double x, double y, double yaw) const {
+    PoseCheck c;
+    // world_to_map, inlined: the same floor((w - origin) / resolution) cell.
+    const double fx = std::floor((x - local.origin().x()) / local.resolution());
+    const double fy = std::floor((y - local.origin().y()) / local.resolution());
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(local.size_x()) && fy < static_cast<double>(local.size_y()))) {
+        c.off_map = true;
+        return c;
+    }
+    c.mx = static_cast<int>(fx);
+    c.my = static_cast<int>(fy);
+    c.cost = local.data()[static_cast<std::size_t>(c.my) * local.size_x() + static_cast<std::size_t>(c.mx)];
+    c.d2 = clearance_.at(c.mx, c.my);
+    c.collision = c.d2 <= inscribed_d2_ ||
+                  (c.d2 <= circumscribed_d2_ && footprint_collides(local, core::Pose2(x, y, yaw), c.d2));
+    return c;
+}
+
 DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Twist2& twist,
-                                        const costmap::Costmap2D& local) const {
+                                        const costmap::Costmap2D& local) {
     Rollout r;
-    // One step of the constant twist in the body frame (core::integrate, exact arc); the rollout composes
-    // it, turning the heading with a precomputed rotation instead of a sin/cos per step.
+    // One step of the constant twist in the body frame (core::integrate, exact arc), composed steps_
+    // times; the heading turns by a precomputed rotation instead of a sin/cos per step.
     const core::Pose2 delta = core::integrate(core::Pose2(), twist, dt_);
     const double cd = std::cos(delta.yaw), sd = std::sin(delta.yaw);
     double x = start.x(), y = start.y(), yaw = start.yaw;
     double c = std::cos(yaw), s = std::sin(yaw);
-    bool exited = !escape_mode_;
-    float previous_d2 = 0.0f;
     for (int k = 0; k <= steps_; ++k) {
-        const core::Pose2 pose(x, y, yaw);
-        bool off_map = false, collision = false;
-        float d2 = 0.0f;
-        std::uint8_t cost = 0;
-        const bool bad = pose_bad(local, pose, off_map, collision, d2, cost);
-        if (off_map) {
-            r.rejection = DwaRejection::off_map;
-            return r;
-        }
-        if (exited) {
-            if (bad) {
-                r.rejection = escape_mode_ ? DwaRejection::escape_failed
-                                           : (collision ? DwaRejection::collision : DwaRejection::inscribed);
-                return r;
-            }
-            r.max_cost = std::max(r.max_cost, static_cast<double>(cost));
-        } else if (!bad) {
-            exited = true;
-            r.escape_time = k * dt_;
-            r.max_cost = static_cast<double>(cost);
-        } else if (collision && k > 0 && d2 < previous_d2) {
-            r.rejection = DwaRejection::collision;  // moving deeper into an obstacle while escaping
-            return r;
-        }
-        previous_d2 = d2;
-        // Advance: p += R(yaw) * delta.position, yaw += delta.yaw.
+        const std::size_t i = static_cast<std::size_t>(k);
+        traj_x_[i] = x;
+        traj_y_[i] = y;
+        traj_yaw_[i] = yaw;
         x += c * delta.x() - s * delta.y();
         y += s * delta.x() + c * delta.y();
         const double c2 = c * cd - s * sd;
         s = s * cd + c * sd;
         c = c2;
-        yaw = core::normalize_angle(yaw + delta.yaw);
+        yaw += delta.yaw;
     }
-    if (!exited) r.rejection = DwaRejection::escape_failed;
+    if (!escape_mode_) {
+        // Admissibility and the highest cost do not depend on the order: check from the end, where an
+        // obstacle ahead is met first, so that rejected samples cost a few poses only.
+        for (int k = steps_; k >= 0; --k) {
+            const std::size_t i = static_cast<std::size_t>(k);
+            const PoseCheck p = check_pose(local, traj_x_[i], traj_y_[i], traj_yaw_[i]);
+            if (p.off_map || p.collision || p.cost >= costmap::cost::inscribed) {
+                r.rejection = p.off_map ? DwaRejection::off_map
+                                        : (p.collision ? DwaRejection::collision : DwaRejection::inscribed);
+                return r;
+            }
+            r.max_cost = std::max(r.max_cost, static_cast<double>(p.cost));
+        }
+        return r;
+    }
+    // Escape mode, in time order: leave the zone and stay out, never heading deeper in.
+    bool exited = false;
+    float previous_d2 = 0.0f;
+    std::int32_t start_depth = 0, previous_depth = 0, least_depth = 0;
+    for (int k = 0; k <= steps_; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        const PoseCheck p = check_pose(local, traj_x_[i], traj_y_[i], traj_yaw_[i]);
+        if (p.off_map) {
+            r.rejection = DwaRejection::off_map;
+            return r;
+        }
+        const bool bad = p.collision || p.cost >= costmap::cost::inscribed;
+        if (exited) {
+            if (bad) {
+                r.rejection = DwaRejection::escape_failed;
+                return r;
+            }
+            r.max_cost = std::max(r.max_cost, static_cast<double>(p.cost));
+        } else if (!bad) {
+            exited = true;
+            r.escape_time = k * dt_;
+            r.max_cost = static_cast<double>(p.cost);
+        } else {
+            if (p.collision && k > 0 && p.d2 < previous_d2) {
+                r.rejection = DwaRejection::collision;  // moving deeper into an obstacle while escaping
+                return r;
+            }
+            const std::int32_t depth = escape_field_.at(p.mx, p.my);
+            // Heading deeper in fails; one cell of slack absorbs the chamfer metric's anisotropy along
+            // a straight line through the grid.
+            if (k == 0) start_depth = least_depth = depth;
+            if (depth == detail::ChamferField::kUnreachable || depth > least_depth + detail::ChamferField::kUnitsPerCell) {
+                r.rejection = DwaRejection::escape_failed;
+                return r;
+            }
+            least_depth = std::min(least_depth, depth);
+            previous_depth = depth;
+        }
+        previous_d2 = p.d2;
+    }
+    if (!exited) {
+        // Still inside at the horizon: admissible when it got closer to the way out; the time to leave is
+        // the horizon plus the remaining distance at the top speed (a lower bound).
+        if (previous_depth >= start_depth) {
+            r.rejection = DwaRejection::escape_failed;
+            return r;
+        }
+        r.escape_time = params_.sim_time + field_metres(previous_depth, local.resolution()) / params_.max_vel_trans;
+    }
     return r;
 }
 
@@ -280,17 +364,27 @@ bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal, const
         cmd.vx *= params_.max_vel_trans / speed;
         cmd.vy *= params_.max_vel_trans / speed;
     }
-    // The turn must not swing the footprint into an obstacle (matters for polygon footprints).
-    bool off = false, collision_now = false, collision_next = false;
+    // The turn to the goal heading must not swing the footprint into an obstacle (a circle cannot):
+    // sweep the remaining turn in 0.05 rad steps, plus the pose one period ahead.
+    bool off = false, collision_now = false, collision = false;
     float d2 = 0.0f;
     std::uint8_t cost = 0;
     pose_bad(local, state.pose, off, collision_now, d2, cost);
-    const core::Pose2 next = core::integrate(state.pose, cmd, T);
-    const bool next_bad = pose_bad(local, next, off, collision_next, d2, cost);
-    if (!collision_now && (off || collision_next)) {
-        (void)next_bad;
-        brake(state, DwaStatus::no_valid_trajectory, out);
-        return true;
+    if (!collision_now) {
+        const core::Pose2 next = core::integrate(state.pose, cmd, T);
+        pose_bad(local, next, off, collision, d2, cost);
+        if (params_.footprint.shape() == core::Footprint::Shape::polygon && !collision && !off) {
+            const int steps = static_cast<int>(std::ceil(std::abs(err) / 0.05));
+            for (int k = 1; k <= steps && !collision; ++k) {
+                const core::Pose2 turned(next.position, state.pose.yaw + err * static_cast<double>(k) / steps);
+                bool o = false;
+                pose_bad(local, turned, o, collision, d2, cost);
+            }
+        }
+        if (off || collision) {
+            brake(state, DwaStatus::no_valid_trajectory, out);
+            return true;
+        }
     }
     out.cmd = cmd;
     const bool stopped = cmd.vx == 0.0 && cmd.vy == 0.0 && cmd.wz == 0.0;
@@ -331,6 +425,7 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     }
     const double res = local.resolution();
     const core::Footprint& fp = params_.footprint;
+    if (res != reserved_resolution_ || local.cell_count() != reserved_cells_) reserve_for(local);
     inscribed_d2_ = static_cast<float>(std::pow(fp.inscribed_radius() / res + 1e-9, 2));
     circumscribed_d2_ = static_cast<float>(std::pow(fp.circumscribed_radius() / res + 1e-9, 2));
 
@@ -344,6 +439,10 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     }
     if (xy_latched_) {
         out.local_goal = out.carrot = goal.position;
+        // Clearance around the robot for the in-place turn (one period of braking motion at most).
+        const int half = static_cast<int>(std::ceil((fp.circumscribed_radius() +
+                                                     state.velocity.speed() * params_.control_period) / res)) + 2;
+        clearance_.compute(local, square_window(local, robot_cell, half), params_.unknown_is_obstacle);
         goal_mode(state, goal, local, out);
         return;
     }
@@ -399,6 +498,9 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
         std::uint8_t cost = 0;
         escape_mode_ = pose_bad(local, state.pose, off, collision, d2, cost);
     }
+    // In escape mode the critics' fields run through the zone (only obstacles block them), so that
+    // samples ending inside it still get path and goal scores; the escape critic rules there.
+    const std::uint8_t block_from = escape_mode_ ? costmap::cost::lethal : costmap::cost::inscribed;
 
     // ------------------------------------------------------------ path: closest pose, seeds, local goal, carrot
     const std::size_t n = global_path.poses.size();
@@ -422,11 +524,16 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     auto walk = [&](const costmap::CellWindow& window, bool& blocked_exit, bool& have_beyond, core::Vec2& beyond) {
         have_local_goal = false;
         blocked_exit = have_beyond = false;
-        bool left_window = false, last_free = true;
+        bool left_window = false, last_free = true, gave_up = false;
         auto visit = [&](const core::Vec2& p) {
             long mx, my;
             local.world_to_map_unbounded(p, mx, my);
-            if (left_window) {  // beyond the window: look for the first free path cell on the map
+            if (left_window) {  // beyond the window: look for the first free path cell nearby
+                if (std::abs(mx - static_cast<long>(robot_cell.x)) > 2L * field_half ||
+                    std::abs(my - static_cast<long>(robot_cell.y)) > 2L * field_half) {
+                    gave_up = true;  // bounds the grown window to 5 field_half + 1 cells a side
+                    return;
+                }
                 if (!have_beyond && local.in_bounds(mx, my) &&
                     local.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < costmap::cost::inscribed) {
                     have_beyond = true;
@@ -446,12 +553,12 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
             }
         };
         visit(global_path.poses[closest].position);
-        for (std::size_t i = closest; i + 1 < n && !have_beyond && !(left_window && !blocked_exit); ++i) {
+        for (std::size_t i = closest; i + 1 < n && !have_beyond && !gave_up && !(left_window && !blocked_exit); ++i) {
             const core::Vec2& a = global_path.poses[i].position;
             const core::Vec2& b = global_path.poses[i + 1].position;
             const double len = (b - a).norm();
             const int pieces = std::max(1, static_cast<int>(std::ceil(len / step)));
-            for (int k = 1; k <= pieces && !have_beyond && !(left_window && !blocked_exit); ++k)
+            for (int k = 1; k <= pieces && !have_beyond && !gave_up && !(left_window && !blocked_exit); ++k)
                 visit(a + (b - a) * (static_cast<double>(k) / pieces));
         }
     };
@@ -459,7 +566,7 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     {
         bool blocked_exit = false, have_beyond = false;
         core::Vec2 beyond = core::Vec2::Zero();
-        path_field_.reset(local, field_window, costmap::cost::inscribed);
+        path_field_.reset(local, field_window, block_from);
         walk(field_window, blocked_exit, have_beyond, beyond);
         if (blocked_exit && have_beyond) {
             // Grow the window to take in the free path beyond the blocked stretch, so that the goal field
@@ -469,11 +576,11 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
             const costmap::CellWindow far = square_window(local, far_cell, field_half / 2);
             field_window = local.clip({std::min(base_window.min_x, far.min_x), std::min(base_window.min_y, far.min_y),
                                        std::max(base_window.max_x, far.max_x), std::max(base_window.max_y, far.max_y)});
-            path_field_.reset(local, field_window, costmap::cost::inscribed);
+            path_field_.reset(local, field_window, block_from);
             walk(field_window, blocked_exit, have_beyond, beyond);
         }
     }
-    goal_field_.reset(local, field_window, costmap::cost::inscribed);
+    goal_field_.reset(local, field_window, block_from);
     out.window = field_window;
     // Carrot: carrot_distance of arc length ahead of the closest pose.
     {
@@ -506,7 +613,7 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
         // The heading critic's target is the local goal pushed forward_point_distance further along the
         // robot-to-goal direction (ROS goal_front), so that the forward point reaches it exactly when the
         // robot reaches the goal facing it; the goal itself when that point is blocked or off the window.
-        front_field_.reset(local, field_window, costmap::cost::inscribed);
+        front_field_.reset(local, field_window, block_from);
         const core::Vec2 to_goal = local_goal - state.pose.position;
         const double len = to_goal.norm();
         const core::Vec2 front =
@@ -519,17 +626,26 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     path_field_.propagate();
     goal_field_.propagate();
     front_field_.propagate();
+    if (escape_mode_) {
+        // Distance to the nearest cell below 253 (the way out), through anything but obstacles.
+        escape_field_.reset(local, field_window, costmap::cost::lethal);
+        for (int my = field_window.min_y; my < field_window.max_y; ++my)
+            for (int mx = field_window.min_x; mx < field_window.max_x; ++mx)
+                if (local.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < costmap::cost::inscribed)
+                    escape_field_.add_seed(mx, my);
+        escape_field_.propagate();
+    }
 
     // ------------------------------------------------------------ end-point critics
     const DwaCriticWeights& w = params_.weights;
     const double align_scale = goal_dist <= params_.forward_point_distance ? 0.0 : 1.0;
     heap_.clear();
+    const double ox = local.origin().x(), oy = local.origin().y();
     auto field_at = [&](const detail::ChamferField& f, const core::Vec2& p) {
-        long mx, my;
-        local.world_to_map_unbounded(p, mx, my);
-        if (mx < INT32_MIN / 2 || mx > INT32_MAX / 2 || my < INT32_MIN / 2 || my > INT32_MAX / 2)
-            return detail::ChamferField::kUnreachable;
-        return f.at(static_cast<int>(mx), static_cast<int>(my));
+        // The floor((w - origin) / resolution) cell; far-off points are simply outside the window.
+        const double fx = std::floor((p.x() - ox) / res), fy = std::floor((p.y() - oy) / res);
+        if (!(std::abs(fx) < 1e9 && std::abs(fy) < 1e9)) return detail::ChamferField::kUnreachable;
+        return f.at(static_cast<int>(fx), static_cast<int>(fy));
     };
     for (std::size_t i = 0; i < samples_.size(); ++i) {
         Sample& s = samples_[i];
@@ -562,21 +678,21 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
                   w.goal_distance * c.goal_distance + w.goal_heading * c.goal_heading + w.progress * c.progress +
                   w.oscillation * c.oscillation + w.twirling * c.twirling;
         s.partial = static_cast<float>(c.total);
-        heap_.push_back(static_cast<std::uint32_t>(i));
+        heap_.push_back({s.partial, static_cast<std::uint32_t>(i)});
     }
 
     // ------------------------------------------------------------ forward simulation in order of partial score
     // The obstacle and escape terms are >= 0, so a sample whose partial score is not below the best total
     // cannot win: the loop stops there (ROS's early exit, made tight by visiting the best partials first).
-    auto worse = [&](std::uint32_t a, std::uint32_t b) {
-        if (samples_[a].partial != samples_[b].partial) return samples_[a].partial > samples_[b].partial;
-        return a > b;  // deterministic ties: lower sample index first
+    auto worse = [](const HeapEntry& a, const HeapEntry& b) {
+        if (a.partial != b.partial) return a.partial > b.partial;
+        return a.index > b.index;  // deterministic ties: lower sample index first
     };
     std::make_heap(heap_.begin(), heap_.end(), worse);
     double best_total = std::numeric_limits<double>::infinity();
     std::int64_t best = -1;
     while (!heap_.empty()) {
-        const std::uint32_t i = heap_.front();
+        const std::uint32_t i = heap_.front().index;
         std::pop_heap(heap_.begin(), heap_.end(), worse);
         heap_.pop_back();
         Sample& s = samples_[i];

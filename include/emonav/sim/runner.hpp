@@ -14,7 +14,9 @@
 
 #include "emonav/costmap/social_layer.hpp"
 #include "emonav/metrics/episode.hpp"
+#include "emonav/perception/random_forest.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"
+#include "emonav/planning/dwa_params.hpp"
 #include "emonav/proxemics/policy.hpp"
 #include "emonav/sim/scenario.hpp"
 
@@ -30,13 +32,33 @@ std::string_view to_string(PeopleSource s);
 /// Parses "ground_truth" | "detector"; throws emonav::Error naming `where` otherwise.
 PeopleSource parse_people_source(std::string_view text, std::string_view where = "people_source");
 
+/// The local controller.
+enum class LocalPlanner : std::uint8_t {
+    follower,  ///< holonomic carrot follower on the global path (the social detour comes from the plan)
+    dwa,       ///< planning::DwaPlanner on the 4-layer costmap, following the global path
+};
+/// "follower" | "dwa".
+std::string_view to_string(LocalPlanner p);
+/// Parses "follower" | "dwa"; throws emonav::Error naming `where` otherwise.
+LocalPlanner parse_local_planner(std::string_view text, std::string_view where = "local_planner");
+
 /// Everything the loop needs besides the scenario. Scenario `overrides` (e.g. "runner.max_speed",
 /// "proxemics.angry_radius", "dijkstra.neutral_cost") are applied on top by apply_overrides().
 struct RunnerParams {
     PeopleSource people_source = PeopleSource::ground_truth;  ///< see PeopleSource
     std::string leg_model;                 ///< forest file for PeopleSource::detector
+    LocalPlanner local_planner = LocalPlanner::follower;  ///< see LocalPlanner
+    planning::DwaParams dwa = default_dwa();  ///< for LocalPlanner::dwa
+    /// DwaParams defaults with 8 x 5 x 8 velocity samples (the ROS 20 x 10 x 20 costs 10x more per tick).
+    static planning::DwaParams default_dwa() {
+        planning::DwaParams p;
+        p.vx_samples = 8;
+        p.vy_samples = 5;
+        p.vth_samples = 8;
+        return p;
+    }
     double truth_position_std = 0.03;      ///< [m] noise of ground-truth people positions (per axis, per tick)
-    double replan_period = 0.5;            ///< [s] global replanning period (also replans when the path is blocked)
+    double replan_period = 0.5;            ///< [s] global replanning period (also replans when the path is blocked); 2 Hz, twice nav2 planner_server's 1 Hz, for the walkers
     double lookahead = 0.6;                ///< [m] carrot distance of the path follower
     double max_speed = 0.5;                ///< [m/s] follower cruise speed (Pepper's limit is 0.55)
     double max_yaw_rate = 1.0;             ///< [rad/s] follower yaw-rate limit
@@ -45,7 +67,7 @@ struct RunnerParams {
     double inflation_radius = 0.55;        ///< [m] costmap_2d InflationLayer default
     double cost_scaling_factor = 10.0;     ///< [1/m] costmap_2d InflationLayer default
     double obstacle_range = 4.0;           ///< [m] scan hits farther away are not marked (costmap_2d obstacle_range 2.5, raised for 10 m lasers)
-    double zone_margin = 0.05;             ///< [m] added to every planned zone radius (tracking error of the follower)
+    double zone_margin = 0.0;              ///< [m] added to every planned zone radius (e.g. for tracking error); the Gaussian tail already keeps the robot beyond the zone
     proxemics::ProxemicsParams proxemics;  ///< the robot's policy (paper radii 0.5 / 1.0 / 1.5 m)
     /// Social layer. Runner default: covariance 0.05 m^2 instead of the ROS 0.25, so that the Gaussian
     /// tail beyond the zone reaches 0.45 m (not 1.01 m) and the clearance the robot keeps follows the zone
@@ -88,6 +110,8 @@ struct RunResult {
     int replans = 0;
     int plan_failures = 0;
     std::uint64_t state_hash = 0;            ///< running hash of the world states (determinism)
+    /// The static map (walls, obstacles, furniture footprints) for figures.
+    costmap::Costmap2D static_map;
     /// The static world for figures: outlines of walls/obstacles/furniture, bounds.
     std::vector<std::vector<core::Vec2>> outlines;
     core::Vec2 bounds_min = core::Vec2::Zero(), bounds_max = core::Vec2::Zero();
@@ -99,6 +123,8 @@ class Runner {
 public:
     /// Throws emonav::Error on invalid params (and when the detector's model cannot be loaded).
     explicit Runner(const RunnerParams& params = {});
+    /// With PeopleSource::detector and this forest (params.leg_model is then not read).
+    Runner(const RunnerParams& params, perception::RandomForest forest);
     ~Runner();
     Runner(Runner&&) noexcept;
     Runner& operator=(Runner&&) noexcept;
