@@ -48,7 +48,7 @@ TEST_CASE("the default leg model on the real training scans") {
     forest.predict_batch(samples.set.x.data(), samples.set.rows(), samples.set.dims, p.data());
     const auto m = evaluate_binary(p, samples.set.y);
     INFO("f1 " << m.f1 << " auc " << m.auc << " ap " << m.ap);
-    // Simulated training, real test (measured: AUC 0.80, F1 0.18, AP 0.13).
+    // Simulated training, real test (measured: AUC 0.79, F1 0.18, AP 0.14).
     CHECK(m.auc > 0.75);
     CHECK(m.ap > 0.10);
 }
