@@ -177,7 +177,7 @@ float walk(const RandomForest::Node* nodes, std::uint32_t i, const float* x) {
     return nodes[i].value;
 }
 
-// ---- file format helpers
+// ---- file format parsing
 constexpr std::string_view kMagic = "emonav_forest";
 constexpr int kVersion = 1;
 constexpr std::size_t kMaxNodes = 50'000'000;

@@ -1,5 +1,5 @@
 #pragma once
-// Test helpers: analytic laser scans by ray casting circles and segments from the origin.
+// Test utilities: analytic laser scans by ray casting circles and segments from the origin.
 #include <algorithm>
 #include <cmath>
 #include <limits>
