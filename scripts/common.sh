@@ -8,6 +8,8 @@ EMONAV_JOBS="${EMONAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 EMONAV_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libfcl-dev libccd-dev libbox2d-dev catch2
                  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev)
 EMONAV_BENCH_PACKAGES=(libopencv-dev libboost-graph-dev)
+# scripts/fuzz: clang with libFuzzer and the sanitizer runtimes.
+EMONAV_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 
 # Installs whichever of the named packages is missing: with apt-get when root, otherwise prints the exact
 # command to run and stops.

@@ -50,6 +50,16 @@ if(NOT EMONAV_SANITIZE)
   set_tests_properties(consumer_find_package PROPERTIES LABELS "consumer" TIMEOUT 600)
 endif()
 
+# A small soak (10 random scenarios through the whole loop: leg detector, tracker, DWA); under the
+# sanitizer build this is the ASan/UBSan soak of CI. `emonav soak --scenarios 200` is the full run.
+if(EMONAV_BUILD_CLI AND EMONAV_WITH_SIM)
+  add_test(NAME soak_small
+           COMMAND emonav_cli soak --scenarios 10 --seed 1 --duration 30
+                   --leg-model ${PROJECT_SOURCE_DIR}/models/legs_default.forest)
+  set_tests_properties(soak_small PROPERTIES LABELS "soak" TIMEOUT 900
+                       FAIL_REGULAR_EXPRESSION "ERROR: AddressSanitizer|runtime error|LeakSanitizer")
+endif()
+
 # Docs that cannot go stale: the hello-world code block of docs/index.md is extracted at configure time,
 # compiled and run as a test (re-extracted whenever docs/index.md changes).
 set(_docs_index ${PROJECT_SOURCE_DIR}/docs/index.md)

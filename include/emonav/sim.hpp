@@ -10,3 +10,5 @@
 #include "emonav/sim/outputs.hpp"
 #include "emonav/sim/runner.hpp"
 #include "emonav/sim/leg_training.hpp"
+#include "emonav/sim/random_scenario.hpp"
+#include "emonav/sim/soak.hpp"

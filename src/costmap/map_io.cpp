@@ -9,6 +9,7 @@
 #include <fstream>
 #include <system_error>
 
+#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/core/error.hpp"
 
 namespace emonav::costmap {
@@ -145,6 +146,7 @@ void MapSaveOptions::validate() const {
 }
 
 OccupancyGrid load_occupancy_grid(const std::string& yaml_path) {
+    core::detail::require_regular_file_or_absent(yaml_path, yaml_path, "file");
     YAML::Node root;
     try {
         root = YAML::LoadFile(yaml_path);

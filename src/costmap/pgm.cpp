@@ -1,4 +1,5 @@
 // PGM (netpbm graymap) reading and writing: binary P5 and ASCII P2, header comments, maxval 1..65535.
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <fstream>
@@ -6,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/core/error.hpp"
 #include "emonav/costmap/map_io.hpp"
 
@@ -68,6 +70,7 @@ private:
 }  // namespace
 
 PgmImage read_pgm(const std::string& path) {
+    core::detail::require_regular_file_or_absent(path, path, "image");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw field_error(path, "image", path, "cannot open the PGM file");
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -95,6 +98,14 @@ PgmImage read_pgm(const std::string& path) {
     image.height = static_cast<unsigned>(height);
     image.maxval = static_cast<unsigned>(maxval);
     const std::size_t count = static_cast<std::size_t>(width * height);
+    // Check that the file can hold the raster before allocating it (a 20-byte header may claim 2^31
+    // pixels): binary needs count bytes (x2 above maxval 255), ASCII at least 2 * count - 1 characters.
+    const std::size_t left = bytes.size() - std::min(bytes.size(), cursor.pos());
+    const std::size_t min_bytes = binary ? count * (maxval > 255 ? 2 : 1) + 1 : 2 * count;
+    if (left < min_bytes)
+        throw field_error(path, "pixels", left,
+                          "truncated: width * height = " + std::to_string(count) + " pixels need at least " +
+                              std::to_string(min_bytes) + " more bytes");
     std::vector<std::uint16_t> pixels(count);
 
     if (binary) {

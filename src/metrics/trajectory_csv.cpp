@@ -1,4 +1,5 @@
 // Trajectory CSV: strict reader (every bad row is an error with its line number) and writer.
+#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/metrics/trajectory_csv.hpp"
 
 #include <array>
@@ -160,6 +161,7 @@ Trajectory parse_trajectory_csv(std::istream& in, std::string_view source) {
 }
 
 Trajectory read_trajectory_csv(const std::string& path) {
+    core::detail::require_regular_file_or_absent(path, path, "file");
     std::ifstream in(path);
     if (!in) throw field_error(path, "file", path, "cannot open");
     return parse_trajectory_csv(in, path);

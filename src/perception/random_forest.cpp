@@ -1,4 +1,5 @@
 // Random forest: CART/Gini training, flat inference, emonav_forest v1 text format.
+#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/perception/random_forest.hpp"
 
 #include <algorithm>
@@ -539,6 +540,7 @@ RandomForest RandomForest::load(std::istream& in, std::string_view name, std::si
 }
 
 RandomForest RandomForest::load(const std::string& path, std::size_t expected_inputs) {
+    core::detail::require_regular_file_or_absent(path, path, "file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path + ": cannot open model file");
     return load(in, path, expected_inputs);

@@ -1,4 +1,5 @@
 // Reader and writer of the scans CSV format (see include/emonav/perception/scan_csv.hpp).
+#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/perception/scan_csv.hpp"
 
 #include <array>
@@ -138,6 +139,7 @@ void read_scans_csv(std::istream& in, std::string_view name, std::vector<Labelle
 }
 
 std::vector<LabelledScan> read_scans_csv(const std::string& path) {
+    core::detail::require_regular_file_or_absent(path, path, "file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path + ": cannot open scans CSV");
     std::vector<LabelledScan> rows;

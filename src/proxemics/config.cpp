@@ -1,3 +1,4 @@
+#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/proxemics/config.hpp"
 
 #include <fstream>
@@ -97,6 +98,7 @@ ProxemicsParams proxemics_params_from_yaml(std::string_view yaml_text, std::stri
 }
 
 ProxemicsParams load_proxemics_params(const std::string& path) {
+    core::detail::require_regular_file_or_absent(path, path, "file");
     std::ifstream in(path);
     if (!in) throw Error(path + ": cannot open proxemics parameter file");
     std::ostringstream text;

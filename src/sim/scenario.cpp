@@ -1,4 +1,5 @@
 // Scenario YAML loading with strict key and value checks.
+#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/sim/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -66,7 +67,8 @@ public:
         if (!n.IsMap()) fail(where.empty() ? "<root>" : where, text(n), "must be a mapping");
         std::set<std::string> seen;
         for (const auto& kv : n) {
-            const std::string k = kv.first.as<std::string>();
+            if (!kv.first.IsScalar()) fail(where.empty() ? "<root>" : where, text(kv.first), "keys must be plain names");
+            const std::string k = kv.first.Scalar();
             if (!seen.insert(k).second) fail(join(where, k), k, "duplicate key");
             if (!allowed.count(k)) {
                 std::string list;
@@ -314,7 +316,8 @@ public:
     void scalars(const YAML::Node& n, const std::string& key, std::map<std::string, std::string>& out) const {
         if (!n.IsMap()) fail(key, text(n), "must be a mapping of name: value");
         for (const auto& kv : n) {
-            const std::string k = kv.first.as<std::string>();
+            if (!kv.first.IsScalar()) fail(key, text(kv.first), "keys must be plain names");
+            const std::string k = kv.first.Scalar();
             if (!kv.second.IsScalar()) fail(key + "." + k, text(kv.second), "must be a scalar");
             out[k] = kv.second.Scalar();
         }
@@ -397,10 +400,17 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source) {
     } catch (const YAML::Exception& e) {
         throw Error(source + ": malformed YAML: " + e.what());
     }
-    return Reader(source).read(root);
+    try {
+        return Reader(source).read(root);
+    } catch (const YAML::Exception& e) {
+        // Every field is checked before conversion; this only turns an unforeseen yaml-cpp conversion
+        // failure into the library's error type instead of letting a foreign exception escape.
+        throw Error(source + ": bad YAML value: " + e.what());
+    }
 }
 
 Scenario load_scenario(const std::string& path) {
+    core::detail::require_regular_file_or_absent(path, path, "file");
     std::ifstream in(path);
     if (!in) throw Error(path + ": cannot open scenario file");
     std::ostringstream text;

@@ -171,3 +171,8 @@ TEST_CASE("Evaluating a log and writing JSON") {
     CHECK(empty["time_to_goal_s"].is_null());
     CHECK(nlohmann::json::parse(m::to_json(std::vector<m::EpisodeMetrics>{e, e})).size() == 2);
 }
+
+TEST_CASE("Trajectory CSV reader refuses folders and devices") {
+    CHECK_THROWS_WITH(emonav::metrics::read_trajectory_csv(EMONAV_BINARY_DIR), Catch::Contains("not a regular file"));
+    CHECK_THROWS_WITH(emonav::metrics::read_trajectory_csv("/dev/zero"), Catch::Contains("/dev/zero"));
+}

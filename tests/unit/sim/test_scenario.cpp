@@ -153,3 +153,18 @@ TEST_CASE("the scans CSV has the shared format") {
     CHECK(legs > 0);
     std::filesystem::remove(path);
 }
+
+TEST_CASE("fuzz regression: a non-scalar mapping key is an error naming the file") {
+    // Found by fuzz/fuzz_scenario.cpp: yaml-cpp's conversion exception escaped from the key check.
+    const std::string complex_key = std::string(kMinimal) + "? [start_delay, 2.0]\n: 1\n";
+    CHECK_THAT(error_of(complex_key), Catch::Contains("bad.yaml") && Catch::Contains("keys must be plain names"));
+    const std::string nested = std::string(kMinimal) +
+        "people:\n  - id: 1\n    emotion: happy\n    ? {a: 1}\n    : 2\n    start: [2, 2]\n";
+    CHECK_THAT(error_of(nested), Catch::Contains("bad.yaml") && Catch::Contains("people[0]"));
+}
+
+TEST_CASE("load_scenario refuses a folder") {
+    const auto dir = emonav::test::binary_dir() / "test_scratch" / "scenario_folder.yaml";
+    std::filesystem::create_directories(dir);
+    CHECK_THROWS_WITH(sim::load_scenario(dir.string()), Catch::Contains("not a regular file"));
+}
