@@ -14,6 +14,7 @@ namespace emonav::core {
 
 /// A robot footprint in the robot's base frame (x forward, y left), either a circle centred on the origin
 /// or a convex polygon (vertices in counter-clockwise or clockwise order, at least 3, origin inside).
+/// Thread safety: immutable after construction; const use from many threads is safe.
 class Footprint {
 public:
     enum class Shape { circle, polygon };

@@ -48,6 +48,8 @@ struct LocalCostmapParams {
 };
 
 /// A layered costmap with typed access to its standard layers. Movable, not copyable (layers are shared).
+/// Thread safety: not thread-safe; one thread per instance. Separate instances share nothing (no globals),
+/// so a global and a local costmap may be updated on two threads at once.
 class NavigationCostmap {
 public:
     /// Queues a scan for the obstacle layer (ObstacleLayer::add_scan; same exceptions).
