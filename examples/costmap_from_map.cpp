@@ -3,7 +3,8 @@
 // the combined global costmap into the current directory:
 //   costmap_combined.pgm      every cell's cost as a grey level (white free, black lethal, mid-grey unknown)
 //   costmap_saved.yaml/.pgm   the same costmap as a map_server map (ROS map_saver convention)
-// The map is found through $EMONAV_SOURCE_DIR (the source tree), as ctest sets it.
+// The map is found through $EMONAV_SOURCE_DIR (the source tree, as ctest sets it), else in the tree the
+// example was built from.
 #include <emonav/costmap.hpp>
 
 #include <cmath>
@@ -46,11 +47,9 @@ LaserScan synthetic_scan(const cm::Costmap2D& map, const Pose2& pose, const Vec2
 }  // namespace
 
 int main() {
-    const char* source = std::getenv("EMONAV_SOURCE_DIR");
-    if (source == nullptr) {
-        std::fprintf(stderr, "costmap_from_map: set EMONAV_SOURCE_DIR to the emonav source tree\n");
-        return 1;
-    }
+    // The source tree: $EMONAV_SOURCE_DIR when set (ctest sets it), else the tree this was built from.
+    const char* env = std::getenv("EMONAV_SOURCE_DIR");
+    const char* source = env != nullptr ? env : EMONAV_EXAMPLE_SOURCE_DIR;
     try {
         const std::string yaml = std::string(source) + "/examples/maps/office.yaml";
         const cm::Costmap2D map = cm::load_map(yaml);

@@ -7,11 +7,12 @@
 
 #include <emonav/sim.hpp>
 
-int main() {
+int main() try {
     using namespace emonav;
+    // The source tree: $EMONAV_SOURCE_DIR when set (ctest sets it), else the tree this was built from.
     const char* src = std::getenv("EMONAV_SOURCE_DIR");
-    const std::string root = std::string(src ? src : ".") + "/examples/scenarios/paper/";
-    sim::Runner runner;  // people from noisy ground truth within the laser's view
+    const std::string root = std::string(src ? src : EMONAV_EXAMPLE_SOURCE_DIR) + "/examples/scenarios/paper/";
+    sim::Runner runner;  // the runner's default loop
     for (const char* name : {"angry_known", "angry_unknown"}) {
         const sim::Scenario sc = sim::load_scenario(root + name + ".yaml");
         const sim::RunResult r = runner.run(sc);
@@ -21,4 +22,7 @@ int main() {
                     r.metrics.max_sii_true, r.real_time_factor);
     }
     return 0;
+} catch (const emonav::Error& e) {
+    std::fprintf(stderr, "paper_case_study: %s\n", e.what());
+    return 1;
 }
