@@ -1,5 +1,5 @@
 // Fuzz target: scan processing. Builds LaserScans from the input (header fields with arbitrary bits,
-// 1 .. 65536 beams mixing raw floats with NaN, +-inf, negative, zero and huge ranges; longer scans than
+// 1 .. 262144 beams mixing raw floats with NaN, +-inf, negative, zero and huge ranges; longer scans than
 // the input repeat its bytes), then runs Segmenter, LegFeatureExtractor, LegDetector (a small forest
 // trained at start-up) and PeopleTracker over a few scans with fuzzed times and sensor poses.
 // Invalid headers, poses and times must throw emonav::Error; valid ones must give finite features
@@ -85,7 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         scan.range_min = header_value(fdp, 0.0, 0.5);
         scan.range_max = header_value(fdp, 0.5, 30.0);
         const bool huge = fdp.ConsumeIntegralInRange<int>(0, 15) == 0;
-        const std::size_t beams = huge ? fdp.ConsumeIntegralInRange<std::size_t>(1, 65536)
+        const std::size_t beams = huge ? fdp.ConsumeIntegralInRange<std::size_t>(1, 262144)
                                        : fdp.ConsumeIntegralInRange<std::size_t>(0, 2048);
         scan.ranges.clear();
         const std::vector<std::uint8_t> pattern = fdp.ConsumeBytes<std::uint8_t>(

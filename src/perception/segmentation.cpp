@@ -1,7 +1,9 @@
 // Scan segmentation: Euclidean connected components of the valid points (see segmentation.hpp).
 #include "emonav/perception/segmentation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <utility>
 
 namespace emonav::perception {
@@ -22,6 +24,76 @@ std::uint32_t Segmenter::find(std::uint32_t i) {
         i = parent_[i];
     }
     return i;
+}
+
+std::uint32_t Segmenter::unite(std::uint32_t a, std::uint32_t b) {
+    // a and b are roots; the root of a component is its lowest beam.
+    if (a == b) return a;
+    if (b < a) std::swap(a, b);
+    parent_[b] = a;
+    return a;
+}
+
+void Segmenter::link_by_grid(const Segmentation& out, double d2, double cell) {
+    // Valid points sorted by square cell of side `cell` (< d / sqrt(2): all points of one cell are
+    // linked at once); pairs closer than d lie in cells at most 2 apart per axis, so each pair of cells
+    // within that range is checked until one linking pair is found (or none exists).
+    grid_.clear();
+    for (std::size_t i = 0; i < out.valid.size(); ++i) {
+        if (!out.valid[i]) continue;
+        const core::Vec2& p = out.points[i];
+        grid_.push_back({static_cast<std::int64_t>(std::floor(p.x() / cell)),
+                         static_cast<std::int64_t>(std::floor(p.y() / cell)), static_cast<std::uint32_t>(i)});
+    }
+    std::sort(grid_.begin(), grid_.end(), [](const GridPoint& a, const GridPoint& b) {
+        return a.cx != b.cx ? a.cx < b.cx : a.cy != b.cy ? a.cy < b.cy : a.beam < b.beam;
+    });
+    cells_.clear();
+    for (std::size_t k = 0; k < grid_.size(); ++k)
+        if (k == 0 || grid_[k].cx != grid_[k - 1].cx || grid_[k].cy != grid_[k - 1].cy)
+            cells_.push_back(static_cast<std::uint32_t>(k));
+    const std::size_t cell_count = cells_.size();
+    cells_.push_back(static_cast<std::uint32_t>(grid_.size()));  // end sentinel
+    auto cell_end = [&](std::size_t c) { return static_cast<std::size_t>(cells_[c + 1]); };
+    for (std::size_t c = 0; c < cell_count; ++c) {
+        std::uint32_t a = find(grid_[cells_[c]].beam);
+        for (std::size_t k = cells_[c] + 1; k < cell_end(c); ++k) a = unite(a, find(grid_[k].beam));
+    }
+    auto lookup = [&](std::int64_t cx, std::int64_t cy) -> std::ptrdiff_t {
+        std::size_t lo = 0, hi = cell_count;
+        while (lo < hi) {
+            const std::size_t mid = (lo + hi) / 2;
+            const GridPoint& g = grid_[cells_[mid]];
+            if (g.cx < cx || (g.cx == cx && g.cy < cy)) lo = mid + 1;
+            else hi = mid;
+        }
+        if (lo < cell_count && grid_[cells_[lo]].cx == cx && grid_[cells_[lo]].cy == cy)
+            return static_cast<std::ptrdiff_t>(lo);
+        return -1;
+    };
+    for (std::size_t c = 0; c < cell_count; ++c) {
+        const GridPoint& gc = grid_[cells_[c]];
+        for (std::int64_t dx = 0; dx <= 2; ++dx) {
+            for (std::int64_t dy = -2; dy <= 2; ++dy) {
+                if (dx == 0 && dy <= 0) continue;  // each unordered pair of cells once
+                const std::ptrdiff_t o = lookup(gc.cx + dx, gc.cy + dy);
+                if (o < 0) continue;
+                const auto oc = static_cast<std::size_t>(o);
+                if (find(grid_[cells_[c]].beam) == find(grid_[cells_[oc]].beam)) continue;
+                bool linked = false;
+                for (std::size_t i = cells_[c]; i < cell_end(c) && !linked; ++i) {
+                    const core::Vec2& p = out.points[grid_[i].beam];
+                    for (std::size_t j = cells_[oc]; j < cell_end(oc); ++j) {
+                        if ((out.points[grid_[j].beam] - p).squaredNorm() < d2) {
+                            unite(find(grid_[i].beam), find(grid_[j].beam));
+                            linked = true;
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+    }
 }
 
 void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
@@ -67,6 +139,12 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     // Any point within d of p_i lies within asin(x) <= x / sqrt(1 - x^2) <= x / (1 - x) = d / (r_i - d)
     // (x = d / r_i) of beam i's angle, so the window below is exhaustive: the components are exactly those
     // of the "closer than d" graph (the bound costs one division per beam instead of an asin).
+    // The window search costs the sum of the windows; for real scanners that is a few beams each, but
+    // a scan with a tiny angle increment (or many points nearer than d) makes it quadratic. Then the
+    // grid search below (same components, cost linear in the points for any spread-out scan) is used.
+    std::size_t work = 0;
+    bool far = false;  // a point too far out for integer grid cells
+    const double cell = d / std::sqrt(2.0) * (1.0 - 1e-9);  // two points in one cell are closer than d
     for (std::size_t i = 0; i < n; ++i) {
         if (!out.valid[i]) continue;
         const double r = scan.ranges[i];
@@ -75,17 +153,29 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
             const double w = d_over_inc / (r - d) + 1.0;
             if (w < static_cast<double>(n)) window = static_cast<std::size_t>(w);
         }
-        const std::size_t end = (window >= n - i) ? n : i + window + 1;
-        const core::Vec2& p = out.points[i];
-        std::uint32_t a = find(static_cast<std::uint32_t>(i));
-        for (std::size_t j = i + 1; j < end; ++j) {
-            if (!out.valid[j]) continue;
-            if ((out.points[j] - p).squaredNorm() < d2) {
-                // j > i has only been linked from beams before i, so its root is usually itself or a.
-                std::uint32_t b = find(static_cast<std::uint32_t>(j));
-                if (a == b) continue;
-                if (b < a) std::swap(a, b);
-                parent_[b] = a;  // root = lowest beam of the component
+        work += std::min(window, n - i);
+        if (!(r / cell < 1e12)) far = true;
+    }
+    if (work > 64 * n + 4096 && !far) {
+        link_by_grid(out, d2, cell);
+    } else {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!out.valid[i]) continue;
+            const double r = scan.ranges[i];
+            std::size_t window = n;
+            if (d < 0.99 * r) {
+                const double w = d_over_inc / (r - d) + 1.0;
+                if (w < static_cast<double>(n)) window = static_cast<std::size_t>(w);
+            }
+            const std::size_t end = (window >= n - i) ? n : i + window + 1;
+            const core::Vec2& p = out.points[i];
+            std::uint32_t a = find(static_cast<std::uint32_t>(i));
+            for (std::size_t j = i + 1; j < end; ++j) {
+                if (!out.valid[j]) continue;
+                if ((out.points[j] - p).squaredNorm() < d2) {
+                    // j > i has only been linked from beams before i, so its root is usually itself or a.
+                    a = unite(a, find(static_cast<std::uint32_t>(j)));
+                }
             }
         }
     }

@@ -50,6 +50,10 @@ struct Segmentation {
 /// (exact: every pair of points that close is found, see docs/perception.md; leg_tracker's region growing
 /// checks a slightly narrower beam window). Clusters with fewer than min_points points or a centroid
 /// farther than max_range are dropped.
+/// Cost: the sum over beams of the beam window that can hold a point within cluster_distance (a few beams
+/// for real scanners); when that sum would exceed 64 x beams (tiny angle increments, e.g. fuzzed or
+/// synthetic scans), an exact grid search over the points is used instead, so no scan is quadratic
+/// unless it has two dense blobs of points just over cluster_distance apart.
 /// Not thread-safe (scratch buffers); one Segmenter per thread.
 class Segmenter {
 public:
@@ -64,12 +68,21 @@ public:
 
 private:
     std::uint32_t find(std::uint32_t i);
+    std::uint32_t unite(std::uint32_t a, std::uint32_t b);
+    void link_by_grid(const Segmentation& out, double d2, double cell);
+
+    struct GridPoint {
+        std::int64_t cx, cy;  // cell of the point
+        std::uint32_t beam;
+    };
 
     SegmentationParams params_;
     std::vector<std::uint32_t> parent_;
     std::vector<std::uint32_t> count_;
     std::vector<std::int32_t> cluster_of_root_;
     std::vector<double> cos_, sin_;  // beam directions of the last scan geometry
+    std::vector<GridPoint> grid_;    // grid search (dense scans): points sorted by cell
+    std::vector<std::uint32_t> cells_;  // first index in grid_ of each cell, then grid_.size()
     double cached_angle_min_ = 0.0;
     double cached_increment_ = 0.0;
 };

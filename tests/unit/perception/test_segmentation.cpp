@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -150,4 +151,72 @@ TEST_CASE("segmentation params are validated") {
     Segmenter seg;
     Segmentation out;
     CHECK_THROWS_AS(seg.segment(empty, out), Error);
+}
+
+namespace {
+/// Each cluster of `out` is exactly one brute-force component and every valid beam is covered.
+void check_against_brute_force(const core::LaserScan& s, const SegmentationParams& p, const Segmentation& out) {
+    const auto comp = brute_components(s, p.cluster_distance);
+    std::vector<std::size_t> size(s.size() + 1, 0);
+    for (int v : comp)
+        if (v >= 0) ++size[static_cast<std::size_t>(v)];
+    std::size_t covered = 0;
+    for (const auto& c : out.clusters) {
+        const int id = comp[out.beams[c.begin]];
+        CHECK(size[static_cast<std::size_t>(id)] == c.count);
+        for (std::uint32_t m = 0; m < c.count; ++m) CHECK(comp[out.beams[c.begin + m]] == id);
+        covered += c.count;
+    }
+    std::size_t valid = 0;
+    for (int v : comp) valid += (v >= 0);
+    CHECK(covered == valid);
+}
+}  // namespace
+
+TEST_CASE("segmentation of dense scans uses the grid search and equals brute force") {
+    // Tiny angle increments (thousands of beams within cluster_distance of each other) take the grid
+    // path; the components must still be exactly those of the brute-force graph.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int trial = 0; trial < 12; ++trial) {
+        core::LaserScan s;
+        s.angle_min = -0.3;
+        s.angle_increment = trial % 2 ? 2e-5 : -7e-5;
+        s.range_min = 0.0;
+        s.range_max = 8.0;
+        const int n = 1500 + 150 * trial;
+        double r = 0.05 + 2.0 * u(rng);
+        for (int i = 0; i < n; ++i) {
+            if (u(rng) < 0.01) r = 0.02 + 4.0 * u(rng);  // jumps split the scan into components
+            r += 0.01 * (u(rng) - 0.5);
+            s.ranges.push_back(u(rng) < 0.05 ? NAN : static_cast<float>(std::max(0.005, r)));
+        }
+        SegmentationParams p;
+        p.min_points = 1;
+        p.max_range = 100.0;
+        Segmenter seg(p);
+        Segmentation out;
+        seg.segment(s, out);
+        check_against_brute_force(s, p, out);
+    }
+}
+
+TEST_CASE("segmentation of a huge scan at a tiny increment stays fast") {
+    // Found by fuzz/fuzz_scan.cpp: 200 000+ beams at a tiny increment took seconds (the beam window covered
+    // every beam). With the grid search it is linear in the beams.
+    core::LaserScan s;
+    s.angle_min = 0.0;
+    s.angle_increment = 1e-7;
+    s.range_min = 0.0;
+    s.range_max = 10.0;
+    s.ranges.assign(262144, 2.0f);
+    for (std::size_t i = 0; i < s.ranges.size(); i += 1000) s.ranges[i] = NAN;
+    Segmenter seg;
+    Segmentation out;
+    const auto t0 = std::chrono::steady_clock::now();
+    seg.segment(s, out);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(seconds < 2.0);  // the window search took minutes here
+    REQUIRE(out.clusters.size() == 1);  // all points lie within 0.06 mm of each other
+    CHECK(out.clusters[0].count == 262144 - 263);
 }
