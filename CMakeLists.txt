@@ -108,6 +108,8 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/emonavConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/emonavConfig.cmake ${PROJECT_BINARY_DIR}/emonavConfigVersion.cmake
         DESTINATION ${_emonav_cmake_dir})
+# The .pc file finds the prefix relative to its own folder (relocatable, e.g. for staged installs).
+file(RELATIVE_PATH EMONAV_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file(cmake/emonav.pc.in ${PROJECT_BINARY_DIR}/emonav.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/emonav.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/emonav)

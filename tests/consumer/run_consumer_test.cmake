@@ -21,4 +21,18 @@ run_step("${build}/consumer")
 if(EXISTS "${build}/consumer_sim")
   run_step("${build}/consumer_sim")
 endif()
+# The pkg-config file beside the CMake package: compile and link the same program with it alone.
+find_program(PKG_CONFIG_EXECUTABLE pkg-config)
+if(PKG_CONFIG_EXECUTABLE)
+  set(ENV{PKG_CONFIG_PATH} "${prefix}/lib/pkgconfig")
+  # --static: libemonav is a static archive by default, so its private dependencies are needed too.
+  execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --cflags --libs --static emonav
+                  OUTPUT_VARIABLE pc_flags OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "pkg-config --cflags --libs --static emonav failed (${rc})")
+  endif()
+  separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+  run_step(${CMAKE_CXX_COMPILER} -std=c++17 "${EMONAV_CONSUMER_SOURCE}/main.cpp" -o "${build}/consumer_pc" ${pc_flags})
+  run_step("${build}/consumer_pc")
+endif()
 message(STATUS "consumer project built and ran against the installed emonav package")
