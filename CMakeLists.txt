@@ -54,6 +54,10 @@ target_link_libraries(emonav PUBLIC Eigen3::Eigen PRIVATE fcl yaml-cpp $<BUILD_I
 set_target_properties(emonav PROPERTIES EXPORT_NAME emonav POSITION_INDEPENDENT_CODE ON
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 emonav_set_warnings(emonav)
+# Where perception::default_leg_model_path() looks for the shipped model (installed copy first).
+target_compile_definitions(emonav PRIVATE
+  EMONAV_MODEL_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/emonav/models"
+  EMONAV_MODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/models")
 
 file(GLOB _emonav_sim_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
 if(EMONAV_WITH_SIM AND NOT _emonav_sim_sources)
@@ -111,6 +115,7 @@ install(FILES ${PROJECT_BINARY_DIR}/emonavConfig.cmake ${PROJECT_BINARY_DIR}/emo
 configure_file(cmake/emonav.pc.in ${PROJECT_BINARY_DIR}/emonav.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/emonav.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/emonav)
+install(FILES models/legs_default.forest DESTINATION ${CMAKE_INSTALL_DATADIR}/emonav/models)
 
 # ---------------------------------------------------------------------------------------------- tests etc.
 if(EMONAV_BUILD_TESTS OR EMONAV_BUILD_EXAMPLES OR EMONAV_BUILD_BENCHMARKS)

@@ -17,15 +17,23 @@ int main(int argc, char** argv) {
                                       "group_of_three", "child_and_elderly", "cluttered_room"};
     if (opt.smoke) names.resize(2);
     const int repeats = opt.smoke ? 1 : 5;
-    // The detector's forest: trained on the wider scenarios' labelled scans (20 trees).
-    std::vector<sim::Scenario> training;
-    for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room"})
-        training.push_back(sim::load_scenario(root + n + ".yaml"));
-    const perception::RandomForest forest = sim::train_leg_forest(opt.smoke ? std::vector<sim::Scenario>{training[2]} : training, 20);
-    for (const bool detector : {false, true}) {
+    // Three loops: the default whole pipeline (shipped 100-tree leg model + tracker, DWA); ground-truth
+    // people with DWA; ground-truth people with the carrot follower (the cheapest loop).
+    struct Loop {
+        const char* id;
+        sim::PeopleSource people;
+        sim::LocalPlanner planner;
+    };
+    const Loop loops[] = {{"sim_loop_", sim::PeopleSource::detector, sim::LocalPlanner::dwa},
+                          {"sim_loop_truth_dwa_", sim::PeopleSource::ground_truth, sim::LocalPlanner::dwa},
+                          {"sim_loop_truth_follower_", sim::PeopleSource::ground_truth, sim::LocalPlanner::follower}};
+    for (const Loop& loop : loops) {
+        sim::RunnerParams params;
+        params.people_source = loop.people;
+        params.local_planner = loop.planner;
+        sim::Runner runner(params);
         for (const auto& n : names) {
             const sim::Scenario sc = sim::load_scenario(root + n + ".yaml");
-            sim::Runner runner = detector ? sim::Runner({}, forest) : sim::Runner();
             double sim_time = 0.0;
             double cpu_total = 0.0;
             int runs = 0;
@@ -42,7 +50,7 @@ int main(int argc, char** argv) {
             char extra[160];
             std::snprintf(extra, sizeof extra, "sim_s=%.1f rtf=%.0f rtf_cpu=%.0f", sim_time, sim_time / (ns * 1e-9),
                           sim_time / (cpu_total / runs));
-            std::string id = std::string(detector ? "sim_loop_detector_" : "sim_loop_truth_") + n;
+            std::string id = std::string(loop.id) + n;
             for (char& c : id)
                 if (c == '/') c = '_';
             bench::report(id, ns, "", 0.0, extra);

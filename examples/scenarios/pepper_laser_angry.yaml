@@ -1,8 +1,8 @@
 # The paper's angry_known case with Pepper's own merged laser (61 beams, 240 deg, 0.1-3.0 m) instead of the
-# dense scanner. With ground-truth people (visible only within the laser's 3 m) the robot still keeps out of
-# the zone. A leg 2 m away returns at most one or two of the 61 beams, below any leg detector's minimum
-# cluster size, so with --people-source detector the robot never sees the person and enters the zone
-# (tested; docs/scenarios.md).
+# dense scanner. A leg 2 m away returns at most one or two of the 61 beams, below any leg detector's minimum
+# cluster size, so with the default leg detector the robot never sees the person and enters the zone. With
+# --people-source ground_truth (visible only within the laser's 3 m) it keeps out of it (both tested;
+# docs/scenarios.md).
 name: pepper_laser_angry
 description: "angry_known with Pepper's own sparse 61-beam laser"
 seed: 1
@@ -25,4 +25,4 @@ people:
 expect:
   reached_goal: "true"
   max_collisions: "0"
-  max_sii_below: "0.14"
+  max_sii_above: "0.14"

@@ -11,7 +11,7 @@ int main() {
     using namespace emonav;
     const char* src = std::getenv("EMONAV_SOURCE_DIR");
     const std::string root = std::string(src ? src : ".") + "/examples/scenarios/paper/";
-    sim::Runner runner;  // people from noisy ground truth within the laser's view
+    sim::Runner runner;  // the whole pipeline: leg detector + tracker on the scan, both costmaps, Dijkstra, DWA
     for (const char* name : {"angry_known", "angry_unknown"}) {
         const sim::Scenario sc = sim::load_scenario(root + name + ".yaml");
         const sim::RunResult r = runner.run(sc);

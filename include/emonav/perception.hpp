@@ -2,6 +2,7 @@
 /// \file
 /// Umbrella header of emonav::perception: scan segmentation, leg features, random forest, leg detector,
 /// people tracker, labelled-scan I/O and evaluation.
+#include "emonav/perception/default_model.hpp"
 #include "emonav/perception/leg_dataset.hpp"
 #include "emonav/perception/leg_features.hpp"
 #include "emonav/perception/random_forest.hpp"

@@ -22,9 +22,10 @@ struct SimOptions {
     std::string record_scans;
     std::string out_dir = "out";
     bool json = false;
-    std::string people_source = "ground_truth";
+    std::string people_source{sim::to_string(sim::RunnerParams{}.people_source)};
     std::string leg_model;
-    std::string local_planner = "follower";
+    std::string local_planner{sim::to_string(sim::RunnerParams{}.local_planner)};
+    bool train_model = false;
 };
 
 }  // namespace
@@ -39,9 +40,13 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--out", opts->out_dir, "Output folder for metrics, trajectories and figures");
     cmd->add_flag("--json", opts->json, "Print a JSON array of the metrics objects");
     cmd->add_option("--people-source", opts->people_source,
-                    "Where the robot's people come from: ground_truth (noisy, within the laser's view) or detector");
-    cmd->add_option("--local-planner", opts->local_planner, "Local controller: follower (default) or dwa");
-    cmd->add_option("--leg-model", opts->leg_model, "Forest file for --people-source detector (default: train one on the given scenarios)");
+                    "Where the robot's people come from: detector (default: leg detector + tracker on the scan) or "
+                    "ground_truth (noisy, within the laser's view)");
+    cmd->add_option("--local-planner", opts->local_planner, "Local controller: dwa (default) or follower");
+    cmd->add_option("--leg-model", opts->leg_model,
+                    "Forest file for the detector (default: the shipped models/legs_default.forest, or $EMONAV_LEG_MODEL)");
+    cmd->add_flag("--train-model", opts->train_model,
+                  "Train the detector's forest on the given scenarios' own labelled scans instead of loading a model");
     cmd->callback([opts, &exit_code]() {
         std::vector<sim::Scenario> scenarios;
         for (const auto& path : opts->scenarios) scenarios.push_back(sim::load_scenario(path));
@@ -62,9 +67,9 @@ void add_sim_command(CLI::App& app, int& exit_code) {
         rp.people_source = sim::parse_people_source(opts->people_source, "--people-source");
         rp.leg_model = opts->leg_model;
         rp.local_planner = sim::parse_local_planner(opts->local_planner, "--local-planner");
-        // Without a model file the detector uses a forest trained here on these scenarios' own labelled
-        // scans (robot driving straight at its goal, not the navigation run).
-        sim::Runner runner = rp.people_source == sim::PeopleSource::detector && rp.leg_model.empty()
+        // --train-model: a forest trained here on these scenarios' own labelled scans (robot driving straight
+        // at its goal, not the navigation run); otherwise the given or the shipped model.
+        sim::Runner runner = rp.people_source == sim::PeopleSource::detector && opts->train_model
                                  ? sim::Runner(rp, sim::train_leg_forest(scenarios))
                                  : sim::Runner(rp);
         const bool tty = isatty(STDERR_FILENO) != 0;

@@ -85,15 +85,18 @@ void write_episode_outputs(const RunResult& r, const std::string& dir) {
         auto f = open_out(d / "trajectory.csv");
         f.precision(17);
         f << "t,robot_x,robot_y,robot_yaw,person_id,person_x,person_y,person_vx,person_vy,emotion,age\n";
-        for (const auto& s : r.ticks) {
-            if (s.people.empty()) {
+        for (std::size_t k = 0; k < r.ticks.size(); ++k) {
+            const TickSample& s = r.ticks[k];
+            if (r.people_count == 0) {
                 f << s.t << "," << s.robot.x() << "," << s.robot.y() << "," << s.robot.yaw << ",,,,,,,\n";
                 continue;
             }
-            for (const auto& p : s.people)
+            for (std::size_t i = 0; i < r.people_count; ++i) {
+                const proxemics::Person& p = r.person_at(k, i);
                 f << s.t << "," << s.robot.x() << "," << s.robot.y() << "," << s.robot.yaw << "," << p.id << ","
                   << p.position.x() << "," << p.position.y() << "," << p.velocity.x() << "," << p.velocity.y() << ","
                   << proxemics::to_string(p.emotion) << "," << proxemics::to_string(p.age) << "\n";
+            }
         }
     }
     // paths.svg (paper Fig. 2) and sii.svg (Fig. 3) through the report module.
@@ -108,27 +111,26 @@ void write_episode_outputs(const RunResult& r, const std::string& dir) {
     for (const auto& s : r.ticks) robot_path.points.push_back(s.robot.position);
     fig.paths.push_back(robot_path);
     if (!r.ticks.empty()) {
-        const auto& first = r.ticks.front();
-        for (std::size_t i = 0; i < first.people.size(); ++i) {
+        for (std::size_t i = 0; i < r.people_count; ++i) {
+            const proxemics::Person& first = r.person_at(0, i);
             report::FigurePath pp;
-            pp.label = "person " + std::to_string(first.people[i].id);
-            for (const auto& s : r.ticks) pp.points.push_back(s.people[i].position);
+            pp.label = "person " + std::to_string(first.id);
+            for (std::size_t k = 0; k < r.ticks.size(); ++k) pp.points.push_back(r.person_at(k, i).position);
             double moved = 0.0;
             for (std::size_t k = 1; k < pp.points.size(); ++k) moved += (pp.points[k] - pp.points[k - 1]).norm();
             if (moved > 0.05) fig.paths.push_back(pp);
             double used = 0.0;
-            for (const auto& s : r.ticks)
-                if (i < s.planned_radius.size()) used = std::max(used, s.planned_radius[i]);
+            for (std::size_t k = 0; k < r.ticks.size(); ++k) used = std::max(used, r.planned_radius_at(k, i));
             report::FigurePerson fp;
-            fp.position = first.people[i].position;
+            fp.position = first.position;
             fp.true_radius = i < r.true_radius.size() ? r.true_radius[i] : 1.0;
             fp.planned_radius = used;
-            fp.label = std::string(proxemics::to_string(first.people[i].emotion)) + " (planned " +
+            fp.label = std::string(proxemics::to_string(first.emotion)) + " (planned " +
                        (used > 0.0 ? std::to_string(used).substr(0, 4) + " m)" : "unseen)");
             fig.people.push_back(fp);
         }
         fig.has_start = true;
-        fig.start = first.robot.position;
+        fig.start = r.ticks.front().robot.position;
     }
     fig.has_goal = true;
     fig.goal = r.goal;

@@ -19,6 +19,11 @@ run_step(${CMAKE_COMMAND} -S "${EMONAV_CONSUMER_SOURCE}" -B "${build}"
 run_step(${CMAKE_COMMAND} --build "${build}" -j 2)
 run_step("${build}/consumer")
 if(EXISTS "${build}/consumer_sim")
-  run_step("${build}/consumer_sim")
+  # The default loop runs the leg detector on the shipped model: take the staged install's copy.
+  set(model "${prefix}/share/emonav/models/legs_default.forest")
+  if(NOT EXISTS "${model}")
+    message(FATAL_ERROR "the install did not stage the leg model: ${model}")
+  endif()
+  run_step(${CMAKE_COMMAND} -E env "EMONAV_LEG_MODEL=${model}" "${build}/consumer_sim")
 endif()
 message(STATUS "consumer project built and ran against the installed emonav package")

@@ -131,12 +131,58 @@ TEST_CASE("overrides are applied and bad ones name the key") {
     CHECK(q.max_speed == 0.5);  // unchanged
     CHECK_THROWS_AS(q.apply_overrides({{"runner.max_speed", "fast"}}, "s.yaml"), Error);
     CHECK_THROWS_AS(q.apply_overrides({{"runner.max_speed", "-1"}}, "s.yaml"), Error);
+    CHECK_THROWS_AS(q.apply_overrides({{"runner.emotion_accuracy", "1.5"}}, "s.yaml"), Error);
+    CHECK_THROWS_AS(q.apply_overrides({{"runner.people_source", "oracle"}}, "s.yaml"), Error);
     sim::RunnerParams d;
-    d.people_source = sim::PeopleSource::detector;
+    d.leg_model = (std::filesystem::temp_directory_path() / "emonav_no_such_model.forest").string();
     CHECK_THROWS_AS(sim::Runner(d), Error);
+    sim::RunnerParams bad;
+    bad.emotion_accuracy = -0.1;
+    CHECK_THROWS_AS(sim::Runner(bad), Error);
 }
 
-TEST_CASE("paper outcomes hold with the leg detector and tracker as the people source") {
+TEST_CASE("a ground truth runner refuses a scenario that asks for the detector") {
+    sim::RunnerParams p;
+    p.people_source = sim::PeopleSource::ground_truth;
+    sim::Runner runner(p);
+    sim::Scenario sc = scenario("paper/neutral.yaml");
+    sc.overrides["runner.people_source"] = "detector";
+    CHECK_THROWS_AS(runner.run(sc), Error);
+}
+
+TEST_CASE("the default loop runs the whole pipeline") {
+    const sim::RunnerParams p;
+    CHECK(p.people_source == sim::PeopleSource::detector);
+    CHECK(p.local_planner == sim::LocalPlanner::dwa);
+    const auto& r = run_cached("paper/angry_known.yaml");
+    CHECK(r.replans >= 2);
+    // The person was seen and planned with the angry zone (1.5 m) for most of the approach.
+    std::size_t seen_angry = 0;
+    for (std::size_t k = 0; k < r.ticks.size(); ++k) seen_angry += r.planned_radius_at(k, 0) == Approx(1.5);
+    CHECK(seen_angry > r.ticks.size() / 2);
+}
+
+TEST_CASE("a misrecognised angry person is passed too closely") {
+    // Accuracy 0: the recogniser always reports one of the other emotions (happy 0.5 m or neutral 1.0 m),
+    // so the robot plans with a smaller zone than the true 1.5 m and enters it.
+    sim::RunnerParams p;
+    p.emotion_accuracy = 0.0;
+    sim::Runner runner(p);
+    const auto wrong = runner.run(scenario("paper/angry_known.yaml"));
+    CHECK(wrong.reached_goal);
+    CHECK(wrong.metrics.max_sii_true > 0.14);
+    std::size_t angry = 0, other = 0;
+    for (std::size_t k = 0; k < wrong.ticks.size(); ++k) {
+        const double planned = wrong.planned_radius_at(k, 0);
+        angry += planned == Approx(1.5);
+        other += planned == Approx(0.5) || planned == Approx(1.0);
+    }
+    CHECK(angry == 0);
+    CHECK(other > 0);
+    CHECK(run_cached("paper/angry_known.yaml").metrics.max_sii_true < 0.14);
+}
+
+TEST_CASE("paper outcomes hold with a forest trained on held-out scenarios") {
     // The forest is trained on the wider scenarios' labelled scans only; the paper worlds are held out.
     std::vector<sim::Scenario> training;
     for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room"})
@@ -155,16 +201,12 @@ TEST_CASE("paper outcomes hold with the leg detector and tracker as the people s
     CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
     CHECK(au.metrics.max_sii_true > 0.14);
     CHECK(ak.metrics.max_sii_true < 0.14);
-    // Pepper's own sparse laser: the detector never finds the person, so even a known angry person's zone
-    // is entered (with ground-truth people the same scenario stays below 0.14, see its expectations).
-    const auto sparse = runner.run(scenario("pepper_laser_angry.yaml"));
-    CHECK(sparse.metrics.max_sii_true > 0.14);
-    CHECK(sparse.world_collisions == 0);
 }
 
-TEST_CASE("paper outcomes hold with the DWA local planner") {
+TEST_CASE("paper outcomes hold with ground truth people and the follower") {
     sim::RunnerParams p;
-    p.local_planner = sim::LocalPlanner::dwa;
+    p.people_source = sim::PeopleSource::ground_truth;
+    p.local_planner = sim::LocalPlanner::follower;
     sim::Runner runner(p);
     const auto hk = runner.run(scenario("paper/happy_known.yaml"));
     const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
@@ -178,4 +220,8 @@ TEST_CASE("paper outcomes hold with the DWA local planner") {
     CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
     CHECK(au.metrics.max_sii_true > 0.14);
     CHECK(ak.metrics.max_sii_true < 0.14);
+    // Ground truth within Pepper's own 3 m laser: the known angry person is seen and avoided.
+    const auto sparse = runner.run(scenario("pepper_laser_angry.yaml"));
+    CHECK(sparse.reached_goal);
+    CHECK(sparse.metrics.max_sii_true < 0.14);
 }
