@@ -7,47 +7,30 @@
 namespace emonav::planning::detail {
 
 void ChamferField::reserve(std::size_t cells) {
-    dist_.reserve(cells);
-    blocked_.reserve(cells);
-    next_.reserve(cells);
-    prev_.reserve(cells);
+    // The grid carries a one-cell blocked border: room for (side + 2)^2 cells.
+    std::size_t side = 1;
+    while (side * side < cells) ++side;
+    const std::size_t padded = (side + 2) * (side + 2);
+    dist_.reserve(padded);
+    blocked_.reserve(padded);
+    for (auto& b : buckets_) b.reserve(cells / 4 + 64);
 }
 
 void ChamferField::reset(const costmap::Costmap2D& map, const costmap::CellWindow& window, std::uint8_t block_from) {
     window_ = window;
     seeds_ = 0;
     queued_ = 0;
-    heads_.fill(-1);
-    const std::size_t n = window.cell_count();
-    dist_.assign(n, kUnreachable);  // no reallocation once capacity suffices
-    blocked_.resize(n);
-    next_.resize(n);
-    prev_.resize(n);
+    for (auto& b : buckets_) b.clear();
     const int w = window.width();
+    stride_ = w + 2;
+    const std::size_t n = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(window.height() + 2);
+    dist_.assign(n, kUnreachable);  // no reallocation once capacity suffices
+    blocked_.assign(n, 1);          // the border stays blocked
     for (int my = window.min_y; my < window.max_y; ++my) {
         const std::uint8_t* row = map.data() + map.index(static_cast<unsigned>(window.min_x), static_cast<unsigned>(my));
-        std::uint8_t* out = blocked_.data() + static_cast<std::size_t>(my - window.min_y) * static_cast<std::size_t>(w);
+        std::uint8_t* out = blocked_.data() + local(window.min_x, my);
         for (int i = 0; i < w; ++i) out[i] = row[i] >= block_from ? 1 : 0;
     }
-}
-
-void ChamferField::link(std::int32_t i, std::int32_t d) {
-    const std::size_t b = static_cast<std::size_t>(d) & 7u;
-    const std::int32_t head = heads_[b];
-    next_[static_cast<std::size_t>(i)] = head;
-    prev_[static_cast<std::size_t>(i)] = -1;
-    if (head >= 0) prev_[static_cast<std::size_t>(head)] = i;
-    heads_[b] = i;
-    ++queued_;
-}
-
-void ChamferField::unlink(std::int32_t i, std::int32_t d) {
-    const std::size_t b = static_cast<std::size_t>(d) & 7u;
-    const std::int32_t p = prev_[static_cast<std::size_t>(i)], n = next_[static_cast<std::size_t>(i)];
-    if (p >= 0) next_[static_cast<std::size_t>(p)] = n;
-    else heads_[b] = n;
-    if (n >= 0) prev_[static_cast<std::size_t>(n)] = p;
-    --queued_;
 }
 
 bool ChamferField::add_seed(int mx, int my) {
@@ -56,46 +39,45 @@ bool ChamferField::add_seed(int mx, int my) {
     if (blocked_[i]) return false;
     if (dist_[i] != 0) {
         dist_[i] = 0;
-        link(static_cast<std::int32_t>(i), 0);
+        buckets_[0].push_back(static_cast<std::int32_t>(i));
+        ++queued_;
         ++seeds_;
     }
     return true;
 }
 
 void ChamferField::propagate() {
-    const int w = window_.width();
-    const int h = window_.height();
+    // Dial's algorithm with lazy deletion: a cell may sit in several buckets; only the entry whose
+    // distance still matches is expanded. Edge weights 5 and 7 are below the 8 buckets, so relaxations
+    // from bucket `current` never land in it, and the one-cell blocked border removes bounds checks.
+    const std::int32_t s = stride_;
+    std::int32_t* dist = dist_.data();
+    const std::uint8_t* blocked = blocked_.data();
     for (std::int32_t current = 0; queued_ > 0; ++current) {
-        std::int32_t& head = heads_[static_cast<std::size_t>(current) & 7u];
-        while (head >= 0) {
-            // Every queued distance lies in [current, current + 7], so this bucket holds distance `current`.
-            const std::int32_t i = head;
-            unlink(i, current);
-            const int x = i % w;
-            const int y = i / w;
-            const bool left = x > 0, right = x + 1 < w, down = y > 0, up = y + 1 < h;
-            auto relax = [&](int j, std::int32_t step) {
+        std::vector<std::int32_t>& bucket = buckets_[static_cast<std::size_t>(current) & 7u];
+        for (std::size_t k = 0; k < bucket.size(); ++k) {
+            const std::int32_t i = bucket[k];
+            --queued_;
+            if (dist[i] != current) continue;  // stale: settled earlier with a smaller distance
+            auto relax = [&](std::int32_t j, std::int32_t step) {
                 const std::int32_t d = current + step;
-                std::int32_t& dj = dist_[static_cast<std::size_t>(j)];
-                if (blocked_[static_cast<std::size_t>(j)] || d >= dj) return;
-                if (dj != kUnreachable) unlink(j, dj);
-                dj = d;
-                link(j, d);
+                if (blocked[j] || d >= dist[j]) return;
+                dist[j] = d;
+                buckets_[static_cast<std::size_t>(d) & 7u].push_back(j);
+                ++queued_;
             };
-            if (left) relax(i - 1, 5);
-            if (right) relax(i + 1, 5);
-            if (down) relax(i - w, 5);
-            if (up) relax(i + w, 5);
+            const bool l = !blocked[i - 1], r = !blocked[i + 1], dn = !blocked[i - s], up = !blocked[i + s];
+            relax(i - 1, 5);
+            relax(i + 1, 5);
+            relax(i - s, 5);
+            relax(i + s, 5);
             // Diagonals only when both orthogonal neighbours are free (no corner cutting).
-            if (left && down && !blocked_[static_cast<std::size_t>(i - 1)] && !blocked_[static_cast<std::size_t>(i - w)])
-                relax(i - w - 1, 7);
-            if (right && down && !blocked_[static_cast<std::size_t>(i + 1)] && !blocked_[static_cast<std::size_t>(i - w)])
-                relax(i - w + 1, 7);
-            if (left && up && !blocked_[static_cast<std::size_t>(i - 1)] && !blocked_[static_cast<std::size_t>(i + w)])
-                relax(i + w - 1, 7);
-            if (right && up && !blocked_[static_cast<std::size_t>(i + 1)] && !blocked_[static_cast<std::size_t>(i + w)])
-                relax(i + w + 1, 7);
+            if (l && dn) relax(i - s - 1, 7);
+            if (r && dn) relax(i - s + 1, 7);
+            if (l && up) relax(i + s - 1, 7);
+            if (r && up) relax(i + s + 1, 7);
         }
+        bucket.clear();
     }
 }
 

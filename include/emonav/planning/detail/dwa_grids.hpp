@@ -17,8 +17,8 @@ namespace emonav::planning::detail {
 /// Geodesic distance over the free cells of a window (cost below `block_from`), in chamfer units: 5 per
 /// orthogonal step and 7 per diagonal step (1 cell = 5 units; error against the Euclidean distance in
 /// free space below 2% along the axes and diagonals and at most about 6% in between). Diagonal steps
-/// may not cut a blocked corner. The bucket queue is intrusive (two links per cell), so memory is
-/// 13 bytes per window cell. Not thread-safe.
+/// may not cut a blocked corner. Dial's algorithm over 8 circular buckets with lazy deletion, on a grid
+/// with a one-cell blocked border (no bounds checks): 5 bytes per cell plus the buckets. Not thread-safe.
 class ChamferField {
 public:
     /// Distance of a cell that no seed reaches.
@@ -48,21 +48,19 @@ public:
     const costmap::CellWindow& window() const { return window_; }
 
 private:
+    // Index in the bordered grid of map cell (mx, my) inside the window.
     std::size_t local(int mx, int my) const {
-        return static_cast<std::size_t>(my - window_.min_y) * static_cast<std::size_t>(window_.width()) +
-               static_cast<std::size_t>(mx - window_.min_x);
+        return static_cast<std::size_t>(my - window_.min_y + 1) * static_cast<std::size_t>(stride_) +
+               static_cast<std::size_t>(mx - window_.min_x + 1);
     }
     costmap::CellWindow window_;
-    std::vector<std::int32_t> dist_;
-    std::vector<std::uint8_t> blocked_;
-    // Circular bucket queue (max edge weight 7 < 8 buckets) as doubly linked lists threaded through the
-    // cells: a cell sits in the bucket of its tentative distance until it is settled.
-    std::vector<std::int32_t> next_, prev_;
-    std::array<std::int32_t, 8> heads_{};
-    std::size_t queued_ = 0;
+    std::int32_t stride_ = 0;            // window width + 2
+    std::vector<std::int32_t> dist_;     // bordered grid
+    std::vector<std::uint8_t> blocked_;  // bordered grid, border blocked
+    // Circular bucket queue (max edge weight 7 < 8 buckets): bucket d & 7 holds cells queued at distance d.
+    std::array<std::vector<std::int32_t>, 8> buckets_;
+    std::size_t queued_ = 0;             // entries in all buckets, stale ones included
     int seeds_ = 0;
-    void link(std::int32_t i, std::int32_t d);
-    void unlink(std::int32_t i, std::int32_t d);
 };
 
 /// Squared Euclidean distance, in cells^2 between cell centres, from every cell of a window to the
