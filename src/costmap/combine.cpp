@@ -25,9 +25,10 @@ void combine_span(std::uint8_t* master, const std::uint8_t* layer, std::size_t c
 }
 
 void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& window, CombinationMethod method) {
-    require(master.size_x() == layer.size_x() && master.size_y() == layer.size_y(), "combine", "layer size",
-            std::to_string(layer.size_x()) + "x" + std::to_string(layer.size_y()),
-            "must equal the master's " + std::to_string(master.size_x()) + "x" + std::to_string(master.size_y()));
+    if (master.size_x() != layer.size_x() || master.size_y() != layer.size_y())  // per update: no eager message
+        throw field_error("combine", "layer size", std::to_string(layer.size_x()) + "x" + std::to_string(layer.size_y()),
+                          "must equal the master's " + std::to_string(master.size_x()) + "x" +
+                              std::to_string(master.size_y()));
     const CellWindow w = master.clip(window);
     for (int y = w.min_y; y < w.max_y; ++y) {
         const std::size_t i = master.index(static_cast<unsigned>(w.min_x), static_cast<unsigned>(y));

@@ -47,8 +47,9 @@ void ObstacleLayer::reset() {
 void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source) {
     scan.validate("ObstacleLayer::add_scan scan");
     sensor_pose.validate("ObstacleLayer::add_scan sensor_pose");
-    require(source < params_.sources.size(), "ObstacleLayer::add_scan", "source", source,
-            "must be below the number of sources " + std::to_string(params_.sources.size()));
+    if (source >= params_.sources.size())  // the message is built only on failure (add_scan runs per scan)
+        throw field_error("ObstacleLayer::add_scan", "source", source,
+                          "must be below the number of sources " + std::to_string(params_.sources.size()));
     if (pending_ == observations_.size()) observations_.emplace_back();
     Observation& o = observations_[pending_];
     o.scan = scan;  // reuses the buffers' capacity

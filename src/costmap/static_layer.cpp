@@ -27,9 +27,10 @@ void StaticLayer::set_map(Costmap2D map) {
 }
 
 void StaticLayer::match_size(const Costmap2D& master) {
-    require(std::abs(master.resolution() - map_.resolution()) <= 1e-9 * map_.resolution(), "StaticLayer",
-            "master resolution", master.resolution(),
-            "must equal the static map's resolution " + emonav::detail::to_text(map_.resolution()));
+    // match_size runs on every roll of a local costmap: build the message only on failure.
+    if (!(std::abs(master.resolution() - map_.resolution()) <= 1e-9 * map_.resolution()))
+        throw field_error("StaticLayer", "master resolution", master.resolution(),
+                          "must equal the static map's resolution " + emonav::detail::to_text(map_.resolution()));
     const double fx = (master.origin().x() - map_.origin().x()) / map_.resolution();
     const double fy = (master.origin().y() - map_.origin().y()) / map_.resolution();
     require(std::abs(fx - std::round(fx)) <= 1e-6 && std::abs(fy - std::round(fy)) <= 1e-6, "StaticLayer",

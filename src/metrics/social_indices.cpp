@@ -88,8 +88,9 @@ CircleFit fit_circle_taubin(const core::Vec2* points, std::size_t count) {
     require(count > 0 && points != nullptr, "fit_circle_taubin", "count", count, "needs at least one point");
     core::Vec2 mean = core::Vec2::Zero();
     for (std::size_t i = 0; i < count; ++i) {
-        require(points[i].allFinite(), "fit_circle_taubin", "point " + std::to_string(i), points[i].transpose(),
-                "must be finite");
+        if (!points[i].allFinite())
+            throw field_error("fit_circle_taubin", "point " + std::to_string(i), points[i].transpose(),
+                              "must be finite");
         mean += points[i];
     }
     mean /= static_cast<double>(count);

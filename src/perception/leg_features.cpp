@@ -83,6 +83,10 @@ void LegFeatureExtractor::compute(const core::LaserScan& scan, const Segmentatio
             "LegFeatureExtractor::compute", "segmentation size", seg.points.size(), "does not match the scan");
     const Cluster& c = seg.clusters[k];
     const std::size_t n = c.count;
+    if (pts_.capacity() < scan.ranges.size()) {  // once per scan size: no cluster is larger than the scan
+        pts_.reserve(scan.ranges.size());
+        scratch_.reserve(scan.ranges.size());
+    }
     pts_.resize(n);
     for (std::size_t i = 0; i < n; ++i) pts_[i] = seg.points[seg.beams[c.begin + i]];
     const double nd = static_cast<double>(n);

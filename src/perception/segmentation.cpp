@@ -29,6 +29,10 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     const std::size_t n = scan.ranges.size();
     out.clusters.clear();
     out.beams.clear();
+    // Beams in clusters and clusters never exceed the beam count: reserve that once per scan size, so that
+    // a scan with more valid returns than any before does not allocate.
+    if (out.beams.capacity() < n) out.beams.reserve(n);
+    if (out.clusters.capacity() < n) out.clusters.reserve(n);
     out.points.resize(n);
     out.valid.resize(n);
     parent_.resize(n);

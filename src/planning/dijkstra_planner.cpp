@@ -106,6 +106,10 @@ void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     const std::size_t total = stride_ * (static_cast<std::size_t>(ny_) + 2);
     grid_.resize(total);
     potential_.resize(total);
+    // A bucket holds one band of the search front (plus stale entries): reserve a few map perimeters, so
+    // that replanning on a map whose costs change (people moving) rarely has to grow a bucket.
+    const std::size_t band = 4 * (static_cast<std::size_t>(nx_) + ny_) + 64;
+    for (auto& b : buckets_) b.reserve(band);
     std::memset(grid_.data(), costmap::cost::lethal, stride_);
     std::memset(grid_.data() + total - stride_, costmap::cost::lethal, stride_);
     const std::uint8_t* src = costmap.data();
