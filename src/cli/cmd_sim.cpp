@@ -63,10 +63,14 @@ void add_sim_command(CLI::App& app, int& exit_code) {
             exit_code = 0;
             return;
         }
+        if (opts->train_model && !opts->leg_model.empty())
+            throw Error("--train-model and --leg-model " + opts->leg_model + " exclude each other");
         sim::RunnerParams rp;
         rp.people_source = sim::parse_people_source(opts->people_source, "--people-source");
         rp.leg_model = opts->leg_model;
         rp.local_planner = sim::parse_local_planner(opts->local_planner, "--local-planner");
+        if (opts->train_model && rp.people_source != sim::PeopleSource::detector)
+            throw Error("--train-model needs --people-source detector, not " + opts->people_source);
         // --train-model: a forest trained here on these scenarios' own labelled scans (robot driving straight
         // at its goal, not the navigation run); otherwise the given or the shipped model.
         sim::Runner runner = rp.people_source == sim::PeopleSource::detector && opts->train_model
@@ -92,7 +96,9 @@ void add_sim_command(CLI::App& app, int& exit_code) {
             const auto path = std::filesystem::path(opts->out_dir) / "summary.md";
             std::ofstream f(path);
             if (!f) throw Error(path.string() + ": cannot write");
-            f << "# emonav sim summary\n\npeople source: " << sim::to_string(rp.people_source) << "\n\n" << summary;
+            f << "# emonav sim summary\n\npeople source: " << sim::to_string(rp.people_source) << "\n";
+            if (rp.people_source == sim::PeopleSource::detector) f << "leg model: " << runner.params().leg_model << "\n";
+            f << "\n" << summary;
         }
         if (opts->json) {
             std::cout << "[";

@@ -2,7 +2,9 @@
 #include "emonav/perception/default_model.hpp"
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include "emonav/core/error.hpp"
 
@@ -32,6 +34,10 @@ std::vector<std::string> default_leg_model_candidates() {
         out.emplace_back(env);
         return out;  // an explicit choice is never overridden by a fall-back
     }
+    std::error_code ec;
+    const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", ec);  // Linux
+    if (!ec && program.has_parent_path())
+        out.push_back((program.parent_path().parent_path() / "share/emonav/models" / kModelFile).string());
     for (const char* dir : {EMONAV_MODEL_INSTALL_DIR, EMONAV_MODEL_SOURCE_DIR})
         if (*dir != '\0') out.push_back(std::string(dir) + "/" + kModelFile);
     return out;

@@ -83,10 +83,11 @@ void CostmapStage::update_global(const core::LaserScan& scan, const core::Pose2&
 }
 
 bool CostmapStage::blocked(const core::Vec2& p) const {
+    // This tick's people first (the local grid may be one update old), then the grids' obstacles.
+    if (social_local_->cost_at(p) >= costmap::cost::inscribed) return true;
     costmap::Cell c;
     if (local().world_to_map(p, c)) return local().cost(c.x, c.y) >= costmap::cost::inscribed;
-    if (global().world_to_map(p, c) && global().cost(c.x, c.y) >= costmap::cost::inscribed) return true;
-    return social_local_->cost_at(p) >= costmap::cost::inscribed;
+    return global().world_to_map(p, c) && global().cost(c.x, c.y) >= costmap::cost::inscribed;
 }
 
 }  // namespace emonav::sim::detail

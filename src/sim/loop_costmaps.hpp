@@ -14,8 +14,9 @@
 
 namespace emonav::sim::detail {
 
-/// Both costmaps of one episode. Each update takes the latest scan only (costmap_2d's observation buffer
-/// with observation_keep_time 0). One thread per instance.
+/// Both costmaps of one episode. Each update adds the latest scan only (costmap_2d's observation buffer
+/// with observation_keep_time 0); as in costmap_2d, obstacle marks persist until a later beam ray-traces
+/// through them. One thread per instance.
 class CostmapStage {
 public:
     /// Throws emonav::Error on invalid layer parameters.
@@ -36,8 +37,9 @@ public:
     const costmap::Costmap2D& plan_map() const { return social_in_plan_ ? plan_map_ : global_.costmap(); }
     /// The rolling 4-layer local costmap (as of the last update_local).
     const costmap::Costmap2D& local() const { return local_.costmap(); }
-    /// Whether the robot's centre may not stand at `p`: a local cell at or above INSCRIBED (an obstacle,
-    /// its inscribed inflation or a personal zone), or, outside the local window, a global one or a zone.
+    /// Whether the robot's centre may not stand at `p`: inside a personal zone of this tick's people, or on
+    /// a cell at or above INSCRIBED (an obstacle or its inscribed inflation) of the local costmap, or of the
+    /// global one outside the local window.
     bool blocked(const core::Vec2& p) const;
 
 private:

@@ -52,6 +52,7 @@ std::string metrics_json(const RunResult& r, int indent) {
     j["max_jerk"] = m.max_jerk;
     j["replans"] = r.replans;
     j["plan_failures"] = r.plan_failures;
+    j["dwa_no_trajectory"] = r.dwa_no_trajectory;
     j["real_time_factor"] = r.real_time_factor;
     nlohmann::ordered_json people = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < m.people.size(); ++i) {
@@ -72,6 +73,11 @@ std::string metrics_json(const RunResult& r, int indent) {
 
 void write_episode_outputs(const RunResult& r, const std::string& dir) {
     namespace fs = std::filesystem;
+    const std::size_t logged = r.ticks.size() * r.people_count;
+    require(r.people_log.size() == logged, "write_episode_outputs", "people_log.size()", r.people_log.size(),
+            "must be ticks.size() * people_count");
+    require(r.planned_radius_log.size() == logged, "write_episode_outputs", "planned_radius_log.size()",
+            r.planned_radius_log.size(), "must be ticks.size() * people_count");
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw Error(dir + ": cannot create folder: " + ec.message());

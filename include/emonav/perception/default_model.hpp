@@ -8,9 +8,11 @@
 namespace emonav::perception {
 
 /// The places default_leg_model_path() looks, in order: the file named by the environment variable
-/// EMONAV_LEG_MODEL (when set and non-empty), the installed copy
-/// (<datadir>/emonav/models/legs_default.forest of the install prefix the library was built for) and the
-/// source tree's models/legs_default.forest (for builds used in place).
+/// EMONAV_LEG_MODEL (when set and non-empty; then nothing else), the copy installed beside the running
+/// program (<program dir>/../share/emonav/models/legs_default.forest, so that a relocated install finds
+/// its own), the installed copy of the prefix the library was configured for
+/// (<datadir>/emonav/models/legs_default.forest) and the source tree's models/legs_default.forest (for
+/// builds used in place).
 std::vector<std::string> default_leg_model_candidates();
 
 /// The first candidate of default_leg_model_candidates() that is a readable file. Throws emonav::Error

@@ -17,7 +17,8 @@ namespace emonav::sim {
 std::string metrics_json(const RunResult& result, int indent = 2);
 
 /// Writes DIR/{metrics.json, trajectory.csv, paths.svg, sii.svg}, creating DIR. Throws emonav::Error
-/// naming the file when one cannot be written.
+/// naming the file when one cannot be written, or naming the field when the result's tick logs do not
+/// hold ticks.size() * people_count entries.
 void write_episode_outputs(const RunResult& result, const std::string& dir);
 
 /// The Markdown summary table of several episodes (one row each).

@@ -1,9 +1,10 @@
 #pragma once
 /// \file
 /// The closed loop: world -> laser -> people (leg detector + tracker, or noisy ground truth) -> emotion
-/// source (known / unknown per person, from the scenario) -> costmap (static + obstacle + inflation +
-/// social) -> Dijkstra (replanned on a period or when blocked) -> local controller -> Pepper. Metrics are
-/// taken on ground truth, judging each person against their TRUE zone.
+/// source (known, unknown or a noisy recogniser per person, from the scenario and emotion_accuracy) ->
+/// local costmap (static + obstacle + inflation + social) and global costmap (static + obstacle +
+/// inflation) -> Dijkstra (replanned on a period or when blocked) -> DWA or follower -> Pepper. Metrics
+/// are taken on ground truth, judging each person against their TRUE zone.
 
 #include <cstdint>
 #include <functional>
@@ -54,8 +55,9 @@ struct RunnerParams {
     LocalPlanner local_planner = LocalPlanner::dwa;  ///< see LocalPlanner
     planning::DwaParams dwa = default_dwa();  ///< for LocalPlanner::dwa
     /// DwaParams defaults with 8 x 5 x 8 velocity samples (the ROS 20 x 10 x 20 costs 10x more per tick).
-    /// field_radius 1.0 m: the critics' fields then cover what the horizon can reach (0.55 m/s x 1.7 s +
-    /// the 0.325 m forward point), half the cells of the 2 m default.
+    /// field_radius 1.0 m: the critics' fields then cover only what the horizon can reach (the planner
+    /// enlarges the window to reach + forward point + 2 cells: 0.55 m/s x 1.7 s + 0.325 m + 0.1 m = 1.36 m),
+    /// about half the cells of the 2 m default.
     static planning::DwaParams default_dwa() {
         planning::DwaParams p;
         p.field_radius = 1.0;
@@ -66,8 +68,11 @@ struct RunnerParams {
     }
     /// Probability in [0, 1] that the emotion the robot recognises for a person it "knows" (emotion_known)
     /// is the true one; otherwise one of the other two emotions, uniformly. 1 = the true emotion (the
-    /// paper's known case). Below 1 a proxemics::NoisyEmotionSource draws once per track (sticky), seeded
-    /// from the scenario seed. People the robot does not know are always `unknown` (neutral zone).
+    /// paper's known case). Below 1 a proxemics::NoisyEmotionSource draws per track (sticky: redrawn when
+    /// a track is new or was missing the tick before), seeded from the scenario seed, and reports the
+    /// recogniser's confidence, which for this matrix equals the accuracy: below the policy's
+    /// confidence_threshold (0.5) the planned zone is blended towards the neutral one, so at accuracy 0 it
+    /// is always neutral. People the robot does not know are always `unknown` (neutral zone).
     double emotion_accuracy = 1.0;
     double truth_position_std = 0.03;      ///< [m] noise of ground-truth people positions (per axis, per tick)
     double replan_period = 0.5;            ///< [s] global replanning period (also replans when the path is blocked); 2 Hz, twice nav2 planner_server's 1 Hz, for the walkers
@@ -80,7 +85,7 @@ struct RunnerParams {
     double inflation_radius = 0.55;        ///< [m] costmap_2d InflationLayer default
     double cost_scaling_factor = 10.0;     ///< [1/m] costmap_2d InflationLayer default
     double obstacle_range = 2.5;           ///< [m] scan hits farther away are not marked (costmap_2d obstacle_range 2.5); free space is ray-traced 0.5 m farther (raytrace_range 3.0)
-    double local_size = 6.0;               ///< [m] side of the rolling local costmap (make_local_costmap default; covers the DWA's 2 m field radius)
+    double local_size = 6.0;               ///< [m] side of the rolling local costmap (make_local_costmap default; covers the DWA's 1.36 m field window)
     /// The global planner also sees the social layer (plans on global + social). The paper's global
     /// costmap has 3 layers and leaves people to the local planner; with false the global path runs
     /// through a zone and only the DWA's local costmap keeps the robot out of it (the follower then

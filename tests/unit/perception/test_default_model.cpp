@@ -1,6 +1,10 @@
 // The default leg model shipped in models/ (trained by scripts/train_leg_model on simulated scans).
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+#include <string>
+
+#include "emonav/perception/default_model.hpp"
 #include "emonav/perception/leg_dataset.hpp"
 #include "emonav/perception/leg_detector.hpp"
 #include "scan_shapes.hpp"
@@ -51,4 +55,26 @@ TEST_CASE("the default leg model on the real training scans") {
     // Simulated training, real test (measured: AUC 0.79, F1 0.18, AP 0.14).
     CHECK(m.auc > 0.75);
     CHECK(m.ap > 0.10);
+}
+
+TEST_CASE("the default model path honours EMONAV_LEG_MODEL and names what it tried") {
+    const char* saved = std::getenv("EMONAV_LEG_MODEL");
+    const std::string keep = saved ? saved : "";
+    const std::string shipped = (test::source_dir() / "models/legs_default.forest").string();
+    setenv("EMONAV_LEG_MODEL", shipped.c_str(), 1);
+    CHECK(default_leg_model_path() == shipped);
+    CHECK(default_leg_model_candidates().size() == 1);
+    const std::string missing = (test::binary_dir() / "no_such_model.forest").string();
+    setenv("EMONAV_LEG_MODEL", missing.c_str(), 1);
+    try {
+        default_leg_model_path();
+        FAIL("no throw");
+    } catch (const Error& e) {
+        CHECK(std::string(e.what()).find(missing) != std::string::npos);
+    }
+    unsetenv("EMONAV_LEG_MODEL");
+    // Without the variable: the program's own share/ folder, the configured prefix, the source tree.
+    CHECK(default_leg_model_candidates().size() >= 2);
+    CHECK_NOTHROW(RandomForest::load(default_leg_model_path(), kLegFeatureCount));
+    if (saved) setenv("EMONAV_LEG_MODEL", keep.c_str(), 1);
 }

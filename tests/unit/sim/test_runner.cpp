@@ -116,8 +116,8 @@ TEST_CASE("overrides are applied and bad ones name the key") {
     p.apply_overrides({{"runner.max_speed", "0.3"}, {"proxemics.angry_radius", "2.0"}}, "s.yaml");
     CHECK(p.max_speed == 0.3);
     CHECK(p.proxemics.angry_radius == 2.0);
-    p.apply_overrides({{"runner.local_planner", "dwa"}, {"dwa.sim_time", "1.5"}}, "s.yaml");
-    CHECK(p.local_planner == sim::LocalPlanner::dwa);
+    p.apply_overrides({{"runner.local_planner", "follower"}, {"dwa.sim_time", "1.5"}}, "s.yaml");
+    CHECK(p.local_planner == sim::LocalPlanner::follower);
     CHECK(p.dwa.sim_time == 1.5);
     CHECK_THROWS_AS(p.apply_overrides({{"runner.local_planner", "teb"}}, "s.yaml"), Error);
     sim::RunnerParams q;
@@ -162,24 +162,49 @@ TEST_CASE("the default loop runs the whole pipeline") {
     CHECK(seen_angry > r.ticks.size() / 2);
 }
 
-TEST_CASE("a misrecognised angry person is passed too closely") {
-    // Accuracy 0: the recogniser always reports one of the other emotions (happy 0.5 m or neutral 1.0 m),
-    // so the robot plans with a smaller zone than the true 1.5 m and enters it.
+TEST_CASE("a recogniser that is always wrong plans the neutral zone and enters the angry zone") {
+    // Accuracy 0: the recogniser reports happy or neutral with confidence 0 (its posterior), so the policy
+    // falls back to the neutral 1.0 m zone, never the true 1.5 m one, and the robot enters it.
     sim::RunnerParams p;
     p.emotion_accuracy = 0.0;
     sim::Runner runner(p);
     const auto wrong = runner.run(scenario("paper/angry_known.yaml"));
     CHECK(wrong.reached_goal);
     CHECK(wrong.metrics.max_sii_true > 0.14);
-    std::size_t angry = 0, other = 0;
+    std::size_t angry = 0, neutral = 0;
     for (std::size_t k = 0; k < wrong.ticks.size(); ++k) {
-        const double planned = wrong.planned_radius_at(k, 0);
-        angry += planned == Approx(1.5);
-        other += planned == Approx(0.5) || planned == Approx(1.0);
+        angry += wrong.planned_radius_at(k, 0) == Approx(1.5);
+        neutral += wrong.planned_radius_at(k, 0) == Approx(1.0);
     }
     CHECK(angry == 0);
-    CHECK(other > 0);
+    CHECK(neutral > wrong.ticks.size() / 2);
     CHECK(run_cached("paper/angry_known.yaml").metrics.max_sii_true < 0.14);
+}
+
+TEST_CASE("a noisy recogniser plans the zones of the emotions it reports") {
+    // Accuracy 0.6 (confidence 0.6, above the policy's 0.5 threshold): each track's report is angry with
+    // probability 0.6, else happy or neutral; the planned zone is exactly that emotion's radius. Over seeds
+    // both right and wrong reports occur.
+    sim::RunnerParams p;
+    p.emotion_accuracy = 0.6;
+    sim::Runner runner(p);
+    std::size_t right = 0, wrong = 0, other = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        sim::Scenario sc = scenario("paper/angry_known.yaml");
+        sc.seed = seed;
+        const auto r = runner.run(sc);
+        CHECK(r.reached_goal);
+        for (std::size_t k = 0; k < r.ticks.size(); ++k) {
+            const double planned = r.planned_radius_at(k, 0);
+            if (planned == 0.0) continue;  // not seen this tick
+            if (planned == Approx(1.5)) ++right;
+            else if (planned == Approx(0.5) || planned == Approx(1.0)) ++wrong;
+            else ++other;
+        }
+    }
+    CHECK(right > 0);
+    CHECK(wrong > 0);
+    CHECK(other == 0);
 }
 
 TEST_CASE("paper outcomes hold with a forest trained on held-out scenarios") {

@@ -1,6 +1,7 @@
 // The closed loop does not allocate per tick once warmed up: allocations are counted between two progress
 // reports of Runner::run (the callback runs inside the loop). This file replaces the global allocation
-// functions of the test executable with counting ones.
+// functions of the test executable with counting ones (Box2D's own block allocator calls malloc
+// directly and is not counted).
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -34,6 +35,17 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void* operator new(std::size_t size, std::align_val_t align) {
+    ++g_allocations;
+    const std::size_t a = static_cast<std::size_t>(align);
+    if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+    throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 #pragma GCC diagnostic pop
 
 using namespace emonav;
@@ -61,6 +73,12 @@ long steady_state_allocations(const std::string& relative, const sim::RunnerPara
 TEST_CASE("the default loop does not allocate per tick") {
     CHECK(steady_state_allocations("paper/angry_known.yaml", {}) == 0);
     CHECK(steady_state_allocations("crossing.yaml", {}) == 0);
+}
+
+TEST_CASE("the loop with a noisy recogniser does not allocate per tick") {
+    sim::RunnerParams p;
+    p.emotion_accuracy = 0.85;
+    CHECK(steady_state_allocations("paper/angry_known.yaml", p) == 0);
 }
 
 TEST_CASE("the ground truth follower loop does not allocate per tick") {
