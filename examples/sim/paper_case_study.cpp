@@ -12,7 +12,7 @@ int main() try {
     // The source tree: $EMONAV_SOURCE_DIR when set (ctest sets it), else the tree this was built from.
     const char* src = std::getenv("EMONAV_SOURCE_DIR");
     const std::string root = std::string(src ? src : EMONAV_EXAMPLE_SOURCE_DIR) + "/examples/scenarios/paper/";
-    sim::Runner runner;  // the runner's default loop
+    sim::Runner runner;  // the whole pipeline: leg detector + tracker on the scan, both costmaps, Dijkstra, DWA
     for (const char* name : {"angry_known", "angry_unknown"}) {
         const sim::Scenario sc = sim::load_scenario(root + name + ".yaml");
         const sim::RunResult r = runner.run(sc);

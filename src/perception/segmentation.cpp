@@ -39,6 +39,9 @@ void Segmenter::link_by_grid(const Segmentation& out, double d2, double cell) {
     // linked at once); pairs closer than d lie in cells at most 2 apart per axis, so each pair of cells
     // within that range is checked until one linking pair is found (or none exists).
     grid_.clear();
+    cells_.clear();
+    if (grid_.capacity() < out.valid.size()) grid_.reserve(out.valid.size());      // once per scan size
+    if (cells_.capacity() < out.valid.size() + 1) cells_.reserve(out.valid.size() + 1);
     for (std::size_t i = 0; i < out.valid.size(); ++i) {
         if (!out.valid[i]) continue;
         const core::Vec2& p = out.points[i];
@@ -101,6 +104,10 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     const std::size_t n = scan.ranges.size();
     out.clusters.clear();
     out.beams.clear();
+    // Beams in clusters and clusters never exceed the beam count: reserve that once per scan size, so that
+    // a scan with more valid returns than any before does not allocate.
+    if (out.beams.capacity() < n) out.beams.reserve(n);
+    if (out.clusters.capacity() < n) out.clusters.reserve(n);
     out.points.resize(n);
     out.valid.resize(n);
     parent_.resize(n);

@@ -19,7 +19,23 @@ run_step(${CMAKE_COMMAND} -S "${EMONAV_CONSUMER_SOURCE}" -B "${build}"
 run_step(${CMAKE_COMMAND} --build "${build}" -j 2)
 run_step("${build}/consumer")
 if(EXISTS "${build}/consumer_sim")
-  run_step("${build}/consumer_sim")
+  # The default loop runs the leg detector on the shipped model: take the staged install's copy.
+  set(model "${prefix}/share/emonav/models/legs_default.forest")
+  if(NOT EXISTS "${model}")
+    message(FATAL_ERROR "the install did not stage the leg model: ${model}")
+  endif()
+  run_step(${CMAKE_COMMAND} -E env "EMONAV_LEG_MODEL=${model}" "${build}/consumer_sim")
+endif()
+# The installed CLI finds the model installed beside it (no environment variable, relocated prefix).
+set(cli "${prefix}/bin/emonav")
+if(EXISTS "${cli}" AND EXISTS "${EMONAV_CONSUMER_SOURCE}/../../examples/scenarios/paper/neutral.yaml")
+  run_step(${CMAKE_COMMAND} -E env --unset=EMONAV_LEG_MODEL "${cli}" sim
+           "${EMONAV_CONSUMER_SOURCE}/../../examples/scenarios/paper/neutral.yaml" --out "${EMONAV_WORK_DIR}/sim_out")
+  file(READ "${EMONAV_WORK_DIR}/sim_out/summary.md" summary)
+  string(FIND "${summary}" "leg model: ${prefix}/share/emonav/models/legs_default.forest" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the installed emonav did not use its own model:\n${summary}")
+  endif()
 endif()
 # The pkg-config file beside the CMake package: compile and link the same program with it alone.
 find_program(PKG_CONFIG_EXECUTABLE pkg-config)

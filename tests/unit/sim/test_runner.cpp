@@ -116,8 +116,8 @@ TEST_CASE("overrides are applied and bad ones name the key") {
     p.apply_overrides({{"runner.max_speed", "0.3"}, {"proxemics.angry_radius", "2.0"}}, "s.yaml");
     CHECK(p.max_speed == 0.3);
     CHECK(p.proxemics.angry_radius == 2.0);
-    p.apply_overrides({{"runner.local_planner", "dwa"}, {"dwa.sim_time", "1.5"}}, "s.yaml");
-    CHECK(p.local_planner == sim::LocalPlanner::dwa);
+    p.apply_overrides({{"runner.local_planner", "follower"}, {"dwa.sim_time", "1.5"}}, "s.yaml");
+    CHECK(p.local_planner == sim::LocalPlanner::follower);
     CHECK(p.dwa.sim_time == 1.5);
     CHECK_THROWS_AS(p.apply_overrides({{"runner.local_planner", "teb"}}, "s.yaml"), Error);
     sim::RunnerParams q;
@@ -131,12 +131,83 @@ TEST_CASE("overrides are applied and bad ones name the key") {
     CHECK(q.max_speed == 0.5);  // unchanged
     CHECK_THROWS_AS(q.apply_overrides({{"runner.max_speed", "fast"}}, "s.yaml"), Error);
     CHECK_THROWS_AS(q.apply_overrides({{"runner.max_speed", "-1"}}, "s.yaml"), Error);
+    CHECK_THROWS_AS(q.apply_overrides({{"runner.emotion_accuracy", "1.5"}}, "s.yaml"), Error);
+    CHECK_THROWS_AS(q.apply_overrides({{"runner.people_source", "oracle"}}, "s.yaml"), Error);
     sim::RunnerParams d;
-    d.people_source = sim::PeopleSource::detector;
+    d.leg_model = (std::filesystem::temp_directory_path() / "emonav_no_such_model.forest").string();
     CHECK_THROWS_AS(sim::Runner(d), Error);
+    sim::RunnerParams bad;
+    bad.emotion_accuracy = -0.1;
+    CHECK_THROWS_AS(sim::Runner(bad), Error);
 }
 
-TEST_CASE("paper outcomes hold with the leg detector and tracker as the people source") {
+TEST_CASE("a ground truth runner refuses a scenario that asks for the detector") {
+    sim::RunnerParams p;
+    p.people_source = sim::PeopleSource::ground_truth;
+    sim::Runner runner(p);
+    sim::Scenario sc = scenario("paper/neutral.yaml");
+    sc.overrides["runner.people_source"] = "detector";
+    CHECK_THROWS_AS(runner.run(sc), Error);
+}
+
+TEST_CASE("the default loop runs the whole pipeline") {
+    const sim::RunnerParams p;
+    CHECK(p.people_source == sim::PeopleSource::detector);
+    CHECK(p.local_planner == sim::LocalPlanner::dwa);
+    const auto& r = run_cached("paper/angry_known.yaml");
+    CHECK(r.replans >= 2);
+    // The person was seen and planned with the angry zone (1.5 m) for most of the approach.
+    std::size_t seen_angry = 0;
+    for (std::size_t k = 0; k < r.ticks.size(); ++k) seen_angry += r.planned_radius_at(k, 0) == Approx(1.5);
+    CHECK(seen_angry > r.ticks.size() / 2);
+}
+
+TEST_CASE("a recogniser that is always wrong plans the neutral zone and enters the angry zone") {
+    // Accuracy 0: the recogniser reports happy or neutral with confidence 0 (its posterior), so the policy
+    // falls back to the neutral 1.0 m zone, never the true 1.5 m one, and the robot enters it.
+    sim::RunnerParams p;
+    p.emotion_accuracy = 0.0;
+    sim::Runner runner(p);
+    const auto wrong = runner.run(scenario("paper/angry_known.yaml"));
+    CHECK(wrong.reached_goal);
+    CHECK(wrong.metrics.max_sii_true > 0.14);
+    std::size_t angry = 0, neutral = 0;
+    for (std::size_t k = 0; k < wrong.ticks.size(); ++k) {
+        angry += wrong.planned_radius_at(k, 0) == Approx(1.5);
+        neutral += wrong.planned_radius_at(k, 0) == Approx(1.0);
+    }
+    CHECK(angry == 0);
+    CHECK(neutral > wrong.ticks.size() / 2);
+    CHECK(run_cached("paper/angry_known.yaml").metrics.max_sii_true < 0.14);
+}
+
+TEST_CASE("a noisy recogniser plans the zones of the emotions it reports") {
+    // Accuracy 0.6 (confidence 0.6, above the policy's 0.5 threshold): each track's report is angry with
+    // probability 0.6, else happy or neutral; the planned zone is exactly that emotion's radius. Over seeds
+    // both right and wrong reports occur.
+    sim::RunnerParams p;
+    p.emotion_accuracy = 0.6;
+    sim::Runner runner(p);
+    std::size_t right = 0, wrong = 0, other = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        sim::Scenario sc = scenario("paper/angry_known.yaml");
+        sc.seed = seed;
+        const auto r = runner.run(sc);
+        CHECK(r.reached_goal);
+        for (std::size_t k = 0; k < r.ticks.size(); ++k) {
+            const double planned = r.planned_radius_at(k, 0);
+            if (planned == 0.0) continue;  // not seen this tick
+            if (planned == Approx(1.5)) ++right;
+            else if (planned == Approx(0.5) || planned == Approx(1.0)) ++wrong;
+            else ++other;
+        }
+    }
+    CHECK(right > 0);
+    CHECK(wrong > 0);
+    CHECK(other == 0);
+}
+
+TEST_CASE("paper outcomes hold with a forest trained on held-out scenarios") {
     // The forest is trained on the wider scenarios' labelled scans only; the paper worlds are held out.
     std::vector<sim::Scenario> training;
     for (const char* n : {"corridor_oncoming", "crossing", "group_of_three", "child_and_elderly", "cluttered_room"})
@@ -155,16 +226,12 @@ TEST_CASE("paper outcomes hold with the leg detector and tracker as the people s
     CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
     CHECK(au.metrics.max_sii_true > 0.14);
     CHECK(ak.metrics.max_sii_true < 0.14);
-    // Pepper's own sparse laser: the detector never finds the person, so even a known angry person's zone
-    // is entered (with ground-truth people the same scenario stays below 0.14, see its expectations).
-    const auto sparse = runner.run(scenario("pepper_laser_angry.yaml"));
-    CHECK(sparse.metrics.max_sii_true > 0.14);
-    CHECK(sparse.world_collisions == 0);
 }
 
-TEST_CASE("paper outcomes hold with the DWA local planner") {
+TEST_CASE("paper outcomes hold with ground truth people and the follower") {
     sim::RunnerParams p;
-    p.local_planner = sim::LocalPlanner::dwa;
+    p.people_source = sim::PeopleSource::ground_truth;
+    p.local_planner = sim::LocalPlanner::follower;
     sim::Runner runner(p);
     const auto hk = runner.run(scenario("paper/happy_known.yaml"));
     const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
@@ -178,4 +245,8 @@ TEST_CASE("paper outcomes hold with the DWA local planner") {
     CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
     CHECK(au.metrics.max_sii_true > 0.14);
     CHECK(ak.metrics.max_sii_true < 0.14);
+    // Ground truth within Pepper's own 3 m laser: the known angry person is seen and avoided.
+    const auto sparse = runner.run(scenario("pepper_laser_angry.yaml"));
+    CHECK(sparse.reached_goal);
+    CHECK(sparse.metrics.max_sii_true < 0.14);
 }
