@@ -10,3 +10,7 @@
 #include "emonav/sim/outputs.hpp"
 #include "emonav/sim/runner.hpp"
 #include "emonav/sim/leg_training.hpp"
+#include "emonav/sim/study_config.hpp"
+#include "emonav/sim/study_generator.hpp"
+#include "emonav/sim/study_runner.hpp"
+#include "emonav/sim/study_analysis.hpp"

@@ -12,6 +12,7 @@ void add_plan_command(CLI::App& app, int& exit_code);
 void add_metrics_command(CLI::App& app, int& exit_code);
 #ifdef EMONAV_WITH_SIM
 void add_sim_command(CLI::App& app, int& exit_code);
+void add_study_command(CLI::App& app, int& exit_code);
 #endif
 
 }  // namespace emonav::cli

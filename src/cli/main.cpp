@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     emonav::cli::add_metrics_command(app, exit_code);
 #ifdef EMONAV_WITH_SIM
     emonav::cli::add_sim_command(app, exit_code);
+    emonav::cli::add_study_command(app, exit_code);
 #endif
 
     try {

@@ -1,0 +1,147 @@
+// The study's parallel executor: (episode, condition) work items over a pool of threads, one Runner per
+// thread and condition, results written by index.
+#include "emonav/sim/study_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "emonav/sim/study_generator.hpp"
+
+namespace emonav::sim {
+
+namespace {
+// Until RunnerParams::emotion_accuracy exists on this branch: set it when present.
+template <typename P>
+auto set_accuracy(P& p, double a, int) -> decltype(p.emotion_accuracy = a, void()) { p.emotion_accuracy = a; }
+template <typename P>
+void set_accuracy(P&, double a, long) {
+    require(a == 1.0, "RunnerParams", "emotion_accuracy", a, "not supported by this build");
+}
+}  // namespace
+
+RunnerParams study_runner_params(const StudyConfig& config, const StudyCondition& condition) {
+    RunnerParams rp;
+    rp.people_source = config.people_source;
+    rp.local_planner = config.local_planner;
+    rp.leg_model = config.leg_model;
+    set_accuracy(rp, condition.kind == StudyConditionKind::noisy ? condition.accuracy : 1.0, 0);
+    return rp;
+}
+
+namespace {
+
+StudyRow make_row(const StudyEpisode& e, const StudyCondition& c, const RunResult& r) {
+    StudyRow row;
+    row.episode = e.index;
+    row.family = e.family;
+    row.seed = e.seed;
+    row.emotion = e.emotion;
+    row.age = e.age;
+    row.people = e.people;
+    row.walker_speed = e.walker_speed;
+    row.laser_noise = e.laser_noise;
+    row.condition = c.kind;
+    row.accuracy = c.accuracy;
+    const metrics::EpisodeMetrics& m = r.metrics;
+    row.reached_goal = r.reached_goal;
+    row.collisions = r.world_collisions;
+    row.person_collisions = m.collisions;
+    row.max_sii = m.max_sii_true;
+    row.violation = m.psych_violation;
+    row.phys_violation = m.phys_violation;
+    row.path_length_m = m.path_length_m;
+    row.time_s = m.duration_s;
+    row.min_distance_m = m.min_centre_distance_m;
+    row.time_above_threshold_s = m.time_above_comfort_true_s;
+    row.true_zone_entries = m.true_zone.entries;
+    row.plan_failures = r.plan_failures;
+    row.wall_time_s = r.wall_time_s;
+    return row;
+}
+
+// The Runners of one worker thread, one per condition (their params differ in the emotion accuracy).
+class WorkerRunners {
+public:
+    WorkerRunners(const StudyConfig& config, const std::vector<StudyCondition>& conditions,
+                  const perception::RandomForest* forest) {
+        for (const auto& c : conditions) {
+            const RunnerParams rp = study_runner_params(config, c);
+            if (rp.people_source == PeopleSource::detector && forest) runners_.emplace_back(rp, *forest);
+            else runners_.emplace_back(rp);
+        }
+    }
+    Runner& operator[](std::size_t condition) { return runners_[condition]; }
+
+private:
+    std::vector<Runner> runners_;
+};
+
+}  // namespace
+
+std::vector<StudyRow> run_study(const StudyConfig& config, const StudyRunOptions& options,
+                                const perception::RandomForest* forest) {
+    config.validate();
+    const std::vector<StudyCondition> conditions = config.conditions();
+    const std::size_t nc = conditions.size();
+    const std::size_t total = static_cast<std::size_t>(config.episodes) * nc;
+    // Validate the loop's params once, in this thread, so that misuse surfaces before any work starts.
+    for (const auto& c : conditions) {
+        RunnerParams rp = study_runner_params(config, c);
+        if (rp.people_source == PeopleSource::detector && forest && rp.leg_model.empty()) rp.leg_model = "<in-process forest>";
+        rp.validate();
+    }
+    unsigned jobs = options.jobs > 0 ? static_cast<unsigned>(options.jobs) : std::thread::hardware_concurrency();
+    jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, total))));
+
+    std::vector<StudyRow> rows(total);
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::mutex mutex;  // guards error, done and the progress callback
+    std::exception_ptr error;
+    std::size_t done = 0;
+
+    auto worker = [&]() {
+        try {
+            std::optional<WorkerRunners> runners;
+            runners.emplace(config, conditions, forest);
+            // Work items are (episode, condition) in episode-major order; a worker that draws several
+            // conditions of the same episode in a row reuses the generated episode.
+            std::optional<StudyEpisode> episode;
+            while (!stop.load()) {
+                const std::size_t item = next.fetch_add(1);
+                if (item >= total) break;
+                const int e = static_cast<int>(item / nc);
+                const std::size_t c = item % nc;
+                if (!episode || episode->index != e) episode = generate_study_episode(config, e);
+                const Scenario sc = apply_study_condition(*episode, conditions[c]);
+                const RunResult r = (*runners)[c].run(sc);
+                rows[item] = make_row(*episode, conditions[c], r);
+                std::lock_guard<std::mutex> lock(mutex);
+                ++done;
+                if (options.progress) options.progress(done, total);
+            }
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (!error) error = std::current_exception();
+            stop.store(true);
+        }
+    };
+
+    if (jobs == 1) {
+        worker();
+    } else {
+        std::vector<std::thread> threads;
+        threads.reserve(jobs);
+        for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(worker);
+        for (auto& t : threads) t.join();
+    }
+    if (error) std::rethrow_exception(error);
+    return rows;
+}
+
+}  // namespace emonav::sim
