@@ -1,0 +1,209 @@
+// The study configuration: defaults, YAML reading and errors naming the file and the key; the episode
+// generator: determinism, ranges, weights.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <string>
+
+#include "emonav/sim/study_config.hpp"
+#include "emonav/sim/study_generator.hpp"
+
+using namespace emonav;
+using sim::StudyFamily;
+
+namespace {
+
+// The message of the emonav::Error that parsing `yaml` throws ("" when it does not throw).
+std::string error_of(const std::string& yaml) {
+    try {
+        sim::parse_study_config(yaml, "study.yaml");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST_CASE("study config: defaults are valid and list the default conditions") {
+    const sim::StudyConfig c;
+    REQUIRE_NOTHROW(c.validate());
+    const auto conds = c.conditions();
+    REQUIRE(conds.size() == 4);
+    CHECK(conds[0].label() == "aware");
+    CHECK(conds[1].label() == "blind");
+    CHECK(conds[2].label() == "noisy_0.85");
+    CHECK(conds[3].label() == "noisy_0.6");
+    CHECK(c.families.size() == sim::kStudyFamilyCount);
+}
+
+TEST_CASE("study config: YAML sets every section") {
+    const sim::StudyConfig c = sim::parse_study_config(R"(
+episodes: 12
+seed: 99
+duration: 30
+accuracies: [1.0, 0.7]
+emotions: [angry, happy]
+ages: {adult: 1}
+walker_speed: [0.8, 1.0]
+laser_noise: 0.01
+people_source: ground_truth
+local_planner: dwa
+families:
+  passing_standing: {weight: 2, lateral_offset: [0.1, 0.3]}
+  group: {group_size: 3}
+  crossing:
+)",
+                                                       "study.yaml");
+    CHECK(c.episodes == 12);
+    CHECK(c.seed == 99u);
+    CHECK(c.duration == 30.0);
+    REQUIRE(c.conditions().size() == 3);
+    CHECK(c.conditions()[2].accuracy == 0.7);
+    REQUIRE(c.emotions.size() == 2);
+    CHECK(c.emotions[0] == proxemics::Emotion::angry);
+    CHECK(c.age_weights[0] == 0.0);
+    CHECK(c.age_weights[1] == 1.0);
+    CHECK(c.laser_noise.lo == 0.01);
+    CHECK(c.laser_noise.hi == 0.01);
+    CHECK(c.local_planner == sim::LocalPlanner::dwa);
+    REQUIRE(c.families.size() == 3);
+    CHECK(c.families[0].family == StudyFamily::passing_standing);
+    CHECK(c.families[0].weight == 2.0);
+    CHECK(c.families[0].lateral_offset.hi == 0.3);
+    CHECK(c.families[1].group_size.lo == 3.0);
+    CHECK(c.families[2].family == StudyFamily::crossing);
+    CHECK(c.families[2].width.lo == sim::StudyFamilyParams::defaults(StudyFamily::crossing).width.lo);
+}
+
+TEST_CASE("study config: errors name the file and the key") {
+    const std::map<std::string, std::string> cases = {
+        {"episodez: 3", "episodez"},
+        {"episodes: -1", "episodes"},
+        {"episodes: 2.5", "episodes"},
+        {"seed: abc", "seed"},
+        {"accuracies: [1.0, 1.2]", "accuracies[1]"},
+        {"accuracies: []", "accuracies"},
+        {"emotions: [happy, sad]", "emotions[1]"},
+        {"emotions: [unknown]", "emotions[0]"},
+        {"ages: {teen: 1}", "ages.teen"},
+        {"ages: {child: -1}", "ages.child"},
+        {"walker_speed: [1.0, 0.5]", "walker_speed"},
+        {"walker_speed: [0.5, 9]", "walker_speed"},
+        {"laser_noise: fast", "laser_noise"},
+        {"duration: 1", "duration"},
+        {"laser: sonar", "laser"},
+        {"people_source: oracle", "people_source"},
+        {"local_planner: teb", "local_planner"},
+        {"families: {corridor: {}}", "families.corridor"},
+        {"families: {crossing: {weight: -1}}", "families.crossing"},
+        {"families: {crossing: {group_size: 3}}", "families.crossing.group_size"},
+        {"families: {group: {width: [3, 2]}}", "families.group.width"},
+        {"families: {passing_standing: {person_distance: [3, 9]}}", "person_distance"},
+        {"families: {passing_standing: {weight: 0}}", "families"},
+        {"bootstrap_resamples: 5", "bootstrap_resamples"},
+        {"episodes: [1", "malformed YAML"},
+    };
+    for (const auto& [yaml, key] : cases) {
+        INFO(yaml);
+        const std::string msg = error_of(yaml);
+        CHECK(msg.find("study.yaml") != std::string::npos);
+        CHECK(msg.find(key) != std::string::npos);
+    }
+    CHECK_THROWS_WITH(sim::load_study_config("no/such/study.yaml"), Catch::Contains("no/such/study.yaml"));
+}
+
+TEST_CASE("study generator: episodes are deterministic and independent of the generation order") {
+    sim::StudyConfig c;
+    const sim::StudyEpisode a = sim::generate_study_episode(c, 17);
+    for (int i = 0; i < 5; ++i) (void)sim::generate_study_episode(c, i);
+    const sim::StudyEpisode b = sim::generate_study_episode(c, 17);
+    CHECK(a.seed == b.seed);
+    CHECK(a.family == b.family);
+    CHECK(a.emotion == b.emotion);
+    REQUIRE(a.scenario.people.size() == b.scenario.people.size());
+    for (std::size_t i = 0; i < a.scenario.people.size(); ++i)
+        CHECK(a.scenario.people[i].start.position == b.scenario.people[i].start.position);
+    CHECK(a.scenario.goal.position == b.scenario.goal.position);
+    // Seeds depend on the study seed and the index only, and differ between episodes.
+    CHECK(sim::study_episode_seed(1, 17) == a.seed);
+    CHECK(sim::study_episode_seed(1, 18) != a.seed);
+    CHECK(sim::study_episode_seed(2, 17) != a.seed);
+    CHECK_THROWS_AS(sim::generate_study_episode(c, -1), Error);
+}
+
+TEST_CASE("study generator: draws stay within the configured ranges and weights") {
+    sim::StudyConfig c;
+    c.families[static_cast<std::size_t>(StudyFamily::crossing)].weight = 0.0;  // never drawn
+    c.families[static_cast<std::size_t>(StudyFamily::group)].weight = 3.0;
+    std::map<StudyFamily, int> families;
+    std::map<proxemics::Emotion, int> emotions;
+    const int n = 600;
+    for (int i = 0; i < n; ++i) {
+        const sim::StudyEpisode e = sim::generate_study_episode(c, i);
+        REQUIRE_NOTHROW(e.scenario.validate());
+        ++families[e.family];
+        ++emotions[e.emotion];
+        const auto& f = c.families[static_cast<std::size_t>(e.family)];
+        const auto& s = e.scenario;
+        const double length = s.goal.position.x() - s.robot_start.position.x();
+        CHECK(length >= f.length.lo);
+        CHECK(length <= f.length.hi);
+        CHECK(s.bounds_max.y() >= f.width.lo);
+        CHECK(s.bounds_max.y() <= f.width.hi);
+        CHECK(s.laser.noise_std >= c.laser_noise.lo);
+        CHECK(s.laser.noise_std <= c.laser_noise.hi);
+        CHECK(s.duration == c.duration);
+        for (const auto& p : s.people) {
+            CHECK(p.emotion == e.emotion);  // one emotion per episode
+            CHECK(p.emotion_known);
+        }
+        const double cy = 0.5 * s.bounds_max.y();
+        switch (e.family) {
+            case StudyFamily::passing_standing:
+            case StudyFamily::cluttered_room: {
+                REQUIRE(s.people.size() == 1);
+                const double off = std::abs(s.people[0].start.position.y() - cy);
+                CHECK(off >= f.lateral_offset.lo - 1e-12);
+                CHECK(off <= f.lateral_offset.hi + 1e-12);
+                const double along = s.people[0].start.position.x() - s.robot_start.position.x();
+                CHECK(along >= f.person_distance.lo);
+                CHECK(along <= f.person_distance.hi);
+                CHECK(s.people[0].behaviour == sim::Behaviour::standing);
+                if (e.family == StudyFamily::cluttered_room) CHECK(s.furniture.size() <= 6u);
+                break;
+            }
+            case StudyFamily::group:
+                CHECK(s.people.size() >= 2u);
+                CHECK(s.people.size() <= 4u);
+                break;
+            case StudyFamily::corridor_oncoming:
+                REQUIRE(s.people.size() == 1);
+                CHECK(s.people[0].behaviour == sim::Behaviour::social_force);
+                CHECK(e.walker_speed > 0.0);
+                break;
+            case StudyFamily::crossing:
+                FAIL("a family of weight 0 was drawn");
+                break;
+        }
+    }
+    CHECK(families.count(StudyFamily::crossing) == 0);
+    // Weights 1, 1, 0, 3, 1 of 6: expected 100, 100, 0, 300, 100; 5 standard deviations of slack.
+    CHECK(std::abs(families[StudyFamily::group] - 300) < 5 * std::sqrt(600 * 0.5 * 0.5));
+    CHECK(std::abs(families[StudyFamily::passing_standing] - 100) < 5 * std::sqrt(600 * (1.0 / 6) * (5.0 / 6)));
+    for (auto em : c.emotions) CHECK(std::abs(emotions[em] - 200) < 5 * std::sqrt(600 * (1.0 / 3) * (2.0 / 3)));
+}
+
+TEST_CASE("study generator: conditions change only emotion_known") {
+    const sim::StudyConfig c;
+    const sim::StudyEpisode e = sim::generate_study_episode(c, 3);
+    const sim::Scenario blind = sim::apply_study_condition(e, {sim::StudyConditionKind::blind, 1.0});
+    const sim::Scenario noisy = sim::apply_study_condition(e, {sim::StudyConditionKind::noisy, 0.6});
+    REQUIRE(blind.people.size() == e.scenario.people.size());
+    for (std::size_t i = 0; i < blind.people.size(); ++i) {
+        CHECK_FALSE(blind.people[i].emotion_known);
+        CHECK(noisy.people[i].emotion_known);
+        CHECK(blind.people[i].start.position == e.scenario.people[i].start.position);
+    }
+    CHECK(blind.seed == e.scenario.seed);
+}

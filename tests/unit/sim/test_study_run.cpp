@@ -1,0 +1,81 @@
+// Small real studies: results independent of the number of threads, and the direction of the paper's
+// claims on a 30-episode run.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+
+#include "emonav/sim/study_analysis.hpp"
+#include "emonav/sim/study_generator.hpp"
+
+using namespace emonav;
+using sim::StudyConditionKind;
+
+TEST_CASE("study run: episodes.csv is identical for 1 and 2 jobs") {
+    sim::StudyConfig c;
+    c.episodes = 5;
+    c.seed = 11;
+    c.accuracies = {1.0};
+    sim::StudyRunOptions one, two;
+    one.jobs = 1;
+    two.jobs = 2;
+    std::atomic<std::size_t> last{0}, calls{0};
+    two.progress = [&](std::size_t done, std::size_t total) {
+        CHECK(total == 10u);
+        CHECK(done > last.load());
+        last = done;
+        ++calls;
+    };
+    const auto a = sim::run_study(c, one);
+    const auto b = sim::run_study(c, two);
+    REQUIRE(a.size() == 10u);  // 5 episodes x (aware, blind)
+    CHECK(calls == 10u);
+    CHECK(sim::study_csv(a) == sim::study_csv(b));
+    // Row order: episode-major, conditions in StudyConfig::conditions() order.
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        CHECK(a[i].episode == static_cast<int>(i / 2));
+        CHECK(a[i].condition == c.conditions()[i % 2].kind);
+    }
+}
+
+TEST_CASE("study run: a failing config is reported as emonav::Error") {
+    sim::StudyConfig c;
+    c.episodes = 0;
+    CHECK_THROWS_AS(sim::run_study(c), Error);
+}
+
+TEST_CASE("study run: the paper's claims hold in direction on 30 episodes") {
+    sim::StudyConfig c;
+    c.episodes = 30;
+    c.seed = 2024;
+    c.accuracies = {1.0};
+    const auto rows = sim::run_study(c);
+    const sim::StudySummary s = sim::analyse_study(rows, 1000, 1);
+    const sim::StudyGroup* angry = nullptr;
+    const sim::StudyGroup* happy = nullptr;
+    for (const auto& g : s.emotions) {
+        if (g.emotion == proxemics::Emotion::angry) angry = &g;
+        if (g.emotion == proxemics::Emotion::happy) happy = &g;
+    }
+    REQUIRE(angry);
+    REQUIRE(happy);
+    const auto* aa = angry->cell(StudyConditionKind::aware);
+    const auto* ab = angry->cell(StudyConditionKind::blind);
+    INFO("angry: violations aware " << aa->violation_rate << " blind " << ab->violation_rate << " over "
+                                    << angry->episodes);
+    // Claim 1: knowing that a person is angry lowers zone violations (the 1.5 m zone) versus planning with 1.0 m.
+    CHECK(aa->violation_rate < ab->violation_rate);
+    CHECK(angry->comparison(StudyConditionKind::aware)->only_condition <
+          angry->comparison(StudyConditionKind::aware)->only_blind);
+    // Claim 2: knowing that a person is happy shortens the path (0.5 m zone) without more violations.
+    const auto* hc = happy->comparison(StudyConditionKind::aware);
+    INFO("happy: path diff " << hc->path_diff_m << " over " << hc->path_pairs << " pairs; violations aware "
+                             << happy->cell(StudyConditionKind::aware)->violation_rate << " blind "
+                             << happy->cell(StudyConditionKind::blind)->violation_rate);
+    CHECK(hc->path_pairs > 0);
+    CHECK(hc->path_diff_m < 0.0);
+    CHECK(happy->cell(StudyConditionKind::aware)->violation_rate <=
+          happy->cell(StudyConditionKind::blind)->violation_rate);
+    // Nobody's emotion changes a neutral episode: aware and blind plan with the same radius.
+    for (const auto& g : s.emotions)
+        if (g.emotion == proxemics::Emotion::neutral) CHECK(g.comparison(StudyConditionKind::aware)->violation_diff == 0.0);
+}
