@@ -164,21 +164,36 @@ StudySummary analyse_study(const std::vector<StudyRow>& rows, int resamples, std
             if (r) return r->emotion;
         return proxemics::Emotion::unknown;
     };
-    for (proxemics::Emotion em : {proxemics::Emotion::happy, proxemics::Emotion::neutral, proxemics::Emotion::angry,
-                                  proxemics::Emotion::unknown}) {
+    auto family_of = [](const std::vector<const StudyRow*>& slots) {
+        for (const StudyRow* r : slots)
+            if (r) return r->family;
+        return StudyFamily::passing_standing;
+    };
+    // family = kStudyFamilyCount: any family.
+    auto group = [&](proxemics::Emotion em, std::size_t family, StudyGroup& out) {
         std::vector<std::vector<const StudyRow*>> by_condition(s.conditions.size());
         int n = 0;
         for (const auto& [index, slots] : episodes) {
             if (em != proxemics::Emotion::unknown && emotion_of(slots) != em) continue;
+            if (family < kStudyFamilyCount && family_of(slots) != static_cast<StudyFamily>(family)) continue;
             ++n;
             for (std::size_t c = 0; c < s.conditions.size(); ++c) by_condition[c].push_back(slots[c]);
         }
-        if (em == proxemics::Emotion::unknown) {
-            s.overall = make_group(em, s.conditions, by_condition, n, resamples, seed);
-        } else if (n > 0) {
-            s.emotions.push_back(make_group(em, s.conditions, by_condition, n, resamples, seed));
-        }
-    }
+        if (n == 0) return false;
+        const std::uint64_t group_seed = seed + 7919ull * family;
+        out = make_group(em, s.conditions, by_condition, n, resamples, group_seed);
+        out.has_family = family < kStudyFamilyCount;
+        if (out.has_family) out.family = static_cast<StudyFamily>(family);
+        return true;
+    };
+    const proxemics::Emotion emotions[] = {proxemics::Emotion::happy, proxemics::Emotion::neutral, proxemics::Emotion::angry};
+    StudyGroup g;
+    for (proxemics::Emotion em : emotions)
+        if (group(em, kStudyFamilyCount, g)) s.emotions.push_back(g);
+    group(proxemics::Emotion::unknown, kStudyFamilyCount, s.overall);
+    for (std::size_t f = 0; f < kStudyFamilyCount; ++f)
+        for (proxemics::Emotion em : emotions)
+            if (group(em, f, g)) s.families.push_back(g);
     return s;
 }
 

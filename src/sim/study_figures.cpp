@@ -26,7 +26,7 @@ std::pair<double, double> wilson(double p, int n) {
 
 // A plot area with a vertical value axis [lo, hi] and categorical groups along x.
 struct Frame {
-    double width = 760, height = 440, left = 64, right = 20, top = 48, bottom = 56;
+    double width = 760, height = 460, left = 64, right = 20, top = 64, bottom = 56;
     double lo = 0, hi = 1;
     double y(double v) const { return top + (height - top - bottom) * (1.0 - (v - lo) / (hi - lo)); }
     double plot_w() const { return width - left - right; }
@@ -44,7 +44,7 @@ void axes(report::SvgDocument& doc, const Frame& f, const std::string& title, co
     axis.stroke = "black";
     report::SvgStyle grid;
     grid.stroke = "#dddddd";
-    doc.text(f.width / 2, 24, title, 15, "middle");
+    doc.text(f.width / 2, 22, title, 14, "middle");
     const double step = nice_step(f.hi - f.lo, 5);
     for (double v = std::ceil(f.lo / step - 1e-9) * step; v <= f.hi + 1e-9; v += step) {
         doc.line(f.left, f.y(v), f.width - f.right, f.y(v), grid);
@@ -52,18 +52,18 @@ void axes(report::SvgDocument& doc, const Frame& f, const std::string& title, co
     }
     doc.line(f.left, f.top, f.left, f.height - f.bottom, axis);
     doc.line(f.left, f.height - f.bottom, f.width - f.right, f.height - f.bottom, axis);
-    doc.open_group("ylabel");
-    doc.text(16, (f.top + f.height - f.bottom) / 2, ylabel, 12, "middle");
-    doc.close_group();
+    doc.text(8, 44, ylabel, 12, "start");
 }
 
 void legend(report::SvgDocument& doc, const Frame& f, const std::vector<StudyCondition>& conditions) {
-    double x = f.left + 8;
+    double total = 0.0;
+    for (const auto& c : conditions) total += 24 + 7.0 * static_cast<double>(c.label().size());
+    double x = f.width - f.right - total;
     for (std::size_t c = 0; c < conditions.size(); ++c) {
         report::SvgStyle s;
         s.fill = colour(c);
-        doc.rect(x, f.top - 14, 10, 10, s);
-        doc.text(x + 14, f.top - 5, conditions[c].label(), 11);
+        doc.rect(x, 35, 10, 10, s);
+        doc.text(x + 14, 44, conditions[c].label(), 11);
         x += 24 + 7.0 * static_cast<double>(conditions[c].label().size());
     }
 }
@@ -138,18 +138,19 @@ std::string study_path_figure_svg(const std::vector<StudyRow>& rows, const Study
             ++c;
         if (c == nc) continue;
         const std::size_t g = static_cast<std::size_t>(std::find(emotions.begin(), emotions.end(), r.emotion) - emotions.begin());
-        if (g < emotions.size()) data[g * nc + c].push_back(r.path_length_m);
-        data[emotions.size() * nc + c].push_back(r.path_length_m);
-        lo = std::min(lo, r.path_length_m);
-        hi = std::max(hi, r.path_length_m);
+        const double detour = r.path_length_m - r.straight_m;
+        if (g < emotions.size()) data[g * nc + c].push_back(detour);
+        data[emotions.size() * nc + c].push_back(detour);
+        lo = std::min(lo, detour);
+        hi = std::max(hi, detour);
     }
     Frame f;
     if (!(hi >= lo)) lo = 0.0, hi = 1.0;
-    const double step = nice_step(std::max(0.5, hi - lo), 5);
+    const double step = nice_step(std::max(0.2, hi - lo), 5);
     f.lo = std::floor(lo / step) * step;
     f.hi = std::max(f.lo + step, std::ceil(hi / step) * step);
     report::SvgDocument doc(f.width, f.height);
-    axes(doc, f, "Path length of the episodes that reached the goal (box: quartiles, whiskers: min-max)", "path length [m]", 1);
+    axes(doc, f, "Path length minus the straight start-goal line (goal-reaching episodes; box: quartiles, whiskers: min-max)", "path - straight line [m]", 1);
     legend(doc, f, summary.conditions);
     const double gw = f.plot_w() / static_cast<double>(ng);
     const double bw = 0.8 * gw / std::max<double>(1.0, static_cast<double>(nc));

@@ -74,7 +74,9 @@ std::string group_json(const StudyGroup& g, const std::string& indent) {
     const double nan = std::nan("");
     std::ostringstream os;
     const std::string name = g.emotion == proxemics::Emotion::unknown ? "all" : std::string(to_string(g.emotion));
-    os << "{\n" << indent << "  \"emotion\": " << jstr(name) << ",\n"
+    os << "{\n";
+    if (g.has_family) os << indent << "  \"family\": " << jstr(to_string(g.family)) << ",\n";
+    os << indent << "  \"emotion\": " << jstr(name) << ",\n"
        << indent << "  \"episodes\": " << g.episodes << ",\n"
        << indent << "  \"violation_rate_aware\": " << jnum(aware ? aware->violation_rate : nan) << ",\n"
        << indent << "  \"violation_rate_blind\": " << jnum(blind ? blind->violation_rate : nan) << ",\n"
@@ -110,14 +112,14 @@ std::string pval(double p) {
 std::string study_csv(const std::vector<StudyRow>& rows) {
     std::ostringstream os;
     os << "episode,family,seed,emotion,age,people,walker_speed_mps,laser_noise_m,condition,accuracy,reached_goal,"
-          "collisions,person_collisions,max_sii,violation,phys_violation,path_length_m,time_s,min_distance_m,"
+          "collisions,person_collisions,max_sii,violation,phys_violation,path_length_m,straight_m,time_s,min_distance_m,"
           "time_above_threshold_s,true_zone_entries,plan_failures\n";
     for (const auto& r : rows) {
         os << r.episode << ',' << to_string(r.family) << ',' << r.seed << ',' << to_string(r.emotion) << ','
            << to_string(r.age) << ',' << r.people << ',' << fixed(r.walker_speed, 3) << ',' << fixed(r.laser_noise, 4)
            << ',' << to_string(r.condition) << ',' << fixed(r.accuracy, 3) << ',' << (r.reached_goal ? 1 : 0) << ','
            << r.collisions << ',' << r.person_collisions << ',' << fixed(r.max_sii, 4) << ',' << (r.violation ? 1 : 0)
-           << ',' << (r.phys_violation ? 1 : 0) << ',' << fixed(r.path_length_m, 3) << ',' << fixed(r.time_s, 2) << ','
+           << ',' << (r.phys_violation ? 1 : 0) << ',' << fixed(r.path_length_m, 3) << ',' << fixed(r.straight_m, 3) << ',' << fixed(r.time_s, 2) << ','
            << fixed(r.min_distance_m, 3) << ',' << fixed(r.time_above_threshold_s, 2) << ',' << r.true_zone_entries
            << ',' << r.plan_failures << '\n';
     }
@@ -141,7 +143,10 @@ std::string study_summary_json(const StudySummary& summary, const StudyConfig& c
     os << "]},\n  \"emotions\": [";
     for (std::size_t i = 0; i < summary.emotions.size(); ++i)
         os << (i ? ", " : "") << group_json(summary.emotions[i], "    ");
-    os << "],\n  \"overall\": " << group_json(summary.overall, "  ") << "\n}\n";
+    os << "],\n  \"overall\": " << group_json(summary.overall, "  ") << ",\n  \"families\": [";
+    for (std::size_t i = 0; i < summary.families.size(); ++i)
+        os << (i ? ", " : "") << group_json(summary.families[i], "    ");
+    os << "]\n}\n";
     return os.str();
 }
 
@@ -175,6 +180,19 @@ std::string study_summary_markdown(const StudySummary& summary, const StudyConfi
     };
     for (const auto& g : summary.emotions) comparisons(g, std::string(to_string(g.emotion)));
     comparisons(summary.overall, "all");
+    os << "\n## Per family (aware versus blind)\n\n"
+          "| family | emotion | episodes | violation aware | violation blind | McNemar p | goal aware | goal blind | "
+          "path diff [m] [95 % CI] | Wilcoxon p |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& g : summary.families) {
+        const StudyCell* a = g.cell(StudyConditionKind::aware);
+        const StudyCell* b = g.cell(StudyConditionKind::blind);
+        const StudyComparison* c = g.comparison(StudyConditionKind::aware);
+        if (!a || !b || !c) continue;
+        os << "| " << to_string(g.family) << " | " << to_string(g.emotion) << " | " << g.episodes << " | "
+           << pct(a->violation_rate) << " | " << pct(b->violation_rate) << " | " << pval(c->violation_p) << " | "
+           << pct(a->goal_rate) << " | " << pct(b->goal_rate) << " | " << num(c->path_diff_m, 3) << " ["
+           << num(c->path_lo, 3) << ", " << num(c->path_hi, 3) << "] | " << pval(c->path_p) << " |\n";
+    }
     return os.str();
 }
 

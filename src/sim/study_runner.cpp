@@ -55,6 +55,7 @@ StudyRow make_row(const StudyEpisode& e, const StudyCondition& c, const RunResul
     row.violation = m.psych_violation;
     row.phys_violation = m.phys_violation;
     row.path_length_m = m.path_length_m;
+    row.straight_m = (e.scenario.goal.position - e.scenario.robot_start.position).norm();
     row.time_s = m.duration_s;
     row.min_distance_m = m.min_centre_distance_m;
     row.time_above_threshold_s = m.time_above_comfort_true_s;

@@ -5,7 +5,6 @@
 /// zone violation, Wilcoxon's signed-rank test for the path length). Pure functions of the rows.
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +44,8 @@ struct StudyComparison {
 /// Everything about one emotion (or all emotions together, emotion = unknown stands for "all").
 struct StudyGroup {
     proxemics::Emotion emotion = proxemics::Emotion::unknown;
+    bool has_family = false;                ///< whether the group is restricted to `family`
+    StudyFamily family = StudyFamily::passing_standing;
     int episodes = 0;                       ///< distinct episodes
     std::vector<StudyCell> cells;           ///< one per condition, in StudyConfig::conditions() order
     std::vector<StudyComparison> comparisons;  ///< every non-blind condition minus blind
@@ -60,6 +61,7 @@ struct StudySummary {
     std::vector<StudyCondition> conditions;
     std::vector<StudyGroup> emotions; ///< happy, neutral, angry (those present)
     StudyGroup overall;               ///< all emotions
+    std::vector<StudyGroup> families; ///< per family and emotion (those present), family-major
 };
 
 /// Analyses `rows` (any order; episodes paired by their `episode` index). Bootstrap intervals use
@@ -82,8 +84,8 @@ std::string study_summary_markdown(const StudySummary& summary, const StudyConfi
 /// intervals.
 std::string study_violation_figure_svg(const StudySummary& summary);
 
-/// path_length.svg: box plots (quartiles, median, whiskers at the extremes) of the path length of the
-/// goal-reaching episodes per emotion and condition.
+/// path_length.svg: box plots (quartiles, median, whiskers at the extremes) of the path length minus the
+/// straight start-to-goal distance of the goal-reaching episodes, per emotion and condition.
 std::string study_path_figure_svg(const std::vector<StudyRow>& rows, const StudySummary& summary);
 
 /// Writes DIR/{episodes.csv, summary.json, summary.md, violation_rate.svg, path_length.svg}, creating

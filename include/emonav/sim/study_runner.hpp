@@ -34,6 +34,7 @@ struct StudyRow {
     bool violation = false;      ///< max_sii > 0.14 (EpisodeMetrics::psych_violation)
     bool phys_violation = false; ///< SII > 0.54 or a surface contact (EpisodeMetrics::phys_violation)
     double path_length_m = 0.0;  ///< [m]
+    double straight_m = 0.0;     ///< [m] straight-line start-to-goal distance (detour = path - straight)
     double time_s = 0.0;         ///< [s] episode time (to the goal when reached, else the limit)
     double min_distance_m = 0.0; ///< [m] minimum centre distance to a person
     double time_above_threshold_s = 0.0;  ///< [s] time with SII_true > 0.14
