@@ -54,18 +54,6 @@ void add_study_command(CLI::App& app, int& exit_code) {
         if (opts->seed >= 0) config.seed = static_cast<std::uint64_t>(opts->seed);
         config.validate();
 
-        // The detector without a model file: a forest trained here on labelled scans of the study's first
-        // episodes (the robot driving straight at its goal), so that no file is needed.
-        std::optional<perception::RandomForest> forest;
-        if (config.people_source == sim::PeopleSource::detector && config.leg_model.empty()) {
-            std::vector<sim::Scenario> training;
-            sim::StudyConfig train_config = config;
-            train_config.seed = config.seed + 0x5EEDull;  // other episodes than the study's own
-            for (int i = 0; i < 20; ++i) training.push_back(sim::generate_study_episode(train_config, i).scenario);
-            std::cerr << "emonav study: training a leg forest on 20 generated episodes...\n";
-            forest = sim::train_leg_forest(training);
-        }
-
         const bool tty = isatty(STDERR_FILENO) != 0;
         const auto t0 = std::chrono::steady_clock::now();
         sim::StudyRunOptions run;
@@ -81,7 +69,7 @@ void add_study_command(CLI::App& app, int& exit_code) {
                           << std::flush;
             };
         }
-        const std::vector<sim::StudyRow> rows = sim::run_study(config, run, forest ? &*forest : nullptr);
+        const std::vector<sim::StudyRow> rows = sim::run_study(config, run);
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (tty) std::cerr << "\n";
         const sim::StudySummary summary = sim::analyse_study(rows, config.bootstrap_resamples, config.seed);

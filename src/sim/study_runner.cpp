@@ -10,26 +10,17 @@
 #include <optional>
 #include <thread>
 
+#include "emonav/perception/default_model.hpp"
 #include "emonav/sim/study_generator.hpp"
 
 namespace emonav::sim {
-
-namespace {
-// Until RunnerParams::emotion_accuracy exists on this branch: set it when present.
-template <typename P>
-auto set_accuracy(P& p, double a, int) -> decltype(p.emotion_accuracy = a, void()) { p.emotion_accuracy = a; }
-template <typename P>
-void set_accuracy(P&, double a, long) {
-    require(a == 1.0, "RunnerParams", "emotion_accuracy", a, "not supported by this build");
-}
-}  // namespace
 
 RunnerParams study_runner_params(const StudyConfig& config, const StudyCondition& condition) {
     RunnerParams rp;
     rp.people_source = config.people_source;
     rp.local_planner = config.local_planner;
     rp.leg_model = config.leg_model;
-    set_accuracy(rp, condition.kind == StudyConditionKind::noisy ? condition.accuracy : 1.0, 0);
+    rp.emotion_accuracy = condition.kind == StudyConditionKind::noisy ? condition.accuracy : 1.0;
     return rp;
 }
 
@@ -92,9 +83,14 @@ std::vector<StudyRow> run_study(const StudyConfig& config, const StudyRunOptions
     const std::size_t total = static_cast<std::size_t>(config.episodes) * nc;
     // Validate the loop's params once, in this thread, so that misuse surfaces before any work starts.
     for (const auto& c : conditions) {
-        RunnerParams rp = study_runner_params(config, c);
-        if (rp.people_source == PeopleSource::detector && forest && rp.leg_model.empty()) rp.leg_model = "<in-process forest>";
-        rp.validate();
+        study_runner_params(config, c).validate();
+    }
+    // The detector's forest is loaded once and copied into each worker's Runners.
+    std::optional<perception::RandomForest> loaded;
+    if (config.people_source == PeopleSource::detector && !forest) {
+        loaded = perception::RandomForest::load(config.leg_model.empty() ? perception::default_leg_model_path()
+                                                                        : config.leg_model);
+        forest = &*loaded;
     }
     unsigned jobs = options.jobs > 0 ? static_cast<unsigned>(options.jobs) : std::thread::hardware_concurrency();
     jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, total))));

@@ -101,7 +101,7 @@ struct StudyConfig {
     std::string laser = "dense";         ///< laser preset: dense | pepper
     PeopleSource people_source = PeopleSource::ground_truth;  ///< study default: noisy ground truth (docs/study.md: speed)
     LocalPlanner local_planner = LocalPlanner::follower;      ///< study default: the carrot follower
-    std::string leg_model;               ///< forest file for the detector ("" = train one in-process)
+    std::string leg_model;               ///< forest file for the detector ("" = the shipped model, perception::default_leg_model_path())
     int bootstrap_resamples = 2000;      ///< bootstrap resamples of the confidence intervals, >= 100
     /// The families (only those listed are drawn; weight 0 disables one). Default: all five, weight 1.
     std::vector<StudyFamilyParams> families = default_families();

@@ -59,7 +59,7 @@ struct StudyRunOptions {
 /// Runs every episode of `config` under every condition (config.conditions()), in parallel. The result
 /// holds episodes x conditions rows, row e * conditions + c for episode e and condition c, identical for
 /// any number of jobs. With PeopleSource::detector `forest` is used when given, else config.leg_model is
-/// loaded. Throws emonav::Error (the first one a worker hit, after every worker has stopped) when the
+/// loaded once (empty: the shipped model, perception::default_leg_model_path()). Throws emonav::Error (the first one a worker hit, after every worker has stopped) when the
 /// config is invalid or an episode fails.
 std::vector<StudyRow> run_study(const StudyConfig& config, const StudyRunOptions& options = {},
                                 const perception::RandomForest* forest = nullptr);

@@ -14,26 +14,26 @@ TEST_CASE("study run: episodes.csv is identical for 1 and 2 jobs") {
     sim::StudyConfig c;
     c.episodes = 5;
     c.seed = 11;
-    c.accuracies = {1.0};
+    c.accuracies = {1.0, 0.6};
     sim::StudyRunOptions one, two;
     one.jobs = 1;
     two.jobs = 2;
     std::atomic<std::size_t> last{0}, calls{0};
     two.progress = [&](std::size_t done, std::size_t total) {
-        CHECK(total == 10u);
+        CHECK(total == 15u);
         CHECK(done > last.load());
         last = done;
         ++calls;
     };
     const auto a = sim::run_study(c, one);
     const auto b = sim::run_study(c, two);
-    REQUIRE(a.size() == 10u);  // 5 episodes x (aware, blind)
-    CHECK(calls == 10u);
+    REQUIRE(a.size() == 15u);  // 5 episodes x (aware, blind, noisy 0.6)
+    CHECK(calls == 15u);
     CHECK(sim::study_csv(a) == sim::study_csv(b));
     // Row order: episode-major, conditions in StudyConfig::conditions() order.
     for (std::size_t i = 0; i < a.size(); ++i) {
-        CHECK(a[i].episode == static_cast<int>(i / 2));
-        CHECK(a[i].condition == c.conditions()[i % 2].kind);
+        CHECK(a[i].episode == static_cast<int>(i / 3));
+        CHECK(a[i].condition == c.conditions()[i % 3].kind);
     }
 }
 
