@@ -2,11 +2,13 @@
 // generator: determinism, ranges, weights.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <map>
 #include <string>
 
 #include "emonav/sim/study_config.hpp"
 #include "emonav/sim/study_generator.hpp"
+#include "test_paths.hpp"
 
 using namespace emonav;
 using sim::StudyFamily;
@@ -206,4 +208,49 @@ TEST_CASE("study generator: conditions change only emotion_known") {
         CHECK(blind.people[i].start.position == e.scenario.people[i].start.position);
     }
     CHECK(blind.seed == e.scenario.seed);
+}
+
+TEST_CASE("study config: the shipped example configs load and default.yaml equals the built-in study") {
+    const std::filesystem::path dir = test::source_dir() / "examples/study";
+    const sim::StudyConfig built_in;
+    const sim::StudyConfig file = sim::load_study_config((dir / "default.yaml").string());
+    CHECK(file.episodes == built_in.episodes);
+    CHECK(file.seed == built_in.seed);
+    CHECK(file.duration == built_in.duration);
+    CHECK(file.map_resolution == built_in.map_resolution);
+    CHECK(file.laser == built_in.laser);
+    CHECK(file.people_source == built_in.people_source);
+    CHECK(file.local_planner == built_in.local_planner);
+    CHECK(file.bootstrap_resamples == built_in.bootstrap_resamples);
+    CHECK(file.accuracies == built_in.accuracies);
+    CHECK(file.emotions == built_in.emotions);
+    CHECK(file.age_weights == built_in.age_weights);
+    CHECK(file.walker_speed.lo == built_in.walker_speed.lo);
+    CHECK(file.walker_speed.hi == built_in.walker_speed.hi);
+    CHECK(file.laser_noise.lo == built_in.laser_noise.lo);
+    CHECK(file.laser_noise.hi == built_in.laser_noise.hi);
+    REQUIRE(file.families.size() == built_in.families.size());
+    for (std::size_t i = 0; i < file.families.size(); ++i) {
+        const auto &a = file.families[i], &b = built_in.families[i];
+        INFO(sim::to_string(b.family));
+        CHECK(a.family == b.family);
+        CHECK(a.weight == b.weight);
+        for (auto [x, y] : {std::pair{a.length, b.length}, {a.width, b.width}, {a.person_distance, b.person_distance},
+                            {a.group_size, b.group_size}, {a.group_radius, b.group_radius}, {a.furniture, b.furniture},
+                            {a.timing_jitter, b.timing_jitter}}) {
+            CHECK(x.lo == y.lo);
+            CHECK(x.hi == y.hi);
+        }
+        if (a.family != StudyFamily::crossing) {
+            CHECK(a.lateral_offset.lo == b.lateral_offset.lo);
+            CHECK(a.lateral_offset.hi == b.lateral_offset.hi);
+        }
+    }
+    // Same config, same episodes.
+    CHECK(sim::generate_study_episode(file, 5).scenario.people.front().start.position ==
+          sim::generate_study_episode(built_in, 5).scenario.people.front().start.position);
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        INFO(entry.path().string());
+        CHECK_NOTHROW(sim::load_study_config(entry.path().string()));
+    }
 }
