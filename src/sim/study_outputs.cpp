@@ -181,17 +181,20 @@ std::string study_summary_markdown(const StudySummary& summary, const StudyConfi
     for (const auto& g : summary.emotions) comparisons(g, std::string(to_string(g.emotion)));
     comparisons(summary.overall, "all");
     os << "\n## Per family (aware versus blind)\n\n"
-          "| family | emotion | episodes | violation aware | violation blind | McNemar p | goal aware | goal blind | "
-          "path diff [m] [95 % CI] | Wilcoxon p |\n|---|---|---|---|---|---|---|---|---|---|\n";
+          "| family | emotion | episodes | zone violation aware / blind | McNemar p | phys. violation aware / blind | "
+          "collision aware / blind | goal aware / blind | path diff [m] [95 % CI] | Wilcoxon p |\n"
+          "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& g : summary.families) {
         const StudyCell* a = g.cell(StudyConditionKind::aware);
         const StudyCell* b = g.cell(StudyConditionKind::blind);
         const StudyComparison* c = g.comparison(StudyConditionKind::aware);
         if (!a || !b || !c) continue;
         os << "| " << to_string(g.family) << " | " << to_string(g.emotion) << " | " << g.episodes << " | "
-           << pct(a->violation_rate) << " | " << pct(b->violation_rate) << " | " << pval(c->violation_p) << " | "
-           << pct(a->goal_rate) << " | " << pct(b->goal_rate) << " | " << num(c->path_diff_m, 3) << " ["
-           << num(c->path_lo, 3) << ", " << num(c->path_hi, 3) << "] | " << pval(c->path_p) << " |\n";
+           << pct(a->violation_rate) << " / " << pct(b->violation_rate) << " | " << pval(c->violation_p) << " | "
+           << pct(a->phys_violation_rate) << " / " << pct(b->phys_violation_rate) << " | " << pct(a->collision_rate)
+           << " / " << pct(b->collision_rate) << " | " << pct(a->goal_rate) << " / " << pct(b->goal_rate) << " | "
+           << num(c->path_diff_m, 3) << " [" << num(c->path_lo, 3) << ", " << num(c->path_hi, 3) << "] | "
+           << pval(c->path_p) << " |\n";
     }
     return os.str();
 }

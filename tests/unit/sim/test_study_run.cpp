@@ -37,10 +37,26 @@ TEST_CASE("study run: episodes.csv is identical for 1 and 2 jobs") {
     }
 }
 
-TEST_CASE("study run: a failing config is reported as emonav::Error") {
+TEST_CASE("study run: failures are reported as emonav::Error after every worker stopped") {
     sim::StudyConfig c;
     c.episodes = 0;
     CHECK_THROWS_AS(sim::run_study(c), Error);
+    c.episodes = 4;
+    c.people_source = sim::PeopleSource::detector;
+    c.leg_model = "no/such/legs.forest";
+    CHECK_THROWS_WITH(sim::run_study(c), Catch::Contains("no/such/legs.forest"));
+    // An error raised inside a worker thread (here by the progress callback) reaches the caller.
+    c.people_source = sim::PeopleSource::ground_truth;
+    c.accuracies = {1.0};
+    sim::StudyRunOptions opt;
+    opt.jobs = 2;
+    std::atomic<int> calls{0};
+    opt.progress = [&](std::size_t done, std::size_t) {
+        ++calls;
+        if (done == 2) throw Error("stop at 2");
+    };
+    CHECK_THROWS_WITH(sim::run_study(c, opt), Catch::Contains("stop at 2"));
+    CHECK(calls.load() <= 4);  // the other worker finishes its current item at most, then stops
 }
 
 TEST_CASE("study run: the paper's claims hold in direction on 30 episodes") {
