@@ -53,6 +53,12 @@ void add_study_command(CLI::App& app, int& exit_code) {
         if (opts->episodes > 0) config.episodes = opts->episodes;
         if (opts->seed >= 0) config.seed = static_cast<std::uint64_t>(opts->seed);
         config.validate();
+        {
+            // Fail before the runs, not after them, when the output folder cannot be made.
+            std::error_code ec;
+            std::filesystem::create_directories(opts->out_dir, ec);
+            if (ec) throw Error(opts->out_dir + ": cannot create output folder: " + ec.message());
+        }
 
         const bool tty = isatty(STDERR_FILENO) != 0;
         const auto t0 = std::chrono::steady_clock::now();
