@@ -63,7 +63,7 @@ TEST_CASE("study run: the paper's claims hold in direction on 30 episodes") {
     sim::StudyConfig c;
     c.episodes = 30;
     c.seed = 2024;
-    c.accuracies = {1.0};
+    c.accuracies = {1.0, 0.6};
     const auto rows = sim::run_study(c);
     const sim::StudySummary s = sim::analyse_study(rows, 1000, 1);
     const sim::StudyGroup* angry = nullptr;
@@ -91,6 +91,15 @@ TEST_CASE("study run: the paper's claims hold in direction on 30 episodes") {
     CHECK(hc->path_diff_m < 0.0);
     CHECK(happy->cell(StudyConditionKind::aware)->violation_rate <=
           happy->cell(StudyConditionKind::blind)->violation_rate);
+    // A recogniser of accuracy 0.6 lies between knowing and not knowing for angry people, and it is wired
+    // in: some runs differ from the aware ones.
+    const auto* an = angry->cell(StudyConditionKind::noisy, 0.6);
+    REQUIRE(an);
+    CHECK(an->violation_rate >= aa->violation_rate);
+    CHECK(an->violation_rate <= ab->violation_rate);
+    bool differs = false;
+    for (std::size_t i = 0; i + 2 < rows.size(); i += 3) differs = differs || rows[i].max_sii != rows[i + 2].max_sii;
+    CHECK(differs);
     // Nobody's emotion changes a neutral episode: aware and blind plan with the same radius.
     for (const auto& g : s.emotions)
         if (g.emotion == proxemics::Emotion::neutral) CHECK(g.comparison(StudyConditionKind::aware)->violation_diff == 0.0);
