@@ -105,6 +105,7 @@ TEST_CASE("study config: errors name the file and the key") {
         {"families: {passing_standing: {weight: 0}}", "families"},
         {"bootstrap_resamples: 5", "bootstrap_resamples"},
         {"episodes: [1", "malformed YAML"},
+        {"episodes: 3\nepisodes: 4", "duplicate key"},
     };
     for (const auto& [yaml, key] : cases) {
         INFO(yaml);
