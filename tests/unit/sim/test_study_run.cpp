@@ -30,6 +30,17 @@ TEST_CASE("study run: episodes.csv is identical for 1 and 2 jobs") {
     REQUIRE(a.size() == 15u);  // 5 episodes x (aware, blind, noisy 0.6)
     CHECK(calls == 15u);
     CHECK(sim::study_csv(a) == sim::study_csv(b));
+    // A neutral person has the same zone whether the robot knows the emotion or not: aware and blind
+    // episodes are identical.
+    int neutral = 0;
+    for (std::size_t i = 0; i + 1 < a.size(); i += 3)
+        if (a[i].emotion == proxemics::Emotion::neutral) {
+            ++neutral;
+            CHECK(a[i].max_sii == a[i + 1].max_sii);
+            CHECK(a[i].path_length_m == a[i + 1].path_length_m);
+            CHECK(a[i].time_s == a[i + 1].time_s);
+        }
+    CHECK(neutral > 0);
     // Row order: episode-major, conditions in StudyConfig::conditions() order.
     for (std::size_t i = 0; i < a.size(); ++i) {
         CHECK(a[i].episode == static_cast<int>(i / 3));
@@ -59,11 +70,17 @@ TEST_CASE("study run: failures are reported as emonav::Error after every worker 
     CHECK(calls.load() <= 4);  // the other worker finishes its current item at most, then stops
 }
 
-TEST_CASE("study run: the paper's claims hold in direction on 30 episodes") {
+TEST_CASE("study run: the paper's claims hold in direction on 30 episodes with standing people") {
     sim::StudyConfig c;
     c.episodes = 30;
     c.seed = 2024;
     c.accuracies = {1.0, 0.6};
+    c.emotions = {proxemics::Emotion::happy, proxemics::Emotion::angry};  // about 15 episodes each
+    // The paper's setting: standing people. With walkers the mean path difference of 15 happy episodes is
+    // dominated by the walkers' own scatter, and the angry claim fails there (docs/study.md reports both).
+    c.families = {sim::StudyFamilyParams::defaults(sim::StudyFamily::passing_standing),
+                  sim::StudyFamilyParams::defaults(sim::StudyFamily::group),
+                  sim::StudyFamilyParams::defaults(sim::StudyFamily::cluttered_room)};
     const auto rows = sim::run_study(c);
     const sim::StudySummary s = sim::analyse_study(rows, 1000, 1);
     const sim::StudyGroup* angry = nullptr;
@@ -89,6 +106,7 @@ TEST_CASE("study run: the paper's claims hold in direction on 30 episodes") {
                              << happy->cell(StudyConditionKind::blind)->violation_rate);
     CHECK(hc->path_pairs > 0);
     CHECK(hc->path_diff_m < 0.0);
+    CHECK(hc->path_hi < 0.0);  // the whole bootstrap interval
     CHECK(happy->cell(StudyConditionKind::aware)->violation_rate <=
           happy->cell(StudyConditionKind::blind)->violation_rate);
     // A recogniser of accuracy 0.6 lies between knowing and not knowing for angry people, and it is wired
@@ -100,7 +118,4 @@ TEST_CASE("study run: the paper's claims hold in direction on 30 episodes") {
     bool differs = false;
     for (std::size_t i = 0; i + 2 < rows.size(); i += 3) differs = differs || rows[i].max_sii != rows[i + 2].max_sii;
     CHECK(differs);
-    // Nobody's emotion changes a neutral episode: aware and blind plan with the same radius.
-    for (const auto& g : s.emotions)
-        if (g.emotion == proxemics::Emotion::neutral) CHECK(g.comparison(StudyConditionKind::aware)->violation_diff == 0.0);
 }
