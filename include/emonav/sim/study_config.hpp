@@ -92,9 +92,10 @@ struct StudyConfig {
     std::vector<double> accuracies{1.0, 0.85, 0.6};
     std::vector<proxemics::Emotion> emotions{proxemics::Emotion::happy, proxemics::Emotion::neutral,
                                              proxemics::Emotion::angry};  ///< drawn uniformly per episode
-    /// Age-group weights [-] child, adult, elderly (drawn per person). Default 0.2 / 0.6 / 0.2.
+    /// Age-group weights [-] child, adult, elderly (drawn per person). Default 0.2 / 0.6 / 0.2 (engineering
+    /// choice: mostly adults, every group present).
     std::array<double, 3> age_weights{0.2, 0.6, 0.2};
-    StudyRange walker_speed{0.6, 1.3};   ///< [m/s] desired speed of walkers (pedsim's N(1.34, 0.26) lower half, slower than average indoors)
+    StudyRange walker_speed{0.6, 1.3};   ///< [m/s] desired speed of walkers; engineering choice around and below pedsim's mean 1.34 m/s (indoors, people slow down)
     StudyRange laser_noise{0.005, 0.02}; ///< [m] laser range noise std (Gazebo Hokuyo 0.01)
     double duration = 40.0;              ///< [s] episode time limit (12 m at 0.5 m/s is 24 s, plus detours)
     double map_resolution = 0.05;        ///< [m] planner grid resolution
