@@ -14,3 +14,5 @@
 #include "emonav/sim/study_generator.hpp"
 #include "emonav/sim/study_runner.hpp"
 #include "emonav/sim/study_analysis.hpp"
+#include "emonav/sim/random_scenario.hpp"
+#include "emonav/sim/soak.hpp"
