@@ -16,6 +16,7 @@ void PeopleTrackerParams::validate() const {
     constexpr std::string_view s = "PeopleTrackerParams";
     require(min_leg_probability >= 0.0 && min_leg_probability <= 1.0, s, "min_leg_probability", min_leg_probability,
             "must lie in [0, 1]");
+    require(max_legs >= 2, s, "max_legs", max_legs, "must be >= 2");
     require(positive_finite(max_leg_pairing_distance), s, "max_leg_pairing_distance", max_leg_pairing_distance,
             "must be finite and > 0 [m]");
     require(positive_finite(measurement_std), s, "measurement_std", measurement_std, "must be finite and > 0 [m]");
@@ -90,8 +91,13 @@ const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<Le
     for (auto& tr : tracks_) predict(tr, dt);
 
     legs_.clear();
-    for (std::size_t i = 0; i < legs.size(); ++i)
-        if (legs[i].probability >= params_.min_leg_probability) legs_.push_back(static_cast<int>(i));
+    dropped_legs_ = 0;
+    const auto max_legs = static_cast<std::size_t>(params_.max_legs);
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+        if (legs[i].probability < params_.min_leg_probability) continue;
+        if (legs_.size() < max_legs) legs_.push_back(static_cast<int>(i));
+        else ++dropped_legs_;
+    }
     const std::size_t L = legs_.size();
     const std::size_t T = tracks_.size();
 

@@ -47,6 +47,12 @@ struct PeopleTrackerParams {
     double single_leg_birth_probability = 0.8;
     /// [1] confidence c <- (1 - a) c + a p per update (p = mean leg probability); leg_tracker a = 0.05.
     double confidence_rate = 0.05;
+    /// [legs] at most this many usable legs (probability >= min_leg_probability) are used per update, in
+    /// the order given (beam order from LegDetector); the rest are ignored and counted in dropped_legs().
+    /// Births pair legs greedily (cubic in the legs), so this bounds the update time on pathological scans
+    /// (a fuzzed 262144-beam scan gave 80 000 candidates); emonav 256, far above the legs a 2D laser sees.
+    /// >= 2.
+    int max_legs = 256;
 
     /// Throws emonav::Error naming PeopleTrackerParams, the field and the value when out of range.
     void validate() const;
@@ -82,6 +88,8 @@ public:
     const std::vector<PersonTrack>& tracks() const { return tracks_; }
     /// The people of the last update.
     const std::vector<proxemics::Person>& people() const { return people_; }
+    /// Usable legs of the last update ignored because of PeopleTrackerParams::max_legs (0 normally).
+    std::size_t dropped_legs() const { return dropped_legs_; }
     /// Drops all tracks (ids keep increasing).
     void reset();
     const PeopleTrackerParams& params() const { return params_; }
@@ -94,6 +102,7 @@ private:
     std::vector<PersonTrack> tracks_;
     std::vector<proxemics::Person> people_;
     int next_id_ = 0;
+    std::size_t dropped_legs_ = 0;
     double last_time_ = 0.0;
     bool started_ = false;
     // scratch

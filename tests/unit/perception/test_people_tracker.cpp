@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <chrono>
+
 #include <cmath>
 #include <map>
 #include <random>
@@ -188,4 +190,31 @@ TEST_CASE("tracker rejects misuse") {
     p = {};
     p.confirm_hits = 0;
     CHECK_THROWS_AS(p.validate(), Error);
+}
+
+TEST_CASE("tracker bounds its work on thousands of leg candidates") {
+    // Found by fuzz/fuzz_scan.cpp: a 262144-beam scan gave tens of thousands of candidates and the
+    // greedy birth pairing (cubic in the legs) ran for minutes. Legs beyond max_legs are ignored and counted.
+    emonav::perception::PeopleTracker tracker;
+    std::vector<emonav::perception::LegCandidate> legs;
+    for (int i = 0; i < 20000; ++i) {
+        emonav::perception::LegCandidate c;
+        c.position = emonav::core::Vec2(0.01 * i, 0.3 * (i % 2));
+        c.probability = 0.9f;
+        legs.push_back(c);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < 3; ++k) tracker.update(legs, 0.1 * k);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(seconds < 5.0);
+    CHECK(tracker.dropped_legs() == 20000 - 256);
+    CHECK(tracker.tracks().size() <= 256);
+    emonav::perception::PeopleTrackerParams p;
+    p.max_legs = 1;
+    CHECK_THROWS_WITH(p.validate(), Catch::Contains("max_legs"));
+    // Below the limit nothing is dropped.
+    emonav::perception::PeopleTracker small;
+    legs.resize(10);
+    small.update(legs, 0.0);
+    CHECK(small.dropped_legs() == 0);
 }
