@@ -99,11 +99,13 @@ void ObstacleLayer::raytrace(const Observation& o, WorldBounds& bounds) {
         const core::Vec2 end = clip_to_box(origin, origin + length * core::Vec2(std::cos(a), std::sin(a)), lo, hi);
         long x1, y1;
         grid_.world_to_map_unbounded(end, x1, y1);
+        // The end is clipped to the grid; clamping its cell too (against rounding) puts both ends on the
+        // grid, and every Bresenham cell lies within the ends' bounding box: no per-cell bounds check.
+        x1 = std::clamp(x1, 0L, static_cast<long>(grid_.size_x()) - 1);
+        y1 = std::clamp(y1, 0L, static_cast<long>(grid_.size_y()) - 1);
         std::uint8_t* cells = grid_.data();
         const long sx = grid_.size_x();
-        bresenham(origin_cell.x, origin_cell.y, x1, y1, [&](long x, long y) {
-            if (grid_.in_bounds(x, y)) cells[y * sx + x] = cost::free_space;
-        });
+        bresenham(origin_cell.x, origin_cell.y, x1, y1, [&](long x, long y) { cells[y * sx + x] = cost::free_space; });
         bounds.expand(end.x(), end.y());
     }
 }

@@ -12,7 +12,6 @@ void ChamferField::reserve(std::size_t cells) {
     while (side * side < cells) ++side;
     const std::size_t padded = (side + 2) * (side + 2);
     dist_.reserve(padded);
-    blocked_.reserve(padded);
     for (auto& b : buckets_) b.reserve(cells / 4 + 64);
 }
 
@@ -24,19 +23,18 @@ void ChamferField::reset(const costmap::Costmap2D& map, const costmap::CellWindo
     const int w = window.width();
     stride_ = w + 2;
     const std::size_t n = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(window.height() + 2);
-    dist_.assign(n, kUnreachable);  // no reallocation once capacity suffices
-    blocked_.assign(n, 1);          // the border stays blocked
+    dist_.assign(n, kBlocked);  // no reallocation once capacity suffices; the border stays blocked
     for (int my = window.min_y; my < window.max_y; ++my) {
         const std::uint8_t* row = map.data() + map.index(static_cast<unsigned>(window.min_x), static_cast<unsigned>(my));
-        std::uint8_t* out = blocked_.data() + local(window.min_x, my);
-        for (int i = 0; i < w; ++i) out[i] = row[i] >= block_from ? 1 : 0;
+        std::int32_t* out = dist_.data() + local(window.min_x, my);
+        for (int i = 0; i < w; ++i) out[i] = row[i] >= block_from ? kBlocked : kUnreachable;
     }
 }
 
 bool ChamferField::add_seed(int mx, int my) {
     if (!window_.contains(mx, my)) return false;
     const std::size_t i = local(mx, my);
-    if (blocked_[i]) return false;
+    if (dist_[i] == kBlocked) return false;
     if (dist_[i] != 0) {
         dist_[i] = 0;
         buckets_[0].push_back(static_cast<std::int32_t>(i));
@@ -50,9 +48,9 @@ void ChamferField::propagate() {
     // Dial's algorithm with lazy deletion: a cell may sit in several buckets; only the entry whose
     // distance still matches is expanded. Edge weights 5 and 7 are below the 8 buckets, so relaxations
     // from bucket `current` never land in it, and the one-cell blocked border removes bounds checks.
+    // Blocked cells hold kBlocked (-1), below every distance, so `d < dist[j]` also rejects them.
     const std::int32_t s = stride_;
     std::int32_t* dist = dist_.data();
-    const std::uint8_t* blocked = blocked_.data();
     for (std::int32_t current = 0; queued_ > 0; ++current) {
         std::vector<std::int32_t>& bucket = buckets_[static_cast<std::size_t>(current) & 7u];
         for (std::size_t k = 0; k < bucket.size(); ++k) {
@@ -61,12 +59,13 @@ void ChamferField::propagate() {
             if (dist[i] != current) continue;  // stale: settled earlier with a smaller distance
             auto relax = [&](std::int32_t j, std::int32_t step) {
                 const std::int32_t d = current + step;
-                if (blocked[j] || d >= dist[j]) return;
+                if (d >= dist[j]) return;
                 dist[j] = d;
                 buckets_[static_cast<std::size_t>(d) & 7u].push_back(j);
                 ++queued_;
             };
-            const bool l = !blocked[i - 1], r = !blocked[i + 1], dn = !blocked[i - s], up = !blocked[i + s];
+            const bool l = dist[i - 1] != kBlocked, r = dist[i + 1] != kBlocked;
+            const bool dn = dist[i - s] != kBlocked, up = dist[i + s] != kBlocked;
             relax(i - 1, 5);
             relax(i + 1, 5);
             relax(i - s, 5);

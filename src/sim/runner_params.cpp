@@ -54,7 +54,10 @@ void RunnerParams::validate() const {
 
 void RunnerParams::apply_overrides(const std::map<std::string, std::string>& overrides, const std::string& source) {
     RunnerParams p = *this;
-    for (const auto& [key, text] : overrides) {
+    for (const auto& entry : overrides) {
+        // Named references, not structured bindings: C++17 lambdas cannot capture those (GCC allows it).
+        const std::string& key = entry.first;
+        const std::string& text = entry.second;
         double v = 0.0;
         std::size_t used = 0;
         bool numeric = true;

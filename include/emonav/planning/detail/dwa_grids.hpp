@@ -18,7 +18,7 @@ namespace emonav::planning::detail {
 /// orthogonal step and 7 per diagonal step (1 cell = 5 units; error against the Euclidean distance in
 /// free space below 2% along the axes and diagonals and at most about 6% in between). Diagonal steps
 /// may not cut a blocked corner. Dial's algorithm over 8 circular buckets with lazy deletion, on a grid
-/// with a one-cell blocked border (no bounds checks): 5 bytes per cell plus the buckets. Not thread-safe.
+/// with a one-cell blocked border (no bounds checks): 4 bytes per cell plus the buckets. Not thread-safe.
 class ChamferField {
 public:
     /// Distance of a cell that no seed reaches.
@@ -42,7 +42,8 @@ public:
     /// Distance at map cell (mx, my) in chamfer units; kUnreachable outside the window, blocked or unreached.
     std::int32_t at(int mx, int my) const {
         if (!window_.contains(mx, my)) return kUnreachable;
-        return dist_[local(mx, my)];
+        const std::int32_t d = dist_[local(mx, my)];
+        return d == kBlocked ? kUnreachable : d;
     }
     /// The window the field covers.
     const costmap::CellWindow& window() const { return window_; }
@@ -53,10 +54,10 @@ private:
         return static_cast<std::size_t>(my - window_.min_y + 1) * static_cast<std::size_t>(stride_) +
                static_cast<std::size_t>(mx - window_.min_x + 1);
     }
+    static constexpr std::int32_t kBlocked = -1;  // distance of a blocked cell (below every distance)
     costmap::CellWindow window_;
     std::int32_t stride_ = 0;            // window width + 2
-    std::vector<std::int32_t> dist_;     // bordered grid
-    std::vector<std::uint8_t> blocked_;  // bordered grid, border blocked
+    std::vector<std::int32_t> dist_;     // bordered grid; blocked cells and the border hold kBlocked
     // Circular bucket queue (max edge weight 7 < 8 buckets): bucket d & 7 holds cells queued at distance d.
     std::array<std::vector<std::int32_t>, 8> buckets_;
     std::size_t queued_ = 0;             // entries in all buckets, stale ones included
