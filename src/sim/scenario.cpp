@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "emonav/costmap/map_io.hpp"
+#include "yaml_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -55,70 +56,10 @@ bool strictly_convex_ccw(const std::vector<Vec2>& v) {
 }
 
 // Reads YAML into a Scenario, naming "<file>: <key path>" in every error.
-class Reader {
+class Reader : public detail::YamlReader {
 public:
-    explicit Reader(std::string source) : src_(std::move(source)) {}
+    explicit Reader(std::string source) : YamlReader(std::move(source)) {}
 
-    [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& reason) const {
-        throw field_error(src_, key, value, reason);
-    }
-
-    void keys(const YAML::Node& n, const std::string& where, const std::set<std::string>& allowed) const {
-        if (!n.IsMap()) fail(where.empty() ? "<root>" : where, text(n), "must be a mapping");
-        std::set<std::string> seen;
-        for (const auto& kv : n) {
-            if (!kv.first.IsScalar()) fail(where.empty() ? "<root>" : where, text(kv.first), "keys must be plain names");
-            const std::string k = kv.first.Scalar();
-            if (!seen.insert(k).second) fail(join(where, k), k, "duplicate key");
-            if (!allowed.count(k)) {
-                std::string list;
-                for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-                fail(join(where, k), k, "unknown key (allowed: " + list + ")");
-            }
-        }
-    }
-
-    static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
-    static std::string text(const YAML::Node& n) {
-        if (n.IsScalar()) return n.Scalar();
-        std::ostringstream os;
-        os << n;
-        return os.str();
-    }
-
-    double number(const YAML::Node& n, const std::string& key) const {
-        if (!n.IsScalar()) fail(key, text(n), "must be a number");
-        try {
-            const double v = n.as<double>();
-            if (!std::isfinite(v)) fail(key, text(n), "must be finite");
-            return v;
-        } catch (const YAML::Exception&) {
-            fail(key, text(n), "must be a number");
-        }
-    }
-    double number_in(const YAML::Node& n, const std::string& key, double lo, double hi, const char* range) const {
-        const double v = number(n, key);
-        if (v < lo || v > hi) fail(key, text(n), std::string("must be in ") + range);
-        return v;
-    }
-    bool boolean(const YAML::Node& n, const std::string& key) const {
-        try {
-            if (n.IsScalar()) return n.as<bool>();
-        } catch (const YAML::Exception&) {
-        }
-        fail(key, text(n), "must be true or false");
-    }
-    std::string string(const YAML::Node& n, const std::string& key) const {
-        if (!n.IsScalar()) fail(key, text(n), "must be a string");
-        return n.Scalar();
-    }
-    std::vector<double> numbers(const YAML::Node& n, const std::string& key, std::size_t lo, std::size_t hi) const {
-        if (!n.IsSequence() || n.size() < lo || n.size() > hi)
-            fail(key, text(n), "must be a list of " + std::to_string(lo) + (lo == hi ? "" : "-" + std::to_string(hi)) + " numbers");
-        std::vector<double> out;
-        for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
-        return out;
-    }
     Vec2 point(const YAML::Node& n, const std::string& key) const {
         const auto v = numbers(n, key, 2, 2);
         return {v[0], v[1]};
@@ -135,11 +76,11 @@ public:
 
     void laser(const YAML::Node& n, LaserParams& lp) const {
         if (n.IsScalar()) {
-            lp = LaserParams::from_preset(n.Scalar(), src_ + ": laser");
+            lp = LaserParams::from_preset(n.Scalar(), source() + ": laser");
             return;
         }
         keys(n, "laser", {"preset", "beams", "fov_deg", "range_min", "range_max", "rate", "noise_std", "dropout", "mount"});
-        if (n["preset"]) lp = LaserParams::from_preset(string(n["preset"], "laser.preset"), src_ + ": laser");
+        if (n["preset"]) lp = LaserParams::from_preset(string(n["preset"], "laser.preset"), source() + ": laser");
         if (n["beams"]) lp.beams = static_cast<int>(number_in(n["beams"], "laser.beams", 2, 100000, "[2, 100000]"));
         if (n["fov_deg"]) lp.fov = core::deg_to_rad(number_in(n["fov_deg"], "laser.fov_deg", 1e-6, 360.0, "(0, 360]"));
         if (n["range_min"]) lp.range_min = number_in(n["range_min"], "laser.range_min", 0.0, 1e6, "[0, 1e6]");
@@ -159,8 +100,8 @@ public:
         keys(n, "world", {"map", "resolution", "bounds", "walls", "obstacles", "furniture"});
         if (n["map"]) {
             std::filesystem::path p = string(n["map"], "world.map");
-            if (p.is_relative() && !src_.empty() && src_.front() != '<')
-                p = std::filesystem::path(src_).parent_path() / p;
+            if (p.is_relative() && !source().empty() && source().front() != '<')
+                p = std::filesystem::path(source()).parent_path() / p;
             s.map_file = p.string();
             s.walls = false;  // the map has its own walls
         }
@@ -280,13 +221,13 @@ public:
             if (p["emotion"]) {
                 const std::string e = string(p["emotion"], k + ".emotion");
                 if (e != "happy" && e != "neutral" && e != "angry") fail(k + ".emotion", e, "expected happy, neutral or angry");
-                ps.emotion = proxemics::parse_emotion(e, src_);
+                ps.emotion = proxemics::parse_emotion(e, source());
             }
             if (p["emotion_known"]) ps.emotion_known = boolean(p["emotion_known"], k + ".emotion_known");
             if (p["age"]) {
                 const std::string a = string(p["age"], k + ".age");
                 if (a != "child" && a != "adult" && a != "elderly") fail(k + ".age", a, "expected child, adult or elderly");
-                ps.age = proxemics::parse_age_group(a, src_);
+                ps.age = proxemics::parse_age_group(a, source());
             }
             ps.body = LegParams::for_age(ps.age);
             ps.speed = ps.body.desired_speed;
@@ -325,7 +266,7 @@ public:
 
     Scenario read(const YAML::Node& root) const {
         Scenario s;
-        s.source = src_;
+        s.source = source();
         keys(root, "", {"name", "seed", "duration", "control_rate", "physics_substeps", "world", "robot", "laser",
                         "people", "overrides", "expect", "description"});
         if (!root["name"]) fail("name", "", "required");
@@ -355,8 +296,6 @@ public:
         return s;
     }
 
-private:
-    std::string src_;
 };
 
 }  // namespace

@@ -9,52 +9,17 @@
 #include <sstream>
 
 #include "emonav/sim/study_config.hpp"
+#include "yaml_reader.hpp"
 
 namespace emonav::sim {
 
 namespace {
 
 // Reads YAML into a StudyConfig, naming "<file>: <key path>" in every error.
-class StudyReader {
+class StudyReader : public detail::YamlReader {
 public:
-    explicit StudyReader(std::string source) : src_(std::move(source)) {}
+    explicit StudyReader(std::string source) : YamlReader(std::move(source)) {}
 
-    [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& reason) const {
-        throw field_error(src_, key, value, reason);
-    }
-
-    static std::string text(const YAML::Node& n) {
-        if (n.IsScalar()) return n.Scalar();
-        std::ostringstream os;
-        os << n;
-        return os.str();
-    }
-
-    void keys(const YAML::Node& n, const std::string& where, const std::set<std::string>& allowed) const {
-        if (!n.IsMap()) fail(where.empty() ? "<root>" : where, text(n), "must be a mapping");
-        std::set<std::string> seen;
-        for (const auto& kv : n) {
-            const std::string k = kv.first.as<std::string>();
-            const std::string path = where.empty() ? k : where + "." + k;
-            if (!seen.insert(k).second) fail(path, k, "duplicate key");
-            if (!allowed.count(k)) {
-                std::string list;
-                for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-                fail(path, k, "unknown key (allowed: " + list + ")");
-            }
-        }
-    }
-
-    double number(const YAML::Node& n, const std::string& key) const {
-        if (!n.IsScalar()) fail(key, text(n), "must be a number");
-        try {
-            const double v = n.as<double>();
-            if (!std::isfinite(v)) fail(key, text(n), "must be finite");
-            return v;
-        } catch (const YAML::Exception&) {
-            fail(key, text(n), "must be a number");
-        }
-    }
     long integer(const YAML::Node& n, const std::string& key, long lo, long hi) const {
         const double v = number(n, key);
         if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
@@ -68,10 +33,6 @@ public:
         } catch (const YAML::Exception&) {
             fail(key, text(n), "must be a non-negative integer");
         }
-    }
-    std::string string(const YAML::Node& n, const std::string& key) const {
-        if (!n.IsScalar()) fail(key, text(n), "must be a string");
-        return n.Scalar();
     }
     // [lo, hi] or a single number (lo = hi).
     StudyRange range(const YAML::Node& n, const std::string& key) const {
@@ -115,7 +76,7 @@ public:
 
     StudyConfig read(const YAML::Node& root) const {
         StudyConfig c;
-        c.source = src_;
+        c.source = source();
         if (root.IsNull()) return c;  // an empty file: the defaults
         keys(root, "",
              {"episodes", "seed", "duration", "map_resolution", "laser", "people_source", "local_planner", "leg_model",
@@ -126,12 +87,12 @@ public:
         if (root["map_resolution"]) c.map_resolution = number(root["map_resolution"], "map_resolution");
         if (root["laser"]) c.laser = string(root["laser"], "laser");
         if (root["people_source"])
-            c.people_source = parse_people_source(string(root["people_source"], "people_source"), src_);
+            c.people_source = parse_people_source(string(root["people_source"], "people_source"), source());
         if (root["local_planner"])
-            c.local_planner = parse_local_planner(string(root["local_planner"], "local_planner"), src_);
+            c.local_planner = parse_local_planner(string(root["local_planner"], "local_planner"), source());
         if (root["leg_model"]) {
             std::filesystem::path p = string(root["leg_model"], "leg_model");
-            if (p.is_relative() && !src_.empty() && src_.front() != '<') p = std::filesystem::path(src_).parent_path() / p;
+            if (p.is_relative() && !source().empty() && source().front() != '<') p = std::filesystem::path(source()).parent_path() / p;
             c.leg_model = p.string();
         }
         if (root["bootstrap_resamples"])
@@ -151,7 +112,7 @@ public:
             c.emotions.clear();
             for (std::size_t i = 0; i < e.size(); ++i) {
                 const std::string k = "emotions[" + std::to_string(i) + "]";
-                const proxemics::Emotion em = proxemics::parse_emotion(string(e[i], k), src_ + ": " + k);
+                const proxemics::Emotion em = proxemics::parse_emotion(string(e[i], k), source() + ": " + k);
                 if (em == proxemics::Emotion::unknown) fail(k, text(e[i]), "must be happy, neutral or angry");
                 c.emotions.push_back(em);
             }
@@ -177,7 +138,7 @@ public:
                 const std::string key = "families." + name;
                 StudyFamily fam;
                 try {
-                    fam = parse_study_family(name, src_ + ": " + key);
+                    fam = parse_study_family(name, source() + ": " + key);
                 } catch (const Error&) {
                     fail(key, name, "unknown family (allowed: passing_standing, corridor_oncoming, crossing, group, cluttered_room)");
                 }
@@ -192,8 +153,6 @@ public:
         return c;
     }
 
-private:
-    std::string src_;
 };
 
 }  // namespace

@@ -2,40 +2,15 @@
 // This file replaces the global allocation functions of the test executable with counting ones.
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "emonav/perception/leg_dataset.hpp"
 #include "emonav/perception/leg_detector.hpp"
 #include "emonav/perception/people_tracker.hpp"
 #include "scan_shapes.hpp"
+#include "counting_allocator.hpp"
 
 namespace {
-std::atomic<long> g_allocations{0};  // test instrumentation only
-}
-
-// The replacements pair malloc with free; GCC cannot see that through the replaced operators.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-    ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-    ++g_allocations;
-    return std::malloc(size ? size : 1);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+long allocations() { return emonav::test::allocation_count().load(); }
+}  // namespace
 
 using namespace emonav;
 using namespace emonav::perception;
@@ -69,11 +44,11 @@ TEST_CASE("detector and tracker do not allocate per scan after warm-up") {
     for (std::size_t k = 0; k < scans.size(); ++k) tracker.update(detector.detect(scans[k]), 0.1 * k);
     tracker.reset();
 
-    const long before = g_allocations.load();
+    const long before = allocations();
     REQUIRE(before > 0);  // the counter sees the allocations of the set-up above
     std::size_t people = 0;
     for (std::size_t k = 0; k < scans.size(); ++k) people += tracker.update(detector.detect(scans[k]), 10.0 + 0.1 * k).size();
-    const long during = g_allocations.load() - before;
+    const long during = allocations() - before;
     CHECK(during == 0);
     CHECK(people > 40);  // the loop really tracked people
 }

@@ -49,6 +49,23 @@ void check_expectations(const std::string& relative) {
     CHECK(r.metrics.collisions == 0);  // never a surface contact with a person either
 }
 
+// The paper's comparisons on the four case studies, run with `runner`: goals, no contact, the known happy
+// path shorter than the unknown one, the unknown angry zone entered and the known one not.
+void check_paper_outcomes(sim::Runner& runner) {
+    const auto hk = runner.run(scenario("paper/happy_known.yaml"));
+    const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
+    const auto ak = runner.run(scenario("paper/angry_known.yaml"));
+    const auto au = runner.run(scenario("paper/angry_unknown.yaml"));
+    for (const auto* r : {&hk, &hu, &ak, &au}) {
+        INFO(r->name << " path " << r->metrics.path_length_m << " SII " << r->metrics.max_sii_true);
+        CHECK(r->reached_goal);
+        CHECK(r->world_collisions == 0);
+    }
+    CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
+    CHECK(au.metrics.max_sii_true > 0.14);
+    CHECK(ak.metrics.max_sii_true < 0.14);
+}
+
 }  // namespace
 
 TEST_CASE("paper: known happy path is shorter than unknown happy path") {
@@ -214,18 +231,7 @@ TEST_CASE("paper outcomes hold with a forest trained on held-out scenarios") {
         training.push_back(scenario(std::string(n) + ".yaml"));
     sim::RunnerParams p;
     sim::Runner runner(p, sim::train_leg_forest(training, 20));
-    const auto hk = runner.run(scenario("paper/happy_known.yaml"));
-    const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
-    const auto ak = runner.run(scenario("paper/angry_known.yaml"));
-    const auto au = runner.run(scenario("paper/angry_unknown.yaml"));
-    for (const auto* r : {&hk, &hu, &ak, &au}) {
-        INFO(r->name << " path " << r->metrics.path_length_m << " SII " << r->metrics.max_sii_true);
-        CHECK(r->reached_goal);
-        CHECK(r->world_collisions == 0);
-    }
-    CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
-    CHECK(au.metrics.max_sii_true > 0.14);
-    CHECK(ak.metrics.max_sii_true < 0.14);
+    check_paper_outcomes(runner);
 }
 
 TEST_CASE("paper outcomes hold with ground truth people and the follower") {
@@ -233,18 +239,7 @@ TEST_CASE("paper outcomes hold with ground truth people and the follower") {
     p.people_source = sim::PeopleSource::ground_truth;
     p.local_planner = sim::LocalPlanner::follower;
     sim::Runner runner(p);
-    const auto hk = runner.run(scenario("paper/happy_known.yaml"));
-    const auto hu = runner.run(scenario("paper/happy_unknown.yaml"));
-    const auto ak = runner.run(scenario("paper/angry_known.yaml"));
-    const auto au = runner.run(scenario("paper/angry_unknown.yaml"));
-    for (const auto* r : {&hk, &hu, &ak, &au}) {
-        INFO(r->name << " path " << r->metrics.path_length_m << " SII " << r->metrics.max_sii_true);
-        CHECK(r->reached_goal);
-        CHECK(r->world_collisions == 0);
-    }
-    CHECK(hk.metrics.path_length_m < hu.metrics.path_length_m);
-    CHECK(au.metrics.max_sii_true > 0.14);
-    CHECK(ak.metrics.max_sii_true < 0.14);
+    check_paper_outcomes(runner);
     // Ground truth within Pepper's own 3 m laser: the known angry person is seen and avoided.
     const auto sparse = runner.run(scenario("pepper_laser_angry.yaml"));
     CHECK(sparse.reached_goal);

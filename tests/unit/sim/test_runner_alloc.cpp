@@ -4,49 +4,13 @@
 // directly and is not counted).
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "emonav/sim.hpp"
 #include "test_paths.hpp"
+#include "counting_allocator.hpp"
 
 namespace {
-std::atomic<long> g_allocations{0};  // test instrumentation only
-}
-
-// The replacements pair malloc with free; GCC cannot see that through the replaced operators.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-    ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-    ++g_allocations;
-    return std::malloc(size ? size : 1);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void* operator new(std::size_t size, std::align_val_t align) {
-    ++g_allocations;
-    const std::size_t a = static_cast<std::size_t>(align);
-    if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+long allocations() { return emonav::test::allocation_count().load(); }
+}  // namespace
 
 using namespace emonav;
 
@@ -60,8 +24,8 @@ long steady_state_allocations(const std::string& relative, const sim::RunnerPara
     sim::Runner runner(params);
     long at_start = -1, at_end = -1;
     runner.run(sc, [&](double f) {
-        if (at_start < 0 && f >= 0.25) at_start = g_allocations.load();
-        if (at_end < 0 && f >= 0.55 && f < 1.0) at_end = g_allocations.load();
+        if (at_start < 0 && f >= 0.25) at_start = allocations();
+        if (at_end < 0 && f >= 0.55 && f < 1.0) at_end = allocations();
     });
     REQUIRE(at_start >= 0);
     REQUIRE(at_end >= 0);
