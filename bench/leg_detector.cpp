@@ -122,7 +122,6 @@ int main(int argc, char** argv) {
     params.features_per_split = 2;
     params.balance = ep::ClassBalance::weighted;
     params.active_features = ep::leg_feature_indices(ep::LegFeatureSet::robust);
-    const auto& active = params.active_features;
 
     auto t0 = std::chrono::steady_clock::now();
     const auto forest = ep::RandomForest::train(train, params);
@@ -202,6 +201,7 @@ int main(int argc, char** argv) {
                   ours_m.precision, ours_m.recall);
 #ifdef EMONAV_HAVE_OPENCV
     // The same data (active feature columns only), the same settings; priors = the same class weights.
+    const auto& active = params.active_features;
     auto to_mat = [&](const ep::TrainingSet& set) {
         cv::Mat m(static_cast<int>(set.rows()), static_cast<int>(active.size()), CV_32F);
         for (std::size_t i = 0; i < set.rows(); ++i)

@@ -8,6 +8,12 @@ EMONAV_JOBS="${EMONAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 EMONAV_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libfcl-dev libccd-dev libbox2d-dev catch2
                  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev)
 EMONAV_BENCH_PACKAGES=(libopencv-dev libboost-graph-dev)
+# CMake arguments that keep the bench peers out of a build even where they are installed (scripts/test),
+# and that make their absence an error (scripts/bench).
+EMONAV_NO_BENCH_PEERS=(-DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON -DCMAKE_DISABLE_FIND_PACKAGE_Boost=ON
+                       -DEMONAV_REQUIRE_BENCH_PEERS=OFF)
+EMONAV_WITH_BENCH_PEERS=(-DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=OFF -DCMAKE_DISABLE_FIND_PACKAGE_Boost=OFF
+                         -DEMONAV_REQUIRE_BENCH_PEERS=ON)
 # scripts/fuzz: clang with libFuzzer and the sanitizer runtimes.
 EMONAV_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 
