@@ -2,6 +2,8 @@
 #include "emonav/perception/leg_dataset.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <string>
@@ -95,6 +97,27 @@ std::vector<int> grouped_folds(const std::vector<LabelledScan>& scans, int folds
     return out;
 }
 
+std::string BinaryMetrics::undefined() const {
+    std::string names;
+    const std::pair<const char*, double> all[] = {
+        {"precision", precision}, {"recall", recall}, {"f1", f1}, {"auc", auc}, {"ap", ap}};
+    for (const auto& [name, value] : all)
+        if (std::isnan(value)) names += (names.empty() ? "" : ", ") + std::string(name);
+    return names;
+}
+
+std::string BinaryMetrics::undefined_reason() const {
+    const std::string names = undefined();
+    if (names.empty()) return "";
+    std::string why = std::to_string(clusters) + " clusters, " + std::to_string(positives) + " positive, " +
+                      std::to_string(true_positives + false_positives) + " predicted positive";
+    if (clusters == 0) why += " (no clusters: nothing to score)";
+    else if (positives == 0) why += " (no leg clusters: recall, f1, auc and ap need one)";
+    else if (positives == clusters) why += " (no other clusters: auc needs one)";
+    else why += " (nothing scored above the threshold: precision and f1 need it)";
+    return why + "; undefined: " + names;
+}
+
 BinaryMetrics evaluate_binary(const std::vector<float>& p, const std::vector<std::uint8_t>& y, double threshold) {
     require(p.size() == y.size(), "evaluate_binary", "p.size()", p.size(), "must equal y.size()");
     BinaryMetrics m;
@@ -108,15 +131,17 @@ BinaryMetrics evaluate_binary(const std::vector<float>& p, const std::vector<std
             else ++m.false_positives;
         }
     }
+    constexpr double undefined = std::numeric_limits<double>::quiet_NaN();
     const std::size_t predicted = m.true_positives + m.false_positives;
-    m.precision = predicted ? static_cast<double>(m.true_positives) / static_cast<double>(predicted) : 0.0;
-    m.recall = m.positives ? static_cast<double>(m.true_positives) / static_cast<double>(m.positives) : 0.0;
-    m.f1 = (m.precision + m.recall) > 0.0 ? 2.0 * m.precision * m.recall / (m.precision + m.recall) : 0.0;
+    m.precision = predicted ? static_cast<double>(m.true_positives) / static_cast<double>(predicted) : undefined;
+    m.recall = m.positives ? static_cast<double>(m.true_positives) / static_cast<double>(m.positives) : undefined;
+    if (std::isnan(m.precision) || std::isnan(m.recall)) m.f1 = undefined;
+    else m.f1 = (m.precision + m.recall) > 0.0 ? 2.0 * m.precision * m.recall / (m.precision + m.recall) : 0.0;
 
     const std::size_t negatives = m.clusters - m.positives;
     if (m.positives == 0 || negatives == 0) {
-        m.auc = 0.5;
-        m.ap = m.positives ? 1.0 : 0.0;
+        m.auc = undefined;                         // a ranking needs both classes
+        m.ap = m.positives ? 1.0 : undefined;      // every positive ranks at precision 1
         return m;
     }
     std::vector<std::size_t> order(p.size());

@@ -2,6 +2,10 @@
 #include "emonav/core/detail/regular_file.hpp"
 #include "emonav/perception/random_forest.hpp"
 
+#include "emonav/core/detail/parse_number.hpp"
+
+#include <cerrno>
+
 #include <algorithm>
 #include <atomic>
 #include <charconv>
@@ -219,17 +223,21 @@ private:
 
 template <typename T>
 T parse_int(std::string_view t, const std::string& at, std::string_view field) {
-    T v{};
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (r.ec != std::errc() || r.ptr != t.data() + t.size()) throw field_error(at, field, t, "not an integer");
-    return v;
+    return core::detail::parse_number_or_throw<T>(t, at, field);
 }
 
+// strtof, not from_chars: the file stores exact hexadecimal floats ("%a"). A value beyond the float range
+// is an error with that reason; one below the smallest normal float keeps its (denormal or zero) value.
 float parse_float(std::string_view t, const std::string& at, std::string_view field) {
+    using core::detail::NumberParse;
     const std::string s(t);
+    errno = 0;
     char* end = nullptr;
     const float v = std::strtof(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size()) throw field_error(at, field, t, "not a number");
+    if (s.empty() || end != s.c_str() + s.size())
+        throw field_error(at, field, t, core::detail::number_parse_reason<float>(NumberParse::malformed));
+    if (errno == ERANGE && std::isinf(v))
+        throw field_error(at, field, t, core::detail::number_parse_reason<float>(NumberParse::out_of_range));
     return v;
 }
 

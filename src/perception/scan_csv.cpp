@@ -1,9 +1,9 @@
 // Reader and writer of the scans CSV format (see include/emonav/perception/scan_csv.hpp).
+#include "emonav/core/detail/parse_number.hpp"
 #include "emonav/core/detail/regular_file.hpp"
 #include "emonav/perception/scan_csv.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -20,16 +20,14 @@ std::string where(std::string_view name, std::size_t line) {
     return std::string(name) + ":" + std::to_string(line);
 }
 
+using core::detail::NumberParse;
+using core::detail::number_parse_reason;
+using core::detail::parse_number;
+
+/// Parses one header field of a row, or throws naming the line, the field and the real reason.
 template <typename T>
-bool parse_number(std::string_view text, T& value) {
-    while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-    while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) text.remove_suffix(1);
-    if (text.empty()) return false;
-    const char* first = text.data();
-    if (*first == '+') ++first;
-    const char* last = text.data() + text.size();
-    const auto result = std::from_chars(first, last, value);
-    return result.ec == std::errc() && result.ptr == last;
+T header_field(std::string_view text, const std::string& at, std::string_view field) {
+    return core::detail::parse_number_or_throw<T>(text, at, field);
 }
 
 /// Calls f(token, k) for each space-separated token; returns the number of tokens.
@@ -69,43 +67,46 @@ LabelledScan parse_row(std::string_view line, std::string_view name, std::size_t
     row.dataset = std::string(fields[0]);
     row.file = std::string(fields[1]);
     row.topic = std::string(fields[2]);
-    require(parse_number(fields[3], row.scan_id), at, "scan_id", fields[3], "not an integer");
-    require(parse_number(fields[4], row.stamp) && std::isfinite(row.stamp), at, "stamp", fields[4],
-            "not a finite number");
+    row.scan_id = header_field<long long>(fields[3], at, "scan_id");
+    row.stamp = header_field<double>(fields[4], at, "stamp");
+    require(std::isfinite(row.stamp), at, "stamp", fields[4], "must be finite");
     auto& scan = row.scan;
-    require(parse_number(fields[5], scan.angle_min), at, "angle_min", fields[5], "not a number");
-    require(parse_number(fields[6], scan.angle_increment), at, "angle_increment", fields[6], "not a number");
-    require(parse_number(fields[7], scan.range_min), at, "range_min", fields[7], "not a number");
-    require(parse_number(fields[8], scan.range_max), at, "range_max", fields[8], "not a number");
-    long long n_beams = 0;
-    require(parse_number(fields[9], n_beams) && n_beams > 0 && n_beams <= 1000000, at, "n_beams", fields[9],
-            "not an integer in [1, 1000000]");
+    scan.angle_min = header_field<double>(fields[5], at, "angle_min");
+    scan.angle_increment = header_field<double>(fields[6], at, "angle_increment");
+    scan.range_min = header_field<double>(fields[7], at, "range_min");
+    scan.range_max = header_field<double>(fields[8], at, "range_max");
+    const auto n_beams = header_field<long long>(fields[9], at, "n_beams");
+    require(n_beams > 0 && n_beams <= 1000000, at, "n_beams", fields[9], "must be an integer in [1, 1000000]");
 
     scan.ranges.reserve(static_cast<std::size_t>(n_beams));
-    bool bad = false;
+    NumberParse bad = NumberParse::ok;
     std::string bad_token;
     const std::size_t n_ranges = for_each_token(fields[10], [&](std::string_view t, std::size_t) {
         float r = std::numeric_limits<float>::quiet_NaN();
-        if (!is_nan_token(t) && !parse_number(t, r)) {
-            if (!bad) bad_token = std::string(t);
-            bad = true;
+        if (!is_nan_token(t)) {
+            const NumberParse result = parse_number(t, r);
+            if (result != NumberParse::ok && bad == NumberParse::ok) {
+                bad = result;
+                bad_token = std::string(t);
+            }
         }
         scan.ranges.push_back(r);
     });
-    require(!bad, at, "ranges", bad_token, "not a number");
+    require(bad == NumberParse::ok, at, "ranges", bad_token, number_parse_reason<float>(bad));
     require(n_ranges == static_cast<std::size_t>(n_beams), at, "ranges", n_ranges,
             "count does not match n_beams = " + std::to_string(n_beams));
 
     row.labels.reserve(static_cast<std::size_t>(n_beams));
+    bool bad_label = false;
     const std::size_t n_labels = for_each_token(fields[11], [&](std::string_view t, std::size_t) {
         int v = 0;
-        if (!parse_number(t, v) || v < -1 || v > 1) {
-            if (!bad) bad_token = std::string(t);
-            bad = true;
+        if (parse_number(t, v) != NumberParse::ok || v < -1 || v > 1) {
+            if (!bad_label) bad_token = std::string(t);
+            bad_label = true;
         }
         row.labels.push_back(static_cast<std::int8_t>(v));
     });
-    require(!bad, at, "labels", bad_token, "expected -1, 0 or 1");
+    require(!bad_label, at, "labels", bad_token, "expected -1, 0 or 1");
     require(n_labels == static_cast<std::size_t>(n_beams), at, "labels", n_labels,
             "count does not match n_beams = " + std::to_string(n_beams));
     scan.validate(at);

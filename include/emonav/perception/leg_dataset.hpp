@@ -4,6 +4,7 @@
 /// binary classifier (precision, recall, F1, ROC AUC, average precision).
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "emonav/perception/leg_features.hpp"
@@ -49,11 +50,18 @@ struct BinaryMetrics {
     std::size_t true_positives = 0;
     std::size_t false_positives = 0;
     double threshold = 0.5;     ///< predicted positive when p > threshold
-    double precision = 0.0;     ///< TP / (TP + FP), 0 when nothing is predicted positive
-    double recall = 0.0;        ///< TP / positives, 0 when there are no positives
-    double f1 = 0.0;            ///< 2 P R / (P + R), 0 when P + R = 0
-    double auc = 0.0;           ///< ROC AUC (Mann-Whitney, ties count 1/2); 0.5 for a single class
-    double ap = 0.0;            ///< average precision: sum over thresholds of (R_k - R_{k-1}) P_k (sklearn)
+    /// Each metric below is NaN when it is undefined on these samples (never a made-up 0 or 0.5):
+    double precision = 0.0;     ///< TP / (TP + FP); NaN when nothing is predicted positive
+    double recall = 0.0;        ///< TP / positives; NaN when there are no positives
+    double f1 = 0.0;            ///< 2 P R / (P + R), 0 when P + R = 0; NaN when P or R is undefined
+    double auc = 0.0;           ///< ROC AUC (Mann-Whitney, ties count 1/2); NaN unless both classes occur
+    double ap = 0.0;            ///< average precision: sum over thresholds of (R_k - R_{k-1}) P_k (sklearn); NaN without positives
+
+    /// The names of the undefined (NaN) metrics, e.g. "recall, f1, auc, ap"; empty when all are defined.
+    std::string undefined() const;
+    /// Why they are undefined, e.g. "120 clusters, 0 positive: recall, f1, auc and ap need a positive";
+    /// empty when all are defined.
+    std::string undefined_reason() const;
 };
 
 /// Computes BinaryMetrics of probabilities `p` against labels `y` (0/1) at `threshold`.

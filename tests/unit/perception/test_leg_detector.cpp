@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 
 #include "emonav/perception/leg_dataset.hpp"
@@ -113,6 +114,36 @@ TEST_CASE("binary metrics equal brute force definitions") {
     CHECK(perfect.ap == 1.0);
     CHECK(perfect.f1 == 1.0);
     CHECK_THROWS_AS(evaluate_binary({0.1f}, {}), Error);
+}
+
+TEST_CASE("binary metrics that are undefined are NaN, never a made-up 0.5") {
+    const auto none = evaluate_binary({}, {});
+    CHECK(std::isnan(none.auc));
+    CHECK(std::isnan(none.precision));
+    CHECK(std::isnan(none.recall));
+    CHECK(none.undefined() == "precision, recall, f1, auc, ap");
+    CHECK_THAT(none.undefined_reason(), Catch::Contains("0 clusters") && Catch::Contains("nothing to score"));
+    const auto no_positive = evaluate_binary({0.9f, 0.2f}, {0, 0});
+    CHECK(std::isnan(no_positive.auc));
+    CHECK(std::isnan(no_positive.recall));
+    CHECK(std::isnan(no_positive.ap));
+    CHECK(no_positive.precision == 0.0);  // one predicted positive, wrong
+    CHECK(no_positive.undefined() == "recall, f1, auc, ap");
+    CHECK_THAT(no_positive.undefined_reason(), Catch::Contains("2 clusters, 0 positive"));
+    const auto only_positive = evaluate_binary({0.9f, 0.7f}, {1, 1});
+    CHECK(std::isnan(only_positive.auc));
+    CHECK(only_positive.ap == 1.0);
+    CHECK(only_positive.recall == 1.0);
+    CHECK(only_positive.undefined() == "auc");
+    const auto none_predicted = evaluate_binary({0.1f, 0.2f}, {1, 0});
+    CHECK(std::isnan(none_predicted.precision));
+    CHECK(std::isnan(none_predicted.f1));
+    CHECK(none_predicted.recall == 0.0);
+    CHECK(none_predicted.auc == 0.0);  // the ranking is defined (the positive scores below the negative)
+    CHECK(none_predicted.undefined() == "precision, f1");
+    const auto defined = evaluate_binary({0.9f, 0.1f}, {1, 0});
+    CHECK(defined.undefined().empty());
+    CHECK(defined.undefined_reason().empty());
 }
 
 TEST_CASE("grouped folds keep recordings together") {

@@ -220,6 +220,13 @@ TEST_CASE("forest load rejects truncated garbled and mismatched files") {
     CHECK(load_error(head + "tree 0 3\n0 0x1p-1 1\n-1 2.0 0\n-1 0x1p+0 0\nend\n").find("leaf value") != std::string::npos);
     CHECK(load_error(head + "tree 0 3\n0 nan 1\n-1 0 0\n-1 1 0\nend\n").find("threshold") != std::string::npos);
     CHECK(load_error(head + "tree 0 3\n0 abc 1\n-1 0 0\n-1 1 0\nend\n").find("value = 'abc'") != std::string::npos);
+    // Numbers beyond their type, and garbage bytes: the real reason, the bytes escaped.
+    CHECK(load_error(head + "tree 0 3\n0 1e300 1\n-1 0 0\n-1 1 0\nend\n")
+              .find("value = '1e300': outside the range of a 32-bit float") != std::string::npos);
+    CHECK(load_error(head + "tree 0 3\n0 0.5 99999999999\n-1 0 0\n-1 1 0\nend\n")
+              .find("left = '99999999999': outside the integer range [0, 4294967295]") != std::string::npos);
+    CHECK(load_error(std::string("\x89PNG\r\n\x1a\n\x00\xff", 10)).find("m.forest:1: magic = '\\x89PNG'") !=
+          std::string::npos);
     CHECK(load_error(head + "tree 0 3\n0 0.5 1\n-1 0 0\n-1 1 0\nEND\n").find("expected 'end'") != std::string::npos);
     CHECK(load_error(head + "tree 1 3\n").find("tree index") != std::string::npos);
     CHECK(load_error("emonav_forest 1\ninputs 0\n").find("inputs = 0") != std::string::npos);

@@ -105,6 +105,13 @@ TEST_CASE("scans csv rejects malformed rows with line numbers") {
     CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,0.01,4,1.5 1 2.25 3,1 -1 0 0\n").find("range_max") !=
           std::string::npos);
     CHECK_THROWS_AS(read_scans_csv("no/such/file.csv"), Error);
+    // A number beyond its type says so, rather than "not a number".
+    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,4,1.5 1e300 2.25 3,1 -1 0 0\n")
+              .find("t.csv:3: ranges = '1e300': outside the range of a 32-bit float") != std::string::npos);
+    CHECK(error_of(h + "ds,rec.bag,/scan,99999999999999999999,12.5,-1.0,0.5,0.03,11.0,4,1.5 1 2.25 3,1 -1 0 0\n")
+              .find("scan_id = '99999999999999999999': outside the integer range") != std::string::npos);
+    CHECK(error_of(h + "ds,rec.bag,/scan,3,1e400,-1.0,0.5,0.03,11.0,4,1.5 1 2.25 3,1 -1 0 0\n")
+              .find("stamp = '1e400': outside the range of a 64-bit double") != std::string::npos);
 }
 
 TEST_CASE("scans csv writer rejects bad fields before writing") {
