@@ -18,7 +18,7 @@ int main() try {
         const sim::RunResult r = runner.run(sc);
         sim::write_episode_outputs(r, std::string("paper_case_study/") + name);
         std::printf("%-14s goal %-3s path %.2f m  min distance %.2f m  max SII %.3f (threshold 0.14)  %.0fx real time\n",
-                    name, r.reached_goal ? "yes" : "no", r.metrics.path_length_m, r.metrics.min_centre_distance_m,
+                    name, r.reached_goal ? "yes" : "no", r.metrics.path_length_m, r.metrics.min_center_distance_m,
                     r.metrics.max_sii_true, r.real_time_factor);
     }
     return 0;

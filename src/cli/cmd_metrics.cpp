@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "emonav/core/footprint.hpp"
 #include "emonav/metrics/metrics_json.hpp"
 #include "emonav/metrics/trajectory_csv.hpp"
 
@@ -21,10 +22,11 @@ struct MetricsOptions {
     bool json = false;
     std::string name;
     std::vector<double> goal;
-    double goal_tolerance = 0.20;
+    double goal_tolerance = em::kDefaultGoalTolerance;
     std::string robot_shape = "cylinder";
-    double robot_radius = 0.30;
-    double body_radius = 0.30;
+    double robot_radius = core::kPepperRadius;
+    double body_radius = 0.0;  // 0: by age (metrics::BodyRadiusTable), as the simulator's people
+    double max_gap_factor = em::TrajectoryReadParams{}.max_gap_factor;
     double fixed_dc = 1.2;
     double comfort_threshold = 0.14;
     double safety_threshold = 0.54;
@@ -46,8 +48,8 @@ void print_text(const em::EpisodeMetrics& m, std::ostream& os) {
        << "reached goal             " << (m.has_goal ? (m.reached_goal ? "yes" : "no") : "no goal given") << "\n"
        << "time to goal             " << fmt(m.time_to_goal_s, " s") << "\n"
        << "path length              " << fmt(m.path_length_m, " m") << "\n"
+       << "min center distance      " << fmt(m.min_center_distance_m, " m") << "\n"
        << "min surface distance     " << fmt(m.min_surface_distance_m, " m") << "\n"
-       << "min centre distance      " << fmt(m.min_centre_distance_m, " m") << "\n"
        << "collisions               " << m.collisions << " (" << fmt(m.time_in_collision_s, " s") << ")\n"
        << "max SII (true d_c)       " << fmt(m.max_sii_true) << "\n"
        << "max SII (d_c " << fmt(m.fixed_personal_distance, " m") << ") " << fmt(m.max_sii_fixed) << "\n"
@@ -69,7 +71,7 @@ void print_text(const em::EpisodeMetrics& m, std::ostream& os) {
        << "phys violation           " << (m.phys_violation ? "yes" : "no") << "\n";
     for (const em::PersonMetrics& p : m.people)
         os << "person " << p.id << " (" << proxemics::to_string(p.emotion) << ", " << proxemics::to_string(p.age)
-           << ", d_c " << fmt(p.personal_distance, " m") << "): min centre " << fmt(p.min_centre_distance, " m")
+           << ", d_c " << fmt(p.personal_distance, " m") << "): min center " << fmt(p.min_center_distance, " m")
            << ", min surface " << fmt(p.min_surface_distance, " m") << ", max SII " << fmt(p.max_sii_true)
            << ", true zone " << zone(p.true_zone) << "\n";
 }
@@ -84,13 +86,19 @@ void add_metrics_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--name", o->name, "episode name (default: the file name)");
     cmd->add_option("--goal", o->goal, "goal position X Y [m]; enables reached_goal, time to goal, irregularity")
         ->expected(2);
-    cmd->add_option("--goal-tolerance", o->goal_tolerance, "goal radius [m]")->capture_default_str();
+    cmd->add_option("--goal-tolerance", o->goal_tolerance, "goal radius [m] (the simulator's default too)")
+        ->capture_default_str();
     cmd->add_option("--robot-shape", o->robot_shape, "cylinder | box (Pepper 0.425 x 0.48 m)")->capture_default_str();
     cmd->add_option("--robot-radius", o->robot_radius, "robot cylinder radius [m]")->capture_default_str();
-    cmd->add_option("--body-radius", o->body_radius, "person body radius [m]")->capture_default_str();
+    cmd->add_option("--body-radius", o->body_radius,
+                    "person body radius [m] for everyone (default: by age, child 0.18, adult 0.25, elderly 0.25, "
+                    "the simulator's bodies)");
     cmd->add_option("--fixed-dc", o->fixed_dc, "d_c of the fixed SII variant [m]")->capture_default_str();
     cmd->add_option("--comfort-threshold", o->comfort_threshold, "SII comfort threshold")->capture_default_str();
     cmd->add_option("--safety-threshold", o->safety_threshold, "SII safety threshold")->capture_default_str();
+    cmd->add_option("--max-gap-factor", o->max_gap_factor,
+                    "refuse a log whose step interval exceeds this many times its median step (0: no check)")
+        ->capture_default_str();
     cmd->callback([o, &exit_code]() {
         em::EpisodeParams p;
         p.name = o->name.empty() ? o->trajectory : o->name;
@@ -103,12 +111,14 @@ void add_metrics_command(CLI::App& app, int& exit_code) {
         else if (o->robot_shape == "box") p.robot.shape = em::RobotShape::box;
         else throw field_error("emonav metrics", "--robot-shape", o->robot_shape, "expected cylinder or box");
         p.robot.radius = o->robot_radius;
-        p.default_body_radius = o->body_radius;
+        if (o->body_radius != 0.0) p.body_radii = {o->body_radius, o->body_radius, o->body_radius};
         p.sii.fixed_personal_distance = o->fixed_dc;
         p.sii.comfort_threshold = o->comfort_threshold;
         p.sii.safety_threshold = o->safety_threshold;
         p.validate();
-        const em::Trajectory tr = em::read_trajectory_csv(o->trajectory);
+        em::TrajectoryReadParams read;
+        read.max_gap_factor = o->max_gap_factor;
+        const em::Trajectory tr = em::read_trajectory_csv(o->trajectory, read);
         const em::EpisodeMetrics m = em::evaluate_trajectory(tr, p);
         if (o->json) std::cout << em::to_json(m) << "\n";
         else print_text(m, std::cout);

@@ -12,8 +12,7 @@ void EpisodeParams::validate() const {
     require(goal.allFinite(), w, "goal", goal.transpose(), "must be finite");
     require(std::isfinite(goal_tolerance) && goal_tolerance > 0.0, w, "goal_tolerance", goal_tolerance,
             "must be finite and > 0");
-    require(std::isfinite(default_body_radius) && default_body_radius > 0.0, w, "default_body_radius",
-            default_body_radius, "must be finite and > 0");
+    body_radii.validate();
     require(std::isfinite(intimate_radius) && intimate_radius > 0.0, w, "intimate_radius", intimate_radius,
             "must be finite and > 0");
     require(std::isfinite(personal_radius) && personal_radius > intimate_radius, w, "personal_radius",
@@ -75,7 +74,7 @@ StepMetrics EpisodeRecorder::record(double t, const core::Pose2& robot, const st
     for (const proxemics::Person& p : people) {
         // Non-finite positions/velocities are caught (with the person's id) by the main overload.
         scratch_.push_back(make_human_state(p, params_.personal_distances.lookup(p.emotion, p.age),
-                                            params_.default_body_radius));
+                                            params_.body_radii.lookup(p.age)));
     }
     return record(t, robot, scratch_.data(), scratch_.size());
 }
@@ -188,7 +187,7 @@ StepMetrics EpisodeRecorder::record(double t, const core::Pose2& robot, const Hu
         const Clearance c = clearance_.query(robot, h.position, h.body_radius);
         const bool colliding = c.distance < params_.collision_margin;
 
-        pm.min_centre_distance = std::min(pm.min_centre_distance, d);
+        pm.min_center_distance = std::min(pm.min_center_distance, d);
         pm.min_surface_distance = std::min(pm.min_surface_distance, c.distance);
         pm.max_sii_true = std::max(pm.max_sii_true, s_true);
         pm.max_sii_fixed = std::max(pm.max_sii_fixed, s_fixed);
@@ -215,7 +214,7 @@ StepMetrics EpisodeRecorder::record(double t, const core::Pose2& robot, const Hu
 
         out.sii_true = std::max(out.sii_true, s_true);
         out.sii_fixed = std::max(out.sii_fixed, s_fixed);
-        out.min_centre_distance = std::min(out.min_centre_distance, d);
+        out.min_center_distance = std::min(out.min_center_distance, d);
         out.min_surface_distance = std::min(out.min_surface_distance, c.distance);
         out.collision = out.collision || colliding;
     }
@@ -224,7 +223,7 @@ StepMetrics EpisodeRecorder::record(double t, const core::Pose2& robot, const Hu
     m_.max_sii_true = std::max(m_.max_sii_true, out.sii_true);
     m_.max_sii_fixed = std::max(m_.max_sii_fixed, out.sii_fixed);
     m_.max_rmi = std::max(m_.max_rmi, out.rmi);
-    m_.min_centre_distance_m = std::min(m_.min_centre_distance_m, out.min_centre_distance);
+    m_.min_center_distance_m = std::min(m_.min_center_distance_m, out.min_center_distance);
     m_.min_surface_distance_m = std::min(m_.min_surface_distance_m, out.min_surface_distance);
     if (out.sii_true > params_.sii.comfort_threshold) m_.psych_violation = true;
     if (out.sii_true > params_.sii.safety_threshold || out.min_surface_distance < 0.0) m_.phys_violation = true;

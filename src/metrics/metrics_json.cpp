@@ -27,8 +27,8 @@ nlohmann::ordered_json episode_json(const EpisodeMetrics& m) {
     j["time_s"] = number(m.duration_s);
     j["time_to_goal_s"] = number(m.time_to_goal_s);
     j["path_length_m"] = number(m.path_length_m);
-    j["min_distance_m"] = number(m.min_surface_distance_m);
-    j["min_centre_distance_m"] = number(m.min_centre_distance_m);
+    j["min_center_distance_m"] = number(m.min_center_distance_m);
+    j["min_surface_distance_m"] = number(m.min_surface_distance_m);
     j["max_sii"] = number(m.max_sii_true);
     j["max_sii_fixed"] = number(m.max_sii_fixed);
     j["sii_threshold"] = number(m.sii_comfort_threshold);
@@ -66,7 +66,7 @@ nlohmann::ordered_json episode_json(const EpisodeMetrics& m) {
         q["age"] = std::string(proxemics::to_string(p.age));
         q["personal_distance_m"] = number(p.personal_distance);
         q["body_radius_m"] = number(p.body_radius);
-        q["min_centre_distance_m"] = number(p.min_centre_distance);
+        q["min_center_distance_m"] = number(p.min_center_distance);
         q["min_surface_distance_m"] = number(p.min_surface_distance);
         q["max_sii"] = number(p.max_sii_true);
         q["max_sii_fixed"] = number(p.max_sii_fixed);

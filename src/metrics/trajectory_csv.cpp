@@ -1,7 +1,9 @@
 // Trajectory CSV: strict reader (every bad row is an error with its line number) and writer.
+#include "emonav/core/detail/parse_number.hpp"
 #include "emonav/core/detail/regular_file.hpp"
 #include "emonav/metrics/trajectory_csv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -45,11 +47,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 double parse_number(const std::string& text, const std::string& at, std::string_view column) {
-    if (text.empty()) throw field_error(at, column, text, "empty number");
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size() || errno == ERANGE) throw field_error(at, column, text, "not a number");
+    const double v = core::detail::parse_number_or_throw<double>(text, at, column);
     if (!std::isfinite(v)) throw field_error(at, column, text, "must be finite");
     return v;
 }
@@ -76,7 +74,38 @@ std::string_view trajectory_csv_header() {
     return "t,robot_x,robot_y,robot_yaw,person_id,person_x,person_y,person_vx,person_vy,emotion,age";
 }
 
-Trajectory parse_trajectory_csv(std::istream& in, std::string_view source) {
+void TrajectoryReadParams::validate() const {
+    require(std::isfinite(max_gap_factor) && (max_gap_factor == 0.0 || max_gap_factor >= 1.0), "TrajectoryReadParams",
+            "max_gap_factor", max_gap_factor, "must be 0 (no check) or a finite number >= 1");
+}
+
+namespace {
+
+// Refuses a step interval beyond params.max_gap_factor times the lower median interval.
+void check_gaps(const Trajectory& tr, const std::vector<std::size_t>& step_lines, std::string_view source,
+                const TrajectoryReadParams& params) {
+    if (params.max_gap_factor == 0.0 || tr.steps.size() < 3) return;
+    std::vector<double> intervals(tr.steps.size() - 1);
+    for (std::size_t i = 1; i < tr.steps.size(); ++i) intervals[i - 1] = tr.steps[i].t - tr.steps[i - 1].t;
+    std::vector<double> sorted = intervals;
+    const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>((sorted.size() - 1) / 2);
+    std::nth_element(sorted.begin(), mid, sorted.end());
+    const double period = *mid;
+    for (std::size_t i = 0; i < intervals.size(); ++i) {
+        if (intervals[i] <= params.max_gap_factor * period) continue;
+        std::ostringstream why;
+        why.precision(6);
+        why << "jumps " << intervals[i] << " s after the previous step, more than max_gap_factor = "
+            << params.max_gap_factor << " times the log's period " << period << " s (the median step)";
+        throw field_error(where(source, step_lines[i + 1]), "t", tr.steps[i + 1].t, why.str());
+    }
+}
+
+}  // namespace
+
+Trajectory parse_trajectory_csv(std::istream& in, std::string_view source, const TrajectoryReadParams& params) {
+    params.validate();
+    std::vector<std::size_t> step_lines;  // the line of each step's first row
     std::string line;
     std::size_t line_no = 0;
     std::array<int, 11> index{};
@@ -129,6 +158,7 @@ Trajectory parse_trajectory_csv(std::istream& in, std::string_view source) {
             if (!out.steps.empty() && !(t > out.steps.back().t))
                 throw field_error(at, "t", t, "must increase from step to step (rows of one step are consecutive)");
             out.steps.emplace_back();
+            step_lines.push_back(line_no);
             out.steps.back().t = t;
             out.steps.back().robot = robot;
             last_step_empty_row = false;
@@ -157,14 +187,15 @@ Trajectory parse_trajectory_csv(std::istream& in, std::string_view source) {
     if (in.bad()) throw field_error(source, "stream", "read", "I/O error");
     if (!have_header) throw field_error(source, "file", "empty", "no header line");
     if (out.steps.empty()) throw field_error(source, "file", "header only", "no data rows");
+    check_gaps(out, step_lines, source, params);
     return out;
 }
 
-Trajectory read_trajectory_csv(const std::string& path) {
+Trajectory read_trajectory_csv(const std::string& path, const TrajectoryReadParams& params) {
     core::detail::require_regular_file_or_absent(path, path, "file");
     std::ifstream in(path);
     if (!in) throw field_error(path, "file", path, "cannot open");
-    return parse_trajectory_csv(in, path);
+    return parse_trajectory_csv(in, path, params);
 }
 
 void write_trajectory_csv_header(std::ostream& out) { out << trajectory_csv_header() << '\n'; }

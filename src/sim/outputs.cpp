@@ -15,7 +15,12 @@ namespace emonav::sim {
 
 namespace {
 
-double finite_or(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
+/// A number, or null when it is not finite (no people: no distance; goal not reached: no time), as in
+/// `emonav metrics --json`.
+nlohmann::ordered_json number_or_null(double v) {
+    if (!std::isfinite(v)) return nullptr;
+    return v;
+}
 
 std::ofstream open_out(const std::filesystem::path& p) {
     std::ofstream f(p);
@@ -34,10 +39,10 @@ std::string metrics_json(const RunResult& r, int indent) {
     j["collisions"] = r.world_collisions;
     j["person_collisions"] = m.collisions;
     j["time_s"] = r.sim_time_s;
-    j["time_to_goal_s"] = finite_or(m.time_to_goal_s, -1.0);
+    j["time_to_goal_s"] = number_or_null(m.time_to_goal_s);
     j["path_length_m"] = m.path_length_m;
-    j["min_distance_m"] = finite_or(m.min_centre_distance_m, -1.0);
-    j["min_surface_distance_m"] = finite_or(m.min_surface_distance_m, -1.0);
+    j["min_center_distance_m"] = number_or_null(m.min_center_distance_m);
+    j["min_surface_distance_m"] = number_or_null(m.min_surface_distance_m);
     j["max_sii"] = m.max_sii_true;
     j["max_sii_fixed_dc"] = m.max_sii_fixed;
     j["sii_threshold"] = m.sii_comfort_threshold;
@@ -62,7 +67,8 @@ std::string metrics_json(const RunResult& r, int indent) {
         o["emotion"] = std::string(proxemics::to_string(p.emotion));
         o["age"] = std::string(proxemics::to_string(p.age));
         o["true_zone_m"] = p.personal_distance;
-        o["min_distance_m"] = finite_or(p.min_centre_distance, -1.0);
+        o["min_center_distance_m"] = number_or_null(p.min_center_distance);
+        o["min_surface_distance_m"] = number_or_null(p.min_surface_distance);
         o["max_sii"] = p.max_sii_true;
         o["true_zone_entries"] = p.true_zone.entries;
         people.push_back(o);
@@ -148,14 +154,18 @@ void write_episode_outputs(const RunResult& r, const std::string& dir) {
 
 std::string summary_markdown(const std::vector<RunResult>& results) {
     std::ostringstream os;
-    os << "| scenario | goal | collisions | time [s] | path [m] | min dist [m] | max SII | time SII>0.14 [s] | psych | phys | RTF |\n";
-    os << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    os << "| scenario | goal | collisions | time [s] | path [m] | min center distance [m] | min surface distance [m] | max SII "
+          "| time SII>0.14 [s] | psych | phys | RTF |\n";
+    os << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     char line[512];
     for (const auto& r : results) {
         const auto& m = r.metrics;
-        std::snprintf(line, sizeof line, "| %s | %s | %d | %.1f | %.2f | %.2f | %.3f | %.1f | %s | %s | %.0fx |\n",
+        char center[32] = "none", surface[32] = "none";  // no people
+        if (std::isfinite(m.min_center_distance_m)) std::snprintf(center, sizeof center, "%.2f", m.min_center_distance_m);
+        if (std::isfinite(m.min_surface_distance_m)) std::snprintf(surface, sizeof surface, "%.2f", m.min_surface_distance_m);
+        std::snprintf(line, sizeof line, "| %s | %s | %d | %.1f | %.2f | %s | %s | %.3f | %.1f | %s | %s | %.0fx |\n",
                       r.name.c_str(), r.reached_goal ? "yes" : "no", r.world_collisions, r.sim_time_s, m.path_length_m,
-                      finite_or(m.min_centre_distance_m, -1.0), m.max_sii_true, m.time_above_comfort_true_s,
+                      center, surface, m.max_sii_true, m.time_above_comfort_true_s,
                       m.psych_violation ? "yes" : "no", m.phys_violation ? "yes" : "no", r.real_time_factor);
         os << line;
     }

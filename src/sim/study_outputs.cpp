@@ -112,15 +112,15 @@ std::string pval(double p) {
 std::string study_csv(const std::vector<StudyRow>& rows) {
     std::ostringstream os;
     os << "episode,family,seed,emotion,age,people,walker_speed_mps,laser_noise_m,condition,accuracy,reached_goal,"
-          "collisions,person_collisions,max_sii,violation,phys_violation,path_length_m,straight_m,time_s,min_distance_m,"
-          "time_above_threshold_s,true_zone_entries,plan_failures\n";
+          "collisions,person_collisions,max_sii,violation,phys_violation,path_length_m,straight_m,time_s,"
+          "min_center_distance_m,min_surface_distance_m,time_above_threshold_s,true_zone_entries,plan_failures\n";
     for (const auto& r : rows) {
         os << r.episode << ',' << to_string(r.family) << ',' << r.seed << ',' << to_string(r.emotion) << ','
            << to_string(r.age) << ',' << r.people << ',' << fixed(r.walker_speed, 3) << ',' << fixed(r.laser_noise, 4)
            << ',' << to_string(r.condition) << ',' << fixed(r.accuracy, 3) << ',' << (r.reached_goal ? 1 : 0) << ','
            << r.collisions << ',' << r.person_collisions << ',' << fixed(r.max_sii, 4) << ',' << (r.violation ? 1 : 0)
            << ',' << (r.phys_violation ? 1 : 0) << ',' << fixed(r.path_length_m, 3) << ',' << fixed(r.straight_m, 3) << ',' << fixed(r.time_s, 2) << ','
-           << fixed(r.min_distance_m, 3) << ',' << fixed(r.time_above_threshold_s, 2) << ',' << r.true_zone_entries
+           << fixed(r.min_center_distance_m, 3) << ',' << fixed(r.min_surface_distance_m, 3) << ',' << fixed(r.time_above_threshold_s, 2) << ',' << r.true_zone_entries
            << ',' << r.plan_failures << '\n';
     }
     return os.str();

@@ -48,7 +48,8 @@ StudyRow make_row(const StudyEpisode& e, const StudyCondition& c, const RunResul
     row.path_length_m = m.path_length_m;
     row.straight_m = (e.scenario.goal.position - e.scenario.robot_start.position).norm();
     row.time_s = m.duration_s;
-    row.min_distance_m = m.min_centre_distance_m;
+    row.min_center_distance_m = m.min_center_distance_m;
+    row.min_surface_distance_m = m.min_surface_distance_m;
     row.time_above_threshold_s = m.time_above_comfort_true_s;
     row.true_zone_entries = m.true_zone.entries;
     row.plan_failures = r.plan_failures;

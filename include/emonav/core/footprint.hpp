@@ -12,6 +12,11 @@
 
 namespace emonav::core {
 
+/// [m] Pepper's base radius, the one home of this number: the robot radius used in social-navigation
+/// evaluations of Pepper (Cardiff social_nav_metrics config robot_radius 0.3). Footprint::pepper(), the
+/// metrics' robot cylinder, the simulator's Pepper, the proxemics policy and the CLI defaults use it.
+inline constexpr double kPepperRadius = 0.30;
+
 /// A robot footprint in the robot's base frame (x forward, y left), either a circle centred on the origin
 /// or a convex polygon (vertices in counter-clockwise or clockwise order, at least 3, origin inside).
 /// Thread safety: immutable after construction; const use from many threads is safe.
@@ -22,7 +27,7 @@ public:
     /// Pepper's base as a circle of radius 0.30 m: the robot radius used in social-navigation evaluations
     /// of Pepper (Cardiff social_nav_metrics config), which covers the 0.48 x 0.425 m spec-sheet outline
     /// to within 2 cm (its circumscribed radius is 0.32 m).
-    static Footprint pepper() { return circle(0.30); }
+    static Footprint pepper() { return circle(kPepperRadius); }
 
     /// Pepper's spec-sheet outline as a box, 0.425 m deep (x) by 0.48 m wide (y), centred on the base.
     static Footprint pepper_box() { return box(0.425, 0.48); }

@@ -17,18 +17,23 @@
 
 namespace emonav::metrics {
 
+/// [m] The goal radius, the one home of this default: a scenario's robot.goal_tolerance, EpisodeParams and
+/// `emonav metrics --goal-tolerance` all start from it, so that the same trajectory reaches or misses its
+/// goal everywhere alike. nav2's goal checker xy_goal_tolerance 0.25 (Humble bringup nav2_params.yaml).
+inline constexpr double kDefaultGoalTolerance = 0.25;
+
 /// Parameters of an episode evaluation.
 struct EpisodeParams {
     std::string name = "episode";  ///< label carried into the metrics (e.g. scenario and condition)
     bool has_goal = false;         ///< whether `goal` is set; without a goal, goal metrics are NaN/false
     core::Vec2 goal = core::Vec2::Zero();  ///< [m] map frame
-    double goal_tolerance = 0.20;  ///< [m] reached when |robot - goal| <= it (SEAN/HuNav goal radius 0.20)
+    double goal_tolerance = kDefaultGoalTolerance;  ///< [m] reached when |robot - goal| <= it
     SiiParams sii;                 ///< thresholds 0.14 / 0.54 and the fixed d_c 1.2 m
     RmiParams rmi;                 ///< distance floor of the RMI
     RobotBodyParams robot;         ///< robot base for surface distances (Pepper cylinder r 0.30 by default)
     ClearanceBackend clearance_backend = ClearanceBackend::fcl;  ///< FCL (reference) or exact closed forms
     PersonalDistanceTable personal_distances;  ///< true d_c by emotion/age for record(..., Person) and CSV logs
-    double default_body_radius = 0.30;  ///< [m] body radius for people given as proxemics::Person (CrowdNav 0.3)
+    BodyRadiusTable body_radii;    ///< [m] body radius by age for people given as proxemics::Person (CSV logs)
     double intimate_radius = 0.45;  ///< [m] Hall's intimate zone (centre distance), HuNav
     double personal_radius = 1.20;  ///< [m] Hall's personal zone, HuNav
     double social_radius = 3.60;    ///< [m] Hall's social zone, HuNav
@@ -56,7 +61,7 @@ struct StepMetrics {
     double sii_true = 0.0;    ///< SII with each person's true d_c
     double sii_fixed = 0.0;   ///< SII with the fixed d_c
     double rmi = 0.0;         ///< RMI (0 without people)
-    double min_centre_distance = std::numeric_limits<double>::infinity();   ///< [m]; inf without people
+    double min_center_distance = std::numeric_limits<double>::infinity();   ///< [m]; inf without people
     double min_surface_distance = std::numeric_limits<double>::infinity();  ///< [m]; inf without people
     bool collision = false;   ///< some surface distance < collision_margin
 };
@@ -75,7 +80,7 @@ struct PersonMetrics {
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;
     double personal_distance = 0.0;  ///< last seen true d_c [m]
     double body_radius = 0.0;        ///< last seen body radius [m]
-    double min_centre_distance = std::numeric_limits<double>::infinity();   ///< [m]
+    double min_center_distance = std::numeric_limits<double>::infinity();   ///< [m]
     double min_surface_distance = std::numeric_limits<double>::infinity();  ///< [m], FCL
     double max_sii_true = 0.0;
     double max_sii_fixed = 0.0;
@@ -97,7 +102,7 @@ struct EpisodeMetrics {
     double time_to_goal_s = std::numeric_limits<double>::quiet_NaN();   ///< first t within tolerance - t_first
     double final_goal_distance_m = std::numeric_limits<double>::quiet_NaN();
     double path_length_m = 0.0;      ///< sum of |p_k - p_{k-1}|
-    double min_centre_distance_m = std::numeric_limits<double>::infinity();
+    double min_center_distance_m = std::numeric_limits<double>::infinity();
     double min_surface_distance_m = std::numeric_limits<double>::infinity();
     int collisions = 0;              ///< sum over people of collision rising edges
     double time_in_collision_s = 0.0;
@@ -147,7 +152,7 @@ public:
         return record(t, robot, people.data(), people.size());
     }
     /// \overload People as proxemics::Person whose `emotion` is their TRUE emotion: d_c from
-    /// params.personal_distances, body radius params.default_body_radius.
+    /// params.personal_distances, body radius params.body_radii by age.
     StepMetrics record(double t, const core::Pose2& robot, const std::vector<proxemics::Person>& people);
 
     /// The summary so far (a copy; allocates).

@@ -13,6 +13,34 @@
 
 namespace emonav::metrics {
 
+/// [m] A person's body radius by age group, the one home of these numbers: the simulator's pedestrians
+/// (sim::LegParams::for_age) have these bodies, and the metrics judge logged people (a trajectory CSV,
+/// proxemics::Person) with them, so that the same trajectory gives the same surface distances in
+/// `emonav sim` and `emonav metrics`. An adult's 0.25 m circle covers the standing legs (0.25 m apart,
+/// r 0.06); a child's 0.18 m covers theirs (0.18 m apart); engineering estimates (CrowdNav uses 0.3).
+struct BodyRadiusTable {
+    double child = 0.18;    ///< [m]
+    double adult = 0.25;    ///< [m]
+    double elderly = 0.25;  ///< [m]
+
+    /// The radius of `age` [m].
+    double lookup(proxemics::AgeGroup age) const {
+        switch (age) {
+            case proxemics::AgeGroup::child: return child;
+            case proxemics::AgeGroup::adult: return adult;
+            case proxemics::AgeGroup::elderly: return elderly;
+        }
+        return adult;
+    }
+    /// Throws emonav::Error naming "BodyRadiusTable" and the field unless every radius is finite and > 0.
+    void validate() const {
+        const char* w = "BodyRadiusTable";
+        require(std::isfinite(child) && child > 0.0, w, "child", child, "must be finite and > 0");
+        require(std::isfinite(adult) && adult > 0.0, w, "adult", adult, "must be finite and > 0");
+        require(std::isfinite(elderly) && elderly > 0.0, w, "elderly", elderly, "must be finite and > 0");
+    }
+};
+
 /// One person as the metrics judge them (ground truth, map frame). Plain data; no invariants are kept
 /// except by validate().
 struct HumanState {
@@ -20,7 +48,7 @@ struct HumanState {
     core::Vec2 position = core::Vec2::Zero();            ///< [m], map frame, centre of the body
     core::Vec2 velocity = core::Vec2::Zero();            ///< [m/s], map frame
     double personal_distance = 1.0;                      ///< TRUE personal distance d_c [m], > 0 (SII sigma = d_c/2)
-    double body_radius = 0.30;                           ///< body cylinder radius [m], > 0 (CrowdNav human radius 0.3)
+    double body_radius = BodyRadiusTable{}.adult;        ///< body cylinder radius [m], > 0 (an adult's, BodyRadiusTable)
     proxemics::Emotion emotion = proxemics::Emotion::neutral;  ///< true emotion (reported only)
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;      ///< age group (reported only)
 

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "emonav/core/error.hpp"
+#include "emonav/core/footprint.hpp"
 #include "emonav/core/geometry.hpp"
 
 namespace emonav::metrics {
@@ -22,8 +23,8 @@ enum class ClearanceBackend { fcl, analytic };
 /// Geometry of the robot base for physical safety.
 struct RobotBodyParams {
     RobotShape shape = RobotShape::cylinder;  ///< cylinder (default) or box
-    double radius = 0.30;   ///< [m] cylinder radius: Pepper's robot radius in social-navigation evaluations
-                            ///< (Cardiff social_nav_metrics config robot_radius 0.3)
+    double radius = core::kPepperRadius;  ///< [m] cylinder radius: Pepper's robot radius in social-navigation
+                                          ///< evaluations (Cardiff social_nav_metrics config robot_radius 0.3)
     double length = 0.425;  ///< [m] box depth along the robot's x: Pepper spec-sheet footprint (unverified)
     double width = 0.48;    ///< [m] box width along the robot's y: Pepper spec-sheet footprint (unverified)
     double height = 1.20;   ///< [m] extrusion height of the solids (Pepper is 1.20 m tall); people use the

@@ -42,6 +42,19 @@ struct Trajectory {
     std::vector<TrajectoryStep> steps;
 };
 
+/// Checks that parse_trajectory_csv makes beyond the format itself.
+struct TrajectoryReadParams {
+    /// A step interval longer than this many times the log's own period (the lower median of its step
+    /// intervals) is an error: a time column that jumps (to 1e12 s in a 10 Hz log) is a broken log, and its
+    /// one interval would dominate every time-weighted metric. 100 lets a 10 Hz log pause for 10 s (an
+    /// engineering choice, no external source). Applied from 3 steps on (2 intervals); 0 disables it.
+    double max_gap_factor = 100.0;
+
+    /// Throws emonav::Error naming "TrajectoryReadParams" unless max_gap_factor is finite and either 0 or
+    /// >= 1.
+    void validate() const;
+};
+
 /// The header line (without line end) of the format.
 std::string_view trajectory_csv_header();
 
@@ -49,11 +62,13 @@ std::string_view trajectory_csv_header();
 /// naming source and line on: an empty input or a header without data rows, a missing, duplicate or
 /// unknown column, a row with the wrong number of fields, a number that is empty, malformed, NaN or
 /// infinite, an unknown emotion or age, a step whose rows disagree on the robot pose, t not increasing,
-/// a duplicate person id within a step, or a no-people row mixed with person rows.
-Trajectory parse_trajectory_csv(std::istream& in, std::string_view source = "trajectory");
+/// a duplicate person id within a step, a no-people row mixed with person rows, or (params) a step
+/// interval far beyond the log's own period (the message names the line, the gap and the period).
+Trajectory parse_trajectory_csv(std::istream& in, std::string_view source = "trajectory",
+                                const TrajectoryReadParams& params = {});
 
 /// Reads a log file. Throws emonav::Error when the file cannot be opened, and as parse_trajectory_csv.
-Trajectory read_trajectory_csv(const std::string& path);
+Trajectory read_trajectory_csv(const std::string& path, const TrajectoryReadParams& params = {});
 
 /// Writes the header line.
 void write_trajectory_csv_header(std::ostream& out);
@@ -70,7 +85,7 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory);
 void write_trajectory_csv(const std::string& path, const Trajectory& trajectory);
 
 /// Runs an EpisodeRecorder over every step (people's d_c from params.personal_distances, body radius
-/// params.default_body_radius). When `series` is non-null it receives the SII series. Throws like
+/// params.body_radii by age). When `series` is non-null it receives the SII series. Throws like
 /// EpisodeRecorder::record (with the step index in the message).
 EpisodeMetrics evaluate_trajectory(const Trajectory& trajectory, const EpisodeParams& params,
                                    std::vector<SiiSample>* series = nullptr);

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "emonav/core/error.hpp"
+#include "emonav/core/footprint.hpp"
 #include "emonav/proxemics/person.hpp"
 
 namespace emonav::proxemics {
@@ -40,7 +41,7 @@ struct ProxemicsParams {
 
     /// [m] robot radius for the physical-safety floor; Pepper as evaluated in social navigation (0.30 m,
     /// Cardiff social_nav_metrics config; core::Footprint::pepper()).
-    double robot_radius = 0.30;
+    double robot_radius = core::kPepperRadius;
     /// [m] body radius of a person for the physical-safety floor: half an adult's shoulder breadth
     /// (about 0.4 m). Chosen so that the floor robot_radius + body_radius = 0.5 m equals, and so keeps,
     /// the paper's happy radius; pedestrian models use 0.25-0.35 m (CrowdNav 0.3, pedsim 0.35), which

@@ -7,13 +7,15 @@
 #include <string_view>
 
 #include "emonav/core/error.hpp"
+#include "emonav/core/footprint.hpp"
+#include "emonav/metrics/human_state.hpp"
 #include "emonav/proxemics/person.hpp"
 
 namespace emonav::sim {
 
 /// Pepper's holonomic base: limits applied to every (vx, vy, wz) command, and odometry noise.
 struct PepperParams {
-    double radius = 0.30;          ///< [m] collision circle; the social-navigation evaluations' Pepper radius
+    double radius = core::kPepperRadius;  ///< [m] collision circle; the social-navigation evaluations' Pepper radius
     double mass = 28.0;            ///< [kg] Pepper's mass (spec, URDF sum 28.68)
     double max_linear = 0.55;      ///< [m/s] |(vx, vy)| limit; qibullet MAX_LINEAR_VELOCITY, ALMotion max
     double max_angular = 2.0;      ///< [rad/s] |wz| limit; qibullet MAX_ANGULAR_VELOCITY
@@ -77,7 +79,7 @@ struct SocialForceParams {
 
 /// A pedestrian's body and legs. The defaults are for an adult; for_age() scales them.
 struct LegParams {
-    double body_radius = 0.25;    ///< [m] collision circle of the body (covers the standing legs)
+    double body_radius = metrics::BodyRadiusTable{}.adult;  ///< [m] collision circle of the body (covers the standing legs)
     double mass = 70.0;           ///< [kg]
     double leg_radius = 0.06;     ///< [m] leg circle the laser sees (reference 5: 0.05-0.07, engineering estimate)
     double leg_separation = 0.25; ///< [m] standing leg-centre separation (reference 5: 0.2-0.3)
@@ -89,13 +91,14 @@ struct LegParams {
     static LegParams for_age(proxemics::AgeGroup age) {
         LegParams p;
         if (age == proxemics::AgeGroup::child) {
-            p.body_radius = 0.18;
+            p.body_radius = metrics::BodyRadiusTable{}.child;
             p.mass = 30.0;
             p.leg_radius = 0.045;
             p.leg_separation = 0.18;
             p.cadence = 2.3;
             p.desired_speed = 1.1;
         } else if (age == proxemics::AgeGroup::elderly) {
+            p.body_radius = metrics::BodyRadiusTable{}.elderly;
             p.cadence = 1.6;
             p.desired_speed = 0.9;
         }

@@ -11,9 +11,11 @@
 
 namespace emonav::sim {
 
-/// The metrics object of one episode as JSON text: name, reached_goal, collisions, time_s, path_length_m,
-/// min_distance_m, max_sii, sii_threshold, time_above_sii_threshold_s, psych_violation, phys_violation and
-/// more (docs/simulation.md lists every field).
+/// The metrics object of one episode as JSON text: name, reached_goal, collisions, time_s, time_to_goal_s,
+/// path_length_m, min_center_distance_m, min_surface_distance_m (the same names and meanings as
+/// `emonav metrics --json`; null when there are no people or the goal was not reached), max_sii,
+/// sii_threshold, time_above_sii_threshold_s, psych_violation, phys_violation and more
+/// (docs/simulation.md lists every field).
 std::string metrics_json(const RunResult& result, int indent = 2);
 
 /// Writes DIR/{metrics.json, trajectory.csv, paths.svg, sii.svg}, creating DIR. Throws emonav::Error

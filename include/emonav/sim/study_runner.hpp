@@ -36,7 +36,8 @@ struct StudyRow {
     double path_length_m = 0.0;  ///< [m]
     double straight_m = 0.0;     ///< [m] straight-line start-to-goal distance (detour = path - straight)
     double time_s = 0.0;         ///< [s] episode time (to the goal when reached, else the limit)
-    double min_distance_m = 0.0; ///< [m] minimum centre distance to a person
+    double min_center_distance_m = 0.0;   ///< [m] minimum robot-person centre distance
+    double min_surface_distance_m = 0.0;  ///< [m] minimum robot-person surface distance (negative: overlap)
     double time_above_threshold_s = 0.0;  ///< [s] time with SII_true > 0.14
     int true_zone_entries = 0;   ///< entries into a person's true zone
     int plan_failures = 0;       ///< global planner failures

@@ -42,7 +42,7 @@ TEST_CASE("Path length of a known polyline and goal timing") {
     CHECK(e.final_goal_distance_m == Approx(0.0).margin(1e-12));
     CHECK(e.mean_speed == Approx(3.5));
     CHECK(e.max_speed == Approx(4.0));
-    CHECK(std::isinf(e.min_centre_distance_m));
+    CHECK(std::isinf(e.min_center_distance_m));
     CHECK_FALSE(e.psych_violation);
     CHECK_FALSE(e.phys_violation);
 }
@@ -111,8 +111,8 @@ TEST_CASE("Zone intrusions on a scripted pass between an angry and a happy perso
     CHECK(angry.personal.time_s == Approx(4.0 * std::sqrt(1.44 - 0.64)).margin(0.4));
     CHECK(e.personal.entries == 4);  // two passes through both people's personal zones (d = 0.8 < 1.2)
     CHECK(e.true_zone.entries == 2);
-    CHECK(e.min_centre_distance_m == Approx(0.8));
-    CHECK(e.min_surface_distance_m == Approx(0.2).margin(1e-4));
+    CHECK(e.min_center_distance_m == Approx(0.8));
+    CHECK(e.min_surface_distance_m == Approx(0.8 - 0.30 - 0.25).margin(1e-4));  // robot 0.30, adult body 0.25
     CHECK(e.collisions == 0);
     CHECK(e.max_sii_true == Approx(std::exp(-2.0 * 0.64 / 2.25)));
     CHECK(e.max_sii_fixed == Approx(std::exp(-2.0 * 0.64 / 1.44)));
@@ -185,7 +185,7 @@ TEST_CASE("Bad steps throw and leave the recorder unchanged") {
     const m::EpisodeMetrics after = rec.metrics();
     CHECK(rec.steps() == 2);
     CHECK(after.path_length_m == before.path_length_m);
-    CHECK(after.min_centre_distance_m == before.min_centre_distance_m);
+    CHECK(after.min_center_distance_m == before.min_center_distance_m);
     m::EpisodeParams p;
     p.personal_radius = 0.3;
     CHECK_THROWS_AS(m::EpisodeRecorder(p), emonav::Error);
@@ -200,6 +200,6 @@ TEST_CASE("Person overload uses the emotion table") {
     const m::StepMetrics s = rec.record(0.0, Pose2(0, 0, 0), std::vector<emonav::proxemics::Person>{angry});
     CHECK(s.sii_true == Approx(std::exp(-2.0 / 2.25)));
     CHECK(s.sii_fixed == Approx(std::exp(-2.0 / 1.44)));
-    CHECK(s.min_surface_distance == Approx(0.4).margin(1e-4));
+    CHECK(s.min_surface_distance == Approx(1.0 - 0.30 - 0.25).margin(1e-4));  // an adult's body, BodyRadiusTable
     CHECK(rec.metrics().people.at(0).personal_distance == 1.5);
 }

@@ -158,7 +158,11 @@ TEST_CASE("Evaluating a log and writing JSON") {
     CHECK(j["collisions"] == 0);
     CHECK(j["time_s"].get<double>() == Approx(2.0));
     CHECK(j["path_length_m"].get<double>() == Approx(1.5));
-    CHECK(j["min_distance_m"].get<double>() == Approx(0.4).margin(1e-4));
+    // Both distances under their own names (as in emonav sim): centre 1.0 m; surface 1.0 - robot 0.30 -
+    // an adult's body 0.25 (metrics::BodyRadiusTable) = 0.45 m.
+    CHECK(j["min_center_distance_m"].get<double>() == Approx(1.0));
+    CHECK(j["min_surface_distance_m"].get<double>() == Approx(0.45).margin(1e-4));
+    CHECK(!j.contains("min_distance_m"));
     CHECK(j["max_sii"].get<double>() == Approx(e.max_sii_true));
     CHECK(j["sii_threshold"].get<double>() == 0.14);
     CHECK(j["time_above_sii_threshold_s"].get<double>() == Approx(1.0));
@@ -167,9 +171,36 @@ TEST_CASE("Evaluating a log and writing JSON") {
     CHECK(j["people"].size() == 1);
     // No people: infinities become null.
     const nlohmann::json empty = nlohmann::json::parse(m::to_json(m::EpisodeRecorder().metrics(), -1));
-    CHECK(empty["min_distance_m"].is_null());
+    CHECK(empty["min_center_distance_m"].is_null());
+    CHECK(empty["min_surface_distance_m"].is_null());
     CHECK(empty["time_to_goal_s"].is_null());
     CHECK(nlohmann::json::parse(m::to_json(std::vector<m::EpisodeMetrics>{e, e})).size() == 2);
+}
+
+TEST_CASE("Trajectory CSV refuses a time column that jumps far beyond the log's period") {
+    std::string log = kHeader;
+    for (int k = 0; k < 10; ++k) log += std::to_string(0.1 * k) + "," + std::to_string(0.1 * k) + ",0,0,,,,,,,\n";
+    REQUIRE_NOTHROW(parse(log));
+    // A jump to 1e12 s on line 12 (the 11th step): named with the gap and the period.
+    const std::string jumped = log + "1e12,1,0,0,,,,,,,\n";
+    const std::string msg = error_of(jumped);
+    CHECK_THAT(msg, Catch::Contains("log.csv:12: t = 1000000000000") && Catch::Contains("jumps 1e+12 s") &&
+                        Catch::Contains("max_gap_factor = 100") && Catch::Contains("period 0.1 s"));
+    // A pause of 96 periods is accepted; 102 is not; 0 disables the check.
+    CHECK_NOTHROW(parse(log + "10.5,1,0,0,,,,,,,\n"));
+    CHECK_THAT(error_of(log + "11.1,1,0,0,,,,,,,\n"), Catch::Contains("log.csv:12: t"));
+    m::TrajectoryReadParams off;
+    off.max_gap_factor = 0.0;
+    std::istringstream in(jumped);
+    CHECK(m::parse_trajectory_csv(in, "log.csv", off).steps.size() == 11);
+    // Two steps have one interval: nothing to compare it with.
+    CHECK_NOTHROW(parse(kHeader + "0,0,0,0,,,,,,,\n1e12,1,0,0,,,,,,,\n"));
+    // Bad factors are refused.
+    m::TrajectoryReadParams bad;
+    bad.max_gap_factor = 0.5;
+    CHECK_THROWS_WITH(bad.validate(), Catch::Contains("max_gap_factor = 0.5"));
+    // A number beyond the double range says so instead of "not a number".
+    CHECK_THAT(error_of(kHeader + "0,1e400,0,0,,,,,,,\n"), Catch::Contains("robot_x = '1e400': outside the range of a 64-bit double"));
 }
 
 TEST_CASE("Trajectory CSV reader refuses folders and devices") {
