@@ -29,6 +29,11 @@ foreach(_dir ${_module_dirs})
     target_link_libraries(test_${_module} PRIVATE emonav_sim)
   endif()
   target_include_directories(test_${_module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  if(_module STREQUAL "cli")
+    # The CLI's own helpers (progress lines) are tested directly; the commands through the built program.
+    target_sources(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/progress.cpp)
+    target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+  endif()
   target_compile_definitions(test_${_module} PRIVATE
     EMONAV_SHARED_DIR="${EMONAV_SHARED_DIR}"
     EMONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

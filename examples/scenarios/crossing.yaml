@@ -24,4 +24,4 @@ people:
 expect:
   reached_goal: "true"
   max_collisions: "0"
-  min_distance_above: "0.6"
+  min_center_distance_above: "0.6"

@@ -1,5 +1,6 @@
 # The built-in default study of `emonav study` written out (tests check that this file and the built-in
-# defaults agree). Every key is optional; docs/study.md describes each one.
+# defaults agree). Every key but version is optional; docs/study.md describes each one.
+version: 1                   # the study file format (required)
 episodes: 200
 seed: 1
 duration: 40                 # [s] episode time limit

@@ -4,3 +4,4 @@
 #include "emonav/report/figures.hpp"
 #include "emonav/report/summary_table.hpp"
 #include "emonav/report/svg.hpp"
+#include "emonav/report/output_folder.hpp"

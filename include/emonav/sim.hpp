@@ -16,3 +16,6 @@
 #include "emonav/sim/study_analysis.hpp"
 #include "emonav/sim/random_scenario.hpp"
 #include "emonav/sim/soak.hpp"
+#include "emonav/sim/expectations.hpp"
+#include "emonav/sim/initial_overlap.hpp"
+#include "emonav/sim/memory_estimate.hpp"

@@ -1,6 +1,7 @@
 // `emonav legs train|eval|cv`: train a leg classifier on labelled scans, evaluate it, cross-validate it
 // grouped by recording. Scans are in the scans CSV format (docs/perception.md).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,7 @@
 
 #include "commands.hpp"
 #include "emonav/perception/leg_dataset.hpp"
+#include "emonav/report/output_folder.hpp"
 
 namespace emonav::cli {
 namespace {
@@ -101,15 +103,32 @@ ep::TrainingSet undersample(const ep::TrainingSet& in, int keep_every) {
     return out;
 }
 
+// Undefined metrics (NaN) are null in JSON and n/a in text, and make the command fail (require_defined).
+nlohmann::json metric(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+
 nlohmann::json metrics_json(const ep::BinaryMetrics& m) {
-    return {{"clusters", m.clusters}, {"positives", m.positives}, {"precision", m.precision},
-            {"recall", m.recall},     {"f1", m.f1},               {"auc", m.auc},
-            {"ap", m.ap},             {"threshold", m.threshold}};
+    return {{"clusters", m.clusters},     {"positives", m.positives}, {"precision", metric(m.precision)},
+            {"recall", metric(m.recall)}, {"f1", metric(m.f1)},       {"auc", metric(m.auc)},
+            {"ap", metric(m.ap)},         {"threshold", m.threshold}};
+}
+
+std::string text(double v) {
+    if (std::isnan(v)) return "n/a";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", v);
+    return buf;
 }
 
 void print_metrics(const ep::BinaryMetrics& m, const std::string& label) {
-    std::printf("%s clusters=%zu positives=%zu precision=%.4f recall=%.4f f1=%.4f auc=%.4f ap=%.4f threshold=%.3f\n",
-                label.c_str(), m.clusters, m.positives, m.precision, m.recall, m.f1, m.auc, m.ap, m.threshold);
+    std::printf("%s clusters=%zu positives=%zu precision=%s recall=%s f1=%s auc=%s ap=%s threshold=%.3f\n", label.c_str(),
+                m.clusters, m.positives, text(m.precision).c_str(), text(m.recall).c_str(), text(m.f1).c_str(),
+                text(m.auc).c_str(), text(m.ap).c_str(), m.threshold);
+}
+
+/// Throws emonav::Error (exit status 1) when a metric is undefined on these scans; the metrics have been
+/// printed (null / n/a) first.
+void require_defined(const ep::BinaryMetrics& m, const std::string& what) {
+    if (!m.undefined().empty()) throw Error(what + ": metrics undefined on these scans: " + m.undefined_reason());
 }
 
 std::vector<float> predict_all(const ep::RandomForest& forest, const ep::TrainingSet& set) {
@@ -120,6 +139,7 @@ std::vector<float> predict_all(const ep::RandomForest& forest, const ep::Trainin
 
 void run_train(const TrainOptions& o, const std::string& out_path) {
     const ep::ForestParams params = forest_params(o);
+    report::require_writable_file(out_path, "legs train --out");  // before the training, not after it
     const auto scans = read_all(o.scans);
     ep::LegSamples samples;
     ep::extract_leg_samples(scans, {}, samples);
@@ -154,6 +174,8 @@ void run_eval(const std::string& model, const std::vector<std::string>& files, b
     const auto m = ep::evaluate_binary(predict_all(forest, samples.set), samples.set.y, threshold);
     if (json) std::cout << metrics_json(m).dump() << "\n";
     else print_metrics(m, "eval");
+    std::cout.flush();
+    require_defined(m, "legs eval");
 }
 
 /// Keeps the rows whose cluster distance (median point range) lies in [lo, hi].
@@ -207,6 +229,8 @@ void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const
     } else {
         print_metrics(m, "pooled");
     }
+    std::cout.flush();
+    require_defined(m, "legs cv (pooled over the folds)");
 }
 
 }  // namespace

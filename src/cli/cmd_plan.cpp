@@ -1,9 +1,9 @@
 // `emonav plan`: load a map_server map, inflate it for a circular robot, plan with DijkstraPlanner and print
 // the result (a human summary, or one JSON object with --json).
 //
-// Exit codes: 0 a path was found; 2 the planner returned another status (off the map, in an obstacle, no
-// path; the status is still printed); 1 bad input (unreadable or malformed map, unparsable coordinates,
-// invalid parameters), with the message on stderr.
+// Exit codes (exit_codes.hpp): 0 a path was found; 2 the planner returned another status (off the map, in
+// an obstacle, no path; the status is still printed); 1 bad input (unreadable or malformed map, unparsable
+// coordinates, invalid parameters, a bad command line), with the message on stderr.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -15,10 +15,12 @@
 
 #include "commands.hpp"
 #include "emonav/core/error.hpp"
+#include "emonav/core/footprint.hpp"
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/costmap/inflation.hpp"
 #include "emonav/costmap/map_io.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"
+#include "exit_codes.hpp"
 
 namespace emonav::cli {
 namespace {
@@ -27,7 +29,7 @@ struct PlanOptions {
     std::string map;
     std::string start;
     std::string goal;
-    double robot_radius = 0.30;      // [m] Pepper's base radius (emonav's Pepper footprint)
+    double robot_radius = core::kPepperRadius;  // [m] Pepper's base radius (emonav's Pepper footprint)
     double inflation_radius = 0.55;  // [m] costmap_2d InflationPlugin default
     double cost_scaling = 10.0;      // [1/m] costmap_2d InflationPlugin cost_scaling_factor default
     double tolerance = 0.0;          // [m] navfn default_tolerance
@@ -104,7 +106,7 @@ int run_plan(const PlanOptions& o) {
         }
         std::printf("expanded %zu cells in %.2f ms\n", result.expanded, result.time_ms);
     }
-    return result.status == planning::PlanStatus::ok ? 0 : 2;
+    return result.status == planning::PlanStatus::ok ? kExitOk : kExitNegative;
 }
 
 }  // namespace

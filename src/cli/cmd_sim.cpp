@@ -1,17 +1,23 @@
 // emonav sim: run scenarios in the Box2D world; optionally record labelled scans for leg-detector training.
-#include <cmath>
+//
+// Everything that can be checked is checked before the first episode runs: every scenario file (keys,
+// values, bodies overlapping at t = 0, the expect: block), scenario names that would share an output
+// folder, every scenario's overrides and memory estimate, and the output folder or scans file.
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
-#include "commands.hpp"
-#include <unistd.h>
-
 #include <fstream>
 
+#include "commands.hpp"
+#include "emonav/report/output_folder.hpp"
 #include "emonav/sim.hpp"
+#include "exit_codes.hpp"
+#include "progress.hpp"
 
 namespace emonav::cli {
 
@@ -26,7 +32,162 @@ struct SimOptions {
     std::string leg_model;
     std::string local_planner{sim::to_string(sim::RunnerParams{}.local_planner)};
     bool train_model = false;
+    bool no_expect = false;
+    double memory_limit_mib = sim::RunnerParams{}.memory_limit_mib;
 };
+
+/// Two scenarios with the same name would write the same folder: refused, naming both files.
+void require_unique_names(const std::vector<sim::Scenario>& scenarios) {
+    std::map<std::string, std::string> file_of;
+    for (const auto& sc : scenarios) {
+        const auto [it, fresh] = file_of.emplace(sc.name, sc.source);
+        if (!fresh)
+            throw field_error(sc.source, "name", sc.name,
+                              "is also the name of " + it->second +
+                                  "; each scenario writes <out>/<name>/, so names must differ within one emonav sim call");
+    }
+}
+
+sim::RunnerParams runner_params(const SimOptions& o) {
+    sim::RunnerParams rp;
+    rp.people_source = sim::parse_people_source(o.people_source, "--people-source");
+    rp.leg_model = o.leg_model;
+    rp.local_planner = sim::parse_local_planner(o.local_planner, "--local-planner");
+    rp.memory_limit_mib = o.memory_limit_mib;
+    rp.validate();
+    return rp;
+}
+
+/// Each scenario's overrides and memory estimate, checked before any episode runs.
+void check_runnable(const std::vector<sim::Scenario>& scenarios, const sim::RunnerParams& rp) {
+    for (const auto& sc : scenarios) {
+        sim::RunnerParams p = rp;
+        p.apply_overrides(sc.overrides, sc.source.empty() ? sc.name : sc.source);
+        sim::require_memory_within_limit(sc, p);
+    }
+}
+
+std::string outcome_text(const sim::RunResult& r) {
+    std::ostringstream os;
+    os.precision(3);
+    os << r.name << ": " << (r.reached_goal ? "goal reached" : "goal not reached") << " at " << r.sim_time_s
+       << " s, path " << r.metrics.path_length_m << " m, max SII " << r.metrics.max_sii_true << ", collisions "
+       << r.world_collisions;
+    return os.str();
+}
+
+void record_scans(const std::vector<sim::Scenario>& scenarios, const std::string& path) {
+    Progress progress(std::cerr, Progress::stderr_is_terminal(), "sim", static_cast<double>(scenarios.size()));
+    sim::ScanCsvWriter writer(path);
+    long total = 0;
+    for (std::size_t k = 0; k < scenarios.size(); ++k) {
+        const sim::Scenario& sc = scenarios[k];
+        long scan_id = 0;
+        const std::string file = std::filesystem::path(sc.source).filename().string();
+        const long n = sim::record_labelled_scans(sc, [&](double t, const core::LaserScan& scan, const sim::BeamLabels& labels) {
+            writer.write("emonav_sim", file.empty() ? sc.name : file, "/scan", scan_id++, t, scan, labels);
+        });
+        total += n;
+        progress.item(static_cast<double>(k + 1), sc.name + ": " + std::to_string(n) + " scans");
+    }
+    progress.finish("sim: " + std::to_string(total) + " labelled scans of " + std::to_string(scenarios.size()) +
+                    " scenarios in " + clock_text(progress.elapsed()) + "; written to " + path);
+}
+
+/// Writes summary.md: the runner's settings, the table, and every expectation that did not pass.
+void write_summary(const std::string& path, const sim::Runner& runner, const std::vector<sim::RunResult>& results,
+                   const std::vector<sim::ExpectationReport>& reports) {
+    std::ofstream f(path);
+    if (!f) throw Error(path + ": cannot write");
+    const sim::RunnerParams& rp = runner.params();
+    f << "# emonav sim summary\n\npeople source: " << sim::to_string(rp.people_source) << "\n";
+    if (rp.people_source == sim::PeopleSource::detector) f << "leg model: " << rp.leg_model << "\n";
+    f << "\n" << sim::summary_markdown(results);
+    bool header = false;
+    for (const auto& rep : reports) {
+        const std::string failed = rep.describe(sim::ExpectationVerdict::failed);
+        const std::string skipped = rep.describe(sim::ExpectationVerdict::skipped);
+        if (failed.empty() && skipped.empty()) continue;
+        if (!header) f << "\n## Expectations not met\n\n";
+        header = true;
+        if (!failed.empty()) f << "- " << rep.scenario << ": FAILED " << failed << "\n";
+        if (!skipped.empty()) f << "- " << rep.scenario << ": skipped " << skipped << "\n";
+    }
+    f.flush();
+    if (!f) throw Error(path + ": write failed");
+}
+
+int run_sim(const SimOptions& o) {
+    // 1. Every input, before any work.
+    std::vector<sim::Scenario> scenarios;
+    for (const auto& path : o.scenarios) scenarios.push_back(sim::load_scenario(path));
+    require_unique_names(scenarios);
+    const sim::RunnerParams rp = runner_params(o);
+    check_runnable(scenarios, rp);
+    if (!o.record_scans.empty()) {
+        report::require_writable_file(o.record_scans, "emonav sim --record-scans");
+        record_scans(scenarios, o.record_scans);
+        return kExitOk;
+    }
+    if (o.train_model && !o.leg_model.empty())
+        throw Error("--train-model and --leg-model " + o.leg_model + " exclude each other");
+    if (o.train_model && rp.people_source != sim::PeopleSource::detector)
+        throw Error("--train-model needs --people-source detector, not " + o.people_source);
+    std::vector<sim::ScenarioExpectations> expectations;
+    for (const auto& sc : scenarios)
+        expectations.push_back(o.no_expect ? sim::ScenarioExpectations{}
+                                           : sim::ScenarioExpectations::parse(sc.expect, sc.source));
+    // --train-model: a forest trained here on these scenarios' own labelled scans (robot driving straight
+    // at its goal, not the navigation run); otherwise the given or the shipped model.
+    sim::Runner runner = rp.people_source == sim::PeopleSource::detector && o.train_model
+                             ? sim::Runner(rp, sim::train_leg_forest(scenarios))
+                             : sim::Runner(rp);
+    const report::OutputFolder out(o.out_dir, "emonav sim");
+
+    // 2. The episodes, each written as soon as it ends.
+    Progress progress(std::cerr, Progress::stderr_is_terminal(), "sim", static_cast<double>(scenarios.size()));
+    std::vector<sim::RunResult> results;
+    for (std::size_t k = 0; k < scenarios.size(); ++k) {
+        const sim::Scenario& sc = scenarios[k];
+        results.push_back(runner.run(sc, [&](double f) { progress.update(static_cast<double>(k) + f); }));
+        sim::write_episode_outputs(results.back(), out.file(sc.name));
+        progress.item(static_cast<double>(k + 1), outcome_text(results.back()));
+    }
+
+    // 3. Expectations (after every run: shorter_than compares with another scenario of the call).
+    std::map<std::string, const sim::RunResult*> by_name;
+    for (const auto& r : results) by_name[r.name] = &r;
+    auto other = [&](const std::string& name) -> const sim::RunResult* {
+        const auto it = by_name.find(name);
+        return it == by_name.end() ? nullptr : it->second;
+    };
+    std::vector<sim::ExpectationReport> reports;
+    int failed_scenarios = 0;
+    for (std::size_t k = 0; k < results.size(); ++k) {
+        reports.push_back(expectations[k].check(results[k], other));
+        const sim::ExpectationReport& rep = reports.back();
+        if (rep.failures() > 0) {
+            ++failed_scenarios;
+            std::cerr << "sim: " << rep.scenario << ": expectation FAILED: " << rep.describe() << "\n";
+        }
+        const std::string skipped = rep.describe(sim::ExpectationVerdict::skipped);
+        if (!skipped.empty()) std::cerr << "sim: " << rep.scenario << ": expectation skipped: " << skipped << "\n";
+    }
+    write_summary(out.file("summary.md"), runner, results, reports);
+    out.seal();
+    if (o.json) {
+        std::cout << "[";
+        for (std::size_t i = 0; i < results.size(); ++i) std::cout << (i ? ",\n" : "\n") << sim::metrics_json(results[i]);
+        std::cout << "\n]\n";
+    }
+    std::string last = "sim: " + std::to_string(results.size()) + " scenario" + (results.size() == 1 ? "" : "s") +
+                       " in " + clock_text(progress.elapsed());
+    if (!o.no_expect)
+        last += failed_scenarios ? ", " + std::to_string(failed_scenarios) + " failing their expect: block"
+                                 : ", expectations met";
+    progress.finish(last + "; outputs in " + o.out_dir + " (summary.md, one folder per scenario)");
+    return failed_scenarios ? kExitNegative : kExitOk;
+}
 
 }  // namespace
 
@@ -37,7 +198,9 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--record-scans", opts->record_scans,
                     "Write every scan, labelled per beam (1 leg, 0 other), to this CSV (the shared scans format); "
                     "the robot drives straight at its goal");
-    cmd->add_option("--out", opts->out_dir, "Output folder for metrics, trajectories and figures");
+    cmd->add_option("--out", opts->out_dir,
+                    "Output folder for metrics, trajectories and figures (default out); an earlier emonav run's "
+                    "folder is replaced whole, any other non-empty folder is refused");
     cmd->add_flag("--json", opts->json, "Print a JSON array of the metrics objects");
     cmd->add_option("--people-source", opts->people_source,
                     "Where the robot's people come from: detector (default: leg detector + tracker on the scan) or "
@@ -47,66 +210,13 @@ void add_sim_command(CLI::App& app, int& exit_code) {
                     "Forest file for the detector (default: the shipped models/legs_default.forest, or $EMONAV_LEG_MODEL)");
     cmd->add_flag("--train-model", opts->train_model,
                   "Train the detector's forest on the given scenarios' own labelled scans instead of loading a model");
-    cmd->callback([opts, &exit_code]() {
-        std::vector<sim::Scenario> scenarios;
-        for (const auto& path : opts->scenarios) scenarios.push_back(sim::load_scenario(path));
-        if (!opts->record_scans.empty()) {
-            sim::ScanCsvWriter writer(opts->record_scans);
-            for (const auto& sc : scenarios) {
-                long scan_id = 0;
-                const std::string file = std::filesystem::path(sc.source).filename().string();
-                const long n = sim::record_labelled_scans(sc, [&](double t, const core::LaserScan& scan, const sim::BeamLabels& labels) {
-                    writer.write("emonav_sim", file.empty() ? sc.name : file, "/scan", scan_id++, t, scan, labels);
-                });
-                std::cerr << sc.name << ": " << n << " scans\n";
-            }
-            exit_code = 0;
-            return;
-        }
-        if (opts->train_model && !opts->leg_model.empty())
-            throw Error("--train-model and --leg-model " + opts->leg_model + " exclude each other");
-        sim::RunnerParams rp;
-        rp.people_source = sim::parse_people_source(opts->people_source, "--people-source");
-        rp.leg_model = opts->leg_model;
-        rp.local_planner = sim::parse_local_planner(opts->local_planner, "--local-planner");
-        if (opts->train_model && rp.people_source != sim::PeopleSource::detector)
-            throw Error("--train-model needs --people-source detector, not " + opts->people_source);
-        // --train-model: a forest trained here on these scenarios' own labelled scans (robot driving straight
-        // at its goal, not the navigation run); otherwise the given or the shipped model.
-        sim::Runner runner = rp.people_source == sim::PeopleSource::detector && opts->train_model
-                                 ? sim::Runner(rp, sim::train_leg_forest(scenarios))
-                                 : sim::Runner(rp);
-        const bool tty = isatty(STDERR_FILENO) != 0;
-        std::vector<sim::RunResult> results;
-        for (const auto& sc : scenarios) {
-            auto progress = [&](double f) {
-                if (!tty) return;
-                const int width = 30, filled = static_cast<int>(f * width);
-                std::cerr << "\r" << sc.name << " [" << std::string(static_cast<std::size_t>(filled), '#')
-                          << std::string(static_cast<std::size_t>(width - filled), ' ') << "] "
-                          << static_cast<int>(100 * f) << "%" << std::flush;
-            };
-            results.push_back(runner.run(sc, progress));
-            if (tty) std::cerr << "\n";
-            sim::write_episode_outputs(results.back(), (std::filesystem::path(opts->out_dir) / sc.name).string());
-        }
-        const std::string summary = sim::summary_markdown(results);
-        {
-            std::filesystem::create_directories(opts->out_dir);
-            const auto path = std::filesystem::path(opts->out_dir) / "summary.md";
-            std::ofstream f(path);
-            if (!f) throw Error(path.string() + ": cannot write");
-            f << "# emonav sim summary\n\npeople source: " << sim::to_string(rp.people_source) << "\n";
-            if (rp.people_source == sim::PeopleSource::detector) f << "leg model: " << runner.params().leg_model << "\n";
-            f << "\n" << summary;
-        }
-        if (opts->json) {
-            std::cout << "[";
-            for (std::size_t i = 0; i < results.size(); ++i) std::cout << (i ? ",\n" : "\n") << sim::metrics_json(results[i]);
-            std::cout << "\n]\n";
-        }
-        exit_code = 0;
-    });
+    cmd->add_flag("--no-expect", opts->no_expect,
+                  "Do not check the scenarios' expect: blocks (by default a failed expectation makes the exit status 2)");
+    cmd->add_option("--memory-limit-mib", opts->memory_limit_mib,
+                    "Refuse a scenario whose memory estimate exceeds this many MiB (default 2048; a scenario's "
+                    "overrides: runner.memory_limit_mib wins)")
+        ->check(CLI::PositiveNumber);
+    cmd->callback([opts, &exit_code]() { exit_code = run_sim(*opts); });
 }
 
 }  // namespace emonav::cli

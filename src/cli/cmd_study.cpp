@@ -13,7 +13,9 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "emonav/report/output_folder.hpp"
 #include "emonav/sim.hpp"
+#include "progress.hpp"
 
 namespace emonav::cli {
 
@@ -28,11 +30,13 @@ struct StudyOptions {
     bool json = false;
 };
 
-std::string clock_text(double s) {
-    const long t = std::lround(std::max(0.0, s));
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
-    return buf;
+/// What the study will run, printed before it starts (a cut or wrong config shows here).
+std::string describe(const sim::StudyConfig& c, unsigned jobs) {
+    std::string families;
+    for (const auto& f : c.families) families += (families.empty() ? "" : ", ") + std::string(sim::to_string(f.family));
+    return "study: " + (c.source.empty() ? std::string("the built-in study") : c.source) + ": " +
+           std::to_string(c.episodes) + " episodes x " + std::to_string(c.conditions().size()) + " conditions, seed " +
+           std::to_string(c.seed) + ", families " + families + "; " + std::to_string(jobs) + " jobs";
 }
 
 }  // namespace
@@ -53,37 +57,26 @@ void add_study_command(CLI::App& app, int& exit_code) {
         if (opts->episodes > 0) config.episodes = opts->episodes;
         if (opts->seed >= 0) config.seed = static_cast<std::uint64_t>(opts->seed);
         config.validate();
-        {
-            // Fail before the runs, not after them, when the output folder cannot be made.
-            std::error_code ec;
-            std::filesystem::create_directories(opts->out_dir, ec);
-            if (ec) throw Error(opts->out_dir + ": cannot create output folder: " + ec.message());
-        }
+        // Fail before the runs, not after them: the output folder follows the one rule (output_folder.hpp).
+        const report::OutputFolder out(opts->out_dir, "emonav study");
+        const unsigned jobs = opts->jobs > 0 ? static_cast<unsigned>(opts->jobs) : std::max(1u, std::thread::hardware_concurrency());
+        std::cerr << describe(config, jobs) << "\n";
 
-        const bool tty = isatty(STDERR_FILENO) != 0;
-        const auto t0 = std::chrono::steady_clock::now();
         sim::StudyRunOptions run;
         run.jobs = opts->jobs;
-        if (tty) {
-            run.progress = [t0](std::size_t done, std::size_t total) {
-                const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                const double frac = static_cast<double>(done) / static_cast<double>(total);
-                const int width = 30, filled = static_cast<int>(frac * width);
-                std::cerr << "\rstudy [" << std::string(static_cast<std::size_t>(filled), '#')
-                          << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << done << "/" << total
-                          << "  " << clock_text(el) << " elapsed, ETA " << clock_text(el / frac * (1.0 - frac)) << "   "
-                          << std::flush;
-            };
-        }
+        Progress progress(std::cerr, Progress::stderr_is_terminal(), "study",
+                          static_cast<double>(config.episodes) * static_cast<double>(config.conditions().size()));
+        run.progress = [&progress](std::size_t done, std::size_t) { progress.update(static_cast<double>(done)); };
         const std::vector<sim::StudyRow> rows = sim::run_study(config, run);
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (tty) std::cerr << "\n";
+        const double elapsed = progress.elapsed();
         const sim::StudySummary summary = sim::analyse_study(rows, config.bootstrap_resamples, config.seed);
         sim::write_study_outputs(rows, summary, config, opts->out_dir);
-        const unsigned jobs = opts->jobs > 0 ? static_cast<unsigned>(opts->jobs) : std::max(1u, std::thread::hardware_concurrency());
-        std::cerr << "emonav study: " << rows.size() << " episode-conditions in " << elapsed << " s ("
-                  << static_cast<double>(rows.size()) / std::max(1e-9, elapsed) << " per second, " << jobs
-                  << " jobs); outputs in " << opts->out_dir << "\n";
+        out.seal();
+        char rate[64];
+        std::snprintf(rate, sizeof rate, "%.1f per second", static_cast<double>(rows.size()) / std::max(1e-9, elapsed));
+        progress.finish("study: " + std::to_string(rows.size()) + " episode-conditions in " + clock_text(elapsed) + " (" +
+                        rate + ", " + std::to_string(jobs) + " jobs); outputs in " + opts->out_dir +
+                        " (summary.md, summary.json, episodes.csv, figures)");
         if (opts->json) std::cout << sim::study_summary_json(summary, config);
         exit_code = 0;
     });

@@ -1,9 +1,12 @@
 // emonav: run scenarios, plan on maps, train and evaluate leg detectors, evaluate logs.
 #include <exception>
+#include <functional>
 #include <iostream>
+#include <new>
 
 #include "commands.hpp"
 #include "emonav/core/error.hpp"
+#include "exit_codes.hpp"
 
 #ifndef EMONAV_VERSION_STRING
 #define EMONAV_VERSION_STRING "0.1.0"
@@ -24,16 +27,30 @@ int main(int argc, char** argv) {
     emonav::cli::add_soak_command(app, exit_code);
 #endif
 
+    // The exit-status scheme in every command's --help.
+    std::function<void(CLI::App&)> add_footer = [&](CLI::App& a) {
+        a.footer(emonav::cli::kExitCodesHelp);
+        for (CLI::App* sub : a.get_subcommands([](CLI::App*) { return true; })) add_footer(*sub);
+    };
+    add_footer(app);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // CLI11's message (and its own codes 105, 109, ...) map onto the one scheme: help and version
+        // are success, every other command-line error is an error.
+        const int cli11_status = app.exit(e);
+        return cli11_status == 0 ? emonav::cli::kExitOk : emonav::cli::kExitError;
     } catch (const emonav::Error& e) {
         std::cerr << "emonav: error: " << e.what() << "\n";
-        return 1;
+        return emonav::cli::kExitError;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "emonav: error: out of memory: the input needs more memory than this machine can give "
+                     "(for scenarios, see the memory estimate and runner.memory_limit_mib in docs/scenarios.md)\n";
+        return emonav::cli::kExitError;
     } catch (const std::exception& e) {
         std::cerr << "emonav: unexpected error: " << e.what() << "\n";
-        return 1;
+        return emonav::cli::kExitError;
     }
     return exit_code;
 }

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "emonav/perception/default_model.hpp"
+#include "emonav/sim/memory_estimate.hpp"
 #include "emonav/sim/world.hpp"
 #include "loop_control.hpp"
 #include "loop_costmaps.hpp"
@@ -72,6 +73,7 @@ struct Runner::Impl {
     RunResult run(const Scenario& sc, const std::function<void(double)>& progress) {
         RunnerParams rp = params;
         rp.apply_overrides(sc.overrides, sc.source.empty() ? sc.name : sc.source);
+        require_memory_within_limit(sc, rp);  // before any grid is built
         if (rp.people_source == PeopleSource::detector && !forest) {
             const std::string where = sc.source.empty() ? sc.name : sc.source;
             throw Error(where + ": overrides: runner.people_source detector needs a Runner built with a forest");

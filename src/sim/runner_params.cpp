@@ -46,6 +46,7 @@ void RunnerParams::validate() const {
     pos(cost_scaling_factor, "cost_scaling_factor");
     pos(obstacle_range, "obstacle_range");
     nonneg(zone_margin, "zone_margin");
+    pos(memory_limit_mib, "memory_limit_mib");
     proxemics.validate();
     social.validate();
     dijkstra.validate();
@@ -89,6 +90,7 @@ void RunnerParams::apply_overrides(const std::map<std::string, std::string>& ove
         else if (key == "runner.local_update_period") p.local_update_period = num();
         else if (key == "runner.emotion_accuracy") p.emotion_accuracy = num();
         else if (key == "runner.social_in_global_plan") p.social_in_global_plan = boolean();
+        else if (key == "runner.memory_limit_mib") p.memory_limit_mib = num();
         else if (key == "runner.people_source") p.people_source = parse_people_source(text, source + ": overrides." + key);
         else if (key == "proxemics.happy_radius") p.proxemics.happy_radius = num();
         else if (key == "proxemics.neutral_radius") p.proxemics.neutral_radius = num();

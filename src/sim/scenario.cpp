@@ -5,6 +5,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "emonav/costmap/map_io.hpp"
+#include "emonav/sim/expectations.hpp"
+#include "emonav/sim/initial_overlap.hpp"
 #include "yaml_reader.hpp"
 
 #include <algorithm>
@@ -291,8 +293,12 @@ public:
         if (root["laser"]) laser(root["laser"], s.laser);
         if (root["people"]) people(root["people"], s);
         if (root["overrides"]) scalars(root["overrides"], "overrides", s.overrides);
-        if (root["expect"]) scalars(root["expect"], "expect", s.expect);
+        if (root["expect"]) {
+            scalars(root["expect"], "expect", s.expect);
+            ScenarioExpectations::parse(s.expect, source());  // strict keys and values, at load time
+        }
         s.validate();
+        require_no_initial_overlap(s);
         return s;
     }
 

@@ -20,6 +20,21 @@ void SoakParams::validate() const {
     generator.validate();
 }
 
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+    std::uint64_t z = x + 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+}  // namespace
+
+std::uint64_t soak_episode_seed(std::uint64_t seed, int k) {
+    return splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(k)) >> 11;
+}
+
 std::size_t resident_set_bytes() {
     std::ifstream statm("/proc/self/statm");
     std::size_t size_pages = 0, resident_pages = 0;
@@ -60,7 +75,7 @@ SoakReport run_soak(const SoakParams& params, const RunnerParams& runner_params,
                     std::lock_guard<std::mutex> lock(mutex);
                     if (failure) return;
                 }
-                const std::uint64_t seed = params.seed + static_cast<std::uint64_t>(k);
+                const std::uint64_t seed = soak_episode_seed(params.seed, k);
                 SoakEpisode ep;
                 ep.seed = seed;
                 const Scenario sc = random_scenario(seed, params.generator);

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/sim/study_config.hpp"
 #include "yaml_reader.hpp"
 
@@ -77,10 +78,18 @@ public:
     StudyConfig read(const YAML::Node& root) const {
         StudyConfig c;
         c.source = source();
-        if (root.IsNull()) return c;  // an empty file: the defaults
+        if (root.IsNull())
+            fail("<root>", "", "the file is empty (or only comments): a study config states `version: " +
+                                   std::to_string(kStudyConfigVersion) + "` and the keys it changes");
         keys(root, "",
-             {"episodes", "seed", "duration", "map_resolution", "laser", "people_source", "local_planner", "leg_model",
+             {"version", "episodes", "seed", "duration", "map_resolution", "laser", "people_source", "local_planner", "leg_model",
               "bootstrap_resamples", "accuracies", "emotions", "ages", "walker_speed", "laser_noise", "families"});
+        if (!root["version"])
+            fail("version", "missing", "a study config starts with `version: " + std::to_string(kStudyConfigVersion) +
+                                           "` (so that a file cut off or of another kind cannot pass as valid)");
+        if (integer(root["version"], "version", 0, 1000000) != kStudyConfigVersion)
+            fail("version", text(root["version"]),
+                 "unsupported (this emonav reads version " + std::to_string(kStudyConfigVersion) + ")");
         if (root["episodes"]) c.episodes = static_cast<int>(integer(root["episodes"], "episodes", 1, 10000000));
         if (root["seed"]) c.seed = seed(root["seed"], "seed");
         if (root["duration"]) c.duration = number(root["duration"], "duration");
@@ -168,6 +177,7 @@ StudyConfig parse_study_config(std::string_view yaml_text, const std::string& so
 }
 
 StudyConfig load_study_config(const std::string& path) {
+    core::detail::require_regular_file_or_absent(path, path, "file");
     std::ifstream in(path);
     if (!in) throw Error(path + ": cannot open study config file");
     std::ostringstream text;

@@ -10,6 +10,7 @@
 
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/costmap/map_io.hpp"
+#include "emonav/sim/initial_overlap.hpp"
 #include "emonav/sim/detail/ray_caster.hpp"
 #include "emonav/sim/detail/social_force.hpp"
 
@@ -122,6 +123,7 @@ struct World::Impl {
 
     explicit Impl(const Scenario& s) : sc(s) {
         sc.validate();
+        require_no_initial_overlap(sc);
         std::uint64_t seed = sc.seed;
         laser_rng.seed(splitmix(seed));
         odom_rng.seed(splitmix(seed));

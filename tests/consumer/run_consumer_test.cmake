@@ -37,18 +37,29 @@ if(EXISTS "${cli}" AND EXISTS "${EMONAV_CONSUMER_SOURCE}/../../examples/scenario
     message(FATAL_ERROR "the installed emonav did not use its own model:\n${summary}")
   endif()
 endif()
-# The pkg-config file beside the CMake package: compile and link the same program with it alone.
+# The pkg-config files beside the CMake package: compile and link the same programs with them alone, with
+# a plain `pkg-config --cflags --libs` (no --static): the default static archives must link that way.
 find_program(PKG_CONFIG_EXECUTABLE pkg-config)
 if(PKG_CONFIG_EXECUTABLE)
   set(ENV{PKG_CONFIG_PATH} "${prefix}/lib/pkgconfig")
-  # --static: libemonav is a static archive by default, so its private dependencies are needed too.
-  execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --cflags --libs --static emonav
-                  OUTPUT_VARIABLE pc_flags OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "pkg-config --cflags --libs --static emonav failed (${rc})")
-  endif()
-  separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+  function(pc_flags_of package out)
+    execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --cflags --libs ${package}
+                    OUTPUT_VARIABLE flags OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "pkg-config --cflags --libs ${package} failed (${rc})")
+    endif()
+    separate_arguments(flags UNIX_COMMAND "${flags}")
+    set(${out} ${flags} PARENT_SCOPE)
+  endfunction()
+  pc_flags_of(emonav pc_flags)
   run_step(${CMAKE_CXX_COMPILER} -std=c++17 "${EMONAV_CONSUMER_SOURCE}/main.cpp" -o "${build}/consumer_pc" ${pc_flags})
   run_step("${build}/consumer_pc")
+  if(EXISTS "${prefix}/lib/pkgconfig/emonav-sim.pc")
+    pc_flags_of(emonav-sim pc_sim_flags)
+    run_step(${CMAKE_CXX_COMPILER} -std=c++17 "${EMONAV_CONSUMER_SOURCE}/sim_main.cpp" -o "${build}/consumer_sim_pc"
+             ${pc_sim_flags})
+    run_step(${CMAKE_COMMAND} -E env "EMONAV_LEG_MODEL=${prefix}/share/emonav/models/legs_default.forest"
+             "${build}/consumer_sim_pc")
+  endif()
 endif()
 message(STATUS "consumer project built and ran against the installed emonav package")

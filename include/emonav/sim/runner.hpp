@@ -103,6 +103,11 @@ struct RunnerParams {
         return p;
     }
     planning::DijkstraParams dijkstra;     ///< global planner
+    /// [MiB] an episode whose memory estimate (sim::estimate_episode_memory: costmaps, planner buffers,
+    /// trajectory logs) exceeds this is refused before anything is built. 2048 MiB = 2 GiB lets one episode
+    /// use a quarter of an 8 GB machine (a 550 m square world at 0.05 m); raise it per scenario with the
+    /// override runner.memory_limit_mib or per run with `emonav sim --memory-limit-mib`. Engineering choice.
+    double memory_limit_mib = 2048.0;
 
     /// Throws emonav::Error naming RunnerParams and the field.
     void validate() const;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "emonav/core/geometry.hpp"
+#include "emonav/metrics/episode.hpp"
 #include "emonav/proxemics/person.hpp"
 #include "emonav/sim/body_params.hpp"
 #include "emonav/sim/laser_params.hpp"
@@ -83,7 +84,7 @@ struct Scenario {
     // Robot
     core::Pose2 robot_start;           ///< [m, rad]
     core::Pose2 goal;                  ///< [m, rad] (the goal's yaw is not required to be reached)
-    double goal_tolerance = 0.25;      ///< [m]
+    double goal_tolerance = metrics::kDefaultGoalTolerance;  ///< [m] (nav2 xy_goal_tolerance 0.25)
     PepperParams pepper;
     LaserParams laser;
 

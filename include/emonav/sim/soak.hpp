@@ -18,7 +18,7 @@ namespace emonav::sim {
 /// What to run.
 struct SoakParams {
     int scenarios = 200;          ///< [episodes] >= 1; issue 10: 200
-    std::uint64_t seed = 1;       ///< scenario k uses seed + k
+    std::uint64_t seed = 1;       ///< scenario k uses soak_episode_seed(seed, k)
     int jobs = 1;                 ///< [threads] >= 1, each with its own Runner; results do not depend on it
     RandomScenarioParams generator;  ///< the random scenarios' ranges
 
@@ -55,6 +55,11 @@ struct SoakReport {
     double wall_time_s = 0.0;           ///< whole run [s]
     double max_episode_wall_s = 0.0;    ///< slowest episode [s]
 };
+
+/// The seed of episode `k` (0-based) of a soak seeded `seed`: a hash of the pair (splitmix64 twice), below
+/// 2^53 so that it is exact in JSON and YAML. Soaks with different seeds share no episodes (seed + k made
+/// `--seed 2` repeat 39 of the 40 episodes of `--seed 1`). Thread-safe.
+std::uint64_t soak_episode_seed(std::uint64_t seed, int k);
 
 /// The process's resident set size from /proc/self/statm [bytes]; 0 where it is not available.
 /// Thread-safe.

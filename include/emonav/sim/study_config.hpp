@@ -115,8 +115,13 @@ struct StudyConfig {
     void validate() const;
 };
 
+/// The format version of study YAML files this emonav reads; a study file states it as `version: 1`.
+inline constexpr int kStudyConfigVersion = 1;
+
 /// Loads a study YAML file (format in docs/study.md) on top of the defaults. Throws emonav::Error naming
-/// the file and the key on unreadable files, malformed YAML, unknown keys and bad values.
+/// the file and the key on unreadable files, an empty file (or one with only comments), a missing or
+/// other `version:`, malformed YAML, unknown keys and bad values: a config states what it is, so that a
+/// file cut off before its first key cannot pass as the default study.
 StudyConfig load_study_config(const std::string& path);
 /// Parses study YAML text; `source` names it in error messages.
 StudyConfig parse_study_config(std::string_view yaml_text, const std::string& source = "<string>");

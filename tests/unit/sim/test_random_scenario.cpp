@@ -1,7 +1,10 @@
 // The soak generator: deterministic per seed, valid, within its ranges, and varied.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <iterator>
 #include <set>
+#include <vector>
 
 #include "emonav/sim.hpp"
 
@@ -60,6 +63,33 @@ TEST_CASE("random scenario params validate") {
     sim::SoakParams s;
     s.jobs = 0;
     CHECK_THROWS_WITH(s.validate(), Catch::Contains("SoakParams") && Catch::Contains("jobs"));
+}
+
+TEST_CASE("soak seeds: a hash of (seed, k), so different soak seeds share no episodes") {
+    std::set<std::uint64_t> one, two;
+    for (int k = 0; k < 40; ++k) {
+        one.insert(sim::soak_episode_seed(1, k));
+        two.insert(sim::soak_episode_seed(2, k));
+        CHECK(sim::soak_episode_seed(1, k) < (std::uint64_t(1) << 53));  // exact in JSON and YAML
+        CHECK(sim::soak_episode_seed(1, k) == sim::soak_episode_seed(1, k));
+    }
+    CHECK(one.size() == 40);
+    CHECK(two.size() == 40);
+    std::vector<std::uint64_t> common;
+    std::set_intersection(one.begin(), one.end(), two.begin(), two.end(), std::back_inserter(common));
+    CHECK(common.empty());  // seed + k shared 39 of 40
+    // The soak runs exactly these seeds, in order.
+    sim::SoakParams sp;
+    sp.scenarios = 2;
+    sp.seed = 5;
+    sp.generator.duration = 1.0;
+    sp.generator.max_people = 1;
+    sim::RunnerParams rp;
+    rp.people_source = sim::PeopleSource::ground_truth;
+    rp.local_planner = sim::LocalPlanner::follower;
+    const sim::SoakReport r = sim::run_soak(sp, rp, perception::RandomForest());
+    CHECK(r.episodes[0].seed == sim::soak_episode_seed(5, 0));
+    CHECK(r.episodes[1].seed == sim::soak_episode_seed(5, 1));
 }
 
 TEST_CASE("a soak of three episodes ends every episode and counts consistently") {

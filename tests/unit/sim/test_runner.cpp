@@ -32,20 +32,15 @@ void check_expectations(const std::string& relative) {
     const sim::RunResult& r = run_cached(relative);
     INFO(relative << ": reached " << r.reached_goal << " collisions " << r.world_collisions << " path "
                   << r.metrics.path_length_m << " max SII " << r.metrics.max_sii_true << " min distance "
-                  << r.metrics.min_centre_distance_m);
+                  << r.metrics.min_center_distance_m);
     REQUIRE(!sc.expect.empty());
-    for (const auto& [key, value] : sc.expect) {
-        INFO("expect " << key << ": " << value);
-        if (key == "reached_goal") CHECK(r.reached_goal == (value == "true"));
-        else if (key == "max_collisions") CHECK(r.world_collisions <= std::stoi(value));
-        else if (key == "max_sii_below") CHECK(r.metrics.max_sii_true < std::stod(value));
-        else if (key == "max_sii_above") CHECK(r.metrics.max_sii_true > std::stod(value));
-        else if (key == "min_distance_above") CHECK(r.metrics.min_centre_distance_m > std::stod(value));
-        else if (key == "shorter_than") {
-            const sim::RunResult& other = run_cached("paper/" + value + ".yaml");
-            CHECK(r.metrics.path_length_m < other.metrics.path_length_m);
-        } else FAIL("unknown expectation " << key);
-    }
+    // The same checker as `emonav sim`; shorter_than names another paper scenario.
+    const sim::ExpectationReport report = sim::ScenarioExpectations::parse(sc.expect, sc.source)
+                                              .check(r, [](const std::string& name) { return &run_cached("paper/" + name + ".yaml"); });
+    INFO("failed: " << report.describe());
+    CHECK(report.failures() == 0);
+    CHECK(report.describe(sim::ExpectationVerdict::skipped).empty());
+    CHECK(report.outcomes.size() == sc.expect.size());
     CHECK(r.metrics.collisions == 0);  // never a surface contact with a person either
 }
 
@@ -121,9 +116,10 @@ TEST_CASE("outputs are written and the JSON names the required fields") {
     for (const char* f : {"metrics.json", "trajectory.csv", "paths.svg", "sii.svg"}) CHECK(std::filesystem::exists(dir / f));
     const std::string j = sim::metrics_json(r);
     for (const char* k : {"\"name\"", "\"reached_goal\"", "\"collisions\"", "\"time_s\"", "\"path_length_m\"",
-                          "\"min_distance_m\"", "\"max_sii\"", "\"sii_threshold\"", "\"time_above_sii_threshold_s\"",
+                          "\"min_center_distance_m\"", "\"min_surface_distance_m\"", "\"max_sii\"", "\"sii_threshold\"", "\"time_above_sii_threshold_s\"",
                           "\"psych_violation\"", "\"phys_violation\""})
         CHECK(j.find(k) != std::string::npos);
+    CHECK(j.find("\"min_distance_m\"") == std::string::npos);  // one name per meaning (issue 15)
     CHECK(sim::summary_markdown({r}).find("angry_unknown") != std::string::npos);
     std::filesystem::remove_all(dir);
 }

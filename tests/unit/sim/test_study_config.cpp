@@ -15,10 +15,11 @@ using sim::StudyFamily;
 
 namespace {
 
-// The message of the emonav::Error that parsing `yaml` throws ("" when it does not throw).
-std::string error_of(const std::string& yaml) {
+// The message of the emonav::Error that parsing `yaml` throws ("" when it does not throw); `yaml` follows
+// a `version: 1` line unless `versioned` is false.
+std::string error_of(const std::string& yaml, bool versioned = true) {
     try {
-        sim::parse_study_config(yaml, "study.yaml");
+        sim::parse_study_config(versioned ? "version: 1\n" + yaml : yaml, "study.yaml");
     } catch (const Error& e) {
         return e.what();
     }
@@ -41,6 +42,7 @@ TEST_CASE("study config: defaults are valid and list the default conditions") {
 
 TEST_CASE("study config: YAML sets every section") {
     const sim::StudyConfig c = sim::parse_study_config(R"(
+version: 1
 episodes: 12
 seed: 99
 duration: 30
@@ -114,6 +116,22 @@ TEST_CASE("study config: errors name the file and the key") {
         CHECK(msg.find(key) != std::string::npos);
     }
     CHECK_THROWS_WITH(sim::load_study_config("no/such/study.yaml"), Catch::Contains("no/such/study.yaml"));
+}
+
+TEST_CASE("study config: an empty or truncated file is an error, not the default study") {
+    // Empty, blank, only comments (the default file cut inside its first comment), no version.
+    CHECK(error_of("", false).find("study.yaml: <root>") != std::string::npos);
+    CHECK(error_of("", false).find("empty") != std::string::npos);
+    CHECK(error_of("\n\n   \n", false).find("empty") != std::string::npos);
+    CHECK(error_of("# The built-in default study of `emonav study` writ", false).find("empty") != std::string::npos);
+    CHECK(error_of("episodes: 12\nseed: 3\n", false).find("version = 'missing'") != std::string::npos);
+    // Cut inside a flow list, or with the version of another format.
+    CHECK(error_of("episodes: 12\naccuracies: [1.0, 0.8", true).find("malformed YAML") != std::string::npos);
+    CHECK(error_of("version: 2\nepisodes: 12", false).find("version = '2': unsupported") != std::string::npos);
+    CHECK(error_of("version: one", false).find("version") != std::string::npos);
+    CHECK(error_of("version: 1\nepisodes: 12", false).empty());
+    // A folder is refused like by every loader.
+    CHECK_THROWS_WITH(sim::load_study_config(test::source_dir().string()), Catch::Contains("not a regular file"));
 }
 
 TEST_CASE("study generator: episodes are deterministic and independent of the generation order") {

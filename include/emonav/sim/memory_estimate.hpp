@@ -1,0 +1,53 @@
+#pragma once
+/// \file
+/// What one episode will take in memory, estimated from the scenario alone before anything is built, so
+/// that a valid-looking scenario asking for minutes and gigabytes (a 1000 m square world at 0.05 m: 4e8
+/// cells, 6.6 GB) is refused with a clear message instead of running out of memory half-way.
+///
+/// The estimate has three parts:
+/// - grids: the planner map built from world.bounds at world.resolution (padded by 0.2 m on each side,
+///   as sim::World::static_map) costs kBytesPerGlobalCell per cell: seven one-byte grids (the world's
+///   and the result's static map, the global costmap's master, static and obstacle grids, the map the
+///   planner plans on, the planner's padded copy) and the planner's 8-byte potential, 15 bytes, plus
+///   about 2 bytes of scratch (measured); the rolling local costmap's cells are counted the same way;
+/// - logs: per control tick (duration x control_rate), the trajectory sample, two SII samples, and per
+///   person their logged state and planned radius, plus the figures' text;
+/// - a fixed base (the program, the leg model, Box2D, the DWA fields).
+/// docs/robustness.md gives the measured peak resident memory next to the estimate.
+
+#include <cstddef>
+#include <string>
+
+#include "emonav/sim/runner.hpp"
+#include "emonav/sim/scenario.hpp"
+
+namespace emonav::sim {
+
+/// [bytes] per cell of the global grid; measured 16.7-16.9 (Release, 1e6-1.6e7 cells), rounded up.
+inline constexpr double kBytesPerGlobalCell = 17.0;
+/// [bytes] the fixed part; measured 11 MiB peak for a 50 m world without people, rounded up.
+inline constexpr double kBaseEpisodeBytes = 16.0 * 1024.0 * 1024.0;
+
+/// The parts of an episode's estimated memory.
+struct MemoryEstimate {
+    double global_cells = 0.0;  ///< cells of the global grid
+    double local_cells = 0.0;   ///< cells of the rolling local costmap
+    double ticks = 0.0;         ///< control ticks at most (duration x control_rate)
+    double grid_bytes = 0.0;    ///< [bytes] (global + local cells) x kBytesPerGlobalCell
+    double log_bytes = 0.0;     ///< [bytes] the per-tick logs and figures
+    double base_bytes = kBaseEpisodeBytes;  ///< [bytes]
+    /// [bytes] the whole estimate.
+    double total_bytes() const { return grid_bytes + log_bytes + base_bytes; }
+    /// [MiB] the whole estimate.
+    double total_mib() const { return total_bytes() / (1024.0 * 1024.0); }
+};
+
+/// Estimates the memory of running `scenario` with `params` (the scenario's overrides already applied).
+/// Pure arithmetic on the scenario's numbers; never allocates in proportion to them. Thread-safe.
+MemoryEstimate estimate_episode_memory(const Scenario& scenario, const RunnerParams& params);
+
+/// Throws emonav::Error naming the scenario's file, the estimate and its largest part, the limit
+/// params.memory_limit_mib and how to raise it, when the estimate exceeds the limit.
+void require_memory_within_limit(const Scenario& scenario, const RunnerParams& params);
+
+}  // namespace emonav::sim

@@ -1,0 +1,78 @@
+// The memory estimate of an episode: the arithmetic on known numbers, the limit and its override, and the
+// Runner refusing before it builds anything. (The estimate against a measured peak is a CLI test.)
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <string>
+
+#include "emonav/sim/memory_estimate.hpp"
+#include "emonav/sim/runner.hpp"
+
+using namespace emonav;
+
+namespace {
+
+sim::Scenario world(double size_x, double size_y, double resolution) {
+    sim::Scenario s;
+    s.name = "big";
+    s.source = "big.yaml";
+    s.bounds_min = core::Vec2(0, 0);
+    s.bounds_max = core::Vec2(size_x, size_y);
+    s.map_resolution = resolution;
+    s.robot_start = core::Pose2(1, 1, 0);
+    s.goal = core::Pose2(size_x - 1, size_y - 1, 0);
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("memory estimate: cells, logs and base add up") {
+    sim::Scenario s = world(100.0, 50.0, 0.5);
+    s.duration = 60.0;
+    s.control_rate = 10.0;
+    s.people.resize(2);
+    const sim::RunnerParams rp;  // local_size 6 m
+    const sim::MemoryEstimate e = sim::estimate_episode_memory(s, rp);
+    CHECK(e.global_cells == 201.0 * 101.0);  // (100 + 0.4) / 0.5 rounded up, times (50 + 0.4) / 0.5
+    CHECK(e.local_cells == 12.0 * 12.0);
+    CHECK(e.grid_bytes == (201.0 * 101.0 + 144.0) * sim::kBytesPerGlobalCell);
+    CHECK(e.ticks == 601.0);
+    const double per_tick = double(sizeof(sim::TickSample)) + 2.0 * double(sizeof(metrics::SiiSample)) +
+                            2.0 * double(sizeof(proxemics::Person) + sizeof(double)) + 4.0 * 64.0;
+    CHECK(e.log_bytes == Approx(601.0 * per_tick));
+    CHECK(e.total_bytes() == Approx(e.grid_bytes + e.log_bytes + sim::kBaseEpisodeBytes));
+}
+
+TEST_CASE("memory estimate: the issue's 1000 m world is refused; the limit can be raised") {
+    const sim::Scenario huge = world(1000.0, 1000.0, 0.05);
+    const sim::RunnerParams rp;
+    const double mib = sim::estimate_episode_memory(huge, rp).total_mib();
+    CHECK(mib > 6000.0);  // 4.0e8 cells: measured 6.6 GB in the issue
+    CHECK(mib < 7000.0);
+    CHECK_THROWS_WITH(sim::require_memory_within_limit(huge, rp),
+                      Catch::StartsWith("big.yaml: memory estimate: needs about 6") &&
+                          Catch::Contains("above the limit of 2048 MiB") && Catch::Contains("runner.memory_limit_mib"));
+    sim::RunnerParams raised = rp;
+    raised.apply_overrides({{"runner.memory_limit_mib", "8192"}}, "big.yaml");
+    CHECK(raised.memory_limit_mib == 8192.0);
+    CHECK_NOTHROW(sim::require_memory_within_limit(huge, raised));
+    CHECK_THROWS_WITH(raised.apply_overrides({{"runner.memory_limit_mib", "0"}}, "big.yaml"),
+                      Catch::Contains("memory_limit_mib"));
+    // Logs count too: a day at 1 kHz with 50 people.
+    sim::Scenario long_run = world(10.0, 10.0, 0.05);
+    long_run.duration = 86400.0;
+    long_run.control_rate = 1000.0;
+    long_run.people.resize(50);
+    CHECK_THROWS_WITH(sim::require_memory_within_limit(long_run, rp), Catch::Contains("logs"));
+    CHECK_NOTHROW(sim::require_memory_within_limit(world(10.0, 10.0, 0.05), rp));
+}
+
+TEST_CASE("memory estimate: the Runner refuses before building anything") {
+    sim::RunnerParams rp;
+    rp.people_source = sim::PeopleSource::ground_truth;
+    rp.local_planner = sim::LocalPlanner::follower;
+    sim::Runner runner(rp);
+    const auto t0 = std::chrono::steady_clock::now();
+    CHECK_THROWS_WITH(runner.run(world(1000.0, 1000.0, 0.025)), Catch::Contains("memory estimate"));
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0);
+}
