@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "emonav/perception/leg_dataset.hpp"
 #include "emonav/report/output_folder.hpp"
+#include "progress.hpp"
 
 namespace emonav::cli {
 namespace {
@@ -148,10 +149,15 @@ void run_train(const TrainOptions& o, const std::string& out_path) {
     for (auto v : set.y) pos += v;
     const auto t0 = std::chrono::steady_clock::now();
     ep::OutOfBag oob;
-    auto forest = ep::RandomForest::train(set, params, &oob);
+    Progress progress(std::cerr, Progress::stderr_is_terminal(), "legs train", static_cast<double>(params.trees));
+    auto forest = ep::RandomForest::train(set, params, &oob, [&](std::size_t done, std::size_t) {
+        progress.update(static_cast<double>(done));
+    });
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     forest.set_description(describe(o));
     forest.save(out_path);
+    progress.finish("legs train: " + std::to_string(params.trees) + " trees in " + clock_text(secs) +
+                    "; model written to " + out_path);
     std::vector<float> p;
     std::vector<std::uint8_t> y;
     for (std::size_t i = 0; i < set.rows(); ++i)
@@ -204,6 +210,7 @@ void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const
     std::vector<float> pooled_p;
     std::vector<std::uint8_t> pooled_y;
     nlohmann::json per_fold = nlohmann::json::array();
+    Progress progress(std::cerr, Progress::stderr_is_terminal(), "legs cv", static_cast<double>(folds * params.trees));
     for (int k = 0; k < folds; ++k) {
         ep::TrainingSet train, test;
         train.dims = test.dims = samples.set.dims;
@@ -212,11 +219,17 @@ void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const
             dst.add(samples.set.row(i), samples.set.y[i]);
         }
         for (std::size_t i = 0; i < extra.set.rows(); ++i) train.add(extra.set.row(i), extra.set.y[i]);
-        const auto forest = ep::RandomForest::train(undersample(train, o.negative_keep_every), params);
+        const auto forest = ep::RandomForest::train(undersample(train, o.negative_keep_every), params, nullptr,
+                                                    [&](std::size_t done, std::size_t) {
+                                                        progress.update(static_cast<double>(k * params.trees) +
+                                                                        static_cast<double>(done));
+                                                    });
         if (!range.empty()) keep_range(test, range[0], range[1]);
         const auto p = predict_all(forest, test);
         const auto m = ep::evaluate_binary(p, test.y, threshold);
         if (!json) print_metrics(m, "fold " + std::to_string(k));
+        progress.item(static_cast<double>((k + 1) * params.trees), "fold " + std::to_string(k + 1) + "/" +
+                                                                       std::to_string(folds) + " trained and scored");
         per_fold.push_back(metrics_json(m));
         pooled_p.insert(pooled_p.end(), p.begin(), p.end());
         pooled_y.insert(pooled_y.end(), test.y.begin(), test.y.end());
@@ -230,6 +243,7 @@ void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const
         print_metrics(m, "pooled");
     }
     std::cout.flush();
+    progress.finish("legs cv: " + std::to_string(folds) + " folds in " + clock_text(progress.elapsed()));
     require_defined(m, "legs cv (pooled over the folds)");
 }
 

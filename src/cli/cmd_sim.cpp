@@ -4,14 +4,13 @@
 // values, bodies overlapping at t = 0, the expect: block), scenario names that would share an output
 // folder, every scenario's overrides and memory estimate, and the output folder or scans file.
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <fstream>
 
 #include "commands.hpp"
 #include "emonav/report/output_folder.hpp"
@@ -137,6 +136,7 @@ int run_sim(const SimOptions& o) {
     for (const auto& sc : scenarios)
         expectations.push_back(o.no_expect ? sim::ScenarioExpectations{}
                                            : sim::ScenarioExpectations::parse(sc.expect, sc.source));
+    report::OutputFolder::check(o.out_dir, "emonav sim");  // before loading or training the model
     // --train-model: a forest trained here on these scenarios' own labelled scans (robot driving straight
     // at its goal, not the navigation run); otherwise the given or the shipped model.
     sim::Runner runner = rp.people_source == sim::PeopleSource::detector && o.train_model

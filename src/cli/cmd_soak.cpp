@@ -94,6 +94,7 @@ int run_soak(const SoakOptions& o) {
     rp.people_source = sim::parse_people_source(o.people_source, "--people-source");
     rp.local_planner = sim::parse_local_planner(o.local_planner, "--local-planner");
     rp.leg_model = o.leg_model;
+    if (!o.out_dir.empty()) report::OutputFolder::check(o.out_dir, "emonav soak");  // before loading the model
     perception::RandomForest forest;
     if (rp.people_source == sim::PeopleSource::detector) {
         if (rp.leg_model.empty()) rp.leg_model = perception::default_leg_model_path();

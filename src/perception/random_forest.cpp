@@ -15,6 +15,7 @@
 #include <fstream>
 #include <istream>
 #include <limits>
+#include <mutex>
 #include <ostream>
 #include <thread>
 #include <utility>
@@ -261,6 +262,11 @@ void RandomForest::set_description(std::string text) {
 }
 
 RandomForest RandomForest::train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob) {
+    return train(data, params, oob, {});
+}
+
+RandomForest RandomForest::train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob,
+                                 const std::function<void(std::size_t, std::size_t)>& on_tree) {
     params.validate();
     constexpr std::string_view s = "RandomForest::train";
     require(data.dims >= 1, s, "dims", data.dims, "must be >= 1");
@@ -302,12 +308,18 @@ RandomForest RandomForest::train(const TrainingSet& data, const ForestParams& pa
     const bool want_oob = oob != nullptr && params.out_of_bag && params.bootstrap;
     std::vector<std::vector<std::uint8_t>> inbag(want_oob ? T : 0);
     std::atomic<std::size_t> next{0};
+    std::mutex progress_mutex;
+    std::size_t trees_done = 0;
     auto worker = [&]() {
         TreeBuilder builder(data, params, active, mtry, cw);
         std::vector<std::uint8_t> local_inbag;
         for (std::size_t t = next++; t < T; t = next++) {
             builder.build(t, trees[t], local_inbag);
             if (want_oob) inbag[t] = local_inbag;
+            if (on_tree) {
+                const std::lock_guard<std::mutex> lock(progress_mutex);
+                on_tree(++trees_done, T);
+            }
         }
     };
     const std::size_t nthreads = std::min<std::size_t>(static_cast<std::size_t>(params.threads), T);

@@ -66,31 +66,56 @@ std::string first_foreign_entry(const fs::path& folder, const Marker& m) {
     return "";
 }
 
-}  // namespace
+/// What the rule says of a path.
+enum class Verdict { create, use_empty, replace };
 
-OutputFolder::OutputFolder(const std::string& path, std::string command) : path_(path), command_(std::move(command)) {
-    const std::string where = command_ + " output folder";
+Verdict judge(const std::string& path, const std::string& where) {
     require(!path.empty(), where, "path", path, "must not be empty");
     const fs::path folder(path);
     std::error_code ec;
     const fs::file_status status = fs::status(folder, ec);
     if (!fs::exists(status)) {
+        // The nearest existing ancestor must be a folder (a file there makes creating impossible).
+        for (fs::path up = folder.parent_path(); !up.empty(); up = up.parent_path()) {
+            const fs::file_status s = fs::status(up, ec);
+            if (!fs::exists(s)) continue;
+            if (!fs::is_directory(s))
+                throw field_error(where, "path", path, "cannot create the folder: " + up.string() + " is not a folder");
+            break;
+        }
+        return Verdict::create;
+    }
+    if (!fs::is_directory(status)) throw field_error(where, "path", path, "exists and is not a folder");
+    if (fs::is_empty(folder, ec)) return Verdict::use_empty;
+    if (ec) throw field_error(where, "path", path, "cannot read the folder: " + ec.message());
+    const Marker m = read_marker(folder);
+    if (!m.present)
+        throw field_error(where, "path", path,
+                          "is not empty and was not written by emonav (no " + std::string(kOutputMarker) +
+                              "); empty it or choose another folder, results of different runs are never mixed");
+    const std::string foreign = first_foreign_entry(folder, m);
+    if (!foreign.empty())
+        throw field_error(where, "path", path,
+                          "holds '" + printable(foreign) +
+                              "', which the earlier emonav run did not write; move it away or choose another folder");
+    return Verdict::replace;
+}
+
+}  // namespace
+
+void OutputFolder::check(const std::string& path, const std::string& command) {
+    judge(path, command + " output folder");
+}
+
+OutputFolder::OutputFolder(const std::string& path, std::string command) : path_(path), command_(std::move(command)) {
+    const std::string where = command_ + " output folder";
+    const fs::path folder(path);
+    std::error_code ec;
+    const Verdict verdict = judge(path, where);
+    if (verdict == Verdict::create) {
         fs::create_directories(folder, ec);
         if (ec) throw field_error(where, "path", path, "cannot create the folder: " + ec.message());
-    } else if (!fs::is_directory(status)) {
-        throw field_error(where, "path", path, "exists and is not a folder");
-    } else if (!fs::is_empty(folder, ec)) {
-        if (ec) throw field_error(where, "path", path, "cannot read the folder: " + ec.message());
-        const Marker m = read_marker(folder);
-        if (!m.present)
-            throw field_error(where, "path", path,
-                              "is not empty and was not written by emonav (no " + std::string(kOutputMarker) +
-                                  "); empty it or choose another folder, results of different runs are never mixed");
-        const std::string foreign = first_foreign_entry(folder, m);
-        if (!foreign.empty())
-            throw field_error(where, "path", path,
-                              "holds '" + printable(foreign) +
-                                  "', which the earlier emonav run did not write; move it away or choose another folder");
+    } else if (verdict == Verdict::replace) {
         // Everything in it is an earlier run's: replace it whole.
         std::vector<fs::path> entries;
         for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) entries.push_back(it->path());

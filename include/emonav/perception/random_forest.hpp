@@ -5,6 +5,7 @@
 /// documented, versioned text file format (docs/perception.md).
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <string_view>
@@ -81,6 +82,10 @@ public:
     /// labels other than 0/1, non-finite features, or an active feature index out of range.
     /// Deterministic for a given (data, params without threads).
     static RandomForest train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob = nullptr);
+    /// As train(data, params, oob), calling `on_tree(trees_done, trees_total)` after each tree (from the
+    /// training threads, never concurrently) so that a caller can show progress. The forest is the same.
+    static RandomForest train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob,
+                              const std::function<void(std::size_t done, std::size_t total)>& on_tree);
 
     /// Positive-class probability of one sample: the mean over trees of the leaf's (weighted) positive
     /// fraction. `x` must hold input_count() values. Precondition: !empty().

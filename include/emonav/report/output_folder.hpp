@@ -32,6 +32,11 @@ public:
     /// created, emptied or written.
     OutputFolder(const std::string& path, std::string command);
 
+    /// Checks `path` under the rule without changing anything (throws like the constructor, except for
+    /// failures that only creating, emptying or writing shows). Commands call it before slow set-up
+    /// (loading or training a model), then construct the folder when they start writing.
+    static void check(const std::string& path, const std::string& command);
+
     /// The folder, as given.
     const std::string& path() const { return path_; }
     /// `relative` inside the folder (no check).

@@ -94,7 +94,8 @@ struct Scenario {
     /// Free-form parameter overrides, "section.field" -> scalar text (e.g. "dwa.max_vx" -> "0.4"), applied
     /// and validated by the loop that owns the section.
     std::map<std::string, std::string> overrides;
-    /// Expected outcomes checked by tests ("reached_goal" -> "true", "max_sii_below" -> "0.14", ...).
+    /// The `expect:` block, key -> scalar text ("reached_goal" -> "true", "max_sii_below" -> "0.14", ...),
+    /// validated at load and evaluated by sim::ScenarioExpectations (expectations.hpp).
     std::map<std::string, std::string> expect;
 
     /// Control period 1 / control_rate [s].

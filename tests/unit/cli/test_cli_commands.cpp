@@ -40,7 +40,39 @@ std::string scans_csv(int scans, const std::string& range, int label) {
     return out;
 }
 
+// Scans with two leg-sized clusters (3 beams at 2 m, labelled 1) in front of a wall at 5 m (labelled 0),
+// shifted by one beam per scan.
+std::string leg_scans_csv(int scans) {
+    std::string out = std::string(emonav::perception::kScansCsvHeader) + "\n";
+    for (int s = 0; s < scans; ++s) {
+        std::string ranges, labels;
+        for (int i = 0; i < 181; ++i) {
+            const bool leg = (i >= 60 + s % 20 && i < 63 + s % 20) || (i >= 120 - s % 20 && i < 123 - s % 20);
+            ranges += (i ? " " : "") + std::string(leg ? "2.0" : "5.0");
+            labels += (i ? " " : "") + std::string(leg ? "1" : "0");
+        }
+        out += "test,rec" + std::to_string(s % 3) + ".bag,/scan," + std::to_string(s) + "," + std::to_string(0.1 * s) +
+               ",-1.5707963,0.017453293,0.05,10,181," + ranges + "," + labels + "\n";
+    }
+    return out;
+}
+
 }  // namespace
+
+TEST_CASE("legs train: --out is checked before training; progress and where the model went") {
+    EMONAV_SKIP_WITHOUT_CLI();
+    const fs::path dir = scratch_dir("cli_legs_train");
+    write_text(dir / "legs.csv", leg_scans_csv(30));
+    const CliRun missing = run_cli(dir, "legs train --scans legs.csv --trees 5 --out no/such/m.forest");
+    CHECK(missing.exit_code == 1);
+    CHECK_THAT(missing.err, Catch::Contains("legs train --out: path = 'no/such/m.forest'") && Catch::Contains("does not exist"));
+    const CliRun r = run_cli(dir, "legs train --scans legs.csv --trees 5 --out m.forest");
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.err, Catch::Contains("legs train: 5 trees in") && Catch::Contains("model written to m.forest"));
+    const CliRun eval = run_cli(dir, "legs eval --model m.forest --scans legs.csv --json");
+    CHECK(eval.exit_code == 0);  // both classes: every metric defined
+    CHECK(nlohmann::json::parse(eval.out)["auc"].is_number());
+}
 
 TEST_CASE("exit status: one scheme for every command, CLI11's errors included") {
     EMONAV_SKIP_WITHOUT_CLI();
