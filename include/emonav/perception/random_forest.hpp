@@ -83,7 +83,8 @@ public:
     /// Deterministic for a given (data, params without threads).
     static RandomForest train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob = nullptr);
     /// As train(data, params, oob), calling `on_tree(trees_done, trees_total)` after each tree (from the
-    /// training threads, never concurrently) so that a caller can show progress. The forest is the same.
+    /// training threads, never concurrently) so that a caller can show progress. The forest is the same;
+    /// throws like the overload above. `on_tree` must not throw (it runs on the training threads).
     static RandomForest train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob,
                               const std::function<void(std::size_t done, std::size_t total)>& on_tree);
 
