@@ -63,6 +63,7 @@ void Inflator::inflate(Costmap2D& map, const CellWindow& window) {
     const CellWindow target = map.clip(window);
     if (target.empty()) return;
     if (table_resolution_ != map.resolution()) rebuild_table(map.resolution());
+    if (max_d2_ == 0) return;  // the radius is below one cell: no cell but the obstacles themselves is in reach
     const int pad = static_cast<int>(cell_radius_);
     const CellWindow source = map.clip({target.min_x - pad, target.min_y - pad, target.max_x + pad, target.max_y + pad});
     const std::uint8_t* table = costs_.data();

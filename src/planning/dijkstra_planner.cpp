@@ -97,6 +97,7 @@ void DijkstraPlanner::rebuild_lut() {
         static_cast<std::size_t>(std::ceil(kSqrt2 * (max_cell_cost_ + min_cell_cost_) / min_cell_cost_)) + 2;
     const std::size_t count = next_pow2(span);
     if (buckets_.size() != count) buckets_.assign(count, {});
+    if (dial_buckets_.size() != count) dial_buckets_.assign(count, {});
 }
 
 void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
@@ -109,7 +110,11 @@ void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     // A bucket holds one band of the search front (plus stale entries): reserve a few map perimeters, so
     // that replanning on a map whose costs change (people moving) rarely has to grow a bucket.
     const std::size_t band = 4 * (static_cast<std::size_t>(nx_) + ny_) + 64;
-    for (auto& b : buckets_) b.reserve(band);
+    if (params_.use_astar) {
+        for (auto& b : buckets_) b.reserve(band);
+    } else {
+        for (auto& b : dial_buckets_) b.reserve(band);
+    }
     std::memset(grid_.data(), costmap::cost::lethal, stride_);
     std::memset(grid_.data() + total - stride_, costmap::cost::lethal, stride_);
     const std::uint8_t* src = costmap.data();
@@ -131,41 +136,52 @@ double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
 // Dijkstra with Dinitz's bucket rule: buckets of width w = the smallest edge cost. A cell taken from bucket
 // k has a potential in [k w, (k+1) w); relaxing any edge from it lands in bucket k+1 or later, so no cell of
 // bucket k can improve another one: all of them are final and the order inside a bucket does not matter.
+//
+// A bucket holds bare cell indices, at most one per cell: a relaxation pushes the cell only when its
+// potential moves to another bucket (from infinity, or from a later bucket). A lower potential inside the
+// same bucket needs no entry, since the one there reads the potential when it is taken. An entry whose
+// cell has since moved to an earlier bucket was expanded there and is skipped. So every reachable cell is
+// expanded exactly once and an entry is 4 bytes.
 bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, bool stop_at_target) {
-    for (auto& b : buckets_) b.clear();
-    const std::size_t mask = buckets_.size() - 1;
-    const double inv_width = static_cast<double>(1.0 / min_cell_cost_);
+    for (auto& b : dial_buckets_) b.clear();
+    const std::size_t mask = dial_buckets_.size() - 1;
+    const double inv_width = 1.0 / min_cell_cost_;
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
     double* pot = potential_.data();
     const std::uint8_t* grid = grid_.data();
     const double* half = half_f_;
+    std::vector<std::uint32_t>* ring = dial_buckets_.data();
 
+    if (!stop_at_target) target = potential_.size();  // never a cell index
     pot[start] = 0.0;
-    buckets_[0].push_back({fingerprint(0.0), static_cast<std::uint32_t>(start)});
+    ring[0].push_back(static_cast<std::uint32_t>(start));
     std::size_t pending = 1;
     std::size_t expanded = 0;
     bool found = false;
 
     auto relax = [&](std::size_t v, double nd) {
-        if (nd < pot[v]) {
+        const double old = pot[v];
+        if (nd < old) {
             pot[v] = nd;
-            buckets_[static_cast<std::size_t>(nd * inv_width) & mask].push_back(
-                {fingerprint(nd), static_cast<std::uint32_t>(v)});
-            ++pending;
+            const auto b = static_cast<std::size_t>(nd * inv_width);
+            // old * inv_width >= b + 1 <=> the old potential lay in a later bucket (or was +infinity).
+            if (old * inv_width >= static_cast<double>(b + 1)) {
+                ring[b & mask].push_back(static_cast<std::uint32_t>(v));
+                ++pending;
+            }
         }
     };
 
     for (std::size_t k = 0; pending > 0 && !found; ++k) {
-        auto& bucket = buckets_[k & mask];
+        std::vector<std::uint32_t>& bucket = ring[k & mask];
         // Index loop: a push rounded into this very bucket (possible only at rounding level) is still seen.
         for (std::size_t i = 0; i < bucket.size(); ++i) {
-            const BucketEntry e = bucket[i];
-            const std::size_t u = e.cell;
+            const std::size_t u = bucket[i];
             const double du = pot[u];
-            if (fingerprint(du) != e.key) continue;  // stale: improved since it was pushed
+            if (static_cast<std::size_t>(du * inv_width) != k) continue;  // expanded in an earlier bucket
             ++expanded;
-            if (stop_at_target && u == target) {
+            if (u == target) {
                 found = true;
                 break;
             }
@@ -178,6 +194,7 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
             if (hw > 0.0) relax(u - 1, du + (hu + hw));
             if (hn > 0.0) relax(u + s, du + (hu + hn));
             if (hs > 0.0) relax(u - s, du + (hu + hs));
+            // A diagonal move needs both orthogonal neighbours traversable (unless corners may be cut).
             const double hne = half[grid[u + s + 1]];
             const double hnw = half[grid[u + s - 1]];
             const double hse = half[grid[u - s + 1]];

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "emonav/core/detail/large_page_allocator.hpp"
 #include "emonav/core/geometry.hpp"
 #include "emonav/costmap/cost_values.hpp"
 
@@ -114,7 +115,9 @@ private:
     unsigned size_y_ = 0;
     double resolution_ = 1.0;
     core::Vec2 origin_ = core::Vec2::Zero();
-    std::vector<std::uint8_t> data_;
+    /// Large maps live on huge pages (core/detail/large_page_allocator.hpp): a first touch of a
+    /// 4000 x 4000 map costs a few page faults instead of thousands.
+    std::vector<std::uint8_t, core::detail::LargePageAllocator<std::uint8_t>> data_;
 };
 
 }  // namespace emonav::costmap

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "emonav/core/detail/large_page_allocator.hpp"
 #include "emonav/core/geometry.hpp"
 #include "emonav/costmap/costmap2d.hpp"
 #include "emonav/planning/path.hpp"
@@ -167,9 +168,14 @@ private:
     // Per-map scratch, sized (size_x + 2) * (size_y + 2) with a non-traversable border.
     unsigned nx_ = 0, ny_ = 0;       ///< size of the last map [cells]
     std::size_t stride_ = 0;         ///< padded row length
-    std::vector<std::uint8_t> grid_;  ///< padded copy of the costmap values (border: lethal)
-    std::vector<Potential> potential_;  ///< padded potentials
-    std::vector<std::vector<BucketEntry>> buckets_;
+    template <typename T>
+    using LargeVector = std::vector<T, core::detail::LargePageAllocator<T>>;
+    LargeVector<std::uint8_t> grid_;      ///< padded copy of the costmap values (border: lethal)
+    LargeVector<Potential> potential_;    ///< padded potentials
+    /// Dijkstra's ring of buckets: padded cell indices, one live entry per cell and bucket (see
+    /// search_dijkstra).
+    std::vector<std::vector<std::uint32_t>> dial_buckets_;
+    std::vector<std::vector<BucketEntry>> buckets_;  ///< A*'s ring of buckets
     std::size_t goal_x_ = 0, goal_y_ = 0;  ///< A* target (padded coordinates)
     std::size_t expanded_ = 0;
     bool have_potentials_ = false;

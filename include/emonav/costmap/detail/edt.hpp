@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "emonav/core/detail/large_page_allocator.hpp"
 #include "emonav/costmap/costmap2d.hpp"
 
 namespace emonav::costmap::detail {
@@ -25,7 +26,8 @@ struct SiteRule {
 
 /// Scratch buffers of the transform, reused across calls (grown, never shrunk).
 struct EdtScratch {
-    std::vector<std::uint16_t> g;          ///< column distances over the source window, row-major
+    /// Column distances over the source window, row-major (on huge pages when large).
+    std::vector<std::uint16_t, core::detail::LargePageAllocator<std::uint16_t>> g;
     std::vector<std::uint8_t> row_near;    ///< per row: some g < cap
     std::vector<std::int64_t> s, t;        ///< Meijster's envelope: parabola apex and start
     std::vector<std::uint32_t> row;        ///< squared distances of one row
