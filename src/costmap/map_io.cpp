@@ -11,6 +11,7 @@
 
 #include "emonav/core/detail/regular_file.hpp"
 #include "emonav/core/error.hpp"
+#include "pgm_raster.hpp"
 
 namespace emonav::costmap {
 namespace {
@@ -82,7 +83,7 @@ MapMetadata parse_metadata(const YAML::Node& root, const std::string& path) {
     require(std::isfinite(meta.free_thresh) && meta.free_thresh >= 0.0 && meta.free_thresh <= 1.0, path,
             "free_thresh", meta.free_thresh, "must be in [0, 1]");
     require(meta.free_thresh < meta.occupied_thresh, path, "free_thresh", meta.free_thresh,
-            "must be below occupied_thresh = " + detail::to_text(meta.occupied_thresh));
+            "must be below occupied_thresh = " + emonav::detail::to_text(meta.occupied_thresh));
 
     const YAML::Node mode = root["mode"];
     if (mode.IsDefined() && !mode.IsNull()) {
@@ -145,7 +146,15 @@ void MapSaveOptions::validate() const {
             "threshold_occupied", threshold_occupied, "must be in (threshold_free, 100]");
 }
 
-OccupancyGrid load_occupancy_grid(const std::string& yaml_path) {
+namespace {
+
+/// A map YAML's metadata and the path of its image (relative paths resolved against the YAML's folder).
+struct MapSource {
+    MapMetadata meta;
+    std::string image_path;
+};
+
+MapSource read_map_yaml(const std::string& yaml_path) {
     core::detail::require_regular_file_or_absent(yaml_path, yaml_path, "file");
     YAML::Node root;
     try {
@@ -155,22 +164,41 @@ OccupancyGrid load_occupancy_grid(const std::string& yaml_path) {
     } catch (const YAML::Exception& e) {
         throw field_error(yaml_path, "yaml", e.what(), "malformed YAML");
     }
-    const MapMetadata meta = parse_metadata(root, yaml_path);
-
-    fs::path image_path(meta.image);
+    MapSource source;
+    source.meta = parse_metadata(root, yaml_path);
+    fs::path image_path(source.meta.image);
     if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
-    const PgmImage image = read_pgm(image_path.string());
+    source.image_path = image_path.string();
+    return source;
+}
+
+/// costmap_2d's static layer reading of one occupancy value.
+std::uint8_t occupancy_cost(int v, const MapInterpretation& interpretation) {
+    if (v < 0) return interpretation.track_unknown_space ? cost::unknown : cost::free_space;
+    if (v >= interpretation.lethal_threshold) return cost::lethal;
+    if (interpretation.trinary_costmap) return cost::free_space;
+    return static_cast<std::uint8_t>(v / static_cast<double>(interpretation.lethal_threshold) * cost::lethal);
+}
+
+}  // namespace
+
+OccupancyGrid load_occupancy_grid(const std::string& yaml_path) {
+    const MapSource source = read_map_yaml(yaml_path);
+    const MapMetadata& meta = source.meta;
+    const PgmImage image = read_pgm(source.image_path);
 
     OccupancyGrid grid;
     grid.width = image.width;
     grid.height = image.height;
     grid.meta = meta;
     grid.data.resize(image.pixels.size());
+    // One conversion per possible pixel value (maxval + 1 of them), then a lookup per pixel.
+    std::vector<std::int8_t> occupancy(static_cast<std::size_t>(image.maxval) + 1);
+    for (unsigned v = 0; v <= image.maxval; ++v) occupancy[v] = pixel_to_occupancy(v, image.maxval, meta);
     for (unsigned j = 0; j < image.height; ++j) {
-        const std::size_t src = static_cast<std::size_t>(j) * image.width;
-        const std::size_t dst = static_cast<std::size_t>(image.height - 1 - j) * image.width;  // y up
-        for (unsigned i = 0; i < image.width; ++i)
-            grid.data[dst + i] = pixel_to_occupancy(image.pixels[src + i], image.maxval, meta);
+        const std::uint16_t* src = image.pixels.data() + static_cast<std::size_t>(j) * image.width;
+        std::int8_t* dst = grid.data.data() + static_cast<std::size_t>(image.height - 1 - j) * image.width;  // y up
+        for (unsigned i = 0; i < image.width; ++i) dst[i] = occupancy[src[i]];
     }
     return grid;
 }
@@ -180,22 +208,40 @@ Costmap2D occupancy_to_costmap(const OccupancyGrid& grid, const MapInterpretatio
     require(grid.data.size() == static_cast<std::size_t>(grid.width) * grid.height, "OccupancyGrid", "data.size()",
             grid.data.size(), "must equal width * height");
     Costmap2D map(grid.width, grid.height, grid.meta.resolution, grid.meta.origin);
+    std::uint8_t costs[256];
+    for (int v = -128; v < 128; ++v) costs[static_cast<std::uint8_t>(v)] = occupancy_cost(v, interpretation);
     std::uint8_t* out = map.data();
-    const double threshold = interpretation.lethal_threshold;
-    for (std::size_t i = 0; i < grid.data.size(); ++i) {
-        const int v = grid.data[i];
-        std::uint8_t c;
-        if (v < 0) c = interpretation.track_unknown_space ? cost::unknown : cost::free_space;
-        else if (v >= interpretation.lethal_threshold) c = cost::lethal;
-        else if (interpretation.trinary_costmap) c = cost::free_space;
-        else c = static_cast<std::uint8_t>(v / threshold * cost::lethal);
-        out[i] = c;
-    }
+    const std::int8_t* in = grid.data.data();
+    for (std::size_t i = 0; i < grid.data.size(); ++i) out[i] = costs[static_cast<std::uint8_t>(in[i])];
     return map;
 }
 
 Costmap2D load_map(const std::string& yaml_path, const MapInterpretation& interpretation) {
-    return occupancy_to_costmap(load_occupancy_grid(yaml_path), interpretation);
+    // 8-bit binary images (what map_saver writes) go from the file's bytes to costs through one table of
+    // 256 entries, without the intermediate image and occupancy grid; anything else takes the general path.
+    const MapSource source = read_map_yaml(yaml_path);
+    const detail::PgmRaster raster = detail::read_pgm_raster(source.image_path);
+    if (!raster.binary || raster.maxval > 255) return occupancy_to_costmap(load_occupancy_grid(yaml_path), interpretation);
+    interpretation.validate();
+    std::uint8_t costs[256];
+    bool valid[256];
+    for (unsigned v = 0; v < 256; ++v) {
+        valid[v] = v <= raster.maxval;
+        costs[v] = valid[v] ? occupancy_cost(pixel_to_occupancy(v, raster.maxval, source.meta), interpretation) : 0;
+    }
+    const unsigned char* pixels = raster.bytes.data() + raster.offset;
+    const std::size_t count = static_cast<std::size_t>(raster.width) * raster.height;
+    bool all_valid = true;
+    for (std::size_t i = 0; i < count; ++i) all_valid &= valid[pixels[i]];
+    // A pixel above maxval: the general path reports it, naming the value.
+    if (!all_valid) return occupancy_to_costmap(load_occupancy_grid(yaml_path), interpretation);
+    Costmap2D map(raster.width, raster.height, source.meta.resolution, source.meta.origin);
+    for (unsigned j = 0; j < raster.height; ++j) {
+        const unsigned char* src = pixels + static_cast<std::size_t>(j) * raster.width;
+        std::uint8_t* dst = map.data() + static_cast<std::size_t>(raster.height - 1 - j) * raster.width;  // y up
+        for (unsigned i = 0; i < raster.width; ++i) dst[i] = costs[src[i]];
+    }
+    return map;
 }
 
 int cost_to_occupancy(std::uint8_t c) {

@@ -304,3 +304,50 @@ TEST_CASE("map I/O option structs validate") {
     CHECK(parse_map_mode("scale") == MapMode::scale);
     CHECK(std::string(to_string(MapMode::raw)) == "raw");
 }
+
+TEST_CASE("load_map's direct 8-bit path equals occupancy_to_costmap(load_occupancy_grid)") {
+    // load_map converts 8-bit binary images straight from the file's bytes through a 256-entry table;
+    // every mode, negate, maxval and interpretation must give the general path's costs cell for cell.
+    const fs::path dir = scratch("direct_path");
+    std::mt19937 rng(11);
+    int compared = 0;
+    for (const std::string mode : {"trinary", "scale", "raw"}) {
+        for (const std::string negate : {"0", "1"}) {
+            for (const unsigned maxval : {255u, 200u, 100u}) {
+                const unsigned w = 37, h = 23;
+                std::string pgm = "P5\n# random\n" + std::to_string(w) + " " + std::to_string(h) + "\n" +
+                                  std::to_string(maxval) + "\n";
+                std::uniform_int_distribution<unsigned> pixel(0, maxval);
+                for (unsigned i = 0; i < w * h; ++i) pgm += static_cast<char>(pixel(rng));
+                write_file(dir / "m.pgm", pgm);
+                std::string yaml = "image: m.pgm\nresolution: 0.05\norigin: [-1.0, 2.0, 0.0]\nnegate: " + negate +
+                                   "\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: " + mode + "\n";
+                write_file(dir / "m.yaml", yaml);
+                for (const bool trinary : {true, false}) {
+                    for (const bool unknown : {true, false}) {
+                        MapInterpretation in;
+                        in.trinary_costmap = trinary;
+                        in.track_unknown_space = unknown;
+                        in.lethal_threshold = trinary ? 100 : 65;
+                        const Costmap2D direct = load_map((dir / "m.yaml").string(), in);
+                        const Costmap2D general =
+                            occupancy_to_costmap(load_occupancy_grid((dir / "m.yaml").string()), in);
+                        REQUIRE(direct.size_x() == w);
+                        REQUIRE(direct.size_y() == h);
+                        CHECK(direct.origin() == general.origin());
+                        CHECK(direct.resolution() == general.resolution());
+                        CHECK(std::equal(direct.data(), direct.data() + direct.cell_count(), general.data()));
+                        ++compared;
+                    }
+                }
+            }
+        }
+    }
+    CHECK(compared == 72);
+    // A pixel above maxval is reported as by read_pgm, naming the value.
+    write_file(dir / "bad.pgm", std::string("P5\n2 1\n100\n") + static_cast<char>(5) + static_cast<char>(101));
+    write_file(dir / "bad.yaml", yaml_text("bad.pgm"));
+    const std::string message = error_of([&] { load_map((dir / "bad.yaml").string()); });
+    CHECK(message.find("101") != std::string::npos);
+    CHECK(message.find("maxval 100") != std::string::npos);
+}
