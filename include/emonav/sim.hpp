@@ -13,6 +13,7 @@
 #include "emonav/sim/study_config.hpp"
 #include "emonav/sim/study_generator.hpp"
 #include "emonav/sim/study_runner.hpp"
+#include "emonav/sim/study_shard.hpp"
 #include "emonav/sim/study_analysis.hpp"
 #include "emonav/sim/random_scenario.hpp"
 #include "emonav/sim/soak.hpp"

@@ -25,6 +25,7 @@ struct StudyOptions {
     int jobs = 0;
     long long seed = -1;
     std::string out_dir;
+    std::string shard;  ///< "K/N", empty: the whole study
     bool json = false;
 };
 
@@ -46,9 +47,17 @@ void add_study_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--episodes", opts->episodes, "Number of episodes (overrides the config)")->check(CLI::Range(1, 10000000));
     cmd->add_option("--jobs", opts->jobs, "Worker threads (default: the number of cores)")->check(CLI::Range(1, 1024));
     cmd->add_option("--seed", opts->seed, "Study seed (overrides the config)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--out", opts->out_dir, "Output folder: episodes.csv, summary.json, summary.md, figures")->required();
+    cmd->add_option("--out", opts->out_dir,
+                    "Output folder: episodes.csv, summary.json, summary.md, figures (with --shard: study_shard.json "
+                    "and the shard's episodes.csv); required");
+    cmd->add_option("--shard", opts->shard, "Run only shard K of N (episodes e with e % N == K), for `study merge`")
+        ->type_name("K/N");
     cmd->add_flag("--json", opts->json, "Print summary.json to stdout");
-    cmd->callback([opts, &exit_code]() {
+    add_study_merge_command(*cmd, exit_code);
+    cmd->callback([opts, cmd, &exit_code]() {
+        if (cmd->got_subcommand("merge")) return;
+        if (opts->out_dir.empty()) throw CLI::RequiredError("--out");
+        const sim::StudyShard shard = opts->shard.empty() ? sim::StudyShard{} : sim::parse_study_shard(opts->shard);
         sim::StudyConfig config = opts->config.empty() ? sim::StudyConfig{} : sim::load_study_config(opts->config);
         if (opts->episodes > 0) config.episodes = opts->episodes;
         if (opts->seed >= 0) config.seed = static_cast<std::uint64_t>(opts->seed);
@@ -64,6 +73,7 @@ void add_study_command(CLI::App& app, int& exit_code) {
         const auto t0 = std::chrono::steady_clock::now();
         sim::StudyRunOptions run;
         run.jobs = opts->jobs;
+        run.shard = shard;
         if (tty) {
             run.progress = [t0](std::size_t done, std::size_t total) {
                 const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -78,6 +88,13 @@ void add_study_command(CLI::App& app, int& exit_code) {
         const std::vector<sim::StudyRow> rows = sim::run_study(config, run);
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (tty) std::cerr << "\n";
+        if (!opts->shard.empty()) {
+            write_study_shard_outputs(rows, config, opts->config, shard, opts->out_dir);
+            std::cerr << "emonav study: shard " << shard.label() << ": " << rows.size() << " episode-conditions in "
+                      << elapsed << " s; study_shard.json in " << opts->out_dir << "\n";
+            exit_code = 0;
+            return;
+        }
         const sim::StudySummary summary = sim::analyse_study(rows, config.bootstrap_resamples, config.seed);
         sim::write_study_outputs(rows, summary, config, opts->out_dir);
         const unsigned jobs = opts->jobs > 0 ? static_cast<unsigned>(opts->jobs) : std::max(1u, std::thread::hardware_concurrency());

@@ -14,6 +14,19 @@ void add_metrics_command(CLI::App& app, int& exit_code);
 void add_sim_command(CLI::App& app, int& exit_code);
 void add_study_command(CLI::App& app, int& exit_code);
 void add_soak_command(CLI::App& app, int& exit_code);
+}  // namespace emonav::cli
+
+#include <string>
+#include <vector>
+
+#include "emonav/sim/study_runner.hpp"
+
+namespace emonav::cli {
+// cmd_study_shard.cpp: `study merge` and the folder of a `study --shard K/N` run.
+void add_study_merge_command(CLI::App& study, int& exit_code);
+void write_study_shard_outputs(const std::vector<sim::StudyRow>& rows, const sim::StudyConfig& config,
+                               const std::string& config_path, const sim::StudyShard& shard,
+                               const std::string& out_dir);
 #endif
 
 }  // namespace emonav::cli

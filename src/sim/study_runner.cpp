@@ -10,10 +10,39 @@
 #include <optional>
 #include <thread>
 
+#include "emonav/core/error.hpp"
 #include "emonav/perception/default_model.hpp"
 #include "emonav/sim/study_generator.hpp"
 
 namespace emonav::sim {
+
+std::string StudyShard::label() const { return std::to_string(index) + "/" + std::to_string(count); }
+
+void StudyShard::validate() const {
+    if (count < 1 || index < 0 || index >= count)
+        throw field_error("StudyShard", "--shard", label(), "expected K/N with 0 <= K < N");
+}
+
+StudyShard parse_study_shard(std::string_view text, std::string_view where) {
+    const std::string shown(text);
+    auto number = [&](std::string_view part, int& out) {
+        if (part.empty() || part.size() > 6) return false;
+        int v = 0;
+        for (char c : part) {
+            if (c < '0' || c > '9') return false;
+            v = v * 10 + (c - '0');
+        }
+        out = v;
+        return true;
+    };
+    const std::size_t slash = text.find('/');
+    StudyShard shard;
+    if (slash == std::string_view::npos || !number(text.substr(0, slash), shard.index) ||
+        !number(text.substr(slash + 1), shard.count) || shard.count < 1 || shard.count > 100000 ||
+        shard.index >= shard.count)
+        throw field_error(std::string(where), "shard", shown, "expected K/N with 0 <= K < N <= 100000, e.g. 0/4");
+    return shard;
+}
 
 RunnerParams study_runner_params(const StudyConfig& config, const StudyCondition& condition) {
     RunnerParams rp;
@@ -78,9 +107,14 @@ private:
 std::vector<StudyRow> run_study(const StudyConfig& config, const StudyRunOptions& options,
                                 const perception::RandomForest* forest) {
     config.validate();
+    options.shard.validate();
     const std::vector<StudyCondition> conditions = config.conditions();
     const std::size_t nc = conditions.size();
-    const std::size_t total = static_cast<std::size_t>(config.episodes) * nc;
+    // The shard's episodes, in increasing order (all of them for the default shard 0/1).
+    std::vector<int> episodes;
+    for (int e = 0; e < config.episodes; ++e)
+        if (options.shard.contains(e)) episodes.push_back(e);
+    const std::size_t total = episodes.size() * nc;
     // Validate the loop's params once, in this thread, so that misuse surfaces before any work starts.
     for (const auto& c : conditions) {
         study_runner_params(config, c).validate();
@@ -112,7 +146,7 @@ std::vector<StudyRow> run_study(const StudyConfig& config, const StudyRunOptions
             while (!stop.load()) {
                 const std::size_t item = next.fetch_add(1);
                 if (item >= total) break;
-                const int e = static_cast<int>(item / nc);
+                const int e = episodes[item / nc];
                 const std::size_t c = item % nc;
                 if (!episode || episode->index != e) episode = generate_study_episode(config, e);
                 const Scenario sc = apply_study_condition(*episode, conditions[c]);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "emonav/perception/random_forest.hpp"
@@ -48,16 +49,36 @@ struct StudyRow {
 /// RunnerParams defaults.
 RunnerParams study_runner_params(const StudyConfig& config, const StudyCondition& condition);
 
+/// Shard `index` of `count`: the episodes e with e % count == index (round-robin, so every shard gets a
+/// similar mix of families and lengths).
+struct StudyShard {
+    int index = 0;  ///< K, in [0, count)
+    int count = 1;  ///< N, >= 1
+    /// Whether episode `episode` (>= 0) belongs to this shard.
+    bool contains(int episode) const { return episode % count == index; }
+    /// "K/N".
+    std::string label() const;
+    /// Throws emonav::Error naming "--shard" and the value unless 0 <= index < count.
+    void validate() const;
+};
+
+/// Parses "K/N" (two decimal integers, 0 <= K < N <= 100000). Throws emonav::Error naming `where` and
+/// the text otherwise.
+StudyShard parse_study_shard(std::string_view text, std::string_view where = "--shard");
+
 /// Options of run_study().
 struct StudyRunOptions {
     int jobs = 0;  ///< worker threads; <= 0: std::thread::hardware_concurrency() (at least 1)
     /// Called after each finished work item with (done, total), from worker threads but never
     /// concurrently (under a lock). Optional.
     std::function<void(std::size_t done, std::size_t total)> progress;
+    /// The part of the study to run (default 0/1: all of it); see study_shard.hpp.
+    StudyShard shard;
 };
 
-/// Runs every episode of `config` under every condition (config.conditions()), in parallel. The result
-/// holds episodes x conditions rows, row e * conditions + c for episode e and condition c, identical for
+/// Runs every episode of `config` (of options.shard) under every condition (config.conditions()), in
+/// parallel. The result holds episodes x conditions rows, row e * conditions + c for the e-th episode of
+/// the shard (the episode itself for the default shard 0/1) and condition c, identical for
 /// any number of jobs. With PeopleSource::detector `forest` is used when given, else config.leg_model is
 /// loaded once (empty: the shipped model, perception::default_leg_model_path()). Throws emonav::Error (the first one a worker hit, after every worker has stopped) when the
 /// config is invalid or an episode fails.
