@@ -8,6 +8,8 @@ EMONAV_JOBS="${EMONAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 EMONAV_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libfcl-dev libccd-dev libbox2d-dev catch2
                  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev)
 EMONAV_BENCH_PACKAGES=(libopencv-dev libboost-graph-dev)
+# The Slurm test of the sharded study (tests/slurm/study_slurm_test.sh): a single-node cluster.
+EMONAV_SLURM_PACKAGES=(slurm-wlm munge)
 # scripts/fuzz: clang with libFuzzer and the sanitizer runtimes.
 EMONAV_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 

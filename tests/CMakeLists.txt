@@ -50,6 +50,16 @@ if(NOT EMONAV_SANITIZE)
   set_tests_properties(consumer_find_package PROPERTIES LABELS "consumer" TIMEOUT 600)
 endif()
 
+# A real single-node Slurm cluster (munged, slurmctld, slurmd on 127.0.0.1, in a temporary folder) runs
+# scripts/study-slurm: a 2-shard job array and the dependent merge must equal a single `emonav study` run.
+# Skipped (exit 77) without root or without slurm-wlm and munge, unless EMONAV_REQUIRE_SLURM=1.
+if(EMONAV_BUILD_CLI AND EMONAV_WITH_SIM AND NOT EMONAV_SANITIZE)
+  add_test(NAME slurm_study_shards
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/study_slurm_test.sh $<TARGET_FILE:emonav_cli>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_study_shards PROPERTIES LABELS "slurm" TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
+
 # A small soak (10 random scenarios through the whole loop: leg detector, tracker, DWA); under the
 # sanitizer build this is the ASan/UBSan soak of CI. `emonav soak --scenarios 200` is the full run.
 if(EMONAV_BUILD_CLI AND EMONAV_WITH_SIM)
