@@ -220,6 +220,42 @@ inline void combine(std::uint8_t& cell, std::uint8_t value, bool overwrite_unkno
 
 }  // namespace
 
+void SocialLayer::draw_zone(const Entry& e, Costmap2D& master, const CellWindow& w) const {
+    const double res = master.resolution();
+    const double inv_res = 1.0 / res;
+    const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
+    const double oy = master.origin().y() + 0.5 * res - e.position.y();  // dy of row 0
+    const double r2 = e.radius * e.radius;
+    const auto zone = static_cast<std::uint8_t>(params_.zone_cost);
+    const bool overwrite = params_.overwrite_unknown;
+    const unsigned stride = master.size_x();
+    std::uint8_t* data = master.data();
+    // The zone is d2 <= r^2 with d2 computed exactly as the drawing functions do; the square root only
+    // places the span, whose ends are then settled by that test.
+    auto inside = [&](int x, double dy2) {
+        const double dx = ox + x * res;
+        return dx * dx + dy2 <= r2;
+    };
+    for (int y = w.min_y; y < w.max_y; ++y) {
+        const double dy = oy + y * res;
+        const double dy2 = dy * dy;
+        if (dy2 > r2) continue;
+        const double half = std::sqrt(r2 - dy2);
+        int x0 = std::max(w.min_x, static_cast<int>(std::ceil((-half - ox) * inv_res)));
+        int x1 = std::min(w.max_x - 1, static_cast<int>(std::floor((half - ox) * inv_res)));
+        while (x0 > w.min_x && inside(x0 - 1, dy2)) --x0;
+        while (x0 <= x1 && !inside(x0, dy2)) ++x0;
+        while (x1 < w.max_x - 1 && inside(x1 + 1, dy2)) ++x1;
+        while (x1 >= x0 && !inside(x1, dy2)) --x1;
+        std::uint8_t* row = data + static_cast<std::size_t>(y) * stride;
+        if (overwrite) {
+            for (int x = x0; x <= x1; ++x) row[x] = row[x] == cost::unknown ? zone : std::max(row[x], zone);
+        } else {
+            for (int x = x0; x <= x1; ++x) row[x] = std::max(row[x], zone);  // keeps NO_INFORMATION (255)
+        }
+    }
+}
+
 void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
@@ -259,6 +295,7 @@ void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const CellWindo
                     t = bound(++j);
                 }
                 std::uint8_t& cell = row[x];
+                if (saturated(cell)) continue;
                 const std::uint8_t v = j < 0 ? zone_value : level_value_[static_cast<std::size_t>(j)];
                 if (cell == cost::unknown) {
                     if (!keep_unknown) cell = v;
@@ -291,34 +328,50 @@ void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, cons
     const double r = e.radius, r2 = r * r;
     const auto zone = static_cast<std::uint8_t>(params_.zone_cost);
     const double bins_per_q = kLutBins / q_max_;
+    const double inv_res = 1.0 / res;
+    const std::uint8_t top = level_value_[0];  // the Gaussian's peak: a cell at or above it cannot change
+    const bool overwrite = params_.overwrite_unknown;
+    // Locals, not members: the byte stores into the map may alias anything, so members would be reloaded
+    // after every store.
+    const double cos_h = e.cos_h, sin_h = e.sin_h, front = e.inv2var_front, side = inv2var_, q_max = q_max_;
+    const int last_level = level_count_ - 1;
+    const double max_d2 = t ? t->max_d2 : 0.0, inv_bin = t ? t->inv_bin : 0.0;
     for (int y = w.min_y; y < w.max_y; ++y) {
         const double dy = oy + y * res;
+        if (dy * dy > outer2) continue;
         std::uint8_t* row = data + static_cast<std::size_t>(y) * stride;
-        for (int x = w.min_x; x < w.max_x; ++x) {
+        // The columns within the reach on this row, one column wider on each side than the square root
+        // says; the exact test below decides.
+        const double half = std::sqrt(outer2 - dy * dy);
+        const int x0 = std::max(w.min_x, static_cast<int>(std::floor((-half - ox) * inv_res)) - 1);
+        const int x1 = std::min(w.max_x - 1, static_cast<int>(std::ceil((half - ox) * inv_res)) + 1);
+        for (int x = x0; x <= x1; ++x) {
+            const std::uint8_t c = row[x];
+            if (c >= top && (c != cost::unknown || !overwrite)) continue;  // saturated
             const double dx = ox + x * res;
             const double d2 = dx * dx + dy * dy;
             if (d2 > outer2) continue;
-            const double mx = e.cos_h * dx + e.sin_h * dy;
+            const double mx = cos_h * dx + sin_h * dy;
             std::uint8_t v;
             if (mx <= 0.0 && t) {
-                if (d2 > t->max_d2) continue;
-                const int i = std::min(kTableBins, static_cast<int>(d2 * t->inv_bin));
+                if (d2 > max_d2) continue;
+                const int i = std::min(kTableBins, static_cast<int>(d2 * inv_bin));
                 v = d2 > thr[i] ? hi[i] : lo[i];
             } else if (r > 0.0 && d2 <= r2) {
                 v = zone;
             } else {
-                const double my = -e.sin_h * dx + e.cos_h * dy;
-                double q = mx * mx * (mx > 0.0 ? e.inv2var_front : inv2var_) + my * my * inv2var_;
+                const double my = -sin_h * dx + cos_h * dy;
+                double q = mx * mx * (mx > 0.0 ? front : side) + my * my * side;
                 if (r > 0.0) {
                     const double f = 1.0 - r / std::sqrt(d2);
                     q *= f * f;
                 }
-                if (!(q <= q_max_)) continue;
+                if (!(q <= q_max)) continue;
                 int j = lut_[static_cast<std::size_t>(std::min(kLutBins, static_cast<int>(q * bins_per_q)))];
-                while (j < level_count_ - 1 && q > level_q_[static_cast<std::size_t>(j)]) ++j;
+                while (j < last_level && q > level_q_[static_cast<std::size_t>(j)]) ++j;
                 v = level_value_[static_cast<std::size_t>(j)];
             }
-            if (v != 0) combine(row[x], v, params_.overwrite_unknown);
+            if (v != 0) row[x] = c == cost::unknown ? v : std::max(c, v);
         }
     }
 }
@@ -410,7 +463,7 @@ void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const 
     const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
     const double oy = master.origin().y() + 0.5 * res - e.position.y();  // dy of row 0
     const bool overwrite = params_.overwrite_unknown;
-    const auto zone = static_cast<std::uint8_t>(params_.zone_cost);
+    const std::uint8_t top = level_value_[0];  // the Gaussian's peak: a cell at or above it cannot change
     const unsigned stride = master.size_x();
     std::uint8_t* data = master.data();
     for (int y = w.min_y; y < w.max_y; ++y) {
@@ -424,16 +477,17 @@ void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const 
         std::uint8_t* row = data + static_cast<std::size_t>(y) * stride;
         const auto graded = [&](int from, int to) {  // [from, to]
             for (int x = from; x <= to; ++x) {
+                const std::uint8_t c = row[x];
+                if (c >= top && (c != cost::unknown || !overwrite)) continue;  // saturated
                 const double dx = ox + x * res;
                 const double d2 = dx * dx + dy2;
                 const int i = std::min(kTableBins, static_cast<int>(d2 * t.inv_bin));
                 const std::uint8_t v = d2 > thr[i] ? hi[i] : lo[i];
-                const std::uint8_t c = row[x];
-                row[x] = c == cost::unknown ? ((overwrite && v) ? v : c) : std::max(c, v);
+                row[x] = c == cost::unknown ? (v ? v : c) : std::max(c, v);
             }
         };
         // The zone's columns on this row, well inside r (a margin of 1e-9 of a cell keeps ties for the
-        // table), get zone_cost without a lookup; the rest through the table.
+        // table), were written by draw_zone: only the columns around them need the table.
         const double zone2 = t.radius * t.radius - dy2;
         if (t.radius > 0.0 && zone2 > 0.0) {
             const double zhalf = std::sqrt(zone2) - 1e-9 * res;
@@ -441,10 +495,6 @@ void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const 
             const int z1 = std::min(x1, static_cast<int>(std::floor((zhalf - ox) * inv_res)));
             if (z0 <= z1) {
                 graded(x0, z0 - 1);
-                for (int x = z0; x <= z1; ++x) {
-                    const std::uint8_t c = row[x];
-                    row[x] = c == cost::unknown ? (overwrite ? zone : c) : std::max(c, zone);
-                }
                 graded(z1 + 1, x1);
                 continue;
             }
@@ -457,10 +507,19 @@ void SocialLayer::update_costs(Costmap2D& master, const CellWindow& window) {
     ++cycle_;
     const CellWindow clipped = master.clip(window);
     if (clipped.empty()) return;
-    for (const Entry& e : entries_) {
+    auto window_of = [&](const Entry& e) {
         const CellWindow ew = master.window_of(core::Vec2(e.box.min_x, e.box.min_y), core::Vec2(e.box.max_x, e.box.max_y));
-        const CellWindow w{std::max(ew.min_x, clipped.min_x), std::max(ew.min_y, clipped.min_y),
-                           std::min(ew.max_x, clipped.max_x), std::min(ew.max_y, clipped.max_y)};
+        return CellWindow{std::max(ew.min_x, clipped.min_x), std::max(ew.min_y, clipped.min_y),
+                          std::min(ew.max_x, clipped.max_x), std::min(ew.max_y, clipped.max_y)};
+    };
+    // Max combination does not depend on the order: every zone first, so that the Gaussians skip the cells
+    // a zone (or anything else at or above the Gaussian's peak) already holds.
+    for (const Entry& e : entries_) {
+        const CellWindow w = window_of(e);
+        if (!w.empty() && e.radius > 0.0) draw_zone(e, master, w);
+    }
+    for (const Entry& e : entries_) {
+        const CellWindow w = window_of(e);
         if (w.empty()) continue;
         const int slot = table_for(e.radius);
         if (!e.radial)

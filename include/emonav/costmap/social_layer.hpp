@@ -132,6 +132,14 @@ private:
 
     void prepare(Entry& e, const proxemics::Person& p, double radius, double time) const;
     std::uint8_t entry_cost(const Entry& e, double dx, double dy) const;
+    /// Writes the zone (cells whose centre lies within the radius) of `e`; update_costs draws every zone
+    /// before any Gaussian.
+    void draw_zone(const Entry& e, Costmap2D& master, const CellWindow& w) const;
+    /// Whether a Gaussian can no longer change `cell`: it holds at least the Gaussian's peak value, or it is
+    /// NO_INFORMATION and stays so.
+    bool saturated(std::uint8_t cell) const {
+        return cell == cost::unknown ? !params_.overwrite_unknown : cell >= level_value_[0];
+    }
     void draw_radial(const Entry& e, Costmap2D& master, const CellWindow& w) const;
     void draw_general(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const;
     /// The slot of a radial lookup table for `radius`, built on demand; -1 when none is free this cycle or
