@@ -1,9 +1,11 @@
 // Global planner on the navfn reference grid (mt19937 seed 42, 5x5 lethal blocks on ~9.5% of the cells;
-// start cell (10, 10), goal cell (N-10, N-10)): a full DijkstraPlanner::plan against Boost.Graph's
+// start cell (10, 10), goal cell (N-10, N-10)): repeated plans with one planner (buffers reused) and the
+// cold plan of `emonav plan` (one per process, on the grid saved as a map), against Boost.Graph's
 // dijkstra_shortest_paths_no_color_map on the same 8-connected graph (compressed_sparse_row_graph, edge
 // weights 1 and sqrt 2 = emonav's free-space costs / 50, no corner cutting, stopping at the goal), in the
 // same run. navfn's measured figures on this grid (-O2: 30.8 / 146.5 / 845.6 ms total; interpolated path
 // 1398.1 / 2820.3 / 5668.5 cells) are printed as the anchor.
+#include <emonav/costmap/map_io.hpp>
 #include <emonav/planning.hpp>
 
 #include <algorithm>
@@ -11,11 +13,14 @@
 #include <cmath>
 #include <ctime>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "harness.hpp"
+
 
 #ifdef EMONAV_HAVE_BOOST_GRAPH
 #include <boost/graph/compressed_sparse_row_graph.hpp>
@@ -70,6 +75,47 @@ std::vector<std::uint8_t> reference_grid(unsigned n) {
             for (unsigned x = c - 5; x <= c + 5; ++x) grid[static_cast<std::size_t>(y) * n + x] = 0;
     }
     return grid;
+}
+
+/// `emonav plan --json` on `yaml` from (10, 10) to (n-10, n-10), once per process, `runs` times: the
+/// median of the plan's own time_ms (the planner constructed and run once: every buffer is new memory)
+/// and of the whole command's wall time (process start, map loading, inflation, plan, output) [ms].
+/// Zero when the tool is not built.
+struct ColdPlan {
+    double plan_ms = 0.0;
+    double command_ms = 0.0;
+};
+ColdPlan cold_cli_plans(const std::string& yaml, unsigned n, int runs) {
+    ColdPlan out;
+#ifdef EMONAV_CLI_PATH
+    std::vector<double> plan, command;
+    char cmd[1024];
+    std::snprintf(cmd, sizeof cmd, "'%s' plan --map '%s' --start 10.5,10.5 --goal %u.5,%u.5 --json", EMONAV_CLI_PATH,
+                  yaml.c_str(), n - 10, n - 10);
+    for (int i = 0; i < runs; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        FILE* p = popen(cmd, "r");
+        if (p == nullptr) return out;
+        std::string text;
+        char buf[4096];
+        for (std::size_t got; (got = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, got);
+        const int status = pclose(p);
+        const auto t1 = std::chrono::steady_clock::now();
+        const auto at = text.find("\"time_ms\":");
+        if (status != 0 || at == std::string::npos) return out;
+        plan.push_back(std::atof(text.c_str() + at + 10));
+        command.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    }
+    std::sort(plan.begin(), plan.end());
+    std::sort(command.begin(), command.end());
+    out.plan_ms = plan[plan.size() / 2];
+    out.command_ms = command[command.size() / 2];
+#else
+    (void)yaml;
+    (void)n;
+    (void)runs;
+#endif
+    return out;
 }
 
 struct Navfn {
@@ -184,14 +230,31 @@ void run(unsigned n, const std::vector<std::uint8_t>& grid, const en::bench::Opt
 #endif
     en::bench::report("global_dijkstra_" + size, ours, peer > 0.0 ? "boost_graph_dijkstra_csr" : "", peer,
                       std::string(extra) + peer_extra);
+    // `emonav plan` on the same grid saved as a map_server map (1 m cells, so the CLI's inflation by the
+    // 0.30 m robot radius adds nothing and it plans exactly this grid).
+    ColdPlan cold;
+    {
+        const std::string dir = "bench_global_planner_maps";
+        std::filesystem::create_directories(dir);
+        const std::string yaml = dir + "/reference_" + size + ".yaml";
+        en::costmap::save_map(map, yaml);
+        cold = cold_cli_plans(yaml, n, std::max(3, std::min(repeats, 7)));
+    }
+    if (cold.plan_ms > 0.0) {
+        char first[256];
+        std::snprintf(first, sizeof first, "plan_ms=%.2f command_ms=%.1f warm_ms=%.2f first_over_warm=%.3f goal=1.2",
+                      cold.plan_ms, cold.command_ms, ours * 1e-6, cold.plan_ms / (ours * 1e-6));
+        en::bench::report("global_dijkstra_" + size + "_cli_cold", cold.plan_ms * 1e6, "emonav_dijkstra_warm", ours,
+                          first);
+    }
     if (navfn != nullptr) {
         char anchor[256];
         std::snprintf(anchor, sizeof anchor,
                       "navfn_total_ms=%.1f navfn_path_cells=%.1f speedup_vs_navfn=%.2f cpu_speedup_vs_navfn=%.2f "
-                      "astar_cpu_speedup_vs_navfn=%.2f path_vs_navfn=%.4f",
+                      "cli_cold_speedup_vs_navfn=%.2f astar_cpu_speedup_vs_navfn=%.2f path_vs_navfn=%.4f",
                       navfn->total_ms, navfn->path_cells, navfn->total_ms / (ours * 1e-6),
-                      navfn->total_ms / ours_t.cpu_ms, navfn->total_ms / astar_t.cpu_ms,
-                      result.length_m / navfn->path_cells);
+                      navfn->total_ms / ours_t.cpu_ms, cold.plan_ms > 0.0 ? navfn->total_ms / cold.plan_ms : 0.0,
+                      navfn->total_ms / astar_t.cpu_ms, result.length_m / navfn->path_cells);
         en::bench::report("global_dijkstra_" + size + "_vs_navfn", ours, "navfn_o2_reference",
                           navfn->total_ms * 1e6, anchor);
     }
