@@ -21,6 +21,8 @@
 
 #include "harness.hpp"
 
+#include <sys/resource.h>
+
 
 #ifdef EMONAV_HAVE_BOOST_GRAPH
 #include <boost/graph/compressed_sparse_row_graph.hpp>
@@ -84,15 +86,23 @@ std::vector<std::uint8_t> reference_grid(unsigned n) {
 struct ColdPlan {
     double plan_ms = 0.0;
     double command_ms = 0.0;
+    double command_cpu_ms = 0.0;  ///< user + system CPU time of the whole command
 };
 ColdPlan cold_cli_plans(const std::string& yaml, unsigned n, int runs) {
     ColdPlan out;
 #ifdef EMONAV_CLI_PATH
-    std::vector<double> plan, command;
+    std::vector<double> plan, command, command_cpu;
+    auto children_cpu_ms = [] {
+        rusage u{};
+        getrusage(RUSAGE_CHILDREN, &u);
+        return (static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
+                static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3);
+    };
     char cmd[1024];
     std::snprintf(cmd, sizeof cmd, "'%s' plan --map '%s' --start 10.5,10.5 --goal %u.5,%u.5 --json", EMONAV_CLI_PATH,
                   yaml.c_str(), n - 10, n - 10);
     for (int i = 0; i < runs; ++i) {
+        const double cpu0 = children_cpu_ms();
         const auto t0 = std::chrono::steady_clock::now();
         FILE* p = popen(cmd, "r");
         if (p == nullptr) return out;
@@ -105,7 +115,10 @@ ColdPlan cold_cli_plans(const std::string& yaml, unsigned n, int runs) {
         if (status != 0 || at == std::string::npos) return out;
         plan.push_back(std::atof(text.c_str() + at + 10));
         command.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        command_cpu.push_back(children_cpu_ms() - cpu0);
     }
+    std::sort(command_cpu.begin(), command_cpu.end());
+    out.command_cpu_ms = command_cpu[command_cpu.size() / 2];
     std::sort(plan.begin(), plan.end());
     std::sort(command.begin(), command.end());
     out.plan_ms = plan[plan.size() / 2];
@@ -242,8 +255,11 @@ void run(unsigned n, const std::vector<std::uint8_t>& grid, const en::bench::Opt
     }
     if (cold.plan_ms > 0.0) {
         char first[256];
-        std::snprintf(first, sizeof first, "plan_ms=%.2f command_ms=%.1f warm_ms=%.2f first_over_warm=%.3f goal=1.2",
-                      cold.plan_ms, cold.command_ms, ours * 1e-6, cold.plan_ms / (ours * 1e-6));
+        std::snprintf(first, sizeof first,
+                      "plan_ms=%.2f command_ms=%.1f command_cpu_ms=%.1f warm_ms=%.2f warm_cpu_ms=%.2f "
+                      "first_over_warm=%.3f goal=1.2",
+                      cold.plan_ms, cold.command_ms, cold.command_cpu_ms, ours * 1e-6, ours_t.cpu_ms,
+                      cold.plan_ms / (ours * 1e-6));
         en::bench::report("global_dijkstra_" + size + "_cli_cold", cold.plan_ms * 1e6, "emonav_dijkstra_warm", ours,
                           first);
     }
