@@ -207,19 +207,6 @@ std::uint8_t SocialLayer::cost_at(const core::Vec2& point) const {
     return best;
 }
 
-namespace {
-
-/// Max combination of one cell; NO_INFORMATION is kept unless `overwrite_unknown`.
-inline void combine(std::uint8_t& cell, std::uint8_t value, bool overwrite_unknown) {
-    if (cell == cost::unknown) {
-        if (overwrite_unknown) cell = value;
-    } else if (cell < value) {
-        cell = value;
-    }
-}
-
-}  // namespace
-
 void SocialLayer::draw_zone(const Entry& e, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double inv_res = 1.0 / res;
