@@ -14,6 +14,8 @@ EMONAV_NO_BENCH_PEERS=(-DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON -DCMAKE_DISABLE_FI
                        -DEMONAV_REQUIRE_BENCH_PEERS=OFF)
 EMONAV_WITH_BENCH_PEERS=(-DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=OFF -DCMAKE_DISABLE_FIND_PACKAGE_Boost=OFF
                          -DEMONAV_REQUIRE_BENCH_PEERS=ON)
+# The Slurm test of the sharded study (tests/slurm/study_slurm_test.sh): a single-node cluster.
+EMONAV_SLURM_PACKAGES=(slurm-wlm munge)
 # scripts/fuzz: clang with libFuzzer and the sanitizer runtimes.
 EMONAV_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 
