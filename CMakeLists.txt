@@ -43,6 +43,7 @@ file(GLOB _emonav_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/costmap/*.cpp
      ${PROJECT_SOURCE_DIR}/src/planning/*.cpp
      ${PROJECT_SOURCE_DIR}/src/metrics/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/nav/*.cpp
      ${PROJECT_SOURCE_DIR}/src/report/*.cpp)
 add_library(emonav ${_emonav_sources})
 add_library(emonav::emonav ALIAS emonav)

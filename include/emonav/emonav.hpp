@@ -5,6 +5,7 @@
 #include "emonav/core.hpp"
 #include "emonav/costmap.hpp"
 #include "emonav/metrics.hpp"
+#include "emonav/nav.hpp"
 #include "emonav/perception.hpp"
 #include "emonav/planning.hpp"
 #include "emonav/proxemics.hpp"

@@ -4,5 +4,6 @@
 #include "emonav/planning/dwa_params.hpp"
 #include "emonav/planning/dwa_planner.hpp"
 #include "emonav/planning/dwa_types.hpp"
+#include "emonav/planning/moving_zone.hpp"
 #include "emonav/planning/path.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"

@@ -24,7 +24,7 @@ struct SimOptions {
     bool json = false;
     std::string people_source{sim::to_string(sim::RunnerParams{}.people_source)};
     std::string leg_model;
-    std::string local_planner{sim::to_string(sim::RunnerParams{}.local_planner)};
+    std::string local_planner{nav::to_string(sim::RunnerParams{}.navigator.local_controller)};
     bool train_model = false;
 };
 
@@ -68,7 +68,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
         sim::RunnerParams rp;
         rp.people_source = sim::parse_people_source(opts->people_source, "--people-source");
         rp.leg_model = opts->leg_model;
-        rp.local_planner = sim::parse_local_planner(opts->local_planner, "--local-planner");
+        rp.navigator.local_controller = sim::parse_local_planner(opts->local_planner, "--local-planner");
         if (opts->train_model && rp.people_source != sim::PeopleSource::detector)
             throw Error("--train-model needs --people-source detector, not " + opts->people_source);
         // --train-model: a forest trained here on these scenarios' own labelled scans (robot driving straight

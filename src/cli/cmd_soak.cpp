@@ -52,7 +52,7 @@ void add_soak_command(CLI::App& app, int& exit_code) {
         // Every loop choice is explicit here, so the soak does not follow changes of the runner defaults.
         sim::RunnerParams rp;
         rp.people_source = sim::parse_people_source(opts->people_source, "--people-source");
-        rp.local_planner = sim::parse_local_planner(opts->local_planner, "--local-planner");
+        rp.navigator.local_controller = sim::parse_local_planner(opts->local_planner, "--local-planner");
         rp.leg_model = opts->leg_model;
         perception::RandomForest forest;
         if (rp.people_source == sim::PeopleSource::detector) forest = perception::RandomForest::load(opts->leg_model);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "emonav/core/error.hpp"
 
@@ -136,6 +137,25 @@ void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const
         people[i].validate("SocialLayer::set_people: person");
         scratch_radii_[i] = policy.radius(people[i]);
     }
+    apply_people(people, time);
+}
+
+void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const std::vector<double>& radii,
+                             double time) {
+    require(std::isfinite(time), "SocialLayer::set_people", "time", time, "must be finite");
+    if (radii.size() != people.size())
+        throw field_error("SocialLayer::set_people", "radii.size()", radii.size(),
+                          "must equal people.size() = " + std::to_string(people.size()));
+    for (std::size_t i = 0; i < people.size(); ++i) {
+        people[i].validate("SocialLayer::set_people: person");
+        require(std::isfinite(radii[i]) && radii[i] >= 0.0, "SocialLayer::set_people", "radii[i]", radii[i],
+                "must be finite and >= 0");
+    }
+    scratch_radii_.assign(radii.begin(), radii.end());
+    apply_people(people, time);
+}
+
+void SocialLayer::apply_people(const std::vector<proxemics::Person>& people, double time) {
     // Anonymous entries are replaced wholesale.
     entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [](const Entry& e) { return e.id < 0; }),
                    entries_.end());

@@ -36,6 +36,8 @@ void DwaCriticWeights::validate() const {
     require_non_negative(oscillation, kWeights, "oscillation");
     require_non_negative(twirling, kWeights, "twirling");
     require_non_negative(escape, kWeights, "escape");
+    require_non_negative(people, kWeights, "people");
+    require_non_negative(people_intrusion, kWeights, "people_intrusion");
 }
 
 DwaParams DwaParams::naoqi() {
@@ -102,6 +104,8 @@ void DwaParams::validate() const {
     require_non_negative(oscillation_reset_angle, kParams, "oscillation_reset_angle");
     require_non_negative(oscillation_x_only_threshold, kParams, "oscillation_x_only_threshold");
     require_non_negative(xy_goal_tolerance, kParams, "xy_goal_tolerance");
+    require_positive(people_cost_distance, "people_cost_distance");
+    require_non_negative(zone_tolerance, kParams, "zone_tolerance");
     require_non_negative(yaw_goal_tolerance, kParams, "yaw_goal_tolerance");
 }
 

@@ -49,6 +49,7 @@ std::string_view to_string(DwaStatus status) {
     switch (status) {
         case DwaStatus::ok: return "ok";
         case DwaStatus::escaping: return "escaping";
+        case DwaStatus::yielding: return "yielding";
         case DwaStatus::rotating_to_goal: return "rotating_to_goal";
         case DwaStatus::goal_reached: return "goal_reached";
         case DwaStatus::no_valid_trajectory: return "no_valid_trajectory";
@@ -67,6 +68,7 @@ std::string_view to_string(DwaRejection rejection) {
         case DwaRejection::inscribed: return "inscribed";
         case DwaRejection::unreachable: return "unreachable";
         case DwaRejection::escape_failed: return "escape_failed";
+        case DwaRejection::person: return "person";
     }
     return "unknown";
 }
@@ -123,6 +125,7 @@ void DwaPlanner::prepare_buffers() {
     steps_ = std::max(1, static_cast<int>(std::ceil(params_.sim_time / params_.sim_granularity - 1e-9)));
     dt_ = params_.sim_time / steps_;
     own_result_.trajectory.poses.reserve(static_cast<std::size_t>(steps_) + 1);
+    zones_.reserve(32);
     traj_x_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
     traj_y_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
     traj_yaw_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
@@ -224,7 +227,6 @@ DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costmap2D& local, do
 
 DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Twist2& twist,
                                         const costmap::Costmap2D& local) {
-    Rollout r;
     // One step of the constant twist in the body frame (core::integrate, exact arc), composed steps_
     // times; the heading turns by a precomputed rotation instead of a sin/cos per step.
     const core::Pose2 delta = core::integrate(core::Pose2(), twist, dt_);
@@ -243,21 +245,29 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
         c = c2;
         yaw += delta.yaw;
     }
-    if (!escape_mode_) {
-        // Admissibility and the highest cost do not depend on the order: check from the end, where an
-        // obstacle ahead is met first, so that rejected samples cost a few poses only.
-        for (int k = steps_; k >= 0; --k) {
-            const std::size_t i = static_cast<std::size_t>(k);
-            const PoseCheck p = check_pose(local, traj_x_[i], traj_y_[i], traj_yaw_[i]);
-            if (p.off_map || p.collision || p.cost >= costmap::cost::inscribed) {
-                r.rejection = p.off_map ? DwaRejection::off_map
-                                        : (p.collision ? DwaRejection::collision : DwaRejection::inscribed);
-                return r;
-            }
-            r.max_cost = std::max(r.max_cost, static_cast<double>(p.cost));
+    Rollout r;
+    if (escape_mode_) check_grid_escaping(local, r);
+    else check_grid(local, r);
+    if (r.rejection == DwaRejection::none && !zones_.empty()) check_people(r);
+    return r;
+}
+
+void DwaPlanner::check_grid(const costmap::Costmap2D& local, Rollout& r) const {
+    // Admissibility and the highest cost do not depend on the order: check from the end, where an
+    // obstacle ahead is met first, so that rejected samples cost a few poses only.
+    for (int k = steps_; k >= 0; --k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        const PoseCheck p = check_pose(local, traj_x_[i], traj_y_[i], traj_yaw_[i]);
+        if (p.off_map || p.collision || p.cost >= costmap::cost::inscribed) {
+            r.rejection = p.off_map ? DwaRejection::off_map
+                                    : (p.collision ? DwaRejection::collision : DwaRejection::inscribed);
+            return;
         }
-        return r;
+        r.max_cost = std::max(r.max_cost, static_cast<double>(p.cost));
     }
+}
+
+void DwaPlanner::check_grid_escaping(const costmap::Costmap2D& local, Rollout& r) const {
     // Escape mode, in time order: leave the zone and stay out, never heading deeper in.
     bool exited = false;
     float previous_d2 = 0.0f;
@@ -267,13 +277,13 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
         const PoseCheck p = check_pose(local, traj_x_[i], traj_y_[i], traj_yaw_[i]);
         if (p.off_map) {
             r.rejection = DwaRejection::off_map;
-            return r;
+            return;
         }
         const bool bad = p.collision || p.cost >= costmap::cost::inscribed;
         if (exited) {
             if (bad) {
                 r.rejection = DwaRejection::escape_failed;
-                return r;
+                return;
             }
             r.max_cost = std::max(r.max_cost, static_cast<double>(p.cost));
         } else if (!bad) {
@@ -283,7 +293,7 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
         } else {
             if (p.collision && k > 0 && p.d2 < previous_d2) {
                 r.rejection = DwaRejection::collision;  // moving deeper into an obstacle while escaping
-                return r;
+                return;
             }
             const std::int32_t depth = escape_field_.at(p.mx, p.my);
             // Heading deeper in fails; one cell of slack absorbs the chamfer metric's anisotropy along
@@ -291,7 +301,7 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
             if (k == 0) start_depth = least_depth = depth;
             if (depth == detail::ChamferField::kUnreachable || depth > least_depth + detail::ChamferField::kUnitsPerCell) {
                 r.rejection = DwaRejection::escape_failed;
-                return r;
+                return;
             }
             least_depth = std::min(least_depth, depth);
             previous_depth = depth;
@@ -303,11 +313,47 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
         // the horizon plus the remaining distance at the top speed (a lower bound).
         if (previous_depth >= start_depth) {
             r.rejection = DwaRejection::escape_failed;
-            return r;
+            return;
         }
         r.escape_time = params_.sim_time + field_metres(previous_depth, local.resolution()) / params_.max_vel_trans;
     }
-    return r;
+}
+
+void DwaPlanner::check_people(Rollout& r) const {
+    // In time order, every zone at the time of each pose.
+    const double inv2s2 = 1.0 / (2.0 * params_.people_cost_distance * params_.people_cost_distance);
+    double least_gap = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= steps_; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        const double t = k * dt_;
+        const core::Vec2 p(traj_x_[i], traj_y_[i]);
+        for (std::size_t z = 0; z < zones_.size(); ++z) {
+            const MovingZone& zone = *zones_[z].zone;
+            const double d = zone.spine_distance(p, t);
+            const double gap = d - zone.radius_at(t);
+            if (zones_[z].inside || (soft_walkers_ && zone.velocity.squaredNorm() > 0.0)) {
+                // Inside from the start (or yielding to a walker): never within the contact radius of the
+                // person's centre, and the depth inside the zone is scored.
+                if ((p - zone.centre_at(t)).norm() < zone.contact_radius) {
+                    r.rejection = DwaRejection::person;
+                    r.zone = z;
+                    return;
+                }
+                if (gap < 0.0) r.people_intrusion -= gap * dt_;
+            } else {
+                if (gap < -params_.zone_tolerance) {
+                    r.rejection = DwaRejection::person;
+                    r.zone = z;
+                    return;
+                }
+                least_gap = std::min(least_gap, gap);
+            }
+        }
+    }
+    if (std::isfinite(least_gap)) {
+        const double g = std::max(0.0, least_gap);
+        r.people = std::exp(-g * g * inv2s2);
+    }
 }
 
 void DwaPlanner::fill_trajectory(const core::Pose2& start, const core::Twist2& twist, DwaTrajectory& out) const {
@@ -395,25 +441,13 @@ bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal, const
 
 void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
                          DwaResult& out) {
-    // ------------------------------------------------------------ input checks (nothing changed yet)
-    state.pose.validate("DwaState.pose");
-    state.velocity.validate("DwaState.velocity");
-    for (std::size_t i = 0; i < global_path.poses.size(); ++i) {
-        if (!global_path.poses[i].is_finite())
-            throw field_error("Path", "poses[" + std::to_string(i) + "]",
-                              global_path.poses[i].position.transpose(), "must be finite (x, y and yaw)");
-    }
-    require(local.cell_count() > 0, "DwaPlanner::compute", "local.cell_count()", local.cell_count(),
-            "the local costmap is empty");
+    compute(state, global_path, local, no_zones_, out);
+}
 
-    out.trajectory.poses.clear();
-    out.chosen = DwaCandidate{};
-    out.best_rejected = DwaCandidate{};
-    out.samples = out.rolled_out = out.rejected = 0;
-    out.window = {};
-    out.closest_path_index = 0;
-    out.local_goal = out.carrot = state.pose.position;
-
+void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
+                         const std::vector<MovingZone>& zones, DwaResult& out) {
+    validate_inputs(state, global_path, local, zones);  // nothing is changed before this
+    begin_result(state, out);
     if (global_path.empty()) {
         brake(state, DwaStatus::empty_path, out);
         return;
@@ -429,15 +463,8 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     inscribed_d2_ = static_cast<float>(std::pow(fp.inscribed_radius() / res + 1e-9, 2));
     circumscribed_d2_ = static_cast<float>(std::pow(fp.circumscribed_radius() / res + 1e-9, 2));
 
-    // ------------------------------------------------------------ goal latch
     const core::Pose2& goal = global_path.poses.back();
-    const double goal_dist = (goal.position - state.pose.position).norm();
-    if (xy_latched_ && (goal.position - latched_goal_).norm() > params_.xy_goal_tolerance) xy_latched_ = false;
-    if (goal_dist <= params_.xy_goal_tolerance) {
-        xy_latched_ = true;
-        latched_goal_ = goal.position;
-    }
-    if (xy_latched_) {
+    if (latch_goal(state.pose.position, goal)) {
         out.local_goal = out.carrot = goal.position;
         // Clearance around the robot for the in-place turn (one period of braking motion at most).
         const int half = static_cast<int>(std::ceil((fp.circumscribed_radius() +
@@ -446,19 +473,95 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
         goal_mode(state, goal, local, out);
         return;
     }
+    const double goal_dist = (goal.position - state.pose.position).norm();
+    const double fastest = sample_window(state, goal_dist, out);
+    if (samples_.empty()) {
+        brake(state, DwaStatus::no_valid_trajectory, out);
+        return;
+    }
+    if (!prepare_fields(state, robot_cell, fastest, global_path, local, out)) {
+        brake(state, DwaStatus::path_blocked, out);
+        return;
+    }
+    select_zones(state, zones, fastest);
+    out.zones_considered = zones_.size();
+    score_end_points(state, goal_dist, local, out);
+    soft_walkers_ = false;
+    fill_heap();
+    std::int64_t best = select_by_rollout(state, local, out);
+    const bool walkers = std::any_of(zones_.begin(), zones_.end(), [](const ActiveZone& z) {
+        return z.zone->velocity.squaredNorm() > 0.0;
+    });
+    if (best < 0 && out.person_rejections > 0 && walkers) {
+        // Caught by a walker: the least intrusive way out of their path.
+        soft_walkers_ = true;
+        fill_heap();
+        best = select_by_rollout(state, local, out);
+    }
+    if (best < 0) {
+        brake(state, DwaStatus::no_valid_trajectory, out);
+        return;
+    }
+    finish(state, static_cast<std::size_t>(best), samples_[static_cast<std::size_t>(best)].scores.total, out);
+}
 
-    // ------------------------------------------------------------ dynamic window and samples
+void DwaPlanner::validate_inputs(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
+                                 const std::vector<MovingZone>& zones) const {
+    state.pose.validate("DwaState.pose");
+    state.velocity.validate("DwaState.velocity");
+    require(!(state.speed_limit <= 0.0) && !std::isnan(state.speed_limit), "DwaState", "speed_limit",
+            state.speed_limit, "must be > 0 (infinity: no limit)");
+    require(state.speed_limit_axis.allFinite(), "DwaState", "speed_limit_axis", state.speed_limit_axis.transpose(),
+            "must be finite");
+    for (std::size_t i = 0; i < global_path.poses.size(); ++i) {
+        if (!global_path.poses[i].is_finite())
+            throw field_error("Path", "poses[" + std::to_string(i) + "]",
+                              global_path.poses[i].position.transpose(), "must be finite (x, y and yaw)");
+    }
+    for (const MovingZone& z : zones) z.validate("DwaPlanner::compute: zone");
+    require(local.cell_count() > 0, "DwaPlanner::compute", "local.cell_count()", local.cell_count(),
+            "the local costmap is empty");
+}
+
+void DwaPlanner::begin_result(const DwaState& state, DwaResult& out) {
+    out.trajectory.poses.clear();
+    out.chosen = DwaCandidate{};
+    out.best_rejected = DwaCandidate{};
+    out.samples = out.rolled_out = out.rejected = out.person_rejections = out.zones_considered = 0;
+    out.blocking_zone_id = -1;
+    out.window = {};
+    out.closest_path_index = 0;
+    out.local_goal = out.carrot = state.pose.position;
+}
+
+bool DwaPlanner::latch_goal(const core::Vec2& robot, const core::Pose2& goal) {
+    // ROS latch_xy_goal_tolerance: once inside the xy tolerance, stay in goal mode (until the goal moves).
+    if (xy_latched_ && (goal.position - latched_goal_).norm() > params_.xy_goal_tolerance) xy_latched_ = false;
+    if ((goal.position - robot).norm() <= params_.xy_goal_tolerance) {
+        xy_latched_ = true;
+        latched_goal_ = goal.position;
+    }
+    return xy_latched_;
+}
+
+double DwaPlanner::sample_window(const DwaState& state, double goal_dist, DwaResult& out) {
     const double T = params_.control_period;
     const core::Twist2& v = state.velocity;
     double lo_x, hi_x, lo_y, hi_y, lo_w, hi_w;
     axis_window(v.vx, params_.acc_lim_x, T, params_.min_vel_x, params_.max_vel_x, lo_x, hi_x);
     axis_window(v.vy, params_.acc_lim_y, T, params_.min_vel_y, params_.max_vel_y, lo_y, hi_y);
     axis_window(v.wz, params_.acc_lim_theta, T, -params_.max_vel_theta, params_.max_vel_theta, lo_w, hi_w);
-    double cap = params_.max_vel_trans;
+    const double slowest = std::hypot(closest_to_zero(lo_x, hi_x), closest_to_zero(lo_y, hi_y));
+    const bool along_axis = state.speed_limit_axis.squaredNorm() > 0.0;
+    double cap = along_axis ? params_.max_vel_trans : std::min(params_.max_vel_trans, state.speed_limit);
     if (params_.slow_down_near_goal)
         cap = std::min(cap, std::sqrt(2.0 * std::min(params_.acc_lim_x, params_.acc_lim_y) * goal_dist));
     // Never cap below the slowest planar speed the window can reach (the window would be empty).
-    cap = std::max(cap, std::hypot(closest_to_zero(lo_x, hi_x), closest_to_zero(lo_y, hi_y))) + kEps;
+    cap = std::max(cap, slowest) + kEps;
+    // The cap along an axis, in the body frame: |v . axis| <= axis_cap.
+    const core::Vec2 axis = along_axis ? core::Vec2(state.pose.rotation().inverse() * state.speed_limit_axis.normalized())
+                                       : core::Vec2::Zero();
+    const double axis_cap = along_axis ? std::max(state.speed_limit, slowest) + kEps : 0.0;
 
     const std::size_t nx = dwa_velocity_samples(lo_x, hi_x, params_.vx_samples, vx_values_.data());
     const std::size_t ny = dwa_velocity_samples(lo_y, hi_y, params_.vy_samples, vy_values_.data());
@@ -469,6 +572,7 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
         for (std::size_t iy = 0; iy < ny; ++iy) {
             const double speed = std::hypot(vx_values_[ix], vy_values_[iy]);
             if (speed > cap) continue;
+            if (along_axis && std::abs(vx_values_[ix] * axis.x() + vy_values_[iy] * axis.y()) > axis_cap) continue;
             for (std::size_t iw = 0; iw < nw; ++iw) {
                 if (speed + kEps < params_.min_vel_trans && std::abs(wz_values_[iw]) + kEps < params_.min_vel_theta)
                     continue;
@@ -480,14 +584,94 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
         }
     }
     out.samples = samples_.size();
-    if (samples_.empty()) {
-        brake(state, DwaStatus::no_valid_trajectory, out);
-        return;
-    }
+    return fastest;
+}
 
-    // ------------------------------------------------------------ windows, clearance, escape mode
+std::size_t DwaPlanner::closest_path_index(const Path& global_path, const core::Vec2& robot) const {
+    std::size_t closest = 0;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < global_path.poses.size(); ++i) {
+        const double d2 = (global_path.poses[i].position - robot).squaredNorm();
+        if (d2 < best_d2) {
+            best_d2 = d2;
+            closest = i;
+        }
+    }
+    return closest;
+}
+
+DwaPlanner::PathWalk DwaPlanner::seed_path_field(const Path& global_path, std::size_t closest,
+                                                 const costmap::Cell& robot_cell, int field_half,
+                                                 const costmap::CellWindow& window, const costmap::Costmap2D& local) {
+    // Walks the path from the closest pose in steps of half a cell until it first leaves `window`, seeding
+    // the path field with its free cells; the local goal is the last free one. When the path leaves the
+    // window inside a blocked stretch (e.g. through a person's zone that extends past the window), the walk
+    // goes on to the first free path point after it (`beyond`), at most 2 field_half cells from the robot
+    // (which bounds a grown window to 5 field_half + 1 cells a side).
+    PathWalk walk;
+    bool left_window = false, last_free = true, gave_up = false;
+    const auto visit = [&](const core::Vec2& p) {
+        long mx, my;
+        local.world_to_map_unbounded(p, mx, my);
+        if (left_window) {
+            if (std::abs(mx - static_cast<long>(robot_cell.x)) > 2L * field_half ||
+                std::abs(my - static_cast<long>(robot_cell.y)) > 2L * field_half) {
+                gave_up = true;
+                return;
+            }
+            if (local.in_bounds(mx, my) &&
+                local.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < costmap::cost::inscribed) {
+                walk.have_beyond = true;
+                walk.beyond = p;
+            }
+            return;
+        }
+        if (!window.contains(static_cast<int>(mx), static_cast<int>(my))) {
+            left_window = true;
+            walk.blocked_exit = !last_free;
+            return;
+        }
+        last_free = path_field_.add_seed(static_cast<int>(mx), static_cast<int>(my));
+        if (last_free) {
+            walk.have_local_goal = true;
+            walk.local_goal = p;
+        }
+    };
+    const auto done = [&] { return walk.have_beyond || gave_up || (left_window && !walk.blocked_exit); };
+    const double step = 0.5 * local.resolution();
+    const auto& poses = global_path.poses;
+    visit(poses[closest].position);
+    for (std::size_t i = closest; i + 1 < poses.size() && !done(); ++i) {
+        const core::Vec2& a = poses[i].position;
+        const core::Vec2& b = poses[i + 1].position;
+        const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+        for (int k = 1; k <= pieces && !done(); ++k) visit(a + (b - a) * (static_cast<double>(k) / pieces));
+    }
+    return walk;
+}
+
+core::Vec2 DwaPlanner::carrot_point(const Path& global_path, std::size_t closest, double distance) {
+    const auto& poses = global_path.poses;
+    core::Vec2 carrot = poses[closest].position;
+    double remaining = distance;
+    for (std::size_t i = closest; i + 1 < poses.size(); ++i) {
+        const core::Vec2& a = poses[i].position;
+        const core::Vec2& b = poses[i + 1].position;
+        const double len = (b - a).norm();
+        if (len >= remaining) return a + (b - a) * (len > 0.0 ? remaining / len : 0.0);
+        remaining -= len;
+        carrot = b;
+    }
+    return carrot;
+}
+
+bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cell& robot_cell, double fastest,
+                                const Path& global_path, const costmap::Costmap2D& local, DwaResult& out) {
+    // Clearance around everything the samples can reach, and escape mode when the robot starts in a
+    // high-cost cell.
+    const double res = local.resolution();
     const double reach = fastest * params_.sim_time;
-    const int clearance_half = static_cast<int>(std::ceil((reach + fp.circumscribed_radius()) / res)) + 2;
+    const int clearance_half = static_cast<int>(std::ceil((reach + params_.footprint.circumscribed_radius()) / res)) + 2;
     const int field_half = std::max(static_cast<int>(std::ceil(params_.field_radius / res)),
                                     static_cast<int>(std::ceil((reach + params_.forward_point_distance) / res)) + 2);
     clearance_.compute(local, square_window(local, robot_cell, clearance_half), params_.unknown_is_obstacle);
@@ -502,146 +686,86 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     // samples ending inside it still get path and goal scores; the escape critic rules there.
     const std::uint8_t block_from = escape_mode_ ? costmap::cost::lethal : costmap::cost::inscribed;
 
-    // ------------------------------------------------------------ path: closest pose, seeds, local goal, carrot
-    const std::size_t n = global_path.poses.size();
-    std::size_t closest = 0;
-    double best_d2 = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-        const double d2 = (global_path.poses[i].position - state.pose.position).squaredNorm();
-        if (d2 < best_d2) {
-            best_d2 = d2;
-            closest = i;
-        }
-    }
+    // The path field from the path's free cells; the window grows to take in the free path beyond a
+    // blocked stretch, so that the goal field leads around the obstacle instead of into its near end.
+    const std::size_t closest = closest_path_index(global_path, state.pose.position);
     out.closest_path_index = closest;
-    // Walks the path from the closest pose in steps of half a cell until it first leaves `window`,
-    // seeding the path field with its free cells; the local goal is the last free one. `blocked_exit`
-    // tells whether the path left the window inside a blocked stretch (e.g. through a person's zone
-    // that extends past the window), and `beyond` is then the first free path point after it.
-    const double step = 0.5 * res;
-    bool have_local_goal = false;
-    core::Vec2 local_goal = state.pose.position;
-    auto walk = [&](const costmap::CellWindow& window, bool& blocked_exit, bool& have_beyond, core::Vec2& beyond) {
-        have_local_goal = false;
-        blocked_exit = have_beyond = false;
-        bool left_window = false, last_free = true, gave_up = false;
-        auto visit = [&](const core::Vec2& p) {
-            long mx, my;
-            local.world_to_map_unbounded(p, mx, my);
-            if (left_window) {  // beyond the window: look for the first free path cell nearby
-                if (std::abs(mx - static_cast<long>(robot_cell.x)) > 2L * field_half ||
-                    std::abs(my - static_cast<long>(robot_cell.y)) > 2L * field_half) {
-                    gave_up = true;  // bounds the grown window to 5 field_half + 1 cells a side
-                    return;
-                }
-                if (!have_beyond && local.in_bounds(mx, my) &&
-                    local.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < costmap::cost::inscribed) {
-                    have_beyond = true;
-                    beyond = p;
-                }
-                return;
-            }
-            if (!window.contains(static_cast<int>(mx), static_cast<int>(my))) {
-                left_window = true;
-                blocked_exit = !last_free;
-                return;
-            }
-            last_free = path_field_.add_seed(static_cast<int>(mx), static_cast<int>(my));
-            if (last_free) {
-                have_local_goal = true;
-                local_goal = p;
-            }
-        };
-        visit(global_path.poses[closest].position);
-        for (std::size_t i = closest; i + 1 < n && !have_beyond && !gave_up && !(left_window && !blocked_exit); ++i) {
-            const core::Vec2& a = global_path.poses[i].position;
-            const core::Vec2& b = global_path.poses[i + 1].position;
-            const double len = (b - a).norm();
-            const int pieces = std::max(1, static_cast<int>(std::ceil(len / step)));
-            for (int k = 1; k <= pieces && !have_beyond && !gave_up && !(left_window && !blocked_exit); ++k)
-                visit(a + (b - a) * (static_cast<double>(k) / pieces));
-        }
-    };
     costmap::CellWindow field_window = base_window;
-    {
-        bool blocked_exit = false, have_beyond = false;
-        core::Vec2 beyond = core::Vec2::Zero();
+    path_field_.reset(local, field_window, block_from);
+    PathWalk walk = seed_path_field(global_path, closest, robot_cell, field_half, field_window, local);
+    if (walk.blocked_exit && walk.have_beyond) {
+        costmap::Cell far_cell;
+        local.world_to_map(walk.beyond, far_cell);
+        const costmap::CellWindow far = square_window(local, far_cell, field_half / 2);
+        field_window = local.clip({std::min(base_window.min_x, far.min_x), std::min(base_window.min_y, far.min_y),
+                                   std::max(base_window.max_x, far.max_x), std::max(base_window.max_y, far.max_y)});
         path_field_.reset(local, field_window, block_from);
-        walk(field_window, blocked_exit, have_beyond, beyond);
-        if (blocked_exit && have_beyond) {
-            // Grow the window to take in the free path beyond the blocked stretch, so that the goal field
-            // leads around the obstacle instead of into the blocked stretch's near end.
-            costmap::Cell far_cell;
-            local.world_to_map(beyond, far_cell);
-            const costmap::CellWindow far = square_window(local, far_cell, field_half / 2);
-            field_window = local.clip({std::min(base_window.min_x, far.min_x), std::min(base_window.min_y, far.min_y),
-                                       std::max(base_window.max_x, far.max_x), std::max(base_window.max_y, far.max_y)});
-            path_field_.reset(local, field_window, block_from);
-            walk(field_window, blocked_exit, have_beyond, beyond);
-        }
+        walk = seed_path_field(global_path, closest, robot_cell, field_half, field_window, local);
     }
     goal_field_.reset(local, field_window, block_from);
     out.window = field_window;
-    // Carrot: carrot_distance of arc length ahead of the closest pose.
-    {
-        core::Vec2 carrot = global_path.poses[closest].position;
-        double remaining = params_.carrot_distance;
-        for (std::size_t i = closest; i + 1 < n; ++i) {
-            const core::Vec2& a = global_path.poses[i].position;
-            const core::Vec2& b = global_path.poses[i + 1].position;
-            const double len = (b - a).norm();
-            if (len >= remaining) {
-                carrot = a + (b - a) * (len > 0.0 ? remaining / len : 0.0);
-                remaining = 0.0;
-                break;
-            }
-            remaining -= len;
-            carrot = b;
-        }
-        out.carrot = carrot;
-    }
-    if (!have_local_goal) {
+    out.carrot = carrot_point(global_path, closest, params_.carrot_distance);
+    if (!walk.have_local_goal) {
         out.local_goal = state.pose.position;
-        brake(state, DwaStatus::path_blocked, out);
-        return;
+        return false;
     }
-    out.local_goal = local_goal;
-    {
-        long mx, my;
-        local.world_to_map_unbounded(local_goal, mx, my);
-        goal_field_.add_seed(static_cast<int>(mx), static_cast<int>(my));
-        // The heading critic's target is the local goal pushed forward_point_distance further along the
-        // robot-to-goal direction (ROS goal_front), so that the forward point reaches it exactly when the
-        // robot reaches the goal facing it; the goal itself when that point is blocked or off the window.
-        front_field_.reset(local, field_window, block_from);
-        const core::Vec2 to_goal = local_goal - state.pose.position;
-        const double len = to_goal.norm();
-        const core::Vec2 front =
-            len > 1e-9 ? core::Vec2(local_goal + to_goal * (params_.forward_point_distance / len)) : local_goal;
-        long fx, fy;
-        local.world_to_map_unbounded(front, fx, fy);
-        if (!front_field_.add_seed(static_cast<int>(fx), static_cast<int>(fy)))
-            front_field_.add_seed(static_cast<int>(mx), static_cast<int>(my));
-    }
+    out.local_goal = walk.local_goal;
+
+    // The goal field from the local goal; the heading critic's target is the local goal pushed
+    // forward_point_distance further along the robot-to-goal direction (ROS goal_front), so that the forward
+    // point reaches it exactly when the robot reaches the goal facing it; the goal itself when that point is
+    // blocked or off the window.
+    long mx, my;
+    local.world_to_map_unbounded(walk.local_goal, mx, my);
+    goal_field_.add_seed(static_cast<int>(mx), static_cast<int>(my));
+    front_field_.reset(local, field_window, block_from);
+    const core::Vec2 to_goal = walk.local_goal - state.pose.position;
+    const double len = to_goal.norm();
+    const core::Vec2 front =
+        len > 1e-9 ? core::Vec2(walk.local_goal + to_goal * (params_.forward_point_distance / len)) : walk.local_goal;
+    long fx, fy;
+    local.world_to_map_unbounded(front, fx, fy);
+    if (!front_field_.add_seed(static_cast<int>(fx), static_cast<int>(fy)))
+        front_field_.add_seed(static_cast<int>(mx), static_cast<int>(my));
     path_field_.propagate();
     goal_field_.propagate();
     front_field_.propagate();
     if (escape_mode_) {
         // Distance to the nearest cell below 253 (the way out), through anything but obstacles.
         escape_field_.reset(local, field_window, costmap::cost::lethal);
-        for (int my = field_window.min_y; my < field_window.max_y; ++my)
-            for (int mx = field_window.min_x; mx < field_window.max_x; ++mx)
-                if (local.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) < costmap::cost::inscribed)
-                    escape_field_.add_seed(mx, my);
+        for (int y = field_window.min_y; y < field_window.max_y; ++y)
+            for (int x = field_window.min_x; x < field_window.max_x; ++x)
+                if (local.cost(static_cast<unsigned>(x), static_cast<unsigned>(y)) < costmap::cost::inscribed)
+                    escape_field_.add_seed(x, y);
         escape_field_.propagate();
     }
+    return true;
+}
 
-    // ------------------------------------------------------------ end-point critics
+void DwaPlanner::select_zones(const DwaState& state, const std::vector<MovingZone>& zones, double fastest) {
+    // A zone matters when the robot (within fastest * sim_time) and the zone's spine over the horizon can
+    // come within the zone's largest radius of each other.
+    zones_.clear();
+    const double horizon = params_.sim_time;
+    const double robot_reach = fastest * horizon;
+    for (const MovingZone& z : zones) {
+        const double person_reach = z.velocity.norm() * (horizon + z.front_time);
+        const double d = (z.position - state.pose.position).norm();
+        if (d > robot_reach + person_reach + z.radius_at(horizon) + params_.zone_tolerance) continue;
+        ActiveZone a;
+        a.zone = &z;
+        a.inside = z.gap(state.pose.position, 0.0) < -params_.zone_tolerance;
+        zones_.push_back(a);
+    }
+}
+
+void DwaPlanner::score_end_points(const DwaState& state, double goal_dist, const costmap::Costmap2D& local,
+                                  DwaResult& out) {
+    const double res = local.resolution();
     const DwaCriticWeights& w = params_.weights;
     const double align_scale = goal_dist <= params_.forward_point_distance ? 0.0 : 1.0;
-    heap_.clear();
     const double ox = local.origin().x(), oy = local.origin().y();
-    auto field_at = [&](const detail::ChamferField& f, const core::Vec2& p) {
+    const auto field_at = [&](const detail::ChamferField& f, const core::Vec2& p) {
         // The floor((w - origin) / resolution) cell; far-off points are simply outside the window.
         const double fx = std::floor((p.x() - ox) / res), fy = std::floor((p.y() - oy) / res);
         if (!(std::abs(fx) < 1e9 && std::abs(fy) < 1e9)) return detail::ChamferField::kUnreachable;
@@ -649,6 +773,7 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     };
     for (std::size_t i = 0; i < samples_.size(); ++i) {
         Sample& s = samples_[i];
+        s.scored = false;
         const core::Pose2 end = core::integrate(state.pose, s.twist, params_.sim_time);
         const std::int32_t pd = field_at(path_field_, end.position);
         const std::int32_t gd = field_at(goal_field_, end.position);
@@ -673,18 +798,32 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
         for (int a = 0; a < 3; ++a)
             if (lock_[a] != 0 && sign_of(values[a]) == -lock_[a]) c.oscillation += 1.0;
         c.twirling = std::abs(s.twist.wz);
-        c.obstacle = c.escape = 0.0;
+        c.obstacle = c.escape = c.people = c.people_intrusion = 0.0;
         c.total = w.path_distance * c.path_distance + align_scale * w.path_alignment * c.path_alignment +
                   w.goal_distance * c.goal_distance + w.goal_heading * c.goal_heading + w.progress * c.progress +
                   w.oscillation * c.oscillation + w.twirling * c.twirling;
         s.partial = static_cast<float>(c.total);
+        s.partial_total = c.total;
+        s.scored = true;
+    }
+}
+
+void DwaPlanner::fill_heap() {
+    heap_.clear();
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+        Sample& s = samples_[i];
+        if (!s.scored) continue;
+        s.scores.total = s.partial_total;
         heap_.push_back({s.partial, static_cast<std::uint32_t>(i)});
     }
+}
 
-    // ------------------------------------------------------------ forward simulation in order of partial score
-    // The obstacle and escape terms are >= 0, so a sample whose partial score is not below the best total
-    // cannot win: the loop stops there (ROS's early exit, made tight by visiting the best partials first).
-    auto worse = [](const HeapEntry& a, const HeapEntry& b) {
+std::int64_t DwaPlanner::select_by_rollout(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out) {
+    // Forward simulation in order of partial score. The obstacle, escape and people terms are >= 0, so a
+    // sample whose partial score is not below the best total cannot win: the loop stops there (ROS's early
+    // exit, made tight by visiting the best partials first).
+    const DwaCriticWeights& w = params_.weights;
+    const auto worse = [](const HeapEntry& a, const HeapEntry& b) {
         if (a.partial != b.partial) return a.partial > b.partial;
         return a.index > b.index;  // deterministic ties: lower sample index first
     };
@@ -701,6 +840,10 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
         const Rollout r = rollout(state.pose, s.twist, local);
         if (r.rejection != DwaRejection::none) {
             ++out.rejected;
+            if (r.rejection == DwaRejection::person) {
+                ++out.person_rejections;
+                ++zones_[r.zone].rejections;
+            }
             if (!out.best_rejected.present) {
                 out.best_rejected.present = true;
                 out.best_rejected.twist = s.twist;
@@ -709,26 +852,36 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
             }
             continue;
         }
-        const double total = s.scores.total + w.obstacle * r.max_cost + w.escape * r.escape_time;
+        const double total = s.scores.total + w.obstacle * r.max_cost + w.escape * r.escape_time +
+                             w.people * r.people + w.people_intrusion * r.people_intrusion;
         if (total < best_total) {
             best_total = total;
             best = i;
             s.scores.obstacle = r.max_cost;
             s.scores.escape = r.escape_time;
+            s.scores.people = r.people;
+            s.scores.people_intrusion = r.people_intrusion;
         }
     }
-    if (best < 0) {
-        brake(state, DwaStatus::no_valid_trajectory, out);
-        return;
-    }
-    Sample& chosen = samples_[static_cast<std::size_t>(best)];
+    std::size_t most = 0;
+    for (const ActiveZone& z : zones_)
+        if (z.rejections > most) {
+            most = z.rejections;
+            out.blocking_zone_id = z.zone->id;
+        }
+    if (best >= 0) samples_[static_cast<std::size_t>(best)].scores.total = best_total;
+    return best;
+}
+
+void DwaPlanner::finish(const DwaState& state, std::size_t best, double best_total, DwaResult& out) {
+    Sample& chosen = samples_[best];
     chosen.scores.total = best_total;
     out.chosen.present = true;
     out.chosen.twist = chosen.twist;
     out.chosen.scores = chosen.scores;
     out.chosen.rejection = DwaRejection::none;
     out.cmd = chosen.twist;
-    out.status = escape_mode_ ? DwaStatus::escaping : DwaStatus::ok;
+    out.status = escape_mode_ ? DwaStatus::escaping : (soft_walkers_ ? DwaStatus::yielding : DwaStatus::ok);
     fill_trajectory(state.pose, chosen.twist, out.trajectory);
     update_oscillation(state.pose, chosen.twist);
 }

@@ -1,5 +1,5 @@
-// The closed loop of emonav::sim::Runner: world -> laser -> people (detector + tracker, or noisy truth)
-// -> emotion source -> costmaps -> Dijkstra -> DWA (or follower) -> Pepper, with metrics on ground truth.
+// The closed loop of emonav::sim::Runner: the world supplies the scan, pose, odometry (and people as ground
+// truth), nav::SocialNavigator commands Pepper, and the metrics judge on ground truth.
 #include "emonav/sim/runner.hpp"
 
 #include <chrono>
@@ -8,14 +8,15 @@
 #include <optional>
 
 #include "emonav/perception/default_model.hpp"
-#include "emonav/sim/world.hpp"
-#include "loop_control.hpp"
-#include "loop_costmaps.hpp"
-#include "loop_people.hpp"
+#include "emonav/planning/dijkstra_planner.hpp"
+#include "truth_people.hpp"
 
 namespace emonav::sim {
 
 namespace {
+
+constexpr double kStuckWindow = 10.0;    // [s] an episode that ends at the time limit is stuck when the robot
+constexpr double kStuckDistance = 0.5;   // [m] moved less than this in the last kStuckWindow seconds
 
 metrics::EpisodeParams episode_params(const Scenario& sc) {
     metrics::EpisodeParams ep;
@@ -29,11 +30,9 @@ metrics::EpisodeParams episode_params(const Scenario& sc) {
     return ep;
 }
 
-proxemics::ProxemicsPolicy policy(const RunnerParams& rp, const Scenario& sc, double margin) {
-    proxemics::ProxemicsParams p = rp.proxemics;
-    p.happy_radius += margin;
-    p.neutral_radius += margin;
-    p.angry_radius += margin;
+// The TRUE zones the metrics judge against: the policy's radius for each person's true emotion and age.
+proxemics::ProxemicsPolicy truth_policy(const RunnerParams& rp, const Scenario& sc) {
+    proxemics::ProxemicsParams p = rp.navigator.proxemics;
     p.robot_radius = sc.pepper.radius;
     return proxemics::ProxemicsPolicy(p);
 }
@@ -47,6 +46,42 @@ void describe_world(const Scenario& sc, const proxemics::ProxemicsPolicy& truth,
     for (const auto& o : sc.obstacles) out.outlines.push_back(o.vertices);
     for (const auto& f : sc.furniture) out.outlines.push_back(Obstacle::box(f.center, f.size, f.yaw).vertices);
     for (const auto& p : sc.people) out.true_radius.push_back(truth.radius(p.emotion, 1.0, p.age));
+}
+
+// Whether the goal can be reached on the static map alone (inflated as the navigator inflates it).
+bool feasible_without_people(const costmap::Costmap2D& static_map, const nav::NavigatorParams& np, const Scenario& sc) {
+    costmap::NavigationCostmap global = costmap::make_global_costmap(static_map, nav::global_costmap_params(np));
+    global.update(sc.robot_start, 0.0);
+    planning::DijkstraPlanner planner(np.dijkstra);
+    return planner.plan(global.costmap(), sc.robot_start, sc.goal).status == planning::PlanStatus::ok;
+}
+
+// Why an episode that hit the time limit did not arrive.
+EpisodeEnd time_limit_reason(const RunResult& r, nav::NavStatus last) {
+    if (!r.feasible_without_people) return EpisodeEnd::infeasible;
+    if (last == nav::NavStatus::blocked || last == nav::NavStatus::no_path) return EpisodeEnd::blocked;
+    const TickSample& end = r.ticks.back();
+    for (auto it = r.ticks.rbegin(); it != r.ticks.rend() && end.t - it->t <= kStuckWindow; ++it)
+        if ((it->robot.position - end.robot.position).norm() > kStuckDistance) return EpisodeEnd::slow;
+    return end.t >= kStuckWindow ? EpisodeEnd::stuck : EpisodeEnd::slow;
+}
+
+// Appends this tick's navigator diagnostics to the run's logs.
+void record_diagnostics(const nav::NavigatorOutput& o, RunResult& out) {
+    NavTickLog log;
+    log.status = o.status;
+    log.local_status = o.local_status;
+    log.safety_cut = o.safety_cut;
+    log.speed_limit = o.speed_limit;
+    if (o.replanned || out.plans.empty()) out.plans.push_back(*o.plan);
+    log.plan = o.plan->empty() ? out.plans.size() : out.plans.size() - 1;
+    log.trajectory_begin = out.trajectory_poses.size();
+    out.trajectory_poses.insert(out.trajectory_poses.end(), o.trajectory->poses.begin(), o.trajectory->poses.end());
+    log.trajectory_end = out.trajectory_poses.size();
+    log.zones_begin = out.zone_log.size();
+    out.zone_log.insert(out.zone_log.end(), o.predictions->begin(), o.predictions->end());
+    log.zones_end = out.zone_log.size();
+    out.nav_log.push_back(log);
 }
 
 }  // namespace
@@ -72,23 +107,25 @@ struct Runner::Impl {
     RunResult run(const Scenario& sc, const std::function<void(double)>& progress) {
         RunnerParams rp = params;
         rp.apply_overrides(sc.overrides, sc.source.empty() ? sc.name : sc.source);
-        if (rp.people_source == PeopleSource::detector && !forest) {
+        const bool detector = rp.people_source == PeopleSource::detector;
+        if (detector && !forest) {
             const std::string where = sc.source.empty() ? sc.name : sc.source;
             throw Error(where + ": overrides: runner.people_source detector needs a Runner built with a forest");
         }
-        const proxemics::ProxemicsPolicy plan_policy = policy(rp, sc, rp.zone_margin);
-        const proxemics::ProxemicsPolicy true_policy = policy(rp, sc, 0.0);
+        const nav::NavigatorParams np = navigator_params(rp, sc);
+        const proxemics::ProxemicsPolicy true_policy = truth_policy(rp, sc);
 
         World world(sc);
         RunResult out;
         describe_world(sc, true_policy, out);
         out.static_map = world.static_map();
+        out.feasible_without_people = feasible_without_people(out.static_map, np, sc);
 
-        detail::PeopleStage people(rp, sc, forest ? &*forest : nullptr);
-        detail::CostmapStage maps(rp, sc, out.static_map);
-        detail::Controller controller(rp, sc);
-        planning::DijkstraPlanner planner(rp.dijkstra);
-        planning::PlanResult plan;
+        nav::SocialNavigator navigator(out.static_map, np, detector ? forest : std::optional<perception::RandomForest>());
+        auto annotator = std::make_unique<detail::TruthAnnotator>(world, rp.emotion_accuracy, sc.seed);
+        navigator.set_emotion_source(std::move(annotator));
+        navigator.set_goal(sc.goal);
+        detail::GroundTruthPeople truth_people(rp.truth_position_std, sc);
 
         metrics::EpisodeRecorder recorder(episode_params(sc));
         std::vector<metrics::HumanState> humans(sc.people.size());
@@ -101,9 +138,9 @@ struct Runner::Impl {
         out.ticks.reserve(static_cast<std::size_t>(ticks) + 1);
         out.people_log.reserve((static_cast<std::size_t>(ticks) + 1) * n_people);
         out.planned_radius_log.reserve((static_cast<std::size_t>(ticks) + 1) * n_people);
-        double next_replan = 0.0, next_local = 0.0;
         long last_progress = -1;
         std::uint64_t hash = 1469598103934665603ull;
+        nav::NavStatus last_status = nav::NavStatus::idle;
         const auto wall0 = std::chrono::steady_clock::now();
 
         for (long k = 0;; ++k) {
@@ -132,50 +169,31 @@ struct Runner::Impl {
                 break;
             }
 
-            // Perception and the emotion source.
+            // One tick of the navigator on what the robot senses.
             world.laser_scan(scan);
-            const core::Pose2 sensor = pose.compose(sc.laser.mount);
-            people.update(world, scan, sensor, t);
+            nav::NavigatorInput in;
+            in.time = t;
+            in.robot_pose = pose;
+            in.velocity = world.robot_velocity();
+            in.scan = &scan;
+            in.sensor_pose = pose.compose(sc.laser.mount);
+            if (!detector) in.people = &truth_people.update(world, in.sensor_pose);
+            const nav::NavigatorOutput& o = navigator.tick(in);
+            last_status = o.status;
+
+            // The zone the robot kept from each true person this tick (0: not perceived).
             std::fill(planned.begin(), planned.end(), 0.0);
-            for (std::size_t j = 0; j < people.seen().size(); ++j)
-                if (const int i = people.truth_index()[j]; i >= 0)
-                    planned[static_cast<std::size_t>(i)] = plan_policy.radius(people.seen()[j]);
+            for (const nav::PlannedPerson& p : *o.people)
+                if (const int i = detail::match_truth(world, p.person); i >= 0)
+                    planned[static_cast<std::size_t>(i)] = p.effective_radius;
             out.planned_radius_log.insert(out.planned_radius_log.end(), planned.begin(), planned.end());
+            if (rp.record_diagnostics) record_diagnostics(o, out);
 
-            // Costmaps: the local one at its update rate, the global one when planning.
-            maps.set_people(people.seen(), plan_policy, t);
-            if (k == 0 || t + 1e-9 >= next_local) {
-                next_local = t + rp.local_update_period;
-                maps.update_local(scan, sensor, pose, t);
-            }
-
-            // Global planning on a period, or when the path ahead is blocked by an obstacle or a zone.
-            const bool blocked = !controller.has_path() ||
-                                 controller.path_ahead_blocked(pose, [&](const core::Vec2& p) { return maps.blocked(p); });
-            if (blocked || t + 1e-9 >= next_replan) {
-                next_replan = t + rp.replan_period;
-                maps.update_global(scan, sensor, pose, t);
-                planner.plan(maps.plan_map(), pose, sc.goal, plan);
-                // Standing inside a zone: plan on the map without people to get out.
-                if (plan.status != planning::PlanStatus::ok && &maps.plan_map() != &maps.global())
-                    planner.plan(maps.global(), pose, sc.goal, plan);
-                ++out.replans;
-                if (plan.status == planning::PlanStatus::ok) {
-                    controller.set_path(plan.path);
-                } else {
-                    ++out.plan_failures;
-                    controller.clear_path();
-                }
-            }
-
-            bool replan_now = false;
-            const core::Twist2 cmd = controller.command(pose, world.robot_velocity(), maps.local(), replan_now);
-            if (replan_now) next_replan = t;  // at the next tick
-            world.step(cmd);
+            world.step(o.cmd);
             hash = (hash ^ world.state_hash()) * 1099511628211ull;
-            for (const proxemics::Person& p : people.seen()) {
+            for (const nav::PlannedPerson& p : *o.people) {
                 std::uint64_t bits[2];
-                std::memcpy(bits, p.position.data(), sizeof bits);
+                std::memcpy(bits, p.person.position.data(), sizeof bits);
                 hash = (hash ^ bits[0] ^ (bits[1] << 1)) * 1099511628211ull;
             }
             if (progress) {
@@ -193,7 +211,12 @@ struct Runner::Impl {
         out.metrics = recorder.metrics();
         out.sii = recorder.sii_series();
         out.world_collisions = world.collisions();
-        out.dwa_no_trajectory = controller.dwa_no_trajectory();
+        out.contacts = world.contacts();
+        out.navigator = navigator.stats();
+        out.replans = static_cast<int>(out.navigator.replans);
+        out.plan_failures = static_cast<int>(out.navigator.plan_failures);
+        out.dwa_no_trajectory = static_cast<int>(out.navigator.no_trajectory_ticks);
+        out.end = out.reached_goal ? EpisodeEnd::goal : time_limit_reason(out, last_status);
         out.state_hash = hash;
         if (progress) progress(1.0);
         return out;

@@ -18,7 +18,7 @@ namespace emonav::sim {
 RunnerParams study_runner_params(const StudyConfig& config, const StudyCondition& condition) {
     RunnerParams rp;
     rp.people_source = config.people_source;
-    rp.local_planner = config.local_planner;
+    rp.navigator.local_controller = config.local_planner;
     rp.leg_model = config.leg_model;
     rp.emotion_accuracy = condition.kind == StudyConditionKind::noisy ? condition.accuracy : 1.0;
     return rp;

@@ -41,25 +41,68 @@ std::uint64_t splitmix(std::uint64_t& x) {
     return z ^ (z >> 31);
 }
 
+// Counts the robot's contact onsets and classifies each by fault (ContactStats). Every body's user data
+// holds its index into `memory` (set when the world is built).
 class ContactCounter : public b2ContactListener {
 public:
+    struct Memory {
+        int touching = 0;                 // fixtures of this body touching the robot now
+        double last_end = -1e300;         // [s] when the last contact with the robot ended
+        bool encounter_robot_caused = false;
+    };
     int touching = 0;
-    int onsets = 0;
+    ContactStats stats;
+    std::vector<Memory> memory;           // per body (index in the body's user data)
+    const b2Body* robot = nullptr;
+    b2Vec2 command = b2Vec2(0.0f, 0.0f);  // the robot's commanded velocity, world frame
+    const double* time = nullptr;
+
     void BeginContact(b2Contact* c) override {
-        if (involves_robot(c)) {
-            ++touching;
-            ++onsets;
+        b2Fixture* mine = robot_fixture(c);
+        if (!mine) return;
+        ++touching;
+        ++stats.onsets;
+        const bool robot_is_a = mine == c->GetFixtureA();
+        b2Fixture* other = robot_is_a ? c->GetFixtureB() : c->GetFixtureA();
+        b2WorldManifold wm;
+        c->GetWorldManifold(&wm);
+        const b2Vec2 n = robot_is_a ? wm.normal : -wm.normal;  // from the robot towards the other body
+        const double moving = static_cast<double>(b2Dot(robot->GetLinearVelocity(), n));
+        const double commanded = static_cast<double>(b2Dot(command, n));
+        const bool caused = moving > ContactStats::kRobotCausedSpeed || commanded > ContactStats::kRobotCausedSpeed;
+        if (caused) {
+            ++stats.robot_caused;
+            if (other->GetUserData().pointer == static_cast<std::uintptr_t>(Tag::person)) ++stats.robot_caused_people;
+        } else {
+            ++stats.other;
+        }
+        Memory& m = memory_of(other);
+        if (m.touching++ == 0 && *time - m.last_end > ContactStats::kEncounterGap) {
+            ++stats.encounters;
+            m.encounter_robot_caused = false;
+        }
+        if (caused && !m.encounter_robot_caused) {
+            m.encounter_robot_caused = true;
+            ++stats.robot_caused_encounters;
         }
     }
     void EndContact(b2Contact* c) override {
-        if (involves_robot(c)) --touching;
+        b2Fixture* mine = robot_fixture(c);
+        if (!mine) return;
+        --touching;
+        b2Fixture* other = mine == c->GetFixtureA() ? c->GetFixtureB() : c->GetFixtureA();
+        Memory& m = memory_of(other);
+        if (--m.touching == 0) m.last_end = *time;
     }
 
 private:
-    static bool involves_robot(b2Contact* c) {
-        return c->GetFixtureA()->GetUserData().pointer == static_cast<std::uintptr_t>(Tag::robot) ||
-               c->GetFixtureB()->GetUserData().pointer == static_cast<std::uintptr_t>(Tag::robot);
+    static b2Fixture* robot_fixture(b2Contact* c) {
+        const auto robot_tag = static_cast<std::uintptr_t>(Tag::robot);
+        if (c->GetFixtureA()->GetUserData().pointer == robot_tag) return c->GetFixtureA();
+        if (c->GetFixtureB()->GetUserData().pointer == robot_tag) return c->GetFixtureB();
+        return nullptr;
     }
+    Memory& memory_of(b2Fixture* f) { return memory[f->GetBody()->GetUserData().pointer]; }
 };
 
 b2Vec2 to_b2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
@@ -120,8 +163,15 @@ struct World::Impl {
     long scans = 0;
     double time = 0.0;
 
+    // The index of the next body in contacts.memory.
+    std::uintptr_t next_body_index() {
+        contacts.memory.emplace_back();
+        return contacts.memory.size() - 1;
+    }
+
     explicit Impl(const Scenario& s) : sc(s) {
         sc.validate();
+        contacts.time = &time;
         std::uint64_t seed = sc.seed;
         laser_rng.seed(splitmix(seed));
         odom_rng.seed(splitmix(seed));
@@ -138,6 +188,7 @@ struct World::Impl {
     void add_static_polygon(const std::vector<Vec2>& poly, Tag tag, bool laser_visible) {
         b2BodyDef bd;
         bd.type = b2_staticBody;
+        bd.userData.pointer = next_body_index();
         b2Body* body = world.CreateBody(&bd);
         std::vector<b2Vec2> pts;
         for (const Vec2& v : poly) pts.push_back(to_b2(v));
@@ -219,7 +270,9 @@ struct World::Impl {
         bd.position = to_b2(sc.robot_start.position);
         bd.angle = static_cast<float>(sc.robot_start.yaw);
         bd.bullet = true;
+        bd.userData.pointer = next_body_index();
         robot = world.CreateBody(&bd);
+        contacts.robot = robot;
         b2CircleShape shape;
         shape.m_radius = static_cast<float>(sc.pepper.radius);
         b2FixtureDef fd;
@@ -236,6 +289,7 @@ struct World::Impl {
             bd.type = b2_dynamicBody;
             bd.position = to_b2(p.start.position);
             bd.fixedRotation = true;
+            bd.userData.pointer = next_body_index();
             b2Body* body = world.CreateBody(&bd);
             b2CircleShape shape;
             shape.m_radius = static_cast<float>(p.body.body_radius);
@@ -301,6 +355,7 @@ struct World::Impl {
         const double yaw = static_cast<double>(robot->GetAngle());
         const Vec2 vw = Eigen::Rotation2Dd(yaw) * Vec2(velocity.vx, velocity.vy);
         robot->SetLinearVelocity(to_b2(vw));
+        contacts.command = to_b2(Eigen::Rotation2Dd(yaw) * Vec2(cmd.vx, cmd.vy));
         robot->SetAngularVelocity(static_cast<float>(velocity.wz));
 
         // Pedestrians.
@@ -437,7 +492,8 @@ core::Pose2 World::robot_pose() const { return impl_->robot_pose(); }
 core::Twist2 World::robot_velocity() const { return impl_->velocity; }
 core::Pose2 World::odom_pose() const { return impl_->odom; }
 const std::vector<PersonState>& World::people() const { return impl_->people; }
-int World::collisions() const { return impl_->contacts.onsets; }
+int World::collisions() const { return impl_->contacts.stats.onsets; }
+const ContactStats& World::contacts() const { return impl_->contacts.stats; }
 bool World::in_contact() const { return impl_->contacts.touching > 0; }
 std::uint64_t World::state_hash() const { return impl_->hash(); }
 

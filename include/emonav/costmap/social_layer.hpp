@@ -97,6 +97,10 @@ public:
     /// non-finite time) before changing anything.
     void set_people(const std::vector<proxemics::Person>& people, const proxemics::ProxemicsPolicy& policy,
                     double time);
+    /// As above with each person's zone radius [m] given (`radii[i]` for `people[i]`, finite and >= 0)
+    /// instead of a policy, e.g. a navigator's zones after a deliberate shrink. Throws emonav::Error when
+    /// the sizes differ or a radius is invalid, before changing anything.
+    void set_people(const std::vector<proxemics::Person>& people, const std::vector<double>& radii, double time);
 
     /// Drops entries older than keep_time at context.time, then grows `bounds` by the area of every live
     /// person (cost >= cutoff or in the zone) and by last cycle's area, so that vacated cells are cleared.
@@ -131,6 +135,8 @@ private:
     };
 
     void prepare(Entry& e, const proxemics::Person& p, double radius, double time) const;
+    /// Replaces the entries from `people` with the radii in scratch_radii_ (validated already).
+    void apply_people(const std::vector<proxemics::Person>& people, double time);
     std::uint8_t entry_cost(const Entry& e, double dx, double dy) const;
     void draw_radial(const Entry& e, Costmap2D& master, const CellWindow& w) const;
     void draw_general(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const;

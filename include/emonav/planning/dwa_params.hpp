@@ -51,6 +51,15 @@ struct DwaCriticWeights {
     /// distance to the zone's edge at max_vel_trans. 50/s: leaving 0.1 s earlier is worth 0.2 m of goal
     /// distance at goal_distance 24.
     double escape = 50.0;
+    /// Per unit of closeness to a person's predicted zone (DwaCriticScores::people, in [0, 1]) [1]. Not in
+    /// ROS (which sees people only through the costmap). 8: touching a zone's edge is worth 0.25 m of path
+    /// distance at path_distance 32, enough to prefer the wider of two admissible passes without pulling
+    /// the robot off its path.
+    double people = 8.0;
+    /// Per metre-second of depth inside the zones of people the robot starts inside of (a walker came
+    /// close, or the recovery ladder shrank the zone) [1/(m s)]. 40: leaving 0.1 m deeper for 1 s costs
+    /// as much as 0.125 m of path distance.
+    double people_intrusion = 40.0;
 
     /// Throws emonav::Error naming "DwaCriticWeights", the field and its value when a weight is negative
     /// or not finite.
@@ -117,6 +126,13 @@ struct DwaParams {
     double field_radius = 2.0;
     /// Unknown cells (255) count as obstacles for the footprint (ROS rejects NO_INFORMATION).
     bool unknown_is_obstacle = true;
+    /// [m] length scale of the people critic's closeness exp(-g^2 / (2 d^2)) to a predicted zone (emonav;
+    /// 0.2 m: closeness 0.61 at 0.2 m outside the zone, 0.01 at 0.6 m; the social layer's Gaussian keeps
+    /// the wider berth).
+    double people_cost_distance = 0.2;
+    /// [m] slack of the zone check: a pose this much inside a predicted zone still passes, half a 0.05 m
+    /// cell, so that a path along the social layer's rasterised zone edge stays admissible (emonav).
+    double zone_tolerance = 0.025;
 
     // ---------------------------------------------------------------- oscillation suppression
     /// Distance to travel before a sign lock is lifted [m] (ROS oscillation_reset_dist 0.05).

@@ -33,6 +33,21 @@ struct PersonState {
     proxemics::Person as_person() const;
 };
 
+/// The robot's contacts with other bodies, split by fault. A contact onset is the robot's (robot-caused) when
+/// at onset the robot's velocity, or its command, towards the other body (along the contact normal) exceeds
+/// kRobotCausedSpeed; otherwise the other body came into the robot (a walker ignoring it). Re-touches of
+/// the same pair within kEncounterGap of the previous contact's end are one encounter.
+struct ContactStats {
+    static constexpr double kRobotCausedSpeed = 0.05;  ///< [m/s]
+    static constexpr double kEncounterGap = 1.0;       ///< [s]
+    int onsets = 0;                   ///< every contact onset (robot vs anything); = robot_caused + other
+    int robot_caused = 0;             ///< onsets the robot caused
+    int other = 0;                    ///< onsets the other body caused
+    int robot_caused_people = 0;      ///< of robot_caused: with a person
+    int encounters = 0;               ///< distinct encounters
+    int robot_caused_encounters = 0;  ///< encounters with at least one robot-caused onset
+};
+
 /// Per-beam ground-truth label of a scan, in the shared CSV's convention: 1 = the beam hit a leg,
 /// 0 = it hit anything else, -1 = no valid return.
 using BeamLabels = std::vector<std::int8_t>;
@@ -72,6 +87,8 @@ public:
 
     /// Number of contact onsets between the robot and any other body (walls, furniture, people).
     int collisions() const;
+    /// The contacts split by fault (see ContactStats).
+    const ContactStats& contacts() const;
     /// True while the robot touches another body.
     bool in_contact() const;
     /// Distance from the robot's centre to the nearest wall/obstacle/furniture outline [m] (exact).

@@ -1,0 +1,28 @@
+// The speed cap near people.
+#include "emonav/nav/manners.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace emonav::nav {
+
+double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon) {
+    constexpr double kStep = 0.25;  // [s]
+    double least = std::numeric_limits<double>::infinity();
+    for (const planning::MovingZone& z : zones) {
+        for (double t = 0.0; t <= horizon + 1e-9; t += kStep) least = std::min(least, z.gap(robot, t));
+    }
+    return least;
+}
+
+double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
+                               double horizon, double max_speed, const MannersParams& manners) {
+    if (!manners.slow_down || zones.empty()) return std::numeric_limits<double>::infinity();
+    const double gap = least_zone_gap(robot, zones, horizon);
+    if (!(gap < manners.slow_distance)) return std::numeric_limits<double>::infinity();
+    const double top = std::max(max_speed, manners.near_speed);
+    const double w = std::clamp(gap / manners.slow_distance, 0.0, 1.0);
+    return manners.near_speed + (top - manners.near_speed) * w;
+}
+
+}  // namespace emonav::nav

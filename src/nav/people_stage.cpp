@@ -1,0 +1,143 @@
+// The navigator's people stage.
+#include "people_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace emonav::nav::detail {
+namespace {
+
+// A walker stays a walker until slower than this fraction of walker_speed (hysteresis against flicker
+// between the grid's zones and the predicted ones).
+constexpr double kWalkerHysteresis = 0.7;
+constexpr std::size_t kReservePeople = 64;
+// [s] a shrink outlives a person's absence from view this long (a short occlusion or tracking gap).
+constexpr double kShrinkMemory = 2.0;
+
+proxemics::ProxemicsParams with_robot_radius(proxemics::ProxemicsParams p, const core::Footprint& footprint) {
+    p.robot_radius = footprint.circumscribed_radius();
+    return p;
+}
+
+}  // namespace
+
+PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception::RandomForest> forest)
+    : params_(params), policy_(with_robot_radius(params.proxemics, params.footprint)), tracker_(params.tracker) {
+    floor_ = policy_.safety_distance() + params_.recovery.safety_margin;
+    if (forest) detector_.emplace(std::move(*forest), params_.detector);
+    for (auto* v : {&people_, &standing_}) v->reserve(kReservePeople);
+    planned_.reserve(kReservePeople);
+    zones_.reserve(kReservePeople);
+    standing_radii_.reserve(kReservePeople);
+    shrinks_.reserve(kReservePeople);
+    walkers_.reserve(kReservePeople);
+    walkers_next_.reserve(kReservePeople);
+}
+
+void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose2& sensor,
+                         const std::vector<proxemics::Person>* external) {
+    if (external) {
+        for (std::size_t i = 0; i < external->size(); ++i) (*external)[i].validate("NavigatorInput.people[i]");
+        people_.assign(external->begin(), external->end());
+    } else if (detector_ && scan) {
+        const auto& legs = detector_->detect(*scan, sensor);
+        const auto& tracked = tracker_.update(legs, t);
+        people_.assign(tracked.begin(), tracked.end());
+    } else if (!detector_) {
+        people_.clear();
+    }
+    if (emotions_) emotions_->annotate(people_, t);
+    annotate_and_predict(t);
+}
+
+bool PeopleStage::was_walker(int id) const {
+    return id >= 0 && std::find(walkers_.begin(), walkers_.end(), id) != walkers_.end();
+}
+
+void PeopleStage::annotate_and_predict(double t) {
+    planned_.clear();
+    zones_.clear();
+    standing_.clear();
+    standing_radii_.clear();
+    walkers_next_.clear();
+    const PredictionParams& pred = params_.prediction;
+    for (const proxemics::Person& p : people_) {
+        PlannedPerson pp;
+        pp.person = p;
+        pp.planned_radius = policy_.radius(p) + params_.zone_margin;
+        pp.effective_radius = std::max(floor_, pp.planned_radius - shrink_of(p.id));
+        pp.effective_radius = std::min(pp.effective_radius, pp.planned_radius);
+        const double speed = p.velocity.norm();
+        pp.walker = speed >= pred.walker_speed || (was_walker(p.id) && speed >= kWalkerHysteresis * pred.walker_speed);
+        if (pp.walker && p.id >= 0) walkers_next_.push_back(p.id);
+        if (pp.walker) pp.effective_radius += pred.walker_margin;
+        planning::MovingZone z;
+        z.id = p.id;
+        z.position = p.position;
+        z.velocity = pp.walker ? p.velocity : core::Vec2::Zero();
+        z.radius = pp.effective_radius;
+        z.growth = pp.walker ? pred.growth : 0.0;
+        z.speed_error = pp.walker ? pred.speed_error : 0.0;
+        z.front_time = pp.walker ? pred.front_time : 0.0;
+        z.contact_radius = std::min(policy_.safety_distance(), z.radius);
+        zones_.push_back(z);
+        if (!pp.walker) {
+            proxemics::Person still = p;
+            still.velocity = core::Vec2::Zero();
+            standing_.push_back(still);
+            standing_radii_.push_back(pp.effective_radius);
+        }
+        planned_.push_back(pp);
+    }
+    std::swap(walkers_, walkers_next_);
+    for (Shrink& s : shrinks_)
+        if (find(s.id)) s.last_seen = t;
+    shrinks_.erase(std::remove_if(shrinks_.begin(), shrinks_.end(),
+                                  [&](const Shrink& s) { return t - s.last_seen > kShrinkMemory; }),
+                   shrinks_.end());
+}
+
+PeopleStage::Shrink* PeopleStage::find_shrink(int id) {
+    for (Shrink& s : shrinks_)
+        if (s.id == id) return &s;
+    return nullptr;
+}
+
+const PlannedPerson* PeopleStage::find(int id) const {
+    for (const PlannedPerson& p : planned_)
+        if (p.person.id == id) return &p;
+    return nullptr;
+}
+
+double PeopleStage::shrink_of(int id) const {
+    for (const Shrink& s : shrinks_)
+        if (s.id == id) return s.metres;
+    return 0.0;
+}
+
+bool PeopleStage::can_shrink(int id) const {
+    const PlannedPerson* p = find(id);
+    return p && p->effective_radius > floor_ + 1e-9;
+}
+
+bool PeopleStage::shrink(int id) {
+    if (id < 0 || !can_shrink(id)) return false;
+    const PlannedPerson* p = find(id);
+    const double most = p->planned_radius - floor_;
+    if (Shrink* s = find_shrink(id)) {
+        s->metres = std::min(most, s->metres + params_.recovery.shrink_step);
+        return true;
+    }
+    Shrink s;
+    s.id = id;
+    s.metres = std::min(most, params_.recovery.shrink_step);
+    shrinks_.push_back(s);
+    return true;
+}
+
+void PeopleStage::restore(int id) {
+    shrinks_.erase(std::remove_if(shrinks_.begin(), shrinks_.end(), [&](const Shrink& s) { return s.id == id; }),
+                   shrinks_.end());
+}
+
+}  // namespace emonav::nav::detail

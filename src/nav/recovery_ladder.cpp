@@ -1,0 +1,65 @@
+// The recovery ladder's timing.
+#include "emonav/nav/recovery_ladder.hpp"
+
+namespace emonav::nav {
+
+std::string_view to_string(Rung r) {
+    switch (r) {
+        case Rung::none: return "none";
+        case Rung::wait: return "wait";
+        case Rung::back_off: return "back_off";
+        case Rung::shrink: return "shrink";
+        case Rung::blocked: return "blocked";
+    }
+    return "none";
+}
+
+RecoveryLadder::RecoveryLadder(const RecoveryParams& params) : params_(params) { params_.validate(); }
+
+void RecoveryLadder::reset() {
+    rung_ = Rung::none;
+    on_rung_ = 0.0;
+    next_shrink_ = last_t_;
+}
+
+void RecoveryLadder::enter(Rung r) {
+    rung_ = r;
+    on_rung_ = 0.0;
+    if (r == Rung::shrink) {
+        next_shrink_ = last_t_;
+        first_step_ = true;
+    }
+}
+
+Rung RecoveryLadder::update(double t, bool stuck, bool can_shrink, bool people_move) {
+    const double dt = started_ && t > last_t_ ? t - last_t_ : 0.0;
+    started_ = true;
+    last_t_ = t;
+    if (!stuck) {
+        was_stuck_ = false;
+        if (rung_ != Rung::none && t - last_stuck_ >= params_.clear_time) reset();
+        return Rung::none;
+    }
+    if (!was_stuck_) stuck_since_ = t;
+    was_stuck_ = true;
+    last_stuck_ = t;
+    if (rung_ == Rung::none) {
+        enter(Rung::wait);
+    } else {
+        on_rung_ += dt;
+    }
+    if (rung_ == Rung::wait && on_rung_ >= params_.wait_time)
+        enter(params_.backoff_time > 0.0 ? Rung::back_off : Rung::shrink);
+    if (rung_ == Rung::back_off && on_rung_ >= params_.backoff_time) enter(Rung::shrink);
+    if (rung_ == Rung::shrink) {
+        // Walkers are waited for, not shrunk: start over. Zones at the safety distance: blocked, once the
+        // last step has had its period to work.
+        if (people_move && !can_shrink) enter(Rung::wait);
+        else if (!can_shrink && t >= next_shrink_) enter(Rung::blocked);
+    } else if (rung_ == Rung::blocked && can_shrink) {
+        enter(Rung::shrink);  // a new blocker with room to shrink (e.g. a person stepped in)
+    }
+    return rung_;
+}
+
+}  // namespace emonav::nav

@@ -1,0 +1,447 @@
+// emonav::nav::SocialNavigator: one control tick as a pipeline of named stages.
+#include "emonav/nav/social_navigator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "costmap_stage.hpp"
+#include "emonav/core/error.hpp"
+#include "emonav/nav/manners.hpp"
+#include "emonav/nav/recovery_ladder.hpp"
+#include "emonav/nav/safety_check.hpp"
+#include "emonav/planning/dijkstra_planner.hpp"
+#include "emonav/planning/dwa_planner.hpp"
+#include "path_tracker.hpp"
+#include "people_stage.hpp"
+
+namespace emonav::nav {
+
+std::string_view to_string(NavStatus s) {
+    switch (s) {
+        case NavStatus::idle: return "idle";
+        case NavStatus::navigating: return "navigating";
+        case NavStatus::waiting: return "waiting";
+        case NavStatus::backing_off: return "backing_off";
+        case NavStatus::shrinking: return "shrinking";
+        case NavStatus::blocked: return "blocked";
+        case NavStatus::no_path: return "no_path";
+        case NavStatus::sensor_timeout: return "sensor_timeout";
+        case NavStatus::goal_reached: return "goal_reached";
+    }
+    return "idle";
+}
+
+namespace {
+
+constexpr double kTurnInPlace = 0.5;  // [rad/s] the back-off rung's turn when nothing in particular blocks
+constexpr double kNearBlocker = 0.5;  // [m] a person blocking the plan stops the robot within this of their zone
+constexpr double kSpeedLimitLookahead = 0.5;  // [m] the slow-down applies along the path this far ahead
+constexpr double kMinReplanInterval = 0.2;  // [s] between early replans (a blocked path, no local trajectory)
+
+// The params as the navigator uses them: the footprint copied into the nested structs, the DWA's goal
+// tolerance inside the navigator's.
+NavigatorParams normalised(NavigatorParams p) {
+    p.validate();
+    p.dwa.footprint = p.footprint;
+    p.proxemics.robot_radius = p.footprint.circumscribed_radius();
+    p.dwa.xy_goal_tolerance = std::min(p.dwa.xy_goal_tolerance, 0.5 * p.goal_tolerance);
+    return p;
+}
+
+SafetyLimits safety_limits(const NavigatorParams& p) {
+    SafetyLimits l;
+    l.acc_x = p.dwa.acc_lim_x;
+    l.acc_y = p.dwa.acc_lim_y;
+    l.acc_theta = p.dwa.acc_lim_theta;
+    l.control_period = p.dwa.control_period;
+    l.robot_radius = p.footprint.circumscribed_radius();
+    l.person_distance = l.robot_radius + p.proxemics.body_radius + p.safety.person_margin;
+    return l;
+}
+
+double toward(double value, double target, double step) {
+    if (std::abs(target - value) <= step) return target;
+    return value + (target > value ? step : -step);
+}
+
+}  // namespace
+
+struct SocialNavigator::Impl {
+    NavigatorParams params;
+    detail::PeopleStage people;
+    detail::CostmapStage maps;
+    planning::DijkstraPlanner planner;
+    planning::DwaPlanner dwa;
+    detail::PathTracker tracker;
+    RecoveryLadder ladder;
+    SafetyCheck safety;
+
+    std::optional<core::Pose2> goal;
+    NavigatorOutput out;
+    NavigatorStats stats;
+    planning::PlanResult plan, free_plan;
+    planning::DwaResult dwa_result;
+    planning::DwaTrajectory no_trajectory;
+
+    bool started = false;
+    double last_time = 0.0;
+    double last_scan_time = -std::numeric_limits<double>::infinity();
+    double next_local = -std::numeric_limits<double>::infinity();
+    double next_replan = -std::numeric_limits<double>::infinity();
+    double last_plan = -std::numeric_limits<double>::infinity();
+    bool replan_requested = false;
+    bool plan_blocked_by_people = false;
+    bool no_path = false;
+    core::Vec2 stall_anchor = core::Vec2::Zero();
+    double stall_since = 0.0;
+    std::vector<int> blockers;  // ids of the people who block the way this tick
+
+    Impl(const costmap::Costmap2D& static_map, const NavigatorParams& p, std::optional<perception::RandomForest> forest)
+        : params(normalised(p)),
+          people(params, std::move(forest)),
+          maps(params, static_map),
+          planner(params.dijkstra),
+          dwa(params.dwa),
+          ladder(params.recovery),
+          safety(params.safety, safety_limits(params)) {
+        blockers.reserve(64);
+        no_trajectory.poses.clear();
+        out.plan = &tracker.path();
+        out.trajectory = &no_trajectory;
+        out.people = &people.people();
+        out.predictions = &people.zones();
+    }
+
+    // ------------------------------------------------------------------ the tick
+    const NavigatorOutput& tick(const NavigatorInput& in) {
+        validate(in);
+        const double dt = started ? in.time - last_time : 0.0;
+        started = true;
+        last_time = in.time;
+        ++stats.ticks;
+        out.replanned = out.safety_cut = false;
+        out.speed_limit = std::numeric_limits<double>::infinity();
+        out.trajectory = &no_trajectory;
+
+        perceive(in);
+        update_local_costmap(in);
+        core::Twist2 cmd = decide(in, dt);
+        cmd = guard(in, cmd);
+        out.cmd = cmd;
+        account(dt);
+        return out;
+    }
+
+    void validate(const NavigatorInput& in) const {
+        require(std::isfinite(in.time), "NavigatorInput", "time", in.time, "must be finite");
+        require(!started || in.time >= last_time, "NavigatorInput", "time", in.time,
+                "is earlier than the last tick's time");
+        in.robot_pose.validate("NavigatorInput.robot_pose");
+        in.velocity.validate("NavigatorInput.velocity");
+        in.sensor_pose.validate("NavigatorInput.sensor_pose");
+        if (in.scan) in.scan->validate("NavigatorInput.scan");
+    }
+
+    // Who is around, what they feel, the zones kept and their predicted motion.
+    void perceive(const NavigatorInput& in) {
+        people.update(in.time, in.scan, in.sensor_pose, in.people);
+        if (in.scan) last_scan_time = in.time;
+    }
+
+    void update_local_costmap(const NavigatorInput& in) {
+        maps.set_people(people.standing(), people.standing_radii(), in.time);
+        if (in.time + 1e-9 >= next_local) {
+            next_local = in.time + params.local_update_period;
+            maps.update_local(in.scan, in.sensor_pose, in.robot_pose, in.time);
+        }
+    }
+
+    // The planner's command, or the recovery ladder's.
+    core::Twist2 decide(const NavigatorInput& in, double dt) {
+        if (!goal) {
+            out.status = NavStatus::idle;
+            return brake(in.velocity);
+        }
+        if ((goal->position - in.robot_pose.position).norm() <= params.goal_tolerance) {
+            out.status = NavStatus::goal_reached;
+            return brake(in.velocity);
+        }
+        if (!in.people && people.has_detector() && in.time - last_scan_time > params.scan_timeout) {
+            out.status = NavStatus::sensor_timeout;
+            return brake(in.velocity);
+        }
+        plan_if_due(in);
+        if (no_path) {
+            out.status = NavStatus::no_path;
+            ladder.update(in.time, false, false, false);
+            return brake(in.velocity);
+        }
+        const core::Twist2 planned = follow_plan(in);
+        update_stall(in);
+        return climb_ladder(in, planned, dt);
+    }
+
+    // ------------------------------------------------------------------ global planning
+    void plan_if_due(const NavigatorInput& in) {
+        const bool ahead_blocked =
+            !tracker.has_path() || tracker.ahead_blocked(in.robot_pose, params.block_check_distance,
+                                                         [this](const core::Vec2& p) { return maps.blocked(p); });
+        // Early replans (something blocks the path ahead, or the local planner found no way) wait at least
+        // kMinReplanInterval; a path known to cross people's zones (plan_blocked_by_people) is not news.
+        const bool resting = out.status == NavStatus::blocked || out.status == NavStatus::no_path;
+        const bool early = !resting && in.time + 1e-9 >= last_plan + kMinReplanInterval &&
+                           ((ahead_blocked && !plan_blocked_by_people) || replan_requested);
+        if (!(in.time + 1e-9 >= next_replan || early)) return;
+        replan_requested = false;
+        last_plan = in.time;
+        next_replan = in.time + (resting ? params.recovery.blocked_retry_period : params.replan_period);
+        const core::Vec2 travel = goal->position - in.robot_pose.position;
+        maps.update_global(in.scan, in.sensor_pose, in.robot_pose, in.time, people.people(),
+                           params.dwa.max_vel_trans, travel);
+        planner.plan(maps.plan_map(), in.robot_pose, *goal, plan);
+        ++stats.replans;
+        out.replanned = true;
+        plan_blocked_by_people = false;
+        no_path = false;
+        if (plan.status == planning::PlanStatus::ok) {
+            tracker.set_path(plan.path, *goal);
+        } else {
+            ++stats.plan_failures;
+            if (std::getenv("EMONAV_DEBUG")) std::fprintf(stderr, "t=%.1f plan failed: %s\n", in.time, std::string(planning::to_string(plan.status)).c_str());
+            // Without people: is it the people or the map?
+            planner.plan(maps.global(), in.robot_pose, *goal, free_plan);
+            if (free_plan.status == planning::PlanStatus::ok) {
+                plan_blocked_by_people = true;
+                tracker.set_path(free_plan.path, *goal);
+            } else {
+                no_path = true;
+                tracker.clear();
+            }
+        }
+        restore_passed_zones(in.robot_pose.position);
+    }
+
+    // A shrunk zone is restored once the robot is outside the person's full zone and its path no longer
+    // enters it.
+    void restore_passed_zones(const core::Vec2& robot) {
+        for (std::size_t i = people.shrinks().size(); i-- > 0;) {
+            const int id = people.shrinks()[i].id;
+            const PlannedPerson* p = people.find(id);
+            if (!p) continue;
+            const double r = p->planned_radius;
+            if ((p->person.position - robot).norm() > r && !tracker.passes_within(p->person.position, r))
+                people.restore(id);
+        }
+    }
+
+    // ------------------------------------------------------------------ local control
+    core::Twist2 follow_plan(const NavigatorInput& in) {
+        tracker.advance(in.robot_pose);
+        if (!tracker.has_path()) {
+            out.local_status = planning::DwaStatus::empty_path;
+            return brake(in.velocity);
+        }
+        if (params.local_controller == LocalController::follower)
+            return tracker.follow(in.robot_pose, goal->position, params.follower);
+        planning::DwaState state{in.robot_pose, in.velocity};
+        state.speed_limit = speed_limit_near_people(in.robot_pose.position, people.zones(), params.dwa.sim_time,
+                                                    params.dwa.max_vel_trans, params.manners);
+        state.speed_limit_axis = tracker.direction_ahead(in.robot_pose.position, kSpeedLimitLookahead);
+        out.speed_limit = state.speed_limit;
+        dwa.compute(state, tracker.remaining(), maps.local(), people.zones(), dwa_result);
+        out.local_status = dwa_result.status;
+        if (!dwa_result.trajectory.poses.empty()) out.trajectory = &dwa_result.trajectory;
+        if (dwa_result.status == planning::DwaStatus::no_valid_trajectory ||
+            dwa_result.status == planning::DwaStatus::path_blocked) {
+            ++stats.no_trajectory_ticks;
+            replan_requested = true;
+        }
+        return dwa_result.cmd;
+    }
+
+    // No movement beyond stall_progress for stall_time counts as stuck.
+    void update_stall(const NavigatorInput& in) {
+        if ((in.robot_pose.position - stall_anchor).norm() > params.recovery.stall_progress) {
+            stall_anchor = in.robot_pose.position;
+            stall_since = in.time;
+        }
+    }
+    bool stalled(double t) const { return t - stall_since > params.recovery.stall_time; }
+    void reset_stall(const NavigatorInput& in) {
+        stall_anchor = in.robot_pose.position;
+        stall_since = in.time;
+    }
+
+    // ------------------------------------------------------------------ the recovery ladder
+    // The people who block the way this tick: on the path without people, inside their (effective) zone;
+    // and the one the local planner found in the way.
+    void find_blockers() {
+        blockers.clear();
+        if (plan_blocked_by_people) {
+            for (const PlannedPerson& p : people.people())
+                if (!p.walker && tracker.passes_within(p.person.position, p.effective_radius)) blockers.push_back(p.person.id);
+        }
+        const bool dwa_stuck = params.local_controller == LocalController::dwa &&
+                               (dwa_result.status == planning::DwaStatus::no_valid_trajectory ||
+                                dwa_result.status == planning::DwaStatus::path_blocked);
+        if (dwa_stuck && dwa_result.blocking_zone_id >= 0 &&
+            std::find(blockers.begin(), blockers.end(), dwa_result.blocking_zone_id) == blockers.end())
+            blockers.push_back(dwa_result.blocking_zone_id);
+    }
+
+    core::Twist2 climb_ladder(const NavigatorInput& in, const core::Twist2& planned, double /*dt*/) {
+        const bool dwa_stuck = params.local_controller == LocalController::dwa &&
+                               (dwa_result.status == planning::DwaStatus::no_valid_trajectory ||
+                                dwa_result.status == planning::DwaStatus::path_blocked);
+        const bool stall = stalled(in.time);
+        find_blockers();
+        // People who block the plan stop the robot only once it is near them (until then it follows the
+        // path without people towards them; a walker may yet step aside).
+        bool people_block = false;
+        if (plan_blocked_by_people)
+            for (int id : blockers)
+                if (const PlannedPerson* p = people.find(id);
+                    p && (p->person.position - in.robot_pose.position).norm() - p->effective_radius < kNearBlocker)
+                    people_block = true;
+        const bool stuck = dwa_stuck || people_block || stall;
+        bool can_shrink = false, walkers_block = false;
+        for (int id : blockers) {
+            const PlannedPerson* p = people.find(id);
+            if (!p) continue;
+            if (p->walker) walkers_block = true;
+            else if (people.can_shrink(id)) can_shrink = true;
+        }
+        const Rung before = ladder.rung();
+        const Rung rung = ladder.update(in.time, stuck, can_shrink, walkers_block);
+        if (rung == Rung::wait && before != Rung::wait) ++stats.waits;
+        if (rung == Rung::back_off && before != Rung::back_off) ++stats.backoffs;
+        switch (rung) {
+            case Rung::none:
+                out.status = NavStatus::navigating;
+                return planned;
+            case Rung::wait:
+                out.status = NavStatus::waiting;
+                return brake(in.velocity);
+            case Rung::back_off:
+                out.status = NavStatus::backing_off;
+                return back_off(in);
+            case Rung::shrink:
+                out.status = NavStatus::shrinking;
+                if (ladder.shrink_due()) shrink_blockers();
+                return planned;
+            case Rung::blocked:
+                out.status = NavStatus::blocked;
+                if (stall && !dwa_stuck && !people_block) reset_stall(in);  // a way forward exists: try it again
+                return brake(in.velocity);
+        }
+        return planned;
+    }
+
+    void shrink_blockers() {
+        bool any = false;
+        for (int id : blockers) {
+            const PlannedPerson* p = people.find(id);
+            if (!p || p->walker || !people.shrink(id)) continue;
+            ++stats.zone_shrink_steps;
+            stats.max_zone_shrink_m = std::max(stats.max_zone_shrink_m, people.shrink_of(id));
+            any = true;
+        }
+        if (any) {
+            ladder.step_taken();
+            next_replan = last_time;  // plan with the smaller zones at the next tick
+        }
+    }
+
+    // Away from the nearest blocking person, or turning in place when no one in particular blocks.
+    core::Twist2 back_off(const NavigatorInput& in) const {
+        const core::Vec2 robot = in.robot_pose.position;
+        double best = std::numeric_limits<double>::infinity();
+        core::Vec2 away = core::Vec2::Zero();
+        for (int id : blockers)
+            if (const PlannedPerson* p = people.find(id)) {
+                const core::Vec2 d = robot - p->person.position;
+                if (d.norm() < best && d.norm() > 1e-6) best = d.norm(), away = d / d.norm();
+            }
+        core::Twist2 target;
+        if (std::isfinite(best)) {
+            const core::Vec2 body = in.robot_pose.rotation().inverse() * (away * params.recovery.backoff_speed);
+            target.vx = std::clamp(body.x(), params.dwa.min_vel_x, params.dwa.max_vel_x);
+            target.vy = std::clamp(body.y(), params.dwa.min_vel_y, params.dwa.max_vel_y);
+        } else {
+            target.wz = kTurnInPlace;
+        }
+        return accelerate(in.velocity, target);
+    }
+
+    // ------------------------------------------------------------------ safety and bookkeeping
+    core::Twist2 guard(const NavigatorInput& in, const core::Twist2& cmd) {
+        safety.set_scan(in.scan, in.sensor_pose, in.robot_pose);
+        const SafetyVerdict v = safety.filter(in.robot_pose, in.velocity, cmd, people.zones(), maps.global());
+        if (v.cut) {
+            ++stats.safety_cuts;
+            out.safety_cut = true;
+        }
+        return v.cmd;
+    }
+
+    void account(double dt) {
+        if (people.any_shrunk()) stats.zone_shrunk_time_s += dt;
+        if (out.status == NavStatus::blocked) stats.blocked_time_s += dt;
+        if (out.status == NavStatus::no_path) stats.no_path_time_s += dt;
+    }
+
+    // One control period of braking at the acceleration limits.
+    core::Twist2 brake(const core::Twist2& v) const { return accelerate(v, core::Twist2{}); }
+    core::Twist2 accelerate(const core::Twist2& v, const core::Twist2& target) const {
+        const double T = params.dwa.control_period;
+        core::Twist2 c;
+        c.vx = toward(v.vx, target.vx, params.dwa.acc_lim_x * T);
+        c.vy = toward(v.vy, target.vy, params.dwa.acc_lim_y * T);
+        c.wz = toward(v.wz, target.wz, params.dwa.acc_lim_theta * T);
+        return c;
+    }
+
+    void set_goal(const core::Pose2& g) {
+        g.validate("SocialNavigator::set_goal: goal");
+        goal = g;
+        tracker.clear();
+        dwa.reset();
+        ladder.reset();
+        no_path = plan_blocked_by_people = false;
+        next_replan = last_plan = -std::numeric_limits<double>::infinity();
+        stall_since = last_time;
+        out.status = NavStatus::navigating;
+    }
+};
+
+SocialNavigator::SocialNavigator(const costmap::Costmap2D& static_map, const NavigatorParams& params,
+                                 std::optional<perception::RandomForest> forest)
+    : impl_(std::make_unique<Impl>(static_map, params, std::move(forest))) {}
+SocialNavigator::~SocialNavigator() = default;
+SocialNavigator::SocialNavigator(SocialNavigator&&) noexcept = default;
+SocialNavigator& SocialNavigator::operator=(SocialNavigator&&) noexcept = default;
+
+void SocialNavigator::set_emotion_source(std::unique_ptr<proxemics::EmotionSource> source) {
+    impl_->people.set_emotion_source(std::move(source));
+}
+void SocialNavigator::set_goal(const core::Pose2& goal) { impl_->set_goal(goal); }
+void SocialNavigator::cancel_goal() {
+    impl_->goal.reset();
+    impl_->tracker.clear();
+    impl_->out.status = NavStatus::idle;
+}
+std::optional<core::Pose2> SocialNavigator::goal() const { return impl_->goal; }
+const NavigatorOutput& SocialNavigator::tick(const NavigatorInput& input) { return impl_->tick(input); }
+const NavigatorOutput& SocialNavigator::output() const { return impl_->out; }
+const NavigatorStats& SocialNavigator::stats() const { return impl_->stats; }
+const NavigatorParams& SocialNavigator::params() const { return impl_->params; }
+const costmap::Costmap2D& SocialNavigator::global_costmap() const { return impl_->maps.global(); }
+const costmap::Costmap2D& SocialNavigator::plan_map() const { return impl_->maps.plan_map(); }
+const costmap::Costmap2D& SocialNavigator::local_costmap() const { return impl_->maps.local(); }
+const planning::DwaResult& SocialNavigator::local_result() const { return impl_->dwa_result; }
+
+}  // namespace emonav::nav
