@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "emonav/sim.hpp"
 
@@ -22,6 +24,7 @@ struct SoakOptions {
     double duration = 45.0;
     int max_people = 20;
     bool verbose = false;
+    bool json = false;
 };
 
 double mib(std::size_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
@@ -41,6 +44,7 @@ void add_soak_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--duration", opts->duration, "Episode time limit [s] (default 45)");
     cmd->add_option("--max-people", opts->max_people, "Most people per scenario (default 20)");
     cmd->add_flag("--verbose", opts->verbose, "One line per episode");
+    cmd->add_flag("--json", opts->json, "Print the totals as one JSON object instead of the text report");
     cmd->callback([opts, &exit_code]() {
         sim::SoakParams sp;
         sp.scenarios = opts->scenarios;
@@ -60,10 +64,34 @@ void add_soak_command(CLI::App& app, int& exit_code) {
         const bool verbose = opts->verbose;
         const sim::SoakReport r = sim::run_soak(sp, rp, forest, [verbose](const sim::SoakEpisode& e) {
             if (!verbose) return;
-            std::fprintf(stderr, "seed %llu people %d goal %d sim %.1f s wall %.2f s collisions %d/%d rss %.1f MiB\n",
-                         static_cast<unsigned long long>(e.seed), e.people, e.reached_goal ? 1 : 0, e.sim_time_s,
-                         e.wall_time_s, e.world_collisions, e.people_collisions, mib(e.rss_bytes));
+            std::fprintf(stderr,
+                         "seed %llu people %d goal %d end %s sim %.1f s wall %.2f s contacts %d (robot %d, other %d) "
+                         "people_collisions %d shrinks %ld rss %.1f MiB\n",
+                         static_cast<unsigned long long>(e.seed), e.people, e.reached_goal ? 1 : 0,
+                         std::string(sim::to_string(e.end)).c_str(), e.sim_time_s, e.wall_time_s, e.world_collisions,
+                         e.robot_caused_contacts, e.other_contacts, e.people_collisions, e.zone_shrink_steps,
+                         mib(e.rss_bytes));
         });
+        if (opts->json) {
+            nlohmann::json j;
+            j["episodes"] = r.episodes.size();
+            j["reached_goal"] = r.reached_goal;
+            j["robot_caused_contacts"] = r.robot_caused_contacts;
+            j["other_contacts"] = r.other_contacts;
+            j["people_collisions"] = r.people_collisions;
+            nlohmann::json limits;
+            for (sim::EpisodeEnd e : {sim::EpisodeEnd::stuck, sim::EpisodeEnd::blocked, sim::EpisodeEnd::infeasible,
+                                      sim::EpisodeEnd::slow})
+                limits[std::string(sim::to_string(e))] = r.ends[static_cast<std::size_t>(e)];
+            j["time_limits"] = limits;
+            j["feasible_without_people"] = r.feasible;
+            j["feasible_reached_goal"] = r.feasible_reached_goal;
+            j["psych_violations"] = r.psych_violations;
+            j["wall_time_s"] = r.wall_time_s;
+            std::printf("%s\n", j.dump(2).c_str());
+            exit_code = 0;
+            return;
+        }
         const auto& first = r.episodes.front();
         const auto& last = r.episodes.back();
         std::size_t peak = 0;
@@ -74,6 +102,13 @@ void add_soak_command(CLI::App& app, int& exit_code) {
                     "people_collisions %d  psych_violations %d\n",
                     r.episodes.size(), r.reached_goal, r.time_limit, r.episodes_with_collision, r.world_collisions,
                     r.people_collisions, r.psych_violations);
+        std::printf("contacts: robot_caused %d  other %d\n", r.robot_caused_contacts, r.other_contacts);
+        std::printf("time limits: stuck %d  blocked %d  infeasible %d  slow %d\n",
+                    r.ends[static_cast<std::size_t>(sim::EpisodeEnd::stuck)],
+                    r.ends[static_cast<std::size_t>(sim::EpisodeEnd::blocked)],
+                    r.ends[static_cast<std::size_t>(sim::EpisodeEnd::infeasible)],
+                    r.ends[static_cast<std::size_t>(sim::EpisodeEnd::slow)]);
+        std::printf("feasible without people %d, of which reached the goal %d\n", r.feasible, r.feasible_reached_goal);
         const char* names[] = {"happy", "neutral", "angry"};
         for (std::size_t i = 0; i < 3; ++i)
             std::printf("zone violations %-7s %d of %d people\n", names[i], r.zone_violations_by_emotion[i],

@@ -45,6 +45,14 @@ void ObstacleLayer::reset() {
 }
 
 void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source) {
+    add_scan(scan, sensor_pose, source, no_skip_);
+}
+
+void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source,
+                             const std::vector<std::uint8_t>& skip_marking) {
+    if (!skip_marking.empty() && skip_marking.size() != scan.ranges.size())
+        throw field_error("ObstacleLayer::add_scan", "skip_marking.size()", skip_marking.size(),
+                          "must be 0 or the number of beams " + std::to_string(scan.ranges.size()));
     scan.validate("ObstacleLayer::add_scan scan");
     sensor_pose.validate("ObstacleLayer::add_scan sensor_pose");
     if (source >= params_.sources.size())  // the message is built only on failure (add_scan runs per scan)
@@ -55,6 +63,7 @@ void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sen
     o.scan = scan;  // reuses the buffers' capacity
     o.pose = sensor_pose;
     o.source = source;
+    o.skip_marking.assign(skip_marking.begin(), skip_marking.end());
     ++pending_;
 }
 
@@ -114,10 +123,12 @@ void ObstacleLayer::mark(const Observation& o, WorldBounds& bounds) {
     const ObservationSource& source = params_.sources[o.source];
     const core::LaserScan& scan = o.scan;
     const double first = o.pose.yaw + scan.angle_min;
+    const bool skipping = !o.skip_marking.empty();
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
         const double r = scan.ranges[i];
         if (!(std::isfinite(r) && r >= scan.range_min && r < scan.range_max)) continue;
         if (r >= source.obstacle_range) continue;
+        if (skipping && o.skip_marking[i]) continue;
         const double a = first + scan.angle_increment * static_cast<double>(i);
         const core::Vec2 p = o.pose.position + r * core::Vec2(std::cos(a), std::sin(a));
         Cell c;

@@ -37,16 +37,17 @@ void CostmapStage::set_people(const std::vector<proxemics::Person>& standing, co
     social_local_->set_people(standing, radii, t);
 }
 
-void CostmapStage::update_local(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot,
-                                double t) {
-    if (scan) local_.add_scan(*scan, sensor);
+void CostmapStage::update_local(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
+                                const core::Pose2& sensor, const core::Pose2& robot, double t) {
+    if (scan) local_.add_scan(*scan, sensor, 0, person_beams);
     local_.update(robot, t);
 }
 
-void CostmapStage::update_global(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot,
-                                 double t, const std::vector<PlannedPerson>& people, double robot_speed,
+void CostmapStage::update_global(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
+                                 const core::Pose2& sensor, const core::Pose2& robot, double t,
+                                 const std::vector<PlannedPerson>& people, double robot_speed,
                                  const core::Vec2& travel) {
-    if (scan) global_.add_scan(*scan, sensor);
+    if (scan) global_.add_scan(*scan, sensor, 0, person_beams);
     global_.update(robot, t);
     if (!social_in_plan_) return;
     const costmap::Costmap2D& g = global_.costmap();

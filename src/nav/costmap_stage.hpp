@@ -23,13 +23,16 @@ public:
 
     /// Hands this tick's standing people and their zone radii to the local social layer (cheap).
     void set_people(const std::vector<proxemics::Person>& standing, const std::vector<double>& radii, double t);
-    /// Updates the local costmap from `scan` (null: no new observation) at the robot's pose.
-    void update_local(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot, double t);
-    /// Updates the global costmap from `scan` (null: none), then builds the plan map from it: the standing
+    /// Updates the local costmap from `scan` (null: no new observation) at the robot's pose; beams flagged in
+    /// `person_beams` (one per beam, or empty) clear without marking.
+    void update_local(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
+                      const core::Pose2& sensor, const core::Pose2& robot, double t);
+    /// Updates the global costmap from `scan` (null: none; `person_beams` as for update_local), then builds the plan map from it: the standing
     /// people's zones (a zone the robot stands in is drawn only up to the robot, so that the plan can leave
     /// it) and the walkers' lanes (robot_speed: the robot's top speed, for their arrival times; travel: its
     /// direction to the goal, for the keep-side rule).
-    void update_global(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot, double t,
+    void update_global(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
+                       const core::Pose2& sensor, const core::Pose2& robot, double t,
                        const std::vector<PlannedPerson>& people, double robot_speed, const core::Vec2& travel);
 
     const costmap::Costmap2D& global() const { return global_.costmap(); }

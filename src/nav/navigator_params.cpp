@@ -99,6 +99,8 @@ void FollowerParams::validate() const {
 void NavigatorParams::validate() const {
     constexpr std::string_view self = "NavigatorParams";
     positive(goal_tolerance, self, "goal_tolerance");
+    non_negative(footprint_padding, self, "footprint_padding");
+    require(footprint_padding <= 1.0, self, "footprint_padding", footprint_padding, "must be <= 1 m");
     positive(scan_timeout, self, "scan_timeout");
     non_negative(zone_margin, self, "zone_margin");
     positive(local_size, self, "local_size");
@@ -109,6 +111,7 @@ void NavigatorParams::validate() const {
     positive(raytrace_range, self, "raytrace_range");
     positive(replan_period, self, "replan_period");
     non_negative(block_check_distance, self, "block_check_distance");
+    non_negative(plan_hysteresis, self, "plan_hysteresis");
     detector.validate();
     tracker.validate();
     proxemics.validate();
@@ -133,7 +136,8 @@ costmap::ObservationSource laser_source(const NavigatorParams& params) {
 
 costmap::InflationParams inflation(const NavigatorParams& params) {
     costmap::InflationParams p;
-    p.inflation_radius = std::max(params.inflation_radius, params.footprint.circumscribed_radius());
+    p.inflation_radius = std::max(params.inflation_radius,
+                                  params.footprint.circumscribed_radius() + params.footprint_padding);
     p.cost_scaling_factor = params.cost_scaling_factor;
     return p;
 }
@@ -142,7 +146,7 @@ costmap::InflationParams inflation(const NavigatorParams& params) {
 
 costmap::GlobalCostmapParams global_costmap_params(const NavigatorParams& params) {
     costmap::GlobalCostmapParams p;
-    p.footprint = params.footprint;
+    p.footprint = params.footprint.padded(params.footprint_padding);
     p.obstacle_layer.sources = {laser_source(params)};
     p.obstacle_layer.track_unknown_space = params.track_unknown_space;
     p.inflation = inflation(params);
@@ -153,7 +157,7 @@ costmap::GlobalCostmapParams global_costmap_params(const NavigatorParams& params
 costmap::LocalCostmapParams local_costmap_params(const NavigatorParams& params) {
     costmap::LocalCostmapParams p;
     p.size_m = params.local_size;
-    p.footprint = params.footprint;
+    p.footprint = params.footprint.padded(params.footprint_padding);
     p.obstacle_layer.sources = {laser_source(params)};
     p.obstacle_layer.track_unknown_space = params.track_unknown_space;
     p.inflation = inflation(params);

@@ -13,6 +13,9 @@ constexpr double kWalkerHysteresis = 0.7;
 constexpr std::size_t kReservePeople = 64;
 // [s] a shrink outlives a person's absence from view this long (a short occlusion or tracking gap).
 constexpr double kShrinkMemory = 2.0;
+// [m] a return this much beyond a person's body radius from their centre is still theirs (a walking leg
+// reaches about 0.35 m from the body centre, and the estimate lags a walker by about 0.1 m).
+constexpr double kLegReach = 0.25;
 
 proxemics::ProxemicsParams with_robot_radius(proxemics::ProxemicsParams p, const core::Footprint& footprint) {
     p.robot_radius = footprint.circumscribed_radius();
@@ -26,6 +29,7 @@ PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception
     floor_ = policy_.safety_distance() + params_.recovery.safety_margin;
     if (forest) detector_.emplace(std::move(*forest), params_.detector);
     for (auto* v : {&people_, &standing_}) v->reserve(kReservePeople);
+    person_beams_.reserve(4096);
     planned_.reserve(kReservePeople);
     zones_.reserve(kReservePeople);
     standing_radii_.reserve(kReservePeople);
@@ -48,6 +52,22 @@ void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose
     }
     if (emotions_) emotions_->annotate(people_, t);
     annotate_and_predict(t);
+    if (scan) mark_person_beams(*scan, sensor);
+}
+
+void PeopleStage::mark_person_beams(const core::LaserScan& scan, const core::Pose2& sensor) {
+    person_beams_.assign(scan.size(), 0);
+    if (people_.empty()) return;
+    const double reach = params_.proxemics.body_radius + kLegReach;
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+        if (!scan.is_valid(i)) continue;
+        const core::Vec2 p = sensor.to_parent(scan.point(i));
+        for (const proxemics::Person& person : people_)
+            if ((person.position - p).squaredNorm() <= reach * reach) {
+                person_beams_[i] = 1;
+                break;
+            }
+    }
 }
 
 bool PeopleStage::was_walker(int id) const {

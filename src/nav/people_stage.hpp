@@ -36,6 +36,10 @@ public:
     const std::vector<PlannedPerson>& people() const { return planned_; }
     /// Predicted zones, one per person (same order), with the effective radii.
     const std::vector<planning::MovingZone>& zones() const { return zones_; }
+    /// Per beam of the last scan: 1 when its return lies on a perceived person (within their body radius
+    /// plus a leg's stride of their centre), for the obstacle layers to clear but not mark (people are the
+    /// social layer's); empty before the first scan.
+    const std::vector<std::uint8_t>& person_beams() const { return person_beams_; }
     /// Standing people and their effective radii, for the social layers.
     const std::vector<proxemics::Person>& standing() const { return standing_; }
     const std::vector<double>& standing_radii() const { return standing_radii_; }
@@ -66,6 +70,7 @@ public:
 
 private:
     void annotate_and_predict(double t);
+    void mark_person_beams(const core::LaserScan& scan, const core::Pose2& sensor);
     Shrink* find_shrink(int id);
     bool was_walker(int id) const;
 
@@ -82,6 +87,7 @@ private:
     std::vector<double> standing_radii_;
     std::vector<Shrink> shrinks_;
     std::vector<int> walkers_, walkers_next_;      // ids classified as walkers (hysteresis)
+    std::vector<std::uint8_t> person_beams_;
 };
 
 }  // namespace emonav::nav::detail

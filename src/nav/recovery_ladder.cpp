@@ -52,10 +52,9 @@ Rung RecoveryLadder::update(double t, bool stuck, bool can_shrink, bool people_m
         enter(params_.backoff_time > 0.0 ? Rung::back_off : Rung::shrink);
     if (rung_ == Rung::back_off && on_rung_ >= params_.backoff_time) enter(Rung::shrink);
     if (rung_ == Rung::shrink) {
-        // Walkers are waited for, not shrunk: start over. Zones at the safety distance: blocked, once the
-        // last step has had its period to work.
-        if (people_move && !can_shrink) enter(Rung::wait);
-        else if (!can_shrink && t >= next_shrink_) enter(Rung::blocked);
+        // Zones at the safety distance: blocked, once the last step has had its period to work; walkers who
+        // block at their safety distance are waited for again (they move).
+        if (!can_shrink && t >= next_shrink_) enter(people_move ? Rung::wait : Rung::blocked);
     } else if (rung_ == Rung::blocked && can_shrink) {
         enter(Rung::shrink);  // a new blocker with room to shrink (e.g. a person stepped in)
     }

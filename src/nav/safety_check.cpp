@@ -15,8 +15,8 @@ constexpr double kStep = 0.05;        // [s] simulation step of the check
 // [m] a command is blamed only when it keeps this much less clearance than braking would (motion along a
 // wall at the footprint's edge varies the clearance by millimetres).
 constexpr double kTie = 0.02;
-constexpr double kInscribedCell = -0.1;  // [m] clearance of a centre on an inscribed cell
-constexpr double kLethalCell = -0.3;     // [m] ... on a lethal cell
+// [m] a person coming within person_distance plus this of a braking robot is a threat: no motion towards them.
+constexpr double kThreatMargin = 0.3;
 
 double toward(double value, double target, double step) {
     if (std::abs(target - value) <= step) return target;
@@ -29,52 +29,56 @@ SafetyCheck::SafetyCheck(const SafetyParams& params, const SafetyLimits& limits)
     params_.validate();
     constexpr std::string_view self = "SafetyLimits";
     for (const auto& [v, f] : {std::pair{limits.acc_x, "acc_x"}, std::pair{limits.acc_y, "acc_y"},
-                               std::pair{limits.acc_theta, "acc_theta"},
+                               std::pair{limits.acc_theta, "acc_theta"}, std::pair{limits.max_speed, "max_speed"},
                                std::pair{limits.control_period, "control_period"}})
         require(std::isfinite(v) && v > 0.0, self, f, v, "must be finite and > 0");
     require(std::isfinite(limits.robot_radius) && limits.robot_radius >= 0.0, self, "robot_radius",
             limits.robot_radius, "must be finite and >= 0");
     require(std::isfinite(limits.person_distance) && limits.person_distance >= 0.0, self, "person_distance",
             limits.person_distance, "must be finite and >= 0");
-    points_.reserve(1024);
+    scan_points_.reserve(1024);
+    cell_points_.reserve(1024);
 }
 
-void SafetyCheck::set_scan(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot) {
-    if (!scan) return;
-    points_.clear();
-    // Anything the robot can reach within the horizon: 1 m/s for 2 s is more than Pepper's 0.55 m/s with
-    // braking; beyond it no point can matter.
-    const double reach = 2.0 + limits_.robot_radius + params_.obstacle_margin;
-    for (std::size_t i = 0; i < scan->size(); ++i) {
-        if (!scan->is_valid(i)) continue;
-        const core::Vec2 p = sensor.to_parent(scan->point(i));
-        if ((p - robot.position).squaredNorm() <= reach * reach) points_.push_back(p);
+double SafetyCheck::reach() const {
+    // The robot's own travel: one period at top speed, then braking; plus its radius and the margin.
+    const double acc = std::min(limits_.acc_x, limits_.acc_y);
+    const double travel = limits_.max_speed * (limits_.control_period + limits_.max_speed / acc);
+    return travel + limits_.robot_radius + params_.obstacle_margin + 0.1;
+}
+
+void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot,
+                                const costmap::Costmap2D& obstacles) {
+    const double r = reach();
+    if (scan) {
+        scan_points_.clear();
+        for (std::size_t i = 0; i < scan->size(); ++i) {
+            if (!scan->is_valid(i)) continue;
+            const core::Vec2 p = sensor.to_parent(scan->point(i));
+            if ((p - robot.position).squaredNorm() <= r * r) scan_points_.push_back(p);
+        }
     }
+    cell_points_.clear();
+    if (obstacles.cell_count() == 0) return;
+    cell_slack_ = 0.5 * std::sqrt(2.0) * obstacles.resolution();
+    const core::Vec2 span(r, r);
+    const costmap::CellWindow w = obstacles.window_of(robot.position - span, robot.position + span);
+    for (int my = w.min_y; my < w.max_y; ++my)
+        for (int mx = w.min_x; mx < w.max_x; ++mx)
+            if (obstacles.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) == costmap::cost::lethal) {
+                const core::Vec2 c = obstacles.map_to_world(mx, my);
+                if ((c - robot.position).squaredNorm() <= r * r) cell_points_.push_back(c);
+            }
 }
 
-double SafetyCheck::clearance_of(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
-                                 const std::vector<planning::MovingZone>& people,
-                                 const costmap::Costmap2D& obstacles) const {
-    const double keep = limits_.robot_radius + params_.obstacle_margin;
+template <typename Visit>
+void SafetyCheck::simulate(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
+                           Visit&& visit) const {
     double x = robot.x(), y = robot.y(), yaw = robot.yaw;
     core::Twist2 v = velocity;
-    double least = std::numeric_limits<double>::infinity();
-    const auto measure = [&](double t) {
-        const core::Vec2 q(x, y);
-        for (const core::Vec2& p : points_) least = std::min(least, (p - q).norm() - keep);
-        for (const planning::MovingZone& z : people)
-            least = std::min(least, (z.centre_at(t) - q).norm() - limits_.person_distance);
-        costmap::Cell c;
-        if (obstacles.cell_count() > 0 && obstacles.world_to_map(q, c)) {
-            const std::uint8_t cost = obstacles.cost(c.x, c.y);
-            if (cost == costmap::cost::lethal) least = std::min(least, kLethalCell);
-            else if (cost == costmap::cost::inscribed) least = std::min(least, kInscribedCell);
-        }
-    };
-    measure(0.0);
-    const int command_steps = std::max(1, static_cast<int>(std::lround(limits_.control_period / kStep)));
-    const double ax = limits_.acc_x * kStep, ay = limits_.acc_y * kStep, aw = limits_.acc_theta * kStep;
     double t = 0.0;
+    visit(t, core::Vec2(x, y));
+    const double ax = limits_.acc_x * kStep, ay = limits_.acc_y * kStep, aw = limits_.acc_theta * kStep;
     const auto advance = [&](const core::Twist2& target) {
         v.vx = toward(v.vx, target.vx, ax);
         v.vy = toward(v.vy, target.vy, ay);
@@ -84,42 +88,95 @@ double SafetyCheck::clearance_of(const core::Pose2& robot, const core::Twist2& v
         y += (s * v.vx + c * v.vy) * kStep;
         yaw += v.wz * kStep;
         t += kStep;
-        measure(t);
+        visit(t, core::Vec2(x, y));
     };
+    const int command_steps = std::max(1, static_cast<int>(std::lround(limits_.control_period / kStep)));
     for (int k = 0; k < command_steps; ++k) advance(u);
     const core::Twist2 rest;
     // Braking to rest takes at most max(|v| / acc) per axis; the bound guards against odd inputs.
     for (int k = 0; k < 1000 && (v.vx != 0.0 || v.vy != 0.0 || v.wz != 0.0); ++k) advance(rest);
     const int standing = static_cast<int>(std::lround(params_.look_ahead / kStep));
     for (int k = 0; k < standing; ++k) advance(rest);
+}
+
+double SafetyCheck::clearance_of(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
+                                 const std::vector<planning::MovingZone>& people) const {
+    const double keep = limits_.robot_radius + params_.obstacle_margin;
+    double least = std::numeric_limits<double>::infinity();
+    simulate(robot, velocity, u, [&](double t, const core::Vec2& q) {
+        for (const core::Vec2& p : scan_points_) least = std::min(least, (p - q).norm() - keep);
+        for (const core::Vec2& p : cell_points_) least = std::min(least, (p - q).norm() - cell_slack_ - keep);
+        for (const planning::MovingZone& z : people)
+            least = std::min(least, (z.centre_at(t) - q).norm() - limits_.person_distance);
+    });
     return least;
 }
 
+core::Twist2 SafetyCheck::not_towards_threats(const core::Pose2& robot, const core::Twist2& velocity,
+                                              const core::Twist2& cmd,
+                                              const std::vector<planning::MovingZone>& people) const {
+    // A threat: a person who comes within person_distance + kThreatMargin of the robot even if it brakes
+    // at once. The command may not move towards one (the robot may be walked into, never drive into anyone).
+    core::Twist2 out = cmd;
+    const core::Twist2 brake;
+    for (const planning::MovingZone& z : people) {
+        if (person_clearance(robot, velocity, brake, z) >= kThreatMargin) continue;
+        const core::Vec2 to = z.position - robot.position;
+        if (to.norm() < 1e-9) continue;
+        const core::Vec2 u = robot.rotation().inverse() * (to / to.norm());  // body frame
+        const double towards = out.vx * u.x() + out.vy * u.y();
+        if (towards > 0.0) {
+            out.vx -= towards * u.x();
+            out.vy -= towards * u.y();
+        }
+    }
+    return out;
+}
+
 SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& cmd,
-                                  const std::vector<planning::MovingZone>& people,
-                                  const costmap::Costmap2D& obstacles) {
+                                  const std::vector<planning::MovingZone>& people) {
     SafetyVerdict verdict;
     verdict.cmd = cmd;
     if (!params_.enabled) return verdict;
-    const double mine = clearance_of(robot, velocity, cmd, people, obstacles);
+    const core::Twist2 away = not_towards_threats(robot, velocity, cmd, people);
+    if (std::abs(away.vx - cmd.vx) + std::abs(away.vy - cmd.vy) > 1e-9) {
+        verdict.cmd = away;
+        verdict.cut = true;
+    }
+    const double mine = clearance_of(robot, velocity, verdict.cmd, people);
     verdict.clearance = mine;
     if (mine >= 0.0) return verdict;
     const core::Twist2 brake;
-    const double braking = clearance_of(robot, velocity, brake, people, obstacles);
-    if (mine >= braking - kTie) return verdict;  // no closer than braking at once: the command is not to blame
-    // Replace it: braking, or one period of acceleration away in one of eight directions, whichever keeps the
-    // most clearance (braking wins ties).
+    const double braking = clearance_of(robot, velocity, brake, people);
+    if (mine >= braking - kTie) return verdict;  // no closer than braking at once: not to blame
+    // Replace it with the candidate that keeps the most clearance.
+    verdict = safest(robot, velocity, people);
     verdict.cut = true;
+    return verdict;
+}
+
+double SafetyCheck::person_clearance(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
+                                     const planning::MovingZone& person) const {
+    double least = std::numeric_limits<double>::infinity();
+    simulate(robot, velocity, u, [&](double t, const core::Vec2& q) {
+        least = std::min(least, (person.centre_at(t) - q).norm() - limits_.person_distance);
+    });
+    return least;
+}
+
+SafetyVerdict SafetyCheck::safest(const core::Pose2& robot, const core::Twist2& velocity,
+                                  const std::vector<planning::MovingZone>& people) const {
+    SafetyVerdict verdict;
+    const core::Twist2 brake;
     verdict.cmd = brake;
-    verdict.clearance = braking;
-    const double step_x = limits_.acc_x * limits_.control_period, step_y = limits_.acc_y * limits_.control_period;
+    verdict.clearance = clearance_of(robot, velocity, brake, people);
     for (int k = 0; k < 8; ++k) {
+        // Full acceleration towards direction k (body frame) for one period, then braking.
         const double a = k * core::kPi / 4.0;
-        core::Twist2 away = velocity;
-        away.vx += step_x * std::cos(a);
-        away.vy += step_y * std::sin(a);
-        away.wz = 0.0;
-        const double c = clearance_of(robot, velocity, away, people, obstacles);
+        core::Twist2 away;
+        away.vx = limits_.max_speed * std::cos(a);
+        away.vy = limits_.max_speed * std::sin(a);
+        const double c = clearance_of(robot, velocity, away, people);
         if (c > verdict.clearance + kTie) {
             verdict.clearance = c;
             verdict.cmd = away;

@@ -38,6 +38,8 @@ std::string_view to_string(NavStatus s) {
 namespace {
 
 constexpr double kTurnInPlace = 0.5;  // [rad/s] the back-off rung's turn when nothing in particular blocks
+constexpr double kBackoffInfluence = 2.5;  // [m] people within this push the back-off
+constexpr double kBackoffLookahead = 1.0;  // [s] ... from where they will be this much later
 constexpr double kNearBlocker = 0.5;  // [m] a person blocking the plan stops the robot within this of their zone
 constexpr double kSpeedLimitLookahead = 0.5;  // [m] the slow-down applies along the path this far ahead
 constexpr double kMinReplanInterval = 0.2;  // [s] between early replans (a blocked path, no local trajectory)
@@ -46,7 +48,7 @@ constexpr double kMinReplanInterval = 0.2;  // [s] between early replans (a bloc
 // tolerance inside the navigator's.
 NavigatorParams normalised(NavigatorParams p) {
     p.validate();
-    p.dwa.footprint = p.footprint;
+    p.dwa.footprint = p.footprint.padded(p.footprint_padding);
     p.proxemics.robot_radius = p.footprint.circumscribed_radius();
     p.dwa.xy_goal_tolerance = std::min(p.dwa.xy_goal_tolerance, 0.5 * p.goal_tolerance);
     return p;
@@ -58,6 +60,7 @@ SafetyLimits safety_limits(const NavigatorParams& p) {
     l.acc_y = p.dwa.acc_lim_y;
     l.acc_theta = p.dwa.acc_lim_theta;
     l.control_period = p.dwa.control_period;
+    l.max_speed = p.dwa.max_vel_trans;
     l.robot_radius = p.footprint.circumscribed_radius();
     l.person_distance = l.robot_radius + p.proxemics.body_radius + p.safety.person_margin;
     return l;
@@ -96,7 +99,7 @@ struct SocialNavigator::Impl {
     bool replan_requested = false;
     bool plan_blocked_by_people = false;
     bool no_path = false;
-    core::Vec2 stall_anchor = core::Vec2::Zero();
+    double stall_distance = std::numeric_limits<double>::infinity();  // [m] the least goal distance since progress
     double stall_since = 0.0;
     std::vector<int> blockers;  // ids of the people who block the way this tick
 
@@ -156,7 +159,7 @@ struct SocialNavigator::Impl {
         maps.set_people(people.standing(), people.standing_radii(), in.time);
         if (in.time + 1e-9 >= next_local) {
             next_local = in.time + params.local_update_period;
-            maps.update_local(in.scan, in.sensor_pose, in.robot_pose, in.time);
+            maps.update_local(in.scan, people.person_beams(), in.sensor_pose, in.robot_pose, in.time);
         }
     }
 
@@ -196,11 +199,12 @@ struct SocialNavigator::Impl {
         const bool early = !resting && in.time + 1e-9 >= last_plan + kMinReplanInterval &&
                            ((ahead_blocked && !plan_blocked_by_people) || replan_requested);
         if (!(in.time + 1e-9 >= next_replan || early)) return;
+        const bool forced = early || ahead_blocked || plan_blocked_by_people;
         replan_requested = false;
         last_plan = in.time;
         next_replan = in.time + (resting ? params.recovery.blocked_retry_period : params.replan_period);
         const core::Vec2 travel = goal->position - in.robot_pose.position;
-        maps.update_global(in.scan, in.sensor_pose, in.robot_pose, in.time, people.people(),
+        maps.update_global(in.scan, people.person_beams(), in.sensor_pose, in.robot_pose, in.time, people.people(),
                            params.dwa.max_vel_trans, travel);
         planner.plan(maps.plan_map(), in.robot_pose, *goal, plan);
         ++stats.replans;
@@ -208,7 +212,7 @@ struct SocialNavigator::Impl {
         plan_blocked_by_people = false;
         no_path = false;
         if (plan.status == planning::PlanStatus::ok) {
-            tracker.set_path(plan.path, *goal);
+            if (!keep_current_path(in.robot_pose.position, forced)) tracker.set_path(plan.path, *goal);
         } else {
             ++stats.plan_failures;
             if (std::getenv("EMONAV_DEBUG")) std::fprintf(stderr, "t=%.1f plan failed: %s\n", in.time, std::string(planning::to_string(plan.status)).c_str());
@@ -223,6 +227,14 @@ struct SocialNavigator::Impl {
             }
         }
         restore_passed_zones(in.robot_pose.position);
+    }
+
+    // Plan hysteresis: a periodic replan keeps the path being followed while it is traversable on the new
+    // plan map and not much dearer than the new plan.
+    bool keep_current_path(const core::Vec2& robot, bool forced) const {
+        if (forced || !tracker.has_path() || params.plan_hysteresis <= 0.0) return false;
+        const double kept = planner.path_cost(maps.plan_map(), robot, tracker.remaining());
+        return kept <= (1.0 + params.plan_hysteresis) * plan.path_cost;
     }
 
     // A shrunk zone is restored once the robot is outside the person's full zone and its path no longer
@@ -263,16 +275,18 @@ struct SocialNavigator::Impl {
         return dwa_result.cmd;
     }
 
-    // No movement beyond stall_progress for stall_time counts as stuck.
+    // No progress towards the goal (its distance reduced by stall_progress below the least since the last
+    // progress) for stall_time counts as stuck: moving about without getting closer is stuck too.
     void update_stall(const NavigatorInput& in) {
-        if ((in.robot_pose.position - stall_anchor).norm() > params.recovery.stall_progress) {
-            stall_anchor = in.robot_pose.position;
+        const double d = (goal->position - in.robot_pose.position).norm();
+        if (d < stall_distance - params.recovery.stall_progress) {
+            stall_distance = d;
             stall_since = in.time;
         }
     }
     bool stalled(double t) const { return t - stall_since > params.recovery.stall_time; }
     void reset_stall(const NavigatorInput& in) {
-        stall_anchor = in.robot_pose.position;
+        stall_distance = (goal->position - in.robot_pose.position).norm();
         stall_since = in.time;
     }
 
@@ -313,7 +327,7 @@ struct SocialNavigator::Impl {
             const PlannedPerson* p = people.find(id);
             if (!p) continue;
             if (p->walker) walkers_block = true;
-            else if (people.can_shrink(id)) can_shrink = true;
+            if (people.can_shrink(id)) can_shrink = true;
         }
         const Rung before = ladder.rung();
         const Rung rung = ladder.update(in.time, stuck, can_shrink, walkers_block);
@@ -325,7 +339,7 @@ struct SocialNavigator::Impl {
                 return planned;
             case Rung::wait:
                 out.status = NavStatus::waiting;
-                return brake(in.velocity);
+                return safest(in);
             case Rung::back_off:
                 out.status = NavStatus::backing_off;
                 return back_off(in);
@@ -344,8 +358,7 @@ struct SocialNavigator::Impl {
     void shrink_blockers() {
         bool any = false;
         for (int id : blockers) {
-            const PlannedPerson* p = people.find(id);
-            if (!p || p->walker || !people.shrink(id)) continue;
+            if (!people.shrink(id)) continue;
             ++stats.zone_shrink_steps;
             stats.max_zone_shrink_m = std::max(stats.max_zone_shrink_m, people.shrink_of(id));
             any = true;
@@ -356,18 +369,22 @@ struct SocialNavigator::Impl {
         }
     }
 
-    // Away from the nearest blocking person, or turning in place when no one in particular blocks.
+    // Away from the people around, the blockers weighing most (a repulsion summed over everyone within
+    // kBackoffInfluence, each by 1 / distance^2, where they will be in a second); turning in place when no
+    // one is near.
     core::Twist2 back_off(const NavigatorInput& in) const {
         const core::Vec2 robot = in.robot_pose.position;
-        double best = std::numeric_limits<double>::infinity();
-        core::Vec2 away = core::Vec2::Zero();
-        for (int id : blockers)
-            if (const PlannedPerson* p = people.find(id)) {
-                const core::Vec2 d = robot - p->person.position;
-                if (d.norm() < best && d.norm() > 1e-6) best = d.norm(), away = d / d.norm();
-            }
+        core::Vec2 push = core::Vec2::Zero();
+        for (const planning::MovingZone& z : people.zones()) {
+            const core::Vec2 d = robot - z.centre_at(kBackoffLookahead);
+            const double n = d.norm();
+            if (n < 1e-6 || n > kBackoffInfluence) continue;
+            const bool blocker = std::find(blockers.begin(), blockers.end(), z.id) != blockers.end();
+            push += (blocker ? 2.0 : 1.0) * d / (n * n * n);
+        }
         core::Twist2 target;
-        if (std::isfinite(best)) {
+        if (push.norm() > 1e-9) {
+            const core::Vec2 away = push.normalized();
             const core::Vec2 body = in.robot_pose.rotation().inverse() * (away * params.recovery.backoff_speed);
             target.vx = std::clamp(body.x(), params.dwa.min_vel_x, params.dwa.max_vel_x);
             target.vy = std::clamp(body.y(), params.dwa.min_vel_y, params.dwa.max_vel_y);
@@ -379,8 +396,8 @@ struct SocialNavigator::Impl {
 
     // ------------------------------------------------------------------ safety and bookkeeping
     core::Twist2 guard(const NavigatorInput& in, const core::Twist2& cmd) {
-        safety.set_scan(in.scan, in.sensor_pose, in.robot_pose);
-        const SafetyVerdict v = safety.filter(in.robot_pose, in.velocity, cmd, people.zones(), maps.global());
+        safety.set_obstacles(in.scan, in.sensor_pose, in.robot_pose, maps.global());
+        const SafetyVerdict v = safety.filter(in.robot_pose, in.velocity, cmd, people.zones());
         if (v.cut) {
             ++stats.safety_cuts;
             out.safety_cut = true;
@@ -392,6 +409,12 @@ struct SocialNavigator::Impl {
         if (people.any_shrunk()) stats.zone_shrunk_time_s += dt;
         if (out.status == NavStatus::blocked) stats.blocked_time_s += dt;
         if (out.status == NavStatus::no_path) stats.no_path_time_s += dt;
+    }
+
+    // Standing still, or stepping out of a walker's way when that keeps more clearance (SafetyCheck).
+    core::Twist2 safest(const NavigatorInput& in) {
+        safety.set_obstacles(in.scan, in.sensor_pose, in.robot_pose, maps.global());
+        return safety.safest(in.robot_pose, in.velocity, people.zones()).cmd;
     }
 
     // One control period of braking at the acceleration limits.
@@ -413,6 +436,7 @@ struct SocialNavigator::Impl {
         ladder.reset();
         no_path = plan_blocked_by_people = false;
         next_replan = last_plan = -std::numeric_limits<double>::infinity();
+        stall_distance = std::numeric_limits<double>::infinity();
         stall_since = last_time;
         out.status = NavStatus::navigating;
     }

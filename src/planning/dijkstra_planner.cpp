@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "emonav/core/error.hpp"
 #include "emonav/costmap/cost_values.hpp"
@@ -414,6 +415,23 @@ void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2&
     const core::Vec2 end_point = end == goal_idx ? goal.position : costmap.map_to_world(ex, ey);
     build_path(costmap, start, goal, end_point, result);
     finish(PlanStatus::ok);
+}
+
+double DijkstraPlanner::path_cost(const costmap::Costmap2D& costmap, const core::Vec2& from, const Path& path,
+                                  std::size_t first) const {
+    constexpr double kBlocked = std::numeric_limits<double>::infinity();
+    if (first >= path.poses.size() || !from.allFinite()) return kBlocked;
+    const bool corners = !params_.allow_corner_cutting;
+    double total = 0.0;
+    core::Vec2 previous = from;
+    for (std::size_t i = first; i < path.poses.size(); ++i) {
+        const core::Vec2& next = path.poses[i].position;
+        double c = 0.0;
+        if (!next.allFinite() || !detail::segment_cost(costmap, cost_lut_, previous, next, corners, c)) return kBlocked;
+        total += c;
+        previous = next;
+    }
+    return total;
 }
 
 }  // namespace emonav::planning

@@ -212,6 +212,7 @@ struct Runner::Impl {
         out.sii = recorder.sii_series();
         out.world_collisions = world.collisions();
         out.contacts = world.contacts();
+        out.contact_events = world.contact_events();
         out.navigator = navigator.stats();
         out.replans = static_cast<int>(out.navigator.replans);
         out.plan_failures = static_cast<int>(out.navigator.plan_failures);

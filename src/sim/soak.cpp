@@ -76,7 +76,12 @@ SoakReport run_soak(const SoakParams& params, const RunnerParams& runner_params,
                 ep.reached_goal = r.reached_goal;
                 ep.sim_time_s = r.sim_time_s;
                 ep.world_collisions = r.world_collisions;
+                ep.robot_caused_contacts = r.contacts.robot_caused;
+                ep.other_contacts = r.contacts.other;
                 ep.people_collisions = r.metrics.collisions;
+                ep.end = r.end;
+                ep.feasible_without_people = r.feasible_without_people;
+                ep.zone_shrink_steps = r.navigator.zone_shrink_steps;
                 ep.psych_violation = r.metrics.psych_violation;
                 std::array<int, 3> m{}, v{};
                 for (const auto& p : r.metrics.people) {
@@ -111,7 +116,14 @@ SoakReport run_soak(const SoakParams& params, const RunnerParams& runner_params,
         if (ep.reached_goal) ++report.reached_goal;
         else ++report.time_limit;
         report.world_collisions += ep.world_collisions;
+        report.robot_caused_contacts += ep.robot_caused_contacts;
+        report.other_contacts += ep.other_contacts;
         report.people_collisions += ep.people_collisions;
+        ++report.ends[static_cast<std::size_t>(ep.end)];
+        if (ep.feasible_without_people) {
+            ++report.feasible;
+            if (ep.reached_goal) ++report.feasible_reached_goal;
+        }
         if (ep.world_collisions + ep.people_collisions > 0) ++report.episodes_with_collision;
         if (ep.psych_violation) ++report.psych_violations;
         if (ep.wall_time_s > report.max_episode_wall_s) report.max_episode_wall_s = ep.wall_time_s;

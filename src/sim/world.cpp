@@ -52,7 +52,9 @@ public:
     };
     int touching = 0;
     ContactStats stats;
+    std::vector<ContactEvent> events;
     std::vector<Memory> memory;           // per body (index in the body's user data)
+    std::vector<int> person_of_body;      // per body: the person's index, or -1
     const b2Body* robot = nullptr;
     b2Vec2 command = b2Vec2(0.0f, 0.0f);  // the robot's commanded velocity, world frame
     const double* time = nullptr;
@@ -76,6 +78,15 @@ public:
         } else {
             ++stats.other;
         }
+        ContactEvent ev;
+        ev.t = *time;
+        ev.person = person_of_body[other->GetBody()->GetUserData().pointer];
+        ev.with_person = ev.person >= 0;
+        ev.robot_caused = caused;
+        ev.robot_speed_toward = moving;
+        ev.command_speed_toward = commanded;
+        ev.where = Vec2(static_cast<double>(robot->GetPosition().x), static_cast<double>(robot->GetPosition().y));
+        events.push_back(ev);
         Memory& m = memory_of(other);
         if (m.touching++ == 0 && *time - m.last_end > ContactStats::kEncounterGap) {
             ++stats.encounters;
@@ -164,14 +175,16 @@ struct World::Impl {
     double time = 0.0;
 
     // The index of the next body in contacts.memory.
-    std::uintptr_t next_body_index() {
+    std::uintptr_t next_body_index(int person = -1) {
         contacts.memory.emplace_back();
+        contacts.person_of_body.push_back(person);
         return contacts.memory.size() - 1;
     }
 
     explicit Impl(const Scenario& s) : sc(s) {
         sc.validate();
         contacts.time = &time;
+        contacts.events.reserve(64);
         std::uint64_t seed = sc.seed;
         laser_rng.seed(splitmix(seed));
         odom_rng.seed(splitmix(seed));
@@ -289,7 +302,7 @@ struct World::Impl {
             bd.type = b2_dynamicBody;
             bd.position = to_b2(p.start.position);
             bd.fixedRotation = true;
-            bd.userData.pointer = next_body_index();
+            bd.userData.pointer = next_body_index(static_cast<int>(person_bodies.size()));
             b2Body* body = world.CreateBody(&bd);
             b2CircleShape shape;
             shape.m_radius = static_cast<float>(p.body.body_radius);
@@ -494,6 +507,7 @@ core::Pose2 World::odom_pose() const { return impl_->odom; }
 const std::vector<PersonState>& World::people() const { return impl_->people; }
 int World::collisions() const { return impl_->contacts.stats.onsets; }
 const ContactStats& World::contacts() const { return impl_->contacts.stats; }
+const std::vector<ContactEvent>& World::contact_events() const { return impl_->contacts.events; }
 bool World::in_contact() const { return impl_->contacts.touching > 0; }
 std::uint64_t World::state_hash() const { return impl_->hash(); }
 

@@ -90,6 +90,26 @@ public:
     /// Radius of the smallest circle about the origin containing the footprint [m].
     double circumscribed_radius() const { return radius_; }
 
+    /// This footprint grown by `padding` [m] >= 0 on every side (costmap_2d's footprint_padding): a circle's
+    /// radius grows by it, a polygon's edges move outward by it (its vertices along the bisectors). Throws
+    /// emonav::Error on a negative or non-finite padding.
+    Footprint padded(double padding) const {
+        require(std::isfinite(padding) && padding >= 0.0, "Footprint", "padding", padding, "must be finite and >= 0");
+        if (shape_ == Shape::circle) return circle(radius_ + padding);
+        const std::size_t n = vertices_.size();
+        std::vector<Vec2> grown(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec2& prev = vertices_[(i + n - 1) % n];
+            const Vec2& v = vertices_[i];
+            const Vec2& next = vertices_[(i + 1) % n];
+            // Outward normals of the edges prev->v and v->next (counter-clockwise order: right-hand side).
+            const Vec2 e1 = (v - prev).normalized(), e2 = (next - v).normalized();
+            const Vec2 n1(e1.y(), -e1.x()), n2(e2.y(), -e2.x());
+            grown[i] = v + padding * (n1 + n2) / (1.0 + n1.dot(n2));
+        }
+        return polygon(std::move(grown));
+    }
+
     /// True when `p` (robot frame) lies inside or on the footprint.
     bool contains(const Vec2& p) const {
         if (shape_ == Shape::circle) return p.squaredNorm() <= radius_ * radius_;

@@ -56,6 +56,11 @@ public:
     void add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source = 0) {
         obstacle_->add_scan(scan, sensor_pose, source);
     }
+    /// As above with beams that clear without marking (ObstacleLayer::add_scan with skip_marking).
+    void add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source,
+                  const std::vector<std::uint8_t>& skip_marking) {
+        obstacle_->add_scan(scan, sensor_pose, source, skip_marking);
+    }
     /// One update cycle at the robot's pose (LayeredCostmap::update; same exceptions).
     void update(const core::Pose2& robot, double time = 0.0) { layered_.update(robot, time); }
     /// Appends a layer after all current ones (e.g. the social layer). Throws on null.

@@ -78,6 +78,11 @@ public:
     /// size). Throws emonav::Error, before changing anything, on a malformed scan header
     /// (LaserScan::validate), a non-finite pose or a source index out of range.
     void add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source = 0);
+    /// As above, with beams that clear but do not mark: `skip_marking[i]` != 0 for beam i (e.g. the beams
+    /// that hit a tracked person, whom the social layer draws instead). `skip_marking` must have one entry
+    /// per beam (or be empty: mark every beam); throws emonav::Error otherwise, before changing anything.
+    void add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source,
+                  const std::vector<std::uint8_t>& skip_marking);
 
     const Costmap2D& grid() const { return grid_; }  ///< the layer's own costs (0, 254 or 255)
     const ObstacleLayerParams& params() const { return params_; }
@@ -88,6 +93,7 @@ private:
         core::LaserScan scan;
         core::Pose2 pose;
         std::size_t source = 0;
+        std::vector<std::uint8_t> skip_marking;  ///< per beam, or empty
     };
     void raytrace(const Observation& o, WorldBounds& bounds);
     void mark(const Observation& o, WorldBounds& bounds);
@@ -98,6 +104,7 @@ private:
     core::Footprint footprint_;
     Costmap2D grid_;
     std::vector<Observation> observations_;  ///< reused; the first pending_ are queued
+    std::vector<std::uint8_t> no_skip_;      ///< stays empty: add_scan without a marking mask
     std::size_t pending_ = 0;
     core::Pose2 footprint_pose_;
     bool footprint_pending_ = false;

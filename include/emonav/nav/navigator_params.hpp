@@ -165,9 +165,16 @@ struct FollowerParams {
 /// Everything the navigator needs. Defaults: Pepper, the paper, ROS costmap_2d / navfn / DWA, and emonav's
 /// own choices where the navigator adds to them.
 struct NavigatorParams {
-    /// The robot's outline, used by the costmaps, the local planner and the safety check (dwa.footprint and
-    /// proxemics.robot_radius are overwritten from it). Pepper's 0.30 m circle.
+    /// The robot's outline, used by the costmaps and the local planner (padded by footprint_padding) and the
+    /// safety check (dwa.footprint and proxemics.robot_radius are overwritten from it). Pepper's 0.30 m
+    /// circle.
     core::Footprint footprint = core::Footprint::pepper();
+    /// [m] the costmaps and the local planner plan with the footprint grown by this (costmap_2d's
+    /// footprint_padding, default 0.01 m); emonav one 0.05 m cell: a map_server or rasterised map marks a
+    /// cell lethal when its centre is inside an obstacle, so the obstacle's outline reaches up to half a
+    /// cell's diagonal (0.035 m) beyond the lethal cells. The safety check and the people's
+    /// physical-safety distance use the footprint itself.
+    double footprint_padding = 0.05;
     /// [m] the goal counts as reached within this distance of the robot's centre; emonav's simulation 0.25.
     double goal_tolerance = 0.25;
     /// [s] with the detector as the people source, a scan older than this stops the robot (status
@@ -208,6 +215,11 @@ struct NavigatorParams {
     double replan_period = 0.5;
     /// [m] path length ahead checked every tick for new obstacles and zones.
     double block_check_distance = 2.0;
+    /// [1] a periodic replan keeps the path being followed while it is still traversable and costs at most
+    /// (1 + plan_hysteresis) times the new plan (from the robot's position, on the new plan map): with
+    /// people moving, two routes of nearly equal cost would otherwise alternate and the robot dither
+    /// between them. emonav 0.2; 0 always takes the new plan.
+    double plan_hysteresis = 0.2;
     LocalController local_controller = LocalController::dwa;
     planning::DwaParams dwa = default_dwa();  ///< the local planner (footprint overwritten)
     FollowerParams follower;                  ///< the carrot follower

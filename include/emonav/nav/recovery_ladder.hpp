@@ -32,8 +32,8 @@ public:
     explicit RecoveryLadder(const RecoveryParams& params = {});
 
     /// Advances to time `t` [s] (non-decreasing). `stuck`: no way forward this tick. `can_shrink`: some
-    /// blocking zone is still above the physical-safety distance. `people_move`: what blocks is walking (no
-    /// shrinking for walkers: after backing off the ladder starts over at wait). Returns the rung to act on
+    /// blocking zone is still above the physical-safety distance. `people_move`: what blocks is walking
+    /// (when their zones are at the safety distance the ladder starts over at wait instead of blocked). Returns the rung to act on
     /// this tick (none when not stuck). When it returns shrink, shrink_due() tells whether to take a step now.
     Rung update(double t, bool stuck, bool can_shrink, bool people_move);
 

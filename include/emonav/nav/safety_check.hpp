@@ -19,6 +19,7 @@ struct SafetyLimits {
     double acc_y = 0.55;           ///< [m/s^2] along y
     double acc_theta = 3.0;        ///< [rad/s^2]
     double control_period = 0.1;   ///< [s] a command is held this long before the robot could brake
+    double max_speed = 0.55;       ///< [m/s] the robot's top planar speed (bounds what can be reached)
     double robot_radius = 0.30;    ///< [m] circumscribed radius of the footprint
     /// [m] robot radius + person body radius + person_margin: closer to a person's centre is a contact.
     double person_distance = 0.6;
@@ -31,43 +32,64 @@ struct SafetyVerdict {
     double clearance = 0.0;    ///< [m] the sent command's least clearance over the horizon (obstacles and people)
 };
 
-/// Checks a command against the latest scan's points, the static obstacles of a costmap and people's
+/// Checks a command against the latest scan's points, the lethal cells of a costmap and people's
 /// predicted motion. For a command u the robot is simulated from its current velocity: u (reached within the
 /// acceleration limits) for one control period, then braking at the limits to rest, then standing for
-/// look_ahead, every 0.05 s. A command fails when, at some step, the robot comes closer to a scan point than
-/// robot_radius + obstacle_margin, onto a lethal or inscribed cell of `obstacles`, or closer to a person's
-/// predicted centre than person_distance, AND that least clearance is below what braking at once keeps
+/// look_ahead, every 0.05 s. A command fails when, at some step, the robot comes closer to a scan point or
+/// a lethal cell (its centre, less half the cell's diagonal) than robot_radius + obstacle_margin, or closer
+/// to a person's predicted centre than person_distance, AND that least clearance is below what braking at once keeps
 /// (motions that gain clearance are always allowed; the robot may be walked into, never drive into
-/// anyone). A failing command is replaced by the candidate with the most clearance among braking and eight
-/// steps away (one period of acceleration in each of eight directions, then braking). Not thread-safe;
+/// anyone). Before that, a command loses its velocity component towards any person who comes within
+/// person_distance + 0.3 m of the robot even if it brakes at once (a threat). A failing command is replaced by the candidate with the most clearance among braking and eight
+/// steps away (one period of full acceleration towards each of eight directions, then braking); the command
+/// sent is that candidate's target velocity, which the base reaches within its acceleration limits. Not thread-safe;
 /// buffers are reserved once and reused.
 class SafetyCheck {
 public:
     /// Throws emonav::Error on invalid params or limits.
     SafetyCheck(const SafetyParams& params, const SafetyLimits& limits);
 
-    /// Takes this tick's scan (map-frame points are kept only within reach of the robot at `robot`). A null
-    /// scan keeps the previous points.
-    void set_scan(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot);
+    /// Takes this tick's obstacles within reach of the robot at `robot`: the points of `scan` (null keeps the
+    /// previous scan's points) and the lethal cells of `obstacles` (e.g. the global costmap, which holds the
+    /// static map; may be empty). No allocation once the buffers have grown.
+    void set_obstacles(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot,
+                       const costmap::Costmap2D& obstacles);
 
     /// The verdict on `cmd` for the robot at `robot` moving at `velocity` (body frame), with `people` (their
-    /// predicted motion; radius fields are not used) and the static obstacles of `obstacles` (cells >= 253
-    /// of a costmap without people, e.g. the global costmap; may be empty).
+    /// predicted motion; radius fields are not used) and the obstacles of the last set_obstacles().
     SafetyVerdict filter(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& cmd,
-                         const std::vector<planning::MovingZone>& people, const costmap::Costmap2D& obstacles);
+                         const std::vector<planning::MovingZone>& people);
+
+    /// The candidate that keeps the most clearance: braking, or one period of full acceleration towards one
+    /// of eight directions (braking wins ties), whatever the planner wanted; `cut` is false.
+    SafetyVerdict safest(const core::Pose2& robot, const core::Twist2& velocity,
+                         const std::vector<planning::MovingZone>& people) const;
 
     const SafetyParams& params() const { return params_; }
 
 private:
-    /// Least clearance [m] of command `u` over the horizon: min over steps of (distance to the nearest scan
-    /// point - robot_radius - obstacle_margin), (distance to a person - person_distance), and -1 on an
-    /// obstacle cell.
+    /// Least clearance [m] of command `u` over the horizon: min over steps of (distance to the nearest
+    /// obstacle point - robot_radius - obstacle_margin) and (distance to a person - person_distance).
     double clearance_of(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
-                        const std::vector<planning::MovingZone>& people, const costmap::Costmap2D& obstacles) const;
+                        const std::vector<planning::MovingZone>& people) const;
+    /// [m] how far from the robot an obstacle can matter.
+    double reach() const;
+    /// Simulates command `u` as described in the class comment, calling visit(t, position) at every step.
+    template <typename Visit>
+    void simulate(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u, Visit&& visit) const;
+    /// Least clearance [m] of command `u` to one person (distance to their predicted centre - person_distance).
+    double person_clearance(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
+                            const planning::MovingZone& person) const;
+    /// `cmd` without its velocity component towards any threat (a person who comes near even if the robot
+    /// brakes at once).
+    core::Twist2 not_towards_threats(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& cmd,
+                                     const std::vector<planning::MovingZone>& people) const;
 
     SafetyParams params_;
     SafetyLimits limits_;
-    std::vector<core::Vec2> points_;  // scan points near the robot, map frame
+    std::vector<core::Vec2> scan_points_;  // scan points near the robot, map frame
+    std::vector<core::Vec2> cell_points_;  // lethal cell centres near the robot, map frame
+    double cell_slack_ = 0.0;              // [m] half a cell's diagonal of the last obstacles costmap
 };
 
 }  // namespace emonav::nav

@@ -136,6 +136,13 @@ public:
     /// search stopped hold their exact optimum; cells only reached hold an upper bound.
     double potential(unsigned mx, unsigned my) const;
 
+    /// The cost integral [cost units] of the polyline `from` -> path.poses[first] -> ... -> the last pose over
+    /// `costmap` with this planner's cost model (as PlanResult::path_cost), or +infinity when the polyline
+    /// crosses a non-traversable cell or leaves the map, or `first` is past the end. For comparing a path
+    /// kept from an earlier plan with a new one. Does not allocate.
+    double path_cost(const costmap::Costmap2D& costmap, const core::Vec2& from, const Path& path,
+                     std::size_t first = 0) const;
+
     /// The traversal cost c [cost/cell] of a costmap value under the current parameters, or a negative
     /// value when the value is not traversable.
     double cell_cost(std::uint8_t value) const { return cost_lut_[value]; }

@@ -125,6 +125,7 @@ struct RunResult {
     std::vector<double> true_radius;         ///< per person (scenario order): true zone radius [m]
     int world_collisions = 0;                ///< contact onsets robot vs anything (Box2D); = contacts.onsets
     ContactStats contacts;                   ///< the contacts split by fault (robot-caused or other)
+    std::vector<ContactEvent> contact_events;  ///< every contact onset, in time order
     bool reached_goal = false;
     EpisodeEnd end = EpisodeEnd::slow;       ///< how it ended (goal, or the time limit's reason)
     /// A path to the goal exists on the static map without people (the robot's start and goal free).

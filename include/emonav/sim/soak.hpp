@@ -34,7 +34,12 @@ struct SoakEpisode {
     double sim_time_s = 0.0;        ///< [s] simulated
     double wall_time_s = 0.0;       ///< [s]
     int world_collisions = 0;       ///< robot contact onsets with anything (Box2D)
+    int robot_caused_contacts = 0;  ///< of those, onsets the robot caused (ContactStats)
+    int other_contacts = 0;         ///< onsets the other body caused (a walker ignoring the robot)
     int people_collisions = 0;      ///< metrics: surface distance < 0 onsets
+    EpisodeEnd end = EpisodeEnd::slow;    ///< goal, or the time limit's reason
+    bool feasible_without_people = true;  ///< a path exists on the static map
+    long zone_shrink_steps = 0;     ///< the navigator's deliberate zone shrinks
     bool psych_violation = false;   ///< SII above the comfort threshold at some step
     std::size_t rss_bytes = 0;      ///< process resident set after the episode [bytes] (0 if unknown)
 };
@@ -46,7 +51,13 @@ struct SoakReport {
     int time_limit = 0;                 ///< episodes ending at the scenario's duration
     int episodes_with_collision = 0;    ///< world or people collisions > 0
     int world_collisions = 0;
+    int robot_caused_contacts = 0;      ///< over all episodes
+    int other_contacts = 0;
     int people_collisions = 0;
+    /// Episodes per end (index: EpisodeEnd goal, stuck, blocked, infeasible, slow).
+    std::array<int, 5> ends{};
+    int feasible = 0;                   ///< episodes feasible without people
+    int feasible_reached_goal = 0;      ///< of those, episodes that reached the goal
     int psych_violations = 0;           ///< episodes with psych_violation
     /// Per true emotion (index: happy, neutral, angry): people met, and people whose TRUE zone the robot
     /// entered at least once.

@@ -48,6 +48,17 @@ struct ContactStats {
     int robot_caused_encounters = 0;  ///< encounters with at least one robot-caused onset
 };
 
+/// One contact onset of the robot with another body.
+struct ContactEvent {
+    double t = 0.0;                 ///< [s] simulated time of the onset
+    bool with_person = false;       ///< the other body is a person (else a wall, box or furniture)
+    int person = -1;                ///< the person's index (scenario order) when with_person
+    bool robot_caused = false;      ///< see ContactStats
+    double robot_speed_toward = 0.0;    ///< [m/s] the robot's velocity towards the other body at onset
+    double command_speed_toward = 0.0;  ///< [m/s] the robot's command towards the other body at onset
+    core::Vec2 where = core::Vec2::Zero();  ///< [m] the robot's position at onset
+};
+
 /// Per-beam ground-truth label of a scan, in the shared CSV's convention: 1 = the beam hit a leg,
 /// 0 = it hit anything else, -1 = no valid return.
 using BeamLabels = std::vector<std::int8_t>;
@@ -89,6 +100,8 @@ public:
     int collisions() const;
     /// The contacts split by fault (see ContactStats).
     const ContactStats& contacts() const;
+    /// Every contact onset so far, in time order.
+    const std::vector<ContactEvent>& contact_events() const;
     /// True while the robot touches another body.
     bool in_contact() const;
     /// Distance from the robot's centre to the nearest wall/obstacle/furniture outline [m] (exact).
