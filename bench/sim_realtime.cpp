@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     for (const Loop& loop : loops) {
         sim::RunnerParams params;
         params.people_source = loop.people;
-        params.local_planner = loop.planner;
+        params.navigator.local_controller = loop.planner;
         sim::Runner runner(params);
         for (const auto& n : names) {
             const sim::Scenario sc = sim::load_scenario(root + n + ".yaml");

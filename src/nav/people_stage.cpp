@@ -41,7 +41,6 @@ PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception
 void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose2& sensor,
                          const std::vector<proxemics::Person>* external) {
     if (external) {
-        for (std::size_t i = 0; i < external->size(); ++i) (*external)[i].validate("NavigatorInput.people[i]");
         people_.assign(external->begin(), external->end());
     } else if (detector_ && scan) {
         const auto& legs = detector_->detect(*scan, sensor);

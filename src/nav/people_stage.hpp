@@ -29,7 +29,7 @@ public:
 
     /// The people of this tick: `external` when given, else the detector + tracker on `scan` (null: no new
     /// scan, the tracker is not updated and last tick's people stay). Then annotation, radii, walkers and
-    /// predictions. Validates the external people before changing anything (throws emonav::Error).
+    /// predictions. The caller validates the external people first.
     void update(double t, const core::LaserScan* scan, const core::Pose2& sensor,
                 const std::vector<proxemics::Person>* external);
 

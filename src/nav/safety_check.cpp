@@ -72,7 +72,7 @@ void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::Pose2& 
 }
 
 template <typename Visit>
-void SafetyCheck::simulate(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
+void SafetyCheck::simulate(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u, bool hold,
                            Visit&& visit) const {
     double x = robot.x(), y = robot.y(), yaw = robot.yaw;
     core::Twist2 v = velocity;
@@ -92,6 +92,13 @@ void SafetyCheck::simulate(const core::Pose2& robot, const core::Twist2& velocit
     };
     const int command_steps = std::max(1, static_cast<int>(std::lround(limits_.control_period / kStep)));
     for (int k = 0; k < command_steps; ++k) advance(u);
+    if (hold) {
+        // Kept up: as long as braking from top speed would take, then look_ahead.
+        const double more = limits_.max_speed / std::min(limits_.acc_x, limits_.acc_y) + params_.look_ahead;
+        const int steps = static_cast<int>(std::lround(more / kStep));
+        for (int k = 0; k < steps; ++k) advance(u);
+        return;
+    }
     const core::Twist2 rest;
     // Braking to rest takes at most max(|v| / acc) per axis; the bound guards against odd inputs.
     for (int k = 0; k < 1000 && (v.vx != 0.0 || v.vy != 0.0 || v.wz != 0.0); ++k) advance(rest);
@@ -100,10 +107,10 @@ void SafetyCheck::simulate(const core::Pose2& robot, const core::Twist2& velocit
 }
 
 double SafetyCheck::clearance_of(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
-                                 const std::vector<planning::MovingZone>& people) const {
+                                 const std::vector<planning::MovingZone>& people, bool hold) const {
     const double keep = limits_.robot_radius + params_.obstacle_margin;
     double least = std::numeric_limits<double>::infinity();
-    simulate(robot, velocity, u, [&](double t, const core::Vec2& q) {
+    simulate(robot, velocity, u, hold, [&](double t, const core::Vec2& q) {
         for (const core::Vec2& p : scan_points_) least = std::min(least, (p - q).norm() - keep);
         for (const core::Vec2& p : cell_points_) least = std::min(least, (p - q).norm() - cell_slack_ - keep);
         for (const planning::MovingZone& z : people)
@@ -143,11 +150,11 @@ SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const core::Twist2& 
         verdict.cmd = away;
         verdict.cut = true;
     }
-    const double mine = clearance_of(robot, velocity, verdict.cmd, people);
+    const double mine = clearance_of(robot, velocity, verdict.cmd, people, false);
     verdict.clearance = mine;
     if (mine >= 0.0) return verdict;
     const core::Twist2 brake;
-    const double braking = clearance_of(robot, velocity, brake, people);
+    const double braking = clearance_of(robot, velocity, brake, people, false);
     if (mine >= braking - kTie) return verdict;  // no closer than braking at once: not to blame
     // Replace it with the candidate that keeps the most clearance.
     verdict = safest(robot, velocity, people);
@@ -158,7 +165,7 @@ SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const core::Twist2& 
 double SafetyCheck::person_clearance(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
                                      const planning::MovingZone& person) const {
     double least = std::numeric_limits<double>::infinity();
-    simulate(robot, velocity, u, [&](double t, const core::Vec2& q) {
+    simulate(robot, velocity, u, false, [&](double t, const core::Vec2& q) {
         least = std::min(least, (person.centre_at(t) - q).norm() - limits_.person_distance);
     });
     return least;
@@ -169,14 +176,15 @@ SafetyVerdict SafetyCheck::safest(const core::Pose2& robot, const core::Twist2& 
     SafetyVerdict verdict;
     const core::Twist2 brake;
     verdict.cmd = brake;
-    verdict.clearance = clearance_of(robot, velocity, brake, people);
+    // All candidates over the same (held) horizon: braking then standing, or stepping away.
+    verdict.clearance = clearance_of(robot, velocity, brake, people, true);
     for (int k = 0; k < 8; ++k) {
         // Full acceleration towards direction k (body frame) for one period, then braking.
         const double a = k * core::kPi / 4.0;
         core::Twist2 away;
         away.vx = limits_.max_speed * std::cos(a);
         away.vy = limits_.max_speed * std::sin(a);
-        const double c = clearance_of(robot, velocity, away, people);
+        const double c = clearance_of(robot, velocity, away, people, true);
         if (c > verdict.clearance + kTie) {
             verdict.clearance = c;
             verdict.cmd = away;

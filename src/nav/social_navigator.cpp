@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "costmap_stage.hpp"
@@ -147,6 +145,8 @@ struct SocialNavigator::Impl {
         in.velocity.validate("NavigatorInput.velocity");
         in.sensor_pose.validate("NavigatorInput.sensor_pose");
         if (in.scan) in.scan->validate("NavigatorInput.scan");
+        if (in.people)
+            for (const proxemics::Person& p : *in.people) p.validate("NavigatorInput.people[i]");
     }
 
     // Who is around, what they feel, the zones kept and their predicted motion.
@@ -215,7 +215,6 @@ struct SocialNavigator::Impl {
             if (!keep_current_path(in.robot_pose.position, forced)) tracker.set_path(plan.path, *goal);
         } else {
             ++stats.plan_failures;
-            if (std::getenv("EMONAV_DEBUG")) std::fprintf(stderr, "t=%.1f plan failed: %s\n", in.time, std::string(planning::to_string(plan.status)).c_str());
             // Without people: is it the people or the map?
             planner.plan(maps.global(), in.robot_pose, *goal, free_plan);
             if (free_plan.status == planning::PlanStatus::ok) {

@@ -40,7 +40,21 @@ void PeopleTrackerParams::validate() const {
             "must lie in [0, 1]");
 }
 
-PeopleTracker::PeopleTracker(const PeopleTrackerParams& params) : params_(params) { params_.validate(); }
+PeopleTracker::PeopleTracker(const PeopleTrackerParams& params) : params_(params) {
+    params_.validate();
+    // Working sizes for a busy scene (64 legs, 32 tracks), so that the first crowd does not allocate;
+    // larger scenes grow the buffers once.
+    constexpr std::size_t kLegs = 64, kTracks = 32;
+    legs_.reserve(kLegs);
+    cost_.reserve(2 * kTracks * kLegs);
+    assignment_.reserve(2 * kTracks);
+    leg_track_.reserve(kLegs);
+    track_leg_a_.reserve(kTracks);
+    track_leg_b_.reserve(kTracks);
+    tracks_.reserve(kTracks);
+    people_.reserve(kTracks);
+    hungarian_.reserve(2 * kTracks, kLegs);
+}
 
 void PeopleTracker::reset() {
     tracks_.clear();

@@ -561,7 +561,16 @@ double DwaPlanner::sample_window(const DwaState& state, double goal_dist, DwaRes
     // The cap along an axis, in the body frame: |v . axis| <= axis_cap.
     const core::Vec2 axis = along_axis ? core::Vec2(state.pose.rotation().inverse() * state.speed_limit_axis.normalized())
                                        : core::Vec2::Zero();
-    const double axis_cap = along_axis ? std::max(state.speed_limit, slowest) + kEps : 0.0;
+    double axis_cap = 0.0;
+    if (along_axis) {
+        // The least |v . axis| over the window's box: 0 when the box straddles the line v . axis = 0, else
+        // at a corner. The cap never goes below it.
+        const double corners[4] = {lo_x * axis.x() + lo_y * axis.y(), lo_x * axis.x() + hi_y * axis.y(),
+                                   hi_x * axis.x() + lo_y * axis.y(), hi_x * axis.x() + hi_y * axis.y()};
+        const double lo = *std::min_element(corners, corners + 4), hi = *std::max_element(corners, corners + 4);
+        const double least = (lo <= 0.0 && hi >= 0.0) ? 0.0 : std::min(std::abs(lo), std::abs(hi));
+        axis_cap = std::max(state.speed_limit, least) + kEps;
+    }
 
     const std::size_t nx = dwa_velocity_samples(lo_x, hi_x, params_.vx_samples, vx_values_.data());
     const std::size_t ny = dwa_velocity_samples(lo_y, hi_y, params_.vy_samples, vy_values_.data());

@@ -21,7 +21,9 @@ PeopleSource parse_people_source(std::string_view text, std::string_view where) 
 }
 
 LocalPlanner parse_local_planner(std::string_view text, std::string_view where) {
-    return nav::parse_local_controller(text, where);
+    if (text == "dwa") return LocalPlanner::dwa;
+    if (text == "follower") return LocalPlanner::follower;
+    throw field_error(where, "local_planner", text, "expected dwa or follower");
 }
 
 std::string_view to_string(EpisodeEnd e) {

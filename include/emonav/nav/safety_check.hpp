@@ -60,8 +60,8 @@ public:
     SafetyVerdict filter(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& cmd,
                          const std::vector<planning::MovingZone>& people);
 
-    /// The candidate that keeps the most clearance: braking, or one period of full acceleration towards one
-    /// of eight directions (braking wins ties), whatever the planner wanted; `cut` is false.
+    /// The candidate that keeps the most clearance: braking, or full acceleration towards one of eight
+    /// directions kept up over the horizon (braking wins ties), whatever the planner wanted; `cut` is false.
     SafetyVerdict safest(const core::Pose2& robot, const core::Twist2& velocity,
                          const std::vector<planning::MovingZone>& people) const;
 
@@ -71,12 +71,14 @@ private:
     /// Least clearance [m] of command `u` over the horizon: min over steps of (distance to the nearest
     /// obstacle point - robot_radius - obstacle_margin) and (distance to a person - person_distance).
     double clearance_of(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
-                        const std::vector<planning::MovingZone>& people) const;
+                        const std::vector<planning::MovingZone>& people, bool hold) const;
     /// [m] how far from the robot an obstacle can matter.
     double reach() const;
-    /// Simulates command `u` as described in the class comment, calling visit(t, position) at every step.
+    /// Simulates command `u` as described in the class comment (with `hold`: `u` kept up instead of braking,
+    /// for a step away), calling visit(t, position) at every step.
     template <typename Visit>
-    void simulate(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u, Visit&& visit) const;
+    void simulate(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u, bool hold,
+                  Visit&& visit) const;
     /// Least clearance [m] of command `u` to one person (distance to their predicted centre - person_distance).
     double person_clearance(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
                             const planning::MovingZone& person) const;

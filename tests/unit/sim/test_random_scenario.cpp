@@ -70,7 +70,7 @@ TEST_CASE("a soak of three episodes ends every episode and counts consistently")
     sp.generator.max_people = 6;
     sim::RunnerParams rp;
     rp.people_source = sim::PeopleSource::ground_truth;
-    rp.local_planner = sim::LocalPlanner::follower;
+    rp.navigator.local_controller = sim::LocalPlanner::follower;
     const sim::SoakReport r = sim::run_soak(sp, rp, perception::RandomForest());
     REQUIRE(r.episodes.size() == 3);
     CHECK(r.reached_goal + r.time_limit == 3);

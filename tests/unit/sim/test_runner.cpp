@@ -131,11 +131,11 @@ TEST_CASE("outputs are written and the JSON names the required fields") {
 TEST_CASE("overrides are applied and bad ones name the key") {
     sim::RunnerParams p;
     p.apply_overrides({{"runner.max_speed", "0.3"}, {"proxemics.angry_radius", "2.0"}}, "s.yaml");
-    CHECK(p.max_speed == 0.3);
-    CHECK(p.proxemics.angry_radius == 2.0);
+    CHECK(p.navigator.follower.max_speed == 0.3);
+    CHECK(p.navigator.proxemics.angry_radius == 2.0);
     p.apply_overrides({{"runner.local_planner", "follower"}, {"dwa.sim_time", "1.5"}}, "s.yaml");
-    CHECK(p.local_planner == sim::LocalPlanner::follower);
-    CHECK(p.dwa.sim_time == 1.5);
+    CHECK(p.navigator.local_controller == sim::LocalPlanner::follower);
+    CHECK(p.navigator.dwa.sim_time == 1.5);
     CHECK_THROWS_AS(p.apply_overrides({{"runner.local_planner", "teb"}}, "s.yaml"), Error);
     sim::RunnerParams q;
     try {
@@ -145,7 +145,7 @@ TEST_CASE("overrides are applied and bad ones name the key") {
         CHECK(std::string(e.what()).find("dwa.bogus") != std::string::npos);
         CHECK(std::string(e.what()).find("s.yaml") != std::string::npos);
     }
-    CHECK(q.max_speed == 0.5);  // unchanged
+    CHECK(q.navigator.follower.max_speed == 0.5);  // unchanged
     CHECK_THROWS_AS(q.apply_overrides({{"runner.max_speed", "fast"}}, "s.yaml"), Error);
     CHECK_THROWS_AS(q.apply_overrides({{"runner.max_speed", "-1"}}, "s.yaml"), Error);
     CHECK_THROWS_AS(q.apply_overrides({{"runner.emotion_accuracy", "1.5"}}, "s.yaml"), Error);
@@ -170,7 +170,7 @@ TEST_CASE("a ground truth runner refuses a scenario that asks for the detector")
 TEST_CASE("the default loop runs the whole pipeline") {
     const sim::RunnerParams p;
     CHECK(p.people_source == sim::PeopleSource::detector);
-    CHECK(p.local_planner == sim::LocalPlanner::dwa);
+    CHECK(p.navigator.local_controller == sim::LocalPlanner::dwa);
     const auto& r = run_cached("paper/angry_known.yaml");
     CHECK(r.replans >= 2);
     // The person was seen and planned with the angry zone (1.5 m) for most of the approach.
@@ -237,7 +237,7 @@ TEST_CASE("paper outcomes hold with a forest trained on held-out scenarios") {
 TEST_CASE("paper outcomes hold with ground truth people and the follower") {
     sim::RunnerParams p;
     p.people_source = sim::PeopleSource::ground_truth;
-    p.local_planner = sim::LocalPlanner::follower;
+    p.navigator.local_controller = sim::LocalPlanner::follower;
     sim::Runner runner(p);
     check_paper_outcomes(runner);
     // Ground truth within Pepper's own 3 m laser: the known angry person is seen and avoided.

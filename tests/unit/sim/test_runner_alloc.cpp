@@ -48,6 +48,6 @@ TEST_CASE("the loop with a noisy recogniser does not allocate per tick") {
 TEST_CASE("the ground truth follower loop does not allocate per tick") {
     sim::RunnerParams p;
     p.people_source = sim::PeopleSource::ground_truth;
-    p.local_planner = sim::LocalPlanner::follower;
+    p.navigator.local_controller = sim::LocalPlanner::follower;
     CHECK(steady_state_allocations("paper/angry_known.yaml", p) == 0);
 }

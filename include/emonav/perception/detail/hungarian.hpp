@@ -13,6 +13,15 @@ namespace emonav::perception::detail {
 /// columns into the rows when rows > cols). Not thread-safe (scratch buffers).
 class Hungarian {
 public:
+    /// Reserves the scratch buffers for problems of up to `rows` x `cols`, so that solving them does not
+    /// allocate.
+    void reserve(std::size_t rows, std::size_t cols) {
+        const std::size_t m = (rows > cols ? rows : cols) + 1;
+        for (auto* v : {&u_, &v_, &minv_}) v->reserve(m);
+        for (auto* v : {&p_, &way_}) v->reserve(m);
+        used_.reserve(m);
+    }
+
     /// `cost` is row-major rows x cols, finite. Writes one column index per row into `row_to_col`, -1 for
     /// the rows left unassigned when rows > cols. Returns the total cost of the assignment.
     double solve(const std::vector<double>& cost, std::size_t rows, std::size_t cols, std::vector<int>& row_to_col) {

@@ -1,0 +1,126 @@
+// The last-line safety check: commands into obstacles or towards threatening people are cut, motions that
+// keep or gain clearance pass, the replacement keeps the most clearance.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "emonav/core/laser_scan.hpp"
+#include "emonav/costmap/cost_values.hpp"
+#include "emonav/nav/safety_check.hpp"
+
+using namespace emonav;
+using core::Pose2;
+using core::Twist2;
+using core::Vec2;
+
+namespace {
+
+// A 360-beam scan from the origin seeing a wall at x = wall (returns only in front of the robot).
+core::LaserScan wall_scan(double wall) {
+    core::LaserScan s;
+    s.angle_min = -core::kPi;
+    s.angle_increment = 2.0 * core::kPi / 360.0;
+    s.range_min = 0.05;
+    s.range_max = 10.0;
+    s.ranges.assign(360, NAN);
+    for (int i = 0; i < 360; ++i) {
+        const double a = s.angle_min + i * s.angle_increment;
+        if (std::cos(a) > 0.05) s.ranges[static_cast<std::size_t>(i)] = static_cast<float>(wall / std::cos(a));
+    }
+    return s;
+}
+
+nav::SafetyCheck check() { return nav::SafetyCheck(nav::SafetyParams{}, nav::SafetyLimits{}); }
+
+planning::MovingZone person(const Vec2& at, const Vec2& v) {
+    planning::MovingZone z;
+    z.position = at;
+    z.velocity = v;
+    z.radius = 1.0;
+    z.contact_radius = 0.5;
+    return z;
+}
+
+}  // namespace
+
+TEST_CASE("safety: a command into a wall within braking distance is cut") {
+    auto sc = check();
+    const costmap::Costmap2D empty;
+    const core::LaserScan scan = wall_scan(0.55);  // 0.25 m beyond the 0.3 m footprint
+    sc.set_obstacles(&scan, Pose2(), Pose2(), empty);
+    // At 0.3 m/s the robot needs 0.03 m for the period and 0.08 m to stop; at 0.55 m/s 0.055 + 0.275 m.
+    const auto ok = sc.filter(Pose2(), Twist2{0.3, 0.0, 0.0}, Twist2{0.3, 0.0, 0.0}, {});
+    CHECK_FALSE(ok.cut);
+    CHECK(ok.clearance >= 0.0);
+    const auto cut = sc.filter(Pose2(), Twist2{0.55, 0.0, 0.0}, Twist2{0.55, 0.0, 0.0}, {});
+    CHECK(cut.cut);
+    CHECK(cut.cmd.vx < 0.55);
+    // Moving sideways along the wall passes.
+    const auto side = sc.filter(Pose2(), Twist2{0.0, 0.5, 0.0}, Twist2{0.0, 0.5, 0.0}, {});
+    CHECK_FALSE(side.cut);
+}
+
+TEST_CASE("safety: close to a wall, moving away or along it is never cut") {
+    auto sc = check();
+    const costmap::Costmap2D empty;
+    const core::LaserScan scan = wall_scan(0.31);
+    sc.set_obstacles(&scan, Pose2(), Pose2(), empty);
+    CHECK_FALSE(sc.filter(Pose2(), Twist2{}, Twist2{-0.2, 0.0, 0.0}, {}).cut);
+    CHECK_FALSE(sc.filter(Pose2(), Twist2{}, Twist2{0.0, -0.3, 0.0}, {}).cut);
+    // From rest a push towards it gains 6 mm at most (within the 2 cm the check tolerates); moving at 0.3 m/s
+    // it would hit.
+    CHECK_FALSE(sc.filter(Pose2(), Twist2{}, Twist2{0.3, 0.0, 0.0}, {}).cut);
+    CHECK(sc.filter(Pose2(), Twist2{0.3, 0.0, 0.0}, Twist2{0.3, 0.0, 0.0}, {}).cut);
+}
+
+TEST_CASE("safety: lethal cells the laser does not see (behind the robot) count") {
+    auto sc = check();
+    costmap::Costmap2D map(100, 100, 0.05, Vec2(-2.5, -2.5));
+    for (unsigned y = 0; y < 100; ++y) map.set_cost(40, y, costmap::cost::lethal);  // centres at x = -0.475 m
+    sc.set_obstacles(nullptr, Pose2(), Pose2(), map);
+    CHECK(sc.filter(Pose2(), Twist2{-0.4, 0.0, 0.0}, Twist2{-0.4, 0.0, 0.0}, {}).cut);
+    CHECK_FALSE(sc.filter(Pose2(), Twist2{}, Twist2{0.3, 0.0, 0.0}, {}).cut);
+}
+
+TEST_CASE("safety: no motion towards a person who would come near even if the robot braked") {
+    auto sc = check();
+    const costmap::Costmap2D empty;
+    sc.set_obstacles(nullptr, Pose2(), Pose2(), empty);
+    // A walker 2 m ahead coming at 1 m/s.
+    const std::vector<planning::MovingZone> people{person(Vec2(2.0, 0.0), Vec2(-1.0, 0.0))};
+    const auto v = sc.filter(Pose2(), Twist2{0.3, 0.0, 0.0}, Twist2{0.3, 0.2, 0.0}, people);
+    CHECK(v.cut);
+    CHECK(v.cmd.vx <= 1e-9);  // the component towards them is gone (or replaced by a step away)
+    // A walker passing far to the side is no threat.
+    const std::vector<planning::MovingZone> far{person(Vec2(2.0, 3.0), Vec2(-1.0, 0.0))};
+    const auto w = sc.filter(Pose2(), Twist2{0.3, 0.0, 0.0}, Twist2{0.3, 0.0, 0.0}, far);
+    CHECK_FALSE(w.cut);
+    CHECK(w.cmd.vx == 0.3);
+}
+
+TEST_CASE("safety: the safest command steps out of a walker's way, and a disabled check passes all") {
+    auto sc = check();
+    const costmap::Costmap2D empty;
+    sc.set_obstacles(nullptr, Pose2(), Pose2(), empty);
+    const std::vector<planning::MovingZone> people{person(Vec2(2.0, 0.0), Vec2(-1.0, 0.0))};
+    const auto s = sc.safest(Pose2(), Twist2{}, people);
+    CHECK(std::abs(s.cmd.vy) > 0.0);  // sideways, out of their line
+    CHECK(s.cmd.vx <= 0.0);             // never towards them
+    CHECK_FALSE(s.cut);
+    nav::SafetyParams off;
+    off.enabled = false;
+    nav::SafetyCheck none(off, nav::SafetyLimits{});
+    const auto v = none.filter(Pose2(), Twist2{0.55, 0.0, 0.0}, Twist2{0.55, 0.0, 0.0}, people);
+    CHECK_FALSE(v.cut);
+    CHECK(v.cmd.vx == 0.55);
+}
+
+TEST_CASE("safety: invalid limits throw") {
+    nav::SafetyLimits l;
+    l.acc_x = 0.0;
+    CHECK_THROWS_WITH(nav::SafetyCheck(nav::SafetyParams{}, l), Catch::Contains("acc_x"));
+    nav::SafetyParams p;
+    p.look_ahead = -1.0;
+    CHECK_THROWS_WITH(nav::SafetyCheck(p, nav::SafetyLimits{}), Catch::Contains("look_ahead"));
+}
