@@ -29,7 +29,7 @@ struct SimOptions {
     bool json = false;
     std::string people_source{sim::to_string(sim::RunnerParams{}.people_source)};
     std::string leg_model;
-    std::string local_planner{sim::to_string(sim::RunnerParams{}.local_planner)};
+    std::string local_planner{nav::to_string(sim::RunnerParams{}.navigator.local_controller)};
     bool train_model = false;
     bool no_expect = false;
     double memory_limit_mib = sim::RunnerParams{}.memory_limit_mib;
@@ -51,7 +51,7 @@ sim::RunnerParams runner_params(const SimOptions& o) {
     sim::RunnerParams rp;
     rp.people_source = sim::parse_people_source(o.people_source, "--people-source");
     rp.leg_model = o.leg_model;
-    rp.local_planner = sim::parse_local_planner(o.local_planner, "--local-planner");
+    rp.navigator.local_controller = sim::parse_local_planner(o.local_planner, "--local-planner");
     rp.memory_limit_mib = o.memory_limit_mib;
     rp.validate();
     return rp;

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "emonav/perception/default_model.hpp"
 #include "emonav/report/output_folder.hpp"
@@ -30,6 +32,7 @@ struct SoakOptions {
     int max_people = 20;
     bool verbose = false;
     std::string out_dir;  // empty: no files, the report on stdout only
+    bool json = false;
 };
 
 double mib(std::size_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
@@ -51,6 +54,17 @@ std::string report_text(const SoakOptions& o, const sim::SoakParams& sp, const s
                   r.episodes.size(), r.reached_goal, r.time_limit, r.episodes_with_collision, r.world_collisions,
                   r.people_collisions, r.psych_violations);
     out += line;
+    std::snprintf(line, sizeof line, "contacts: robot_caused %d  other %d\n", r.robot_caused_contacts, r.other_contacts);
+    out += line;
+    std::snprintf(line, sizeof line, "time limits: stuck %d  blocked %d  infeasible %d  slow %d\n",
+                  r.ends[static_cast<std::size_t>(sim::EpisodeEnd::stuck)],
+                  r.ends[static_cast<std::size_t>(sim::EpisodeEnd::blocked)],
+                  r.ends[static_cast<std::size_t>(sim::EpisodeEnd::infeasible)],
+                  r.ends[static_cast<std::size_t>(sim::EpisodeEnd::slow)]);
+    out += line;
+    std::snprintf(line, sizeof line, "feasible without people %d, of which reached the goal %d\n", r.feasible,
+                  r.feasible_reached_goal);
+    out += line;
     const char* names[] = {"happy", "neutral", "angry"};
     for (std::size_t i = 0; i < 3; ++i) {
         std::snprintf(line, sizeof line, "zone violations %-7s %d of %d people\n", names[i], r.zone_violations_by_emotion[i],
@@ -65,15 +79,36 @@ std::string report_text(const SoakOptions& o, const sim::SoakParams& sp, const s
     return out;
 }
 
+/// The totals as one JSON object (`emonav soak --json`).
+nlohmann::json report_json(const sim::SoakReport& r) {
+    nlohmann::json j;
+    j["episodes"] = r.episodes.size();
+    j["reached_goal"] = r.reached_goal;
+    j["robot_caused_contacts"] = r.robot_caused_contacts;
+    j["other_contacts"] = r.other_contacts;
+    j["people_collisions"] = r.people_collisions;
+    nlohmann::json limits;
+    for (sim::EpisodeEnd e : {sim::EpisodeEnd::stuck, sim::EpisodeEnd::blocked, sim::EpisodeEnd::infeasible,
+                              sim::EpisodeEnd::slow})
+        limits[std::string(sim::to_string(e))] = r.ends[static_cast<std::size_t>(e)];
+    j["time_limits"] = limits;
+    j["feasible_without_people"] = r.feasible;
+    j["feasible_reached_goal"] = r.feasible_reached_goal;
+    j["psych_violations"] = r.psych_violations;
+    j["wall_time_s"] = r.wall_time_s;
+    return j;
+}
+
 /// One row per episode, in episode order.
 void write_episodes_csv(const std::string& path, const sim::SoakReport& r) {
     std::ofstream f(path);
-    f << "episode,seed,people,reached_goal,sim_time_s,wall_time_s,world_collisions,people_collisions,psych_violation,"
-         "rss_mib\n";
+    f << "episode,seed,people,reached_goal,end,feasible_without_people,sim_time_s,wall_time_s,world_collisions,"
+         "robot_caused_contacts,other_contacts,people_collisions,psych_violation,rss_mib\n";
     for (std::size_t k = 0; k < r.episodes.size(); ++k) {
         const sim::SoakEpisode& e = r.episodes[k];
-        f << k << "," << e.seed << "," << e.people << "," << (e.reached_goal ? 1 : 0) << "," << e.sim_time_s << ","
-          << e.wall_time_s << "," << e.world_collisions << "," << e.people_collisions << ","
+        f << k << "," << e.seed << "," << e.people << "," << (e.reached_goal ? 1 : 0) << "," << sim::to_string(e.end) << ","
+          << (e.feasible ? 1 : 0) << "," << e.sim_time_s << "," << e.wall_time_s << "," << e.world_collisions << ","
+          << e.robot_caused_contacts << "," << e.other_contacts << "," << e.people_collisions << ","
           << (e.psych_violation ? 1 : 0) << "," << mib(e.rss_bytes) << "\n";
     }
     f.flush();
@@ -92,7 +127,7 @@ int run_soak(const SoakOptions& o) {
     // Every loop choice is explicit here, so the soak does not follow changes of the runner defaults.
     sim::RunnerParams rp;
     rp.people_source = sim::parse_people_source(o.people_source, "--people-source");
-    rp.local_planner = sim::parse_local_planner(o.local_planner, "--local-planner");
+    rp.navigator.local_controller = sim::parse_local_planner(o.local_planner, "--local-planner");
     rp.leg_model = o.leg_model;
     if (!o.out_dir.empty()) report::OutputFolder::check(o.out_dir, "emonav soak");  // before loading the model
     perception::RandomForest forest;
@@ -109,10 +144,14 @@ int run_soak(const SoakOptions& o) {
     const sim::SoakReport r = sim::run_soak(sp, rp, forest, [&](const sim::SoakEpisode& e) {
         ++done;  // serialised by run_soak
         if (o.verbose) {
-            char line[256];
-            std::snprintf(line, sizeof line, "seed %llu people %d goal %d sim %.1f s wall %.2f s collisions %d/%d rss %.1f MiB",
-                          static_cast<unsigned long long>(e.seed), e.people, e.reached_goal ? 1 : 0, e.sim_time_s,
-                          e.wall_time_s, e.world_collisions, e.people_collisions, mib(e.rss_bytes));
+            char line[320];
+            std::snprintf(line, sizeof line,
+                          "seed %llu people %d goal %d end %s sim %.1f s wall %.2f s contacts %d (robot %d, other %d) "
+                          "people_collisions %d shrinks %ld rss %.1f MiB",
+                          static_cast<unsigned long long>(e.seed), e.people, e.reached_goal ? 1 : 0,
+                          std::string(sim::to_string(e.end)).c_str(), e.sim_time_s, e.wall_time_s, e.world_collisions,
+                          e.robot_caused_contacts, e.other_contacts, e.people_collisions, e.zone_shrink_steps,
+                          mib(e.rss_bytes));
             progress.item(done, line);
         } else {
             progress.update(done);
@@ -129,7 +168,11 @@ int run_soak(const SoakOptions& o) {
         out->seal();
         where = o.out_dir + " (summary.txt, episodes.csv)";
     }
-    std::fputs(text.c_str(), stdout);
+    if (o.json) {
+        std::printf("%s\n", report_json(r).dump(2).c_str());
+    } else {
+        std::fputs(text.c_str(), stdout);
+    }
     std::fflush(stdout);
     progress.finish("soak: " + std::to_string(r.episodes.size()) + " episodes in " + clock_text(progress.elapsed()) +
                     "; outputs in " + where);
@@ -156,6 +199,7 @@ void add_soak_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--out", opts->out_dir,
                     "Also write summary.txt and episodes.csv into this folder (an earlier emonav run's folder is "
                     "replaced whole, any other non-empty folder is refused)");
+    cmd->add_flag("--json", opts->json, "Print the totals as one JSON object instead of the text report");
     cmd->callback([opts, &exit_code]() { exit_code = run_soak(*opts); });
 }
 

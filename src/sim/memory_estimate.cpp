@@ -24,7 +24,7 @@ MemoryEstimate estimate_episode_memory(const Scenario& sc, const RunnerParams& r
     const double res = sc.map_resolution;
     const double pad = 0.2;  // sim::World::static_map pads the bounds by 0.2 m on each side
     e.global_cells = cells(sc.bounds_max.x() - sc.bounds_min.x() + 2 * pad, sc.bounds_max.y() - sc.bounds_min.y() + 2 * pad, res);
-    e.local_cells = cells(rp.local_size, rp.local_size, res);
+    e.local_cells = cells(rp.navigator.local_size, rp.navigator.local_size, res);
     e.grid_bytes = (e.global_cells + e.local_cells) * kBytesPerGlobalCell;
 
     e.ticks = std::ceil(sc.duration * sc.control_rate) + 1.0;

@@ -42,25 +42,79 @@ std::uint64_t splitmix(std::uint64_t& x) {
     return z ^ (z >> 31);
 }
 
+// Counts the robot's contact onsets and classifies each by fault (ContactStats). Every body's user data
+// holds its index into `memory` (set when the world is built).
 class ContactCounter : public b2ContactListener {
 public:
+    struct Memory {
+        int touching = 0;                 // fixtures of this body touching the robot now
+        double last_end = -1e300;         // [s] when the last contact with the robot ended
+        bool encounter_robot_caused = false;
+    };
     int touching = 0;
-    int onsets = 0;
+    ContactStats stats;
+    std::vector<ContactEvent> events;
+    std::vector<Memory> memory;           // per body (index in the body's user data)
+    std::vector<int> person_of_body;      // per body: the person's index, or -1
+    const b2Body* robot = nullptr;
+    b2Vec2 command = b2Vec2(0.0f, 0.0f);  // the robot's commanded velocity, world frame
+    const double* time = nullptr;
+
     void BeginContact(b2Contact* c) override {
-        if (involves_robot(c)) {
-            ++touching;
-            ++onsets;
+        b2Fixture* mine = robot_fixture(c);
+        if (!mine) return;
+        ++touching;
+        ++stats.onsets;
+        const bool robot_is_a = mine == c->GetFixtureA();
+        b2Fixture* other = robot_is_a ? c->GetFixtureB() : c->GetFixtureA();
+        b2WorldManifold wm;
+        c->GetWorldManifold(&wm);
+        const b2Vec2 n = robot_is_a ? wm.normal : -wm.normal;  // from the robot towards the other body
+        const double moving = static_cast<double>(b2Dot(robot->GetLinearVelocity(), n));
+        const double commanded = static_cast<double>(b2Dot(command, n));
+        const bool caused = moving > ContactStats::kRobotCausedSpeed || commanded > ContactStats::kRobotCausedSpeed;
+        if (caused) {
+            ++stats.robot_caused;
+            if (other->GetUserData().pointer == static_cast<std::uintptr_t>(Tag::person)) ++stats.robot_caused_people;
+        } else {
+            ++stats.other;
+        }
+        ContactEvent ev;
+        ev.t = *time;
+        ev.person = person_of_body[other->GetBody()->GetUserData().pointer];
+        ev.with_person = ev.person >= 0;
+        ev.robot_caused = caused;
+        ev.robot_speed_toward = moving;
+        ev.command_speed_toward = commanded;
+        ev.where = Vec2(static_cast<double>(robot->GetPosition().x), static_cast<double>(robot->GetPosition().y));
+        events.push_back(ev);
+        Memory& m = memory_of(other);
+        if (m.touching++ == 0 && *time - m.last_end > ContactStats::kEncounterGap) {
+            ++stats.encounters;
+            m.encounter_robot_caused = false;
+        }
+        if (caused && !m.encounter_robot_caused) {
+            m.encounter_robot_caused = true;
+            ++stats.robot_caused_encounters;
         }
     }
     void EndContact(b2Contact* c) override {
-        if (involves_robot(c)) --touching;
+        b2Fixture* mine = robot_fixture(c);
+        if (!mine) return;
+        --touching;
+        b2Fixture* other = mine == c->GetFixtureA() ? c->GetFixtureB() : c->GetFixtureA();
+        Memory& m = memory_of(other);
+        if (--m.touching == 0) m.last_end = *time;
     }
 
 private:
-    static bool involves_robot(b2Contact* c) {
-        return c->GetFixtureA()->GetUserData().pointer == static_cast<std::uintptr_t>(Tag::robot) ||
-               c->GetFixtureB()->GetUserData().pointer == static_cast<std::uintptr_t>(Tag::robot);
+    static b2Fixture* robot_fixture(b2Contact* c) {
+        const auto robot_tag = static_cast<std::uintptr_t>(Tag::robot);
+        if (c->GetFixtureA()->GetUserData().pointer == robot_tag) return c->GetFixtureA();
+        if (c->GetFixtureB()->GetUserData().pointer == robot_tag) return c->GetFixtureB();
+        return nullptr;
     }
+    Memory& memory_of(b2Fixture* f) { return memory[f->GetBody()->GetUserData().pointer]; }
 };
 
 b2Vec2 to_b2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
@@ -121,9 +175,18 @@ struct World::Impl {
     long scans = 0;
     double time = 0.0;
 
+    // The index of the next body in contacts.memory.
+    std::uintptr_t next_body_index(int person = -1) {
+        contacts.memory.emplace_back();
+        contacts.person_of_body.push_back(person);
+        return contacts.memory.size() - 1;
+    }
+
     explicit Impl(const Scenario& s) : sc(s) {
         sc.validate();
         require_no_initial_overlap(sc);
+        contacts.time = &time;
+        contacts.events.reserve(64);
         std::uint64_t seed = sc.seed;
         laser_rng.seed(splitmix(seed));
         odom_rng.seed(splitmix(seed));
@@ -140,6 +203,7 @@ struct World::Impl {
     void add_static_polygon(const std::vector<Vec2>& poly, Tag tag, bool laser_visible) {
         b2BodyDef bd;
         bd.type = b2_staticBody;
+        bd.userData.pointer = next_body_index();
         b2Body* body = world.CreateBody(&bd);
         std::vector<b2Vec2> pts;
         for (const Vec2& v : poly) pts.push_back(to_b2(v));
@@ -221,7 +285,9 @@ struct World::Impl {
         bd.position = to_b2(sc.robot_start.position);
         bd.angle = static_cast<float>(sc.robot_start.yaw);
         bd.bullet = true;
+        bd.userData.pointer = next_body_index();
         robot = world.CreateBody(&bd);
+        contacts.robot = robot;
         b2CircleShape shape;
         shape.m_radius = static_cast<float>(sc.pepper.radius);
         b2FixtureDef fd;
@@ -238,6 +304,7 @@ struct World::Impl {
             bd.type = b2_dynamicBody;
             bd.position = to_b2(p.start.position);
             bd.fixedRotation = true;
+            bd.userData.pointer = next_body_index(static_cast<int>(person_bodies.size()));
             b2Body* body = world.CreateBody(&bd);
             b2CircleShape shape;
             shape.m_radius = static_cast<float>(p.body.body_radius);
@@ -303,6 +370,7 @@ struct World::Impl {
         const double yaw = static_cast<double>(robot->GetAngle());
         const Vec2 vw = Eigen::Rotation2Dd(yaw) * Vec2(velocity.vx, velocity.vy);
         robot->SetLinearVelocity(to_b2(vw));
+        contacts.command = to_b2(Eigen::Rotation2Dd(yaw) * Vec2(cmd.vx, cmd.vy));
         robot->SetAngularVelocity(static_cast<float>(velocity.wz));
 
         // Pedestrians.
@@ -439,7 +507,9 @@ core::Pose2 World::robot_pose() const { return impl_->robot_pose(); }
 core::Twist2 World::robot_velocity() const { return impl_->velocity; }
 core::Pose2 World::odom_pose() const { return impl_->odom; }
 const std::vector<PersonState>& World::people() const { return impl_->people; }
-int World::collisions() const { return impl_->contacts.onsets; }
+int World::collisions() const { return impl_->contacts.stats.onsets; }
+const ContactStats& World::contacts() const { return impl_->contacts.stats; }
+const std::vector<ContactEvent>& World::contact_events() const { return impl_->contacts.events; }
 bool World::in_contact() const { return impl_->contacts.touching > 0; }
 std::uint64_t World::state_hash() const { return impl_->hash(); }
 

@@ -33,6 +33,32 @@ struct PersonState {
     proxemics::Person as_person() const;
 };
 
+/// The robot's contacts with other bodies, split by fault. A contact onset is the robot's (robot-caused) when
+/// at onset the robot's velocity, or its command, towards the other body (along the contact normal) exceeds
+/// kRobotCausedSpeed; otherwise the other body came into the robot (a walker ignoring it). Re-touches of
+/// the same pair within kEncounterGap of the previous contact's end are one encounter.
+struct ContactStats {
+    static constexpr double kRobotCausedSpeed = 0.05;  ///< [m/s]
+    static constexpr double kEncounterGap = 1.0;       ///< [s]
+    int onsets = 0;                   ///< every contact onset (robot vs anything); = robot_caused + other
+    int robot_caused = 0;             ///< onsets the robot caused
+    int other = 0;                    ///< onsets the other body caused
+    int robot_caused_people = 0;      ///< of robot_caused: with a person
+    int encounters = 0;               ///< distinct encounters
+    int robot_caused_encounters = 0;  ///< encounters with at least one robot-caused onset
+};
+
+/// One contact onset of the robot with another body.
+struct ContactEvent {
+    double t = 0.0;                 ///< [s] simulated time of the onset
+    bool with_person = false;       ///< the other body is a person (else a wall, box or furniture)
+    int person = -1;                ///< the person's index (scenario order) when with_person
+    bool robot_caused = false;      ///< see ContactStats
+    double robot_speed_toward = 0.0;    ///< [m/s] the robot's velocity towards the other body at onset
+    double command_speed_toward = 0.0;  ///< [m/s] the robot's command towards the other body at onset
+    core::Vec2 where = core::Vec2::Zero();  ///< [m] the robot's position at onset
+};
+
 /// Per-beam ground-truth label of a scan, in the shared CSV's convention: 1 = the beam hit a leg,
 /// 0 = it hit anything else, -1 = no valid return.
 using BeamLabels = std::vector<std::int8_t>;
@@ -72,6 +98,10 @@ public:
 
     /// Number of contact onsets between the robot and any other body (walls, furniture, people).
     int collisions() const;
+    /// The contacts split by fault (see ContactStats).
+    const ContactStats& contacts() const;
+    /// Every contact onset so far, in time order.
+    const std::vector<ContactEvent>& contact_events() const;
     /// True while the robot touches another body.
     bool in_contact() const;
     /// Distance from the robot's centre to the nearest wall/obstacle/furniture outline [m] (exact).
