@@ -20,6 +20,8 @@ namespace {
 struct SimOptions {
     std::vector<std::string> scenarios;
     std::string record_scans;
+    std::string record_truth;
+    std::string record_odom;
     std::string out_dir = "out";
     bool json = false;
     std::string people_source{sim::to_string(sim::RunnerParams{}.people_source)};
@@ -37,6 +39,12 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--record-scans", opts->record_scans,
                     "Write every scan, labelled per beam (1 leg, 0 other), to this CSV (the shared scans format); "
                     "the robot drives straight at its goal");
+    cmd->add_option("--record-truth", opts->record_truth,
+                    "With --record-scans: also write the people visible in each scan (stamp,person_id,x,y in the scan's "
+                    "frame; >= 3 beams on them), the ground truth of emonav legs mot");
+    cmd->add_option("--record-odom", opts->record_odom,
+                    "With --record-scans: also write the laser's odometry pose per scan (stamp,x,y,yaw), the --odom "
+                    "input of emonav legs track");
     cmd->add_option("--out", opts->out_dir, "Output folder for metrics, trajectories and figures");
     cmd->add_flag("--json", opts->json, "Print a JSON array of the metrics objects");
     cmd->add_option("--people-source", opts->people_source,
@@ -50,16 +58,19 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->callback([opts, &exit_code]() {
         std::vector<sim::Scenario> scenarios;
         for (const auto& path : opts->scenarios) scenarios.push_back(sim::load_scenario(path));
+        if (opts->record_scans.empty() && (!opts->record_truth.empty() || !opts->record_odom.empty()))
+            throw Error("--record-truth and --record-odom need --record-scans");
         if (!opts->record_scans.empty()) {
-            sim::ScanCsvWriter writer(opts->record_scans);
+            sim::RecordingWriter writer(opts->record_scans, opts->record_truth, opts->record_odom);
             for (const auto& sc : scenarios) {
-                long scan_id = 0;
+                long long scan_id = 0;
                 const std::string file = std::filesystem::path(sc.source).filename().string();
-                const long n = sim::record_labelled_scans(sc, [&](double t, const core::LaserScan& scan, const sim::BeamLabels& labels) {
-                    writer.write("emonav_sim", file.empty() ? sc.name : file, "/scan", scan_id++, t, scan, labels);
+                const long n = sim::record_labelled_scans(sc, [&](const sim::ScanRecord& r) {
+                    writer.write("emonav_sim", file.empty() ? sc.name : file, "/scan", scan_id++, r);
                 });
                 std::cerr << sc.name << ": " << n << " scans\n";
             }
+            writer.flush();
             exit_code = 0;
             return;
         }

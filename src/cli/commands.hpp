@@ -8,12 +8,16 @@ namespace emonav::cli {
 
 // Register one line per subcommand here and in main.cpp.
 void add_legs_command(CLI::App& app, int& exit_code);
+// Subcommands of `legs` (registered by add_legs_command).
+void add_legs_track_command(CLI::App& legs, int& exit_code);
+void add_legs_mot_command(CLI::App& legs, int& exit_code);
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_metrics_command(CLI::App& app, int& exit_code);
 #ifdef EMONAV_WITH_SIM
 void add_sim_command(CLI::App& app, int& exit_code);
 void add_study_command(CLI::App& app, int& exit_code);
 void add_soak_command(CLI::App& app, int& exit_code);
+void add_legs_simulate_command(CLI::App& legs, int& exit_code);
 #endif
 
 }  // namespace emonav::cli

@@ -51,48 +51,122 @@ void extract_leg_samples(const std::vector<LabelledScan>& scans, const Segmentat
     }
 }
 
-std::vector<int> grouped_folds(const std::vector<LabelledScan>& scans, int folds) {
-    require(folds >= 2, "grouped_folds", "folds", folds, "must be >= 2");
-    // Recordings in order of first appearance, with their class.
+LabelledScan decimate_scan(const LabelledScan& scan, int keep_every, int offset) {
+    require(keep_every >= 1, "decimate_scan", "keep_every", keep_every, "must be >= 1");
+    require(offset >= 0 && offset < keep_every, "decimate_scan", "offset", offset, "must lie in [0, keep_every)");
+    require(scan.labels.size() == scan.scan.ranges.size(), "decimate_scan", "labels.size()", scan.labels.size(),
+            "must equal the number of beams");
+    const std::size_t k = static_cast<std::size_t>(keep_every), o = static_cast<std::size_t>(offset);
+    require(scan.scan.ranges.size() > o + k, "decimate_scan", "beams", scan.scan.ranges.size(),
+            "too few to keep two beams");
+    LabelledScan out = scan;
+    out.scan.ranges.clear();
+    out.scan.intensities.clear();
+    out.labels.clear();
+    for (std::size_t i = o; i < scan.scan.ranges.size(); i += k) {
+        out.scan.ranges.push_back(scan.scan.ranges[i]);
+        if (!scan.scan.intensities.empty()) out.scan.intensities.push_back(scan.scan.intensities[i]);
+        out.labels.push_back(scan.labels[i]);
+    }
+    out.scan.angle_min = scan.scan.angle(o);
+    out.scan.angle_increment = scan.scan.angle_increment * static_cast<double>(k);
+    out.scan.time_increment = scan.scan.time_increment * static_cast<double>(k);
+    return out;
+}
+
+std::string recording_of(const LabelledScan& scan) { return scan.dataset + "|" + scan.file + "|" + scan.topic; }
+
+std::string_view to_string(CvSplit split) {
+    switch (split) {
+        case CvSplit::recordings: return "recordings";
+        case CvSplit::folds: return "folds";
+        case CvSplit::datasets: return "datasets";
+    }
+    return "recordings";
+}
+
+CvSplit parse_cv_split(std::string_view text) {
+    for (auto s : {CvSplit::recordings, CvSplit::folds, CvSplit::datasets})
+        if (text == to_string(s)) return s;
+    throw field_error("cross-validation split", "name", text, "expected recordings, folds or datasets");
+}
+
+CvFolds make_cv_folds(const std::vector<LabelledScan>& scans, CvSplit split, int folds) {
+    // Groups (recordings or datasets) in order of first appearance, with their class.
     std::map<std::string, std::size_t> index;
     std::vector<std::string> names;
     std::vector<bool> positive;
-    std::vector<std::size_t> of_scan(scans.size());
+    std::vector<std::size_t> group_of_scan(scans.size());
     for (std::size_t s = 0; s < scans.size(); ++s) {
-        auto [it, inserted] = index.emplace(scans[s].file, names.size());
+        const std::string key = split == CvSplit::datasets ? scans[s].dataset : recording_of(scans[s]);
+        auto [it, inserted] = index.emplace(key, names.size());
         if (inserted) {
-            names.push_back(scans[s].file);
+            names.push_back(key);
             positive.push_back(false);
         }
-        of_scan[s] = it->second;
+        group_of_scan[s] = it->second;
         if (std::find(scans[s].labels.begin(), scans[s].labels.end(), kBeamLeg) != scans[s].labels.end())
             positive[it->second] = true;
     }
-    std::vector<int> fold_of_file(names.size(), -1);
-    std::vector<bool> blocked(names.size(), false);
-    for (bool cls : {true, false}) {
-        std::vector<std::size_t> files;
-        for (std::size_t g = 0; g < names.size(); ++g)
-            if (positive[g] == cls) files.push_back(g);
-        if (files.size() >= static_cast<std::size_t>(folds)) {
-            for (std::size_t j = 0; j < files.size(); ++j) fold_of_file[files[j]] = static_cast<int>(j % folds);
-        } else {
-            for (std::size_t g : files) blocked[g] = true;
-        }
+    std::vector<int> fold_of_group(names.size());
+    std::size_t count = names.size();
+    if (split == CvSplit::folds) {
+        require(folds >= 2, "make_cv_folds", "folds", folds, "must be >= 2");
+        count = static_cast<std::size_t>(folds);
+        std::size_t dealt = 0;
+        for (bool cls : {true, false})
+            for (std::size_t g = 0; g < names.size(); ++g)
+                if (positive[g] == cls) fold_of_group[g] = static_cast<int>(dealt++ % count);
+    } else {
+        for (std::size_t g = 0; g < names.size(); ++g) fold_of_group[g] = static_cast<int>(g);
     }
-    std::vector<std::size_t> rows_in_file(names.size(), 0), seen(names.size(), 0);
-    for (std::size_t s = 0; s < scans.size(); ++s) ++rows_in_file[of_scan[s]];
-    std::vector<int> out(scans.size());
-    for (std::size_t s = 0; s < scans.size(); ++s) {
-        const std::size_t g = of_scan[s];
-        if (blocked[g]) {
-            out[s] = static_cast<int>(seen[g] * static_cast<std::size_t>(folds) / rows_in_file[g]);
-            ++seen[g];
-        } else {
-            out[s] = fold_of_file[g];
-        }
-    }
+    require(count >= 2 && names.size() >= 2, "make_cv_folds", split == CvSplit::datasets ? "datasets" : "recordings",
+            names.size(), "cross-validation needs at least two to hold out");
+    CvFolds out;
+    out.held_out.resize(count);
+    for (std::size_t g = 0; g < names.size(); ++g) out.held_out[static_cast<std::size_t>(fold_of_group[g])].push_back(names[g]);
+    out.fold_of_scan.resize(scans.size());
+    for (std::size_t s = 0; s < scans.size(); ++s) out.fold_of_scan[s] = fold_of_group[group_of_scan[s]];
     return out;
+}
+
+std::vector<int> grouped_folds(const std::vector<LabelledScan>& scans, int folds) {
+    require(folds >= 2, "grouped_folds", "folds", folds, "must be >= 2");
+    return make_cv_folds(scans, CvSplit::folds, folds).fold_of_scan;
+}
+
+BestThreshold best_f1_threshold(const std::vector<float>& p, const std::vector<std::uint8_t>& y) {
+    require(p.size() == y.size(), "best_f1_threshold", "p.size()", p.size(), "must equal y.size()");
+    std::size_t positives = 0;
+    for (auto v : y) {
+        require(v <= 1, "best_f1_threshold", "y", static_cast<int>(v), "labels must be 0 or 1");
+        positives += v;
+    }
+    require(positives > 0, "best_f1_threshold", "positives", 0, "F1 is undefined without positives");
+    std::vector<std::size_t> order(p.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] > p[b]; });
+    BestThreshold best{1.0, -1.0};
+    std::size_t tp = 0, predicted = 0;
+    for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i;
+        while (j < order.size() && p[order[j]] == p[order[i]]) {
+            tp += y[order[j]];
+            ++predicted;
+            ++j;
+        }
+        // Everything scored >= p[order[i]] is predicted positive: the cut lies below this group (none
+        // lies below a score of 0).
+        const double hi = p[order[i]];
+        if (hi <= 0.0) break;
+        const double lo = j < order.size() ? static_cast<double>(p[order[j]]) : 0.0;
+        const double precision = static_cast<double>(tp) / static_cast<double>(predicted);
+        const double recall = static_cast<double>(tp) / static_cast<double>(positives);
+        const double f1 = tp ? 2.0 * precision * recall / (precision + recall) : 0.0;
+        if (f1 > best.f1) best = {0.5 * (hi + lo), f1};
+        i = j;
+    }
+    return best;
 }
 
 BinaryMetrics evaluate_binary(const std::vector<float>& p, const std::vector<std::uint8_t>& y, double threshold) {

@@ -10,6 +10,9 @@ void LegDetectorParams::validate() const {
     segmentation.validate();
     require(min_probability >= 0.0 && min_probability <= 1.0, "LegDetectorParams", "min_probability",
             min_probability, "must lie in [0, 1]");
+    if (leg_threshold)
+        require(*leg_threshold >= 0.0 && *leg_threshold <= 1.0, "LegDetectorParams", "leg_threshold", *leg_threshold,
+                "must lie in [0, 1]");
 }
 
 namespace {

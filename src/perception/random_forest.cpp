@@ -180,7 +180,7 @@ float walk(const RandomForest::Node* nodes, std::uint32_t i, const float* x) {
 
 // ---- file format parsing
 constexpr std::string_view kMagic = "emonav_forest";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2 added the decision threshold line; version 1 files still load (threshold 0.5)
 constexpr std::size_t kMaxNodes = 50'000'000;
 
 class LineReader {
@@ -233,6 +233,14 @@ float parse_float(std::string_view t, const std::string& at, std::string_view fi
     return v;
 }
 
+double parse_double(std::string_view t, const std::string& at, std::string_view field) {
+    const std::string s(t);
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size()) throw field_error(at, field, t, "not a number");
+    return v;
+}
+
 }  // namespace
 
 void ForestParams::validate() const {
@@ -244,6 +252,11 @@ void ForestParams::validate() const {
     require(features_per_split >= 0, s, "features_per_split", features_per_split, "must be >= 0");
     require(threads >= 1, s, "threads", threads, "must be >= 1");
     for (int f : active_features) require(f >= 0, s, "active_features", f, "must be >= 0");
+}
+
+void RandomForest::set_decision_threshold(double threshold) {
+    require(threshold >= 0.0 && threshold <= 1.0, "RandomForest", "decision_threshold", threshold, "must lie in [0, 1]");
+    decision_threshold_ = threshold;
 }
 
 void RandomForest::set_description(std::string text) {
@@ -353,79 +366,82 @@ RandomForest RandomForest::train(const TrainingSet& data, const ForestParams& pa
 }
 
 void RandomForest::build_walk() {
-    walk_.resize(nodes_.size());
-    leaf_value_.resize(nodes_.size());
-    depth_.assign(roots_.size(), 0);
-    std::vector<std::uint32_t> level(nodes_.size(), 0);
-    for (std::size_t t = 0; t < roots_.size(); ++t) {
-        const std::size_t begin = roots_[t];
-        const std::size_t end = t + 1 < roots_.size() ? roots_[t + 1] : nodes_.size();
-        level[begin] = 0;
-        for (std::size_t i = begin; i < end; ++i) {  // children always follow their parent
-            const Node& n = nodes_[i];
-            if (n.feature >= 0) {
-                walk_[i] = {n.value, static_cast<std::uint32_t>(n.feature) | ((n.left - static_cast<std::uint32_t>(i)) << 8)};
-                level[n.left] = level[n.left + 1] = level[i] + 1;
-                leaf_value_[i] = 0.0f;
-            } else {
-                walk_[i] = {std::numeric_limits<float>::infinity(), 0u};
-                leaf_value_[i] = n.value;
-                depth_[t] = std::max(depth_[t], level[i]);
-            }
-        }
+    walk_.resize(nodes_.size() + 1);
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        const Node& n = nodes_[i];
+        walk_[i] = n.feature >= 0 ? WalkNode{n.value, static_cast<std::uint32_t>(n.feature) |
+                                                          ((n.left - static_cast<std::uint32_t>(i)) << 8)}
+                                  : WalkNode{n.value, 0u};
     }
+    walk_.back() = {0.0f, 0u};  // the parking leaf of predict_batch (value 0)
+    walk_roots_.assign(roots_.begin(), roots_.end());
+    walk_roots_.push_back(static_cast<std::uint32_t>(nodes_.size()));
 }
-
-namespace {
-/// One branch-free step: a leaf (threshold +inf, offset 0) stays put; NaN features go left.
-template <typename WalkNodeT>
-inline std::uint32_t step(const WalkNodeT* w, std::uint32_t i, const float* x) {
-    const std::uint32_t link = w[i].link;
-    return i + (link >> 8) + (x[link & 0xFFu] > w[i].threshold ? 1u : 0u);
-}
-}  // namespace
 
 float RandomForest::predict(const float* x) const {
     float sum = 0.0f;
     const WalkNode* w = walk_.data();
     for (std::size_t t = 0; t < roots_.size(); ++t) {
-        // One sample: stop at the leaf (offset 0) rather than walking the tree's full depth.
         std::uint32_t i = roots_[t];
         while (w[i].link >> 8) i = step(w, i, x);
-        sum += leaf_value_[i];
+        sum += w[i].threshold;  // a leaf keeps its value there
     }
     return sum / static_cast<float>(roots_.size());
 }
 
 void RandomForest::predict_batch(const float* x, std::size_t rows, std::size_t stride, float* out) const {
-    constexpr std::size_t kLanes = 8;
+    // Each of kLanes lanes walks one row through every tree in order, so that its sum adds the leaves in
+    // tree order as predict() does (bit-identical). A lane at a leaf adds its value and jumps to the next
+    // tree's root within the same step, without a branch; a lane whose row has seen every tree parks on
+    // the zero leaf at walk_roots_[trees] and takes the next row. Unlike walking all lanes through one tree
+    // (the slowest lane sets the pace), no lane waits: the steps are the rows' own path lengths.
+    constexpr std::size_t kLanes = 8;  // independent walks in flight; more spill registers
     const WalkNode* w = walk_.data();
-    for (std::size_t r = 0; r < rows; ++r) out[r] = 0.0f;
-    for (std::size_t t = 0; t < roots_.size(); ++t) {
-        const std::uint32_t root = roots_[t], depth = depth_[t];
-        for (std::size_t r = 0; r < rows; r += kLanes) {
-            // The last block repeats its final row in the unused lanes (their results are dropped).
-            std::uint32_t i[kLanes];
-            const float* xs[kLanes];
-            for (std::size_t k = 0; k < kLanes; ++k) {
-                i[k] = root;
-                xs[k] = x + std::min(r + k, rows - 1) * stride;
-            }
-            // Walk in chunks of 4 steps; stop once every lane sits on a leaf (leaves loop onto themselves,
-            // so extra steps are harmless).
-            for (std::uint32_t d = 0; d < depth; d += 4) {
-                for (int s4 = 0; s4 < 4; ++s4)
-                    for (std::size_t k = 0; k < kLanes; ++k) i[k] = step(w, i[k], xs[k]);
-                std::uint32_t open = 0;
-                for (std::size_t k = 0; k < kLanes; ++k) open |= w[i[k]].link >> 8;
-                if (open == 0) break;
-            }
-            const std::size_t lanes = std::min(kLanes, rows - r);
-            for (std::size_t k = 0; k < lanes; ++k) out[r + k] += leaf_value_[i[k]];
+    const std::uint32_t* roots = walk_roots_.data();
+    const auto trees = static_cast<std::uint32_t>(roots_.size());
+    const float n = static_cast<float>(trees);
+    std::uint32_t node[kLanes], tree[kLanes];
+    std::size_t row[kLanes];
+    const float* xs[kLanes];
+    float sum[kLanes];
+    std::size_t next = 0, active = 0;
+    auto start_row = [&](std::size_t k) {
+        if (next < rows) {
+            row[k] = next;
+            xs[k] = x + next * stride;
+            node[k] = roots[0];
+            tree[k] = 0;
+            ++next;
+            ++active;
+        } else {
+            row[k] = rows;  // parked
+            xs[k] = x;
+            node[k] = roots[trees];
+            tree[k] = trees;
+        }
+        sum[k] = 0.0f;
+    };
+    for (std::size_t k = 0; k < kLanes; ++k) start_row(k);
+    while (active > 0) {
+        std::uint32_t finished = 0;
+        for (std::size_t k = 0; k < kLanes; ++k) {
+            const WalkNode wn = w[node[k]];
+            const std::uint32_t offset = wn.link >> 8;
+            const bool leaf = offset == 0;
+            sum[k] += leaf ? wn.threshold : 0.0f;  // + 0.0f leaves a non-negative sum unchanged
+            const std::uint32_t child = node[k] + offset + (xs[k][wn.link & 0xFFu] > wn.threshold ? 1u : 0u);
+            tree[k] = std::min(tree[k] + (leaf ? 1u : 0u), trees);
+            node[k] = leaf ? roots[tree[k]] : child;
+            finished |= (tree[k] == trees && row[k] < rows) ? 1u : 0u;
+        }
+        if (!finished) continue;
+        for (std::size_t k = 0; k < kLanes; ++k) {
+            if (tree[k] != trees || row[k] >= rows) continue;
+            out[row[k]] = sum[k] / n;
+            --active;
+            start_row(k);
         }
     }
-    const float n = static_cast<float>(roots_.size());
-    for (std::size_t r = 0; r < rows; ++r) out[r] /= n;
 }
 
 float RandomForest::vote_fraction(const float* x) const {
@@ -439,8 +455,10 @@ void RandomForest::save(std::ostream& out) const {
     out << kMagic << ' ' << kVersion << '\n';
     out << "inputs " << inputs_ << '\n';
     out << "description " << description_ << '\n';
-    out << "trees " << roots_.size() << '\n';
     char buf[96];
+    std::snprintf(buf, sizeof buf, "threshold %a\n", decision_threshold_);
+    out << buf;
+    out << "trees " << roots_.size() << '\n';
     for (std::size_t t = 0; t < roots_.size(); ++t) {
         const std::uint32_t begin = roots_[t];
         const std::uint32_t end = t + 1 < roots_.size() ? roots_[t + 1] : static_cast<std::uint32_t>(nodes_.size());
@@ -466,11 +484,13 @@ void RandomForest::save(const std::string& path) const {
 RandomForest RandomForest::load(std::istream& in, std::string_view name, std::size_t expected_inputs) {
     LineReader lr(in, name);
     RandomForest f;
+    int version = 0;
     {
-        const auto& t = lr.next("the header 'emonav_forest 1'");
+        const auto& t = lr.next("the header 'emonav_forest 2'");
         if (t.size() != 2 || t[0] != kMagic) throw field_error(lr.at(), "magic", lr.line(), "not an emonav forest file");
-        const int version = parse_int<int>(t[1], lr.at(), "version");
-        require(version == kVersion, lr.at(), "version", version, "unsupported (this build reads version 1)");
+        version = parse_int<int>(t[1], lr.at(), "version");
+        require(version == 1 || version == kVersion, lr.at(), "version", version,
+                "unsupported (this build reads versions 1 and 2)");
     }
     {
         const auto& t = lr.next("'inputs N'");
@@ -486,6 +506,13 @@ RandomForest RandomForest::load(std::istream& in, std::string_view name, std::si
         const std::string& line = lr.line();
         if (line.rfind("description", 0) != 0) throw field_error(lr.at(), "description", line, "expected 'description ...'");
         f.description_ = line.size() > 12 ? line.substr(12) : std::string();
+    }
+    if (version >= 2) {
+        const auto& t = lr.next("'threshold T'");
+        if (t.size() != 2 || t[0] != "threshold") throw field_error(lr.at(), "threshold", lr.line(), "expected 'threshold T'");
+        const double v = parse_double(t[1], lr.at(), "threshold");
+        require(v >= 0.0 && v <= 1.0, lr.at(), "threshold", v, "must lie in [0, 1]");
+        f.decision_threshold_ = v;
     }
     std::size_t tree_count = 0;
     {

@@ -112,10 +112,29 @@ LabelledScan parse_row(std::string_view line, std::string_view name, std::size_t
     return row;
 }
 
-void check_text_field(std::string_view value, std::string_view field) {
+void check_text_field(std::string_view value, std::string_view where, std::string_view field) {
     for (char c : value)
-        require(c != ',' && c != '"' && c != '\n' && c != '\r', "write_scans_csv", field, value,
+        require(c != ',' && c != '"' && c != '\n' && c != '\r', where, field, value,
                 "must not contain a comma, quote or line break");
+}
+
+void append_number(std::string& line, const char* format, double value) {
+    char buf[40];
+    const int n = std::snprintf(buf, sizeof buf, format, value);
+    line.append(buf, static_cast<std::size_t>(n));
+}
+
+void check_row(std::string_view dataset, std::string_view file, std::string_view topic, double stamp,
+               const core::LaserScan& scan, const std::vector<std::int8_t>& labels, std::string_view where) {
+    require(std::isfinite(stamp), where, "stamp", stamp, "must be finite");
+    check_text_field(dataset, where, "dataset");
+    check_text_field(file, where, "file");
+    check_text_field(topic, where, "topic");
+    scan.validate(where);
+    require(labels.size() == scan.ranges.size(), where, "labels.size()", labels.size(),
+            "must equal the number of beams " + std::to_string(scan.ranges.size()));
+    for (auto l : labels)
+        require(l >= -1 && l <= 1, where, "label", static_cast<int>(l), "expected -1, 0 or 1");
 }
 
 }  // namespace
@@ -147,52 +166,75 @@ std::vector<LabelledScan> read_scans_csv(const std::string& path) {
     return rows;
 }
 
+void check_scans_csv_row(const LabelledScan& s, std::string_view where) {
+    check_row(s.dataset, s.file, s.topic, s.stamp, s.scan, s.labels, where);
+}
+
+ScanCsvWriter::ScanCsvWriter(std::ostream& out, std::string name) : out_(&out), name_(std::move(name)) {
+    *out_ << kScansCsvHeader << '\n';
+    if (!*out_) throw Error(name_ + ": write failed");
+}
+
+ScanCsvWriter::ScanCsvWriter(const std::string& path)
+    : file_(std::make_unique<std::ofstream>(path, std::ios::binary | std::ios::trunc)), out_(file_.get()), name_(path) {
+    if (!*file_) throw Error(path + ": cannot create scans CSV file");
+    *out_ << kScansCsvHeader << '\n';
+    if (!*out_) throw Error(name_ + ": write failed");
+}
+
+ScanCsvWriter::~ScanCsvWriter() = default;
+
+void ScanCsvWriter::write(const LabelledScan& s) {
+    write(s.dataset, s.file, s.topic, s.scan_id, s.stamp, s.scan, s.labels);
+}
+
+void ScanCsvWriter::write(std::string_view dataset, std::string_view file, std::string_view topic, long long scan_id,
+                          double stamp, const core::LaserScan& scan, const std::vector<std::int8_t>& labels) {
+    try {
+        check_row(dataset, file, topic, stamp, scan, labels, name_);
+    } catch (const Error& e) {
+        throw Error(std::string(e.what()) + " (row " + std::to_string(rows_ + 1) + ")");
+    }
+    line_.clear();
+    line_.append(dataset).append(",").append(file).append(",").append(topic).append(",");
+    line_.append(std::to_string(scan_id)).append(",");
+    for (double v : {stamp, scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max}) {
+        append_number(line_, "%.17g", v);
+        line_.push_back(',');
+    }
+    line_.append(std::to_string(scan.ranges.size())).append(",");
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+        if (i) line_.push_back(' ');
+        if (scan.is_valid(i)) append_number(line_, "%.9g", static_cast<double>(scan.ranges[i]));
+        else line_.append("nan");
+    }
+    line_.push_back(',');
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        if (i) line_.push_back(' ');
+        line_.append(labels[i] < 0 ? "-1" : labels[i] == 0 ? "0" : "1");
+    }
+    line_.push_back('\n');
+    out_->write(line_.data(), static_cast<std::streamsize>(line_.size()));
+    if (!*out_) throw Error(name_ + ": write failed");
+    ++rows_;
+}
+
+void ScanCsvWriter::flush() {
+    out_->flush();
+    if (!*out_) throw Error(name_ + ": write failed");
+}
+
 void write_scans_csv(std::ostream& out, const std::vector<LabelledScan>& scans) {
-    for (const auto& s : scans) {
-        check_text_field(s.dataset, "dataset");
-        check_text_field(s.file, "file");
-        check_text_field(s.topic, "topic");
-        s.scan.validate("write_scans_csv");
-        require(s.labels.size() == s.scan.ranges.size(), "write_scans_csv", "labels.size()", s.labels.size(),
-                "must equal ranges.size()");
-        for (auto l : s.labels)
-            require(l >= -1 && l <= 1, "write_scans_csv", "label", static_cast<int>(l), "expected -1, 0 or 1");
-    }
-    out << kScansCsvHeader << '\n';
-    char buf[160];
-    for (const auto& s : scans) {
-        const auto& sc = s.scan;
-        std::snprintf(buf, sizeof buf, "%lld,", s.scan_id);
-        out << s.dataset << ',' << s.file << ',' << s.topic << ',' << buf;
-        std::snprintf(buf, sizeof buf, "%.17g,", s.stamp);
-        out << buf;
-        std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%zu,", sc.angle_min, sc.angle_increment,
-                      sc.range_min, sc.range_max, sc.ranges.size());
-        out << buf;
-        for (std::size_t i = 0; i < sc.ranges.size(); ++i) {
-            if (i) out << ' ';
-            if (sc.is_valid(i)) {
-                std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(sc.ranges[i]));
-                out << buf;
-            } else {
-                out << "nan";
-            }
-        }
-        out << ',';
-        for (std::size_t i = 0; i < s.labels.size(); ++i) {
-            if (i) out << ' ';
-            out << static_cast<int>(s.labels[i]);
-        }
-        out << '\n';
-    }
+    for (std::size_t k = 0; k < scans.size(); ++k) check_scans_csv_row(scans[k], "write_scans_csv: row " + std::to_string(k + 1));
+    ScanCsvWriter writer(out, "write_scans_csv");
+    for (const auto& s : scans) writer.write(s);
 }
 
 void write_scans_csv(const std::string& path, const std::vector<LabelledScan>& scans) {
-    std::ofstream out(path, std::ios::binary);
-    if (!out) throw Error(path + ": cannot open for writing");
-    write_scans_csv(out, scans);
-    out.flush();
-    if (!out) throw Error(path + ": write failed");
+    for (std::size_t k = 0; k < scans.size(); ++k) check_scans_csv_row(scans[k], path + ": row " + std::to_string(k + 1));
+    ScanCsvWriter writer(path);
+    for (const auto& s : scans) writer.write(s);
+    writer.flush();
 }
 
 }  // namespace emonav::perception

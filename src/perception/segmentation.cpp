@@ -4,9 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 
 namespace emonav::perception {
+
+namespace {
+constexpr double kNoPoint = std::numeric_limits<double>::infinity();  // coordinates of an invalid beam's point
+}  // namespace
 
 void SegmentationParams::validate() const {
     constexpr std::string_view s = "SegmentationParams";
@@ -111,6 +116,7 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     out.points.resize(n);
     out.valid.resize(n);
     parent_.resize(n);
+    window_end_.resize(n);
     count_.resize(n);
     cluster_of_root_.resize(n);
 
@@ -133,11 +139,9 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
         const double r = scan.ranges[i];
         const bool ok = std::isfinite(r) && r > scan.range_min && r < scan.range_max;
         out.valid[i] = ok ? 1 : 0;
-        if (ok) {
-            out.points[i] = core::Vec2(r * cos_[i], r * sin_[i]);
-        } else {
-            out.points[i] = core::Vec2::Zero();
-        }
+        // An invalid beam's point lies at infinity: no distance test links it, so the window loop below
+        // needs no validity check.
+        out.points[i] = ok ? core::Vec2(r * cos_[i], r * sin_[i]) : core::Vec2::Constant(kNoPoint);
         parent_[i] = static_cast<std::uint32_t>(i);
         count_[i] = 0;
         cluster_of_root_[i] = -1;
@@ -160,6 +164,7 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
             const double w = d_over_inc / (r - d) + 1.0;
             if (w < static_cast<double>(n)) window = static_cast<std::size_t>(w);
         }
+        window_end_[i] = static_cast<std::uint32_t>((window >= n - i) ? n : i + window + 1);
         work += std::min(window, n - i);
         if (!(r / cell < 1e12)) far = true;
     }
@@ -168,17 +173,10 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     } else {
         for (std::size_t i = 0; i < n; ++i) {
             if (!out.valid[i]) continue;
-            const double r = scan.ranges[i];
-            std::size_t window = n;
-            if (d < 0.99 * r) {
-                const double w = d_over_inc / (r - d) + 1.0;
-                if (w < static_cast<double>(n)) window = static_cast<std::size_t>(w);
-            }
-            const std::size_t end = (window >= n - i) ? n : i + window + 1;
+            const std::size_t end = window_end_[i];
             const core::Vec2& p = out.points[i];
             std::uint32_t a = find(static_cast<std::uint32_t>(i));
             for (std::size_t j = i + 1; j < end; ++j) {
-                if (!out.valid[j]) continue;
                 if ((out.points[j] - p).squaredNorm() < d2) {
                     // j > i has only been linked from beams before i, so its root is usually itself or a.
                     a = unite(a, find(static_cast<std::uint32_t>(j)));
@@ -187,9 +185,11 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
         }
     }
 
-    // Sizes and centroids per component (the root is the component's lowest beam).
+    // Every parent is a lower beam (unite keeps the lowest as the root), so one ascending pass points
+    // every beam straight at its root. Then sizes and centroids per component.
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = parent_[parent_[i]];
     for (std::size_t i = 0; i < n; ++i)
-        if (out.valid[i]) ++count_[find(static_cast<std::uint32_t>(i))];
+        if (out.valid[i]) ++count_[parent_[i]];
     std::uint32_t total = 0;
     for (std::size_t i = 0; i < n; ++i) {
         if (!out.valid[i] || parent_[i] != i) continue;
@@ -206,7 +206,7 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     out.beams.resize(total);
     for (std::size_t i = 0; i < n; ++i) {
         if (!out.valid[i]) continue;
-        const std::int32_t k = cluster_of_root_[find(static_cast<std::uint32_t>(i))];
+        const std::int32_t k = cluster_of_root_[parent_[i]];
         if (k < 0) continue;
         Cluster& c = out.clusters[static_cast<std::size_t>(k)];
         out.beams[c.begin + c.count] = static_cast<std::uint32_t>(i);

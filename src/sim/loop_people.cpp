@@ -37,7 +37,9 @@ PeopleStage::PeopleStage(const RunnerParams& params, const Scenario& scenario, c
     if (params.people_source == PeopleSource::detector) {
         require(forest != nullptr, "PeopleStage", "forest", "null", "the detector needs a forest");
         detector_.emplace(*forest);
-        tracker_.emplace();
+        perception::PeopleTrackerParams tp;
+        tp.min_leg_probability = detector_->threshold();
+        tracker_.emplace(tp);
     }
     seen_.reserve(scenario.people.size() + 16);
     truth_.reserve(scenario.people.size() + 16);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "emonav/core/error.hpp"
+#include "seeded_stream.hpp"
 
 namespace emonav::sim {
 
@@ -26,25 +27,7 @@ namespace {
 
 using core::Vec2;
 
-/// splitmix64: a small, fully specified generator (same stream everywhere).
-class Stream {
-public:
-    explicit Stream(std::uint64_t seed) : state_(seed ^ 0x6a09e667f3bcc909ULL) {}
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-    /// Uniform in [lo, hi).
-    double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
-    /// Uniform integer in [lo, hi].
-    int integer(int lo, int hi) { return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1)); }
-    bool chance(double p) { return uniform(0.0, 1.0) < p; }
-
-private:
-    std::uint64_t state_;
-};
+using Stream = detail::SeededStream;
 
 /// A disc that new things must keep out of.
 struct Disc {

@@ -29,10 +29,35 @@ Obstacle Obstacle::box(const Vec2& center, const Vec2& size, double yaw) {
 }
 
 std::vector<Vec2> Furniture::leg_centers() const {
+    if (kind == Kind::post) return {center};
     const Eigen::Rotation2Dd r(yaw);
     const double ix = 0.5 * size.x() - 1.5 * leg_radius, iy = 0.5 * size.y() - 1.5 * leg_radius;
     return {center + r * Vec2(ix, iy), center + r * Vec2(-ix, iy), center + r * Vec2(-ix, -iy),
             center + r * Vec2(ix, -iy)};
+}
+
+Furniture Furniture::post(const Vec2& center, double radius) {
+    Furniture f;
+    f.kind = Kind::post;
+    f.center = center;
+    f.leg_radius = radius;
+    f.size = Vec2(2.0 * radius, 2.0 * radius);
+    return f;
+}
+
+std::string_view to_string(Clothing c) {
+    switch (c) {
+        case Clothing::none: return "none";
+        case Clothing::skirt: return "skirt";
+        case Clothing::coat: return "coat";
+    }
+    return "none";
+}
+
+Clothing parse_clothing(std::string_view text, std::string_view where) {
+    for (Clothing c : {Clothing::none, Clothing::skirt, Clothing::coat})
+        if (text == to_string(c)) return c;
+    throw field_error(where, "clothing", text, "expected none, skirt or coat");
 }
 
 std::string_view to_string(Behaviour b) {
@@ -79,7 +104,7 @@ public:
             lp = LaserParams::from_preset(n.Scalar(), source() + ": laser");
             return;
         }
-        keys(n, "laser", {"preset", "beams", "fov_deg", "range_min", "range_max", "rate", "noise_std", "dropout", "mount"});
+        keys(n, "laser", {"preset", "beams", "fov_deg", "range_min", "range_max", "rate", "noise_std", "dropout", "mixed_pixels", "mount"});
         if (n["preset"]) lp = LaserParams::from_preset(string(n["preset"], "laser.preset"), source() + ": laser");
         if (n["beams"]) lp.beams = static_cast<int>(number_in(n["beams"], "laser.beams", 2, 100000, "[2, 100000]"));
         if (n["fov_deg"]) lp.fov = core::deg_to_rad(number_in(n["fov_deg"], "laser.fov_deg", 1e-6, 360.0, "(0, 360]"));
@@ -88,6 +113,7 @@ public:
         if (n["rate"]) lp.rate_hz = number_in(n["rate"], "laser.rate", 1e-6, 1e4, "(0, 1e4] Hz");
         if (n["noise_std"]) lp.noise_std = number_in(n["noise_std"], "laser.noise_std", 0.0, 10.0, "[0, 10] m");
         if (n["dropout"]) lp.dropout = number_in(n["dropout"], "laser.dropout", 0.0, 0.999999, "[0, 1)");
+        if (n["mixed_pixels"]) lp.mixed_pixels = number_in(n["mixed_pixels"], "laser.mixed_pixels", 0.0, 1.0, "[0, 1]");
         if (n["mount"]) lp.mount = pose(n["mount"], "laser.mount");
         if (n["beams"] || n["fov_deg"]) {
             if (lp.preset == "pepper") lp.blank_ranges.clear();
@@ -164,7 +190,7 @@ public:
                 const YAML::Node f = fur[i];
                 keys(f, k, {"type", "center", "yaw", "size", "leg_radius"});
                 Furniture fu;
-                if (!f["type"]) fail(k + ".type", "", "required (table or chair)");
+                if (!f["type"]) fail(k + ".type", "", "required (table, chair or post)");
                 const std::string type = string(f["type"], k + ".type");
                 if (type == "table") {
                     fu.kind = Furniture::Kind::table;
@@ -172,12 +198,21 @@ public:
                     fu.kind = Furniture::Kind::chair;
                     fu.size = Vec2(0.45, 0.45);
                     fu.leg_radius = 0.015;
+                } else if (type == "post") {
+                    fu.kind = Furniture::Kind::post;
+                    if (f["size"]) fail(k + ".size", text(f["size"]), "a post has no size, give its leg_radius");
+                    if (!f["leg_radius"]) fail(k + ".leg_radius", "", "required for a post (its radius)");
                 } else {
-                    fail(k + ".type", type, "expected table or chair");
+                    fail(k + ".type", type, "expected table, chair or post");
                 }
                 if (!f["center"]) fail(k + ".center", "", "required");
                 fu.center = point(f["center"], k + ".center");
                 if (f["yaw"]) fu.yaw = number(f["yaw"], k + ".yaw");
+                if (fu.kind == Furniture::Kind::post) {
+                    fu = Furniture::post(fu.center, number_in(f["leg_radius"], k + ".leg_radius", 0.005, 2.0, "[0.005, 2] m"));
+                    s.furniture.push_back(fu);
+                    continue;
+                }
                 if (f["size"]) fu.size = positive_size(f["size"], k + ".size");
                 if (f["leg_radius"]) fu.leg_radius = number_in(f["leg_radius"], k + ".leg_radius", 0.002, 0.2, "[0.002, 0.2] m");
                 if (fu.size.minCoeff() < 4.0 * fu.leg_radius) fail(k + ".size", text(f["size"]), "too small for its legs");
@@ -213,7 +248,7 @@ public:
             const std::string k = "people[" + std::to_string(i) + "]";
             const YAML::Node p = n[i];
             keys(p, k, {"id", "emotion", "emotion_known", "age", "behaviour", "start", "waypoints", "loop", "speed",
-                        "start_delay"});
+                        "start_delay", "clothing"});
             PersonSpec ps;
             if (!p["id"]) fail(k + ".id", "", "required");
             ps.id = static_cast<int>(number_in(p["id"], k + ".id", 0, 1e9, "[0, 1e9]"));
@@ -231,6 +266,7 @@ public:
             }
             ps.body = LegParams::for_age(ps.age);
             ps.speed = ps.body.desired_speed;
+            if (p["clothing"]) ps.body.clothing = parse_clothing(string(p["clothing"], k + ".clothing"), source() + ": " + k);
             if (p["behaviour"]) {
                 const std::string b = string(p["behaviour"], k + ".behaviour");
                 if (b == "standing") ps.behaviour = Behaviour::standing;

@@ -62,6 +62,29 @@ private:
     }
 };
 
+// [m] a skirt's hem reaches this far beyond the standing legs' outer edges.
+constexpr double kSkirtMargin = 0.03;
+// [m] neighbouring returns farther apart than this form a depth edge (where mixed pixels occur).
+constexpr double kMixedPixelEdge = 0.05;
+
+/// The laser-visible outline of a person at leg height: legs, a skirt, or a coat (the hull of the legs).
+void add_person_shapes(const PersonState& p, detail::RayCaster& caster) {
+    using detail::HitKind;
+    if (p.clothing == Clothing::skirt) {
+        caster.add(detail::Circle{0.5 * (p.legs[0] + p.legs[1]), p.skirt_radius, HitKind::leg});
+        return;
+    }
+    for (const Vec2& leg : p.legs) caster.add(detail::Circle{leg, p.leg_radius, HitKind::leg});
+    if (p.clothing != Clothing::coat) return;
+    // The two outer tangents of equal circles: the segments between the circles, offset by the radius.
+    const Vec2 d = p.legs[1] - p.legs[0];
+    const double len = d.norm();
+    if (len <= 1e-9) return;
+    const Vec2 normal = Vec2(-d.y(), d.x()) / len * p.leg_radius;
+    caster.add(detail::Segment{p.legs[0] + normal, p.legs[1] + normal, HitKind::leg});
+    caster.add(detail::Segment{p.legs[0] - normal, p.legs[1] - normal, HitKind::leg});
+}
+
 b2Vec2 to_b2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
 Vec2 from_b2(const b2Vec2& v) { return Vec2(static_cast<double>(v.x), static_cast<double>(v.y)); }
 
@@ -110,6 +133,8 @@ struct World::Impl {
     std::vector<detail::Segment> segments;     // laser-visible static segments
     std::vector<detail::Circle> circles;       // laser-visible static circles (furniture legs)
     detail::RayCaster caster;
+    std::vector<double> mixed_dist;            // cast ranges after mixed pixels (mix_edges)
+    std::vector<detail::HitKind> mixed_kind;
     std::vector<std::uint8_t> blank;           // per beam: never returns
     std::mt19937_64 laser_rng, odom_rng;
     std::normal_distribution<double> normal{0.0, 1.0};
@@ -251,6 +276,8 @@ struct World::Impl {
             st.position = p.start.position;
             st.yaw = p.start.yaw;
             st.leg_radius = p.body.leg_radius;
+            st.clothing = p.body.clothing;
+            st.skirt_radius = 0.5 * p.body.leg_separation + p.body.leg_radius + kSkirtMargin;
             st.emotion = p.emotion;
             st.emotion_known = p.emotion_known;
             st.age = p.age;
@@ -272,7 +299,7 @@ struct World::Impl {
         const detail::WalkerState& w = walkers[i];
         const Vec2 h(std::cos(w.yaw), std::sin(w.yaw));
         const Vec2 left(-h.y(), h.x());
-        const double amp = detail::gait_amplitude(w.speed, spec.body.cadence);
+        const double amp = spec.body.stride_scale * detail::gait_amplitude(w.speed, spec.body.cadence);
         const double s = amp * std::sin(w.phase);
         st.legs[0] = st.position + 0.5 * spec.body.leg_separation * left + s * h;
         st.legs[1] = st.position - 0.5 * spec.body.leg_separation * left - s * h;
@@ -341,6 +368,26 @@ struct World::Impl {
         odom = odom.compose(delta);
     }
 
+    // Mixed pixels: at each depth edge between beams i and i + 1, with probability p one of the two beams
+    // (either side, equally likely) returns a range uniform between the two surfaces, with the kind of
+    // the surface it lies nearer to. Works on copies of the cast ranges (mixed_dist, mixed_kind).
+    void mix_edges(double p) {
+        mixed_dist = caster.distances();
+        mixed_kind = caster.kinds();
+        const auto& d = caster.distances();
+        const auto& k = caster.kinds();
+        for (std::size_t i = 0; i + 1 < d.size(); ++i) {
+            if (!std::isfinite(d[i]) || !std::isfinite(d[i + 1]) || std::abs(d[i] - d[i + 1]) <= kMixedPixelEdge)
+                continue;
+            if (uniform(laser_rng) >= p) continue;
+            const std::size_t at = uniform(laser_rng) < 0.5 ? i : i + 1;
+            const double w = uniform(laser_rng);
+            const double v = d[i] + w * (d[i + 1] - d[i]);
+            mixed_dist[at] = v;
+            mixed_kind[at] = w < 0.5 ? k[i] : k[i + 1];
+        }
+    }
+
     void laser_scan(core::LaserScan& scan, BeamLabels* labels) {
         const LaserParams& lp = sc.laser;
         const core::Pose2 sensor = robot_pose().compose(lp.mount);
@@ -348,9 +395,9 @@ struct World::Impl {
         caster.begin(sensor.position, sensor.yaw + lp.angle_min(), lp.angle_increment(), n, lp.range_max);
         for (const auto& s : segments) caster.add(s);
         for (const auto& c : circles) caster.add(c);
-        for (const PersonState& p : people)
-            for (const Vec2& leg : p.legs) caster.add(detail::Circle{leg, p.leg_radius, detail::HitKind::leg});
+        for (const PersonState& p : people) add_person_shapes(p, caster);
         caster.finish();
+        if (lp.mixed_pixels > 0.0) mix_edges(lp.mixed_pixels);
         scan.angle_min = lp.angle_min();
         scan.angle_increment = lp.angle_increment();
         scan.range_min = lp.range_min;
@@ -360,8 +407,8 @@ struct World::Impl {
         scan.ranges.resize(n);
         scan.intensities.clear();
         if (labels) labels->resize(n);
-        const auto& dist = caster.distances();
-        const auto& kind = caster.kinds();
+        const auto& dist = lp.mixed_pixels > 0.0 ? mixed_dist : caster.distances();
+        const auto& kind = lp.mixed_pixels > 0.0 ? mixed_kind : caster.kinds();
         for (std::size_t i = 0; i < n; ++i) {
             // Draw the same number of variates per beam whatever it hits, so the stream stays aligned.
             const double noise = lp.noise_std > 0.0 ? lp.noise_std * normal(laser_rng) : 0.0;

@@ -4,6 +4,8 @@
 /// binary classifier (precision, recall, F1, ROC AUC, average precision).
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "emonav/perception/leg_features.hpp"
@@ -34,12 +36,47 @@ struct LegSamples {
 /// invalid params or a scan whose labels are not one per beam.
 void extract_leg_samples(const std::vector<LabelledScan>& scans, const SegmentationParams& params, LegSamples& out);
 
-/// Assigns every scan to one of `folds` cross-validation folds, grouped by source recording (`file`):
-/// recordings are dealt round-robin (in order of first appearance, by class) so that each fold holds whole
-/// recordings; a class whose scans come from fewer than `folds` recordings (e.g. one negative recording)
-/// has each of those recordings cut into `folds` contiguous blocks in row (time) order instead, block j
-/// going to fold j. A recording's class is "positive" when any of its beams is labelled 1. Returns one
-/// fold index in [0, folds) per scan. Throws emonav::Error when folds < 2.
+/// `scan` seen by a sensor with `keep_every` times coarser angular resolution: beams offset, offset +
+/// keep_every, ... with their labels (same dataset, file, topic, id and stamp; angle_min and
+/// angle_increment adjusted). Throws emonav::Error when keep_every < 1, offset is not in [0, keep_every)
+/// or fewer than two beams would remain.
+LabelledScan decimate_scan(const LabelledScan& scan, int keep_every, int offset = 0);
+
+/// The recording a scan belongs to, the unit that cross-validation never splits: its dataset, file and
+/// topic ("dataset|file|topic"). One file can hold several sensors (leg_tracker's negative recording has
+/// three scanners as three topics); each is a recording of its own.
+std::string recording_of(const LabelledScan& scan);
+
+/// How cross-validation holds data out. Every split holds out whole recordings (recording_of): no
+/// recording has scans on both sides of a fold, and scans are never split at random or out of bag.
+enum class CvSplit {
+    recordings,  ///< leave one recording out: one fold per recording
+    folds,       ///< k folds of whole recordings, dealt round-robin per class (see grouped_folds)
+    datasets,    ///< leave one dataset out: one fold per dataset (e.g. simulated versus real, both ways)
+};
+/// "recordings" | "folds" | "datasets".
+std::string_view to_string(CvSplit split);
+/// Parses the names of to_string; throws emonav::Error naming the text otherwise.
+CvSplit parse_cv_split(std::string_view text);
+
+/// The folds of a split: one fold index per scan, in [0, fold count), and the held-out recordings (or
+/// datasets) of each fold.
+struct CvFolds {
+    std::vector<int> fold_of_scan;                ///< per scan
+    std::vector<std::vector<std::string>> held_out;  ///< per fold: recording_of() names, or dataset names
+    std::size_t count() const { return held_out.size(); }
+};
+
+/// Assigns every scan to a fold of `split`. For CvSplit::folds, recordings are dealt round-robin in order
+/// of first appearance, the positive recordings (any beam labelled 1) first and then the negative ones
+/// continuing the count, to `folds` folds; a fold may lack a class when there are fewer recordings of it
+/// than folds. `folds` is used by CvSplit::folds only. Throws emonav::Error when there are fewer than two
+/// folds (too few recordings or datasets, or folds < 2).
+CvFolds make_cv_folds(const std::vector<LabelledScan>& scans, CvSplit split, int folds = 3);
+
+/// make_cv_folds(scans, CvSplit::folds, folds).fold_of_scan: `folds` folds of whole recordings. For
+/// leg_tracker's training scans (six positive recordings, one negative file of three scanners) 3 folds
+/// hold two positive recordings and one negative scanner each.
 std::vector<int> grouped_folds(const std::vector<LabelledScan>& scans, int folds);
 
 /// Scores of a binary classifier on labelled samples.
@@ -55,6 +92,16 @@ struct BinaryMetrics {
     double auc = 0.0;           ///< ROC AUC (Mann-Whitney, ties count 1/2); 0.5 for a single class
     double ap = 0.0;            ///< average precision: sum over thresholds of (R_k - R_{k-1}) P_k (sklearn)
 };
+
+/// The threshold that maximises F1 (positive when p > threshold) and that F1: over every cut between two
+/// consecutive distinct scores (the cut is their midpoint; below the lowest score it is half of it, 0 for a
+/// lowest score of 0). Ties between cuts go to the higher threshold. Throws emonav::Error when the sizes
+/// differ, a label is not 0/1 or there is no positive.
+struct BestThreshold {
+    double threshold = 0.5;
+    double f1 = 0.0;
+};
+BestThreshold best_f1_threshold(const std::vector<float>& p, const std::vector<std::uint8_t>& y);
 
 /// Computes BinaryMetrics of probabilities `p` against labels `y` (0/1) at `threshold`.
 /// Throws emonav::Error when the sizes differ or a label is not 0/1.

@@ -3,6 +3,7 @@
 /// LegDetector: laser scan -> leg candidates (segmentation, features, random forest).
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "emonav/core/geometry.hpp"
@@ -19,6 +20,10 @@ struct LegDetectorParams {
     /// [probability] candidates below are not reported; leg_tracker `detection_threshold` -1 reports all
     /// clusters, emonav reports all (0). In [0, 1].
     double min_probability = 0.0;
+    /// [probability] a candidate is a leg when its probability is > this (threshold()). Empty (the
+    /// default): the forest's decision_threshold(), chosen on held-out recordings when the model was
+    /// trained (0.5 for an uncalibrated model). In [0, 1] when set.
+    std::optional<double> leg_threshold;
 
     /// Throws emonav::Error naming LegDetectorParams (or SegmentationParams), the field and the value.
     void validate() const;
@@ -56,6 +61,9 @@ public:
     const std::vector<float>& probabilities() const { return probabilities_; }
     const RandomForest& forest() const { return forest_; }
     const LegDetectorParams& params() const { return params_; }
+    /// The decision threshold in use: params().leg_threshold, else forest().decision_threshold(). Feed it
+    /// to PeopleTrackerParams::min_leg_probability so that the tracker uses the calibrated threshold.
+    double threshold() const { return params_.leg_threshold ? *params_.leg_threshold : forest_.decision_threshold(); }
 
 private:
     RandomForest forest_;

@@ -53,19 +53,25 @@ inline constexpr double kMaxFitRadius = 10.0;
 
 /// Short snake_case names of the features, by index.
 std::string_view leg_feature_name(int index);
+/// The index of the feature called `name` (leg_feature_name); throws emonav::Error naming it otherwise.
+int leg_feature_index(std::string_view name);
 
 /// Named subsets of the features a forest may split on.
 enum class LegFeatureSet {
     lt17,    ///< leg_tracker's 17 (indices 0..16)
     all,     ///< all kLegFeatureCount features
-    robust,  ///< all but the range-dependent num_points, distance and distance_per_point (the default)
+    robust,  ///< all but the range-dependent num_points, distance and distance_per_point
+    /// the features that keep their meaning across angular resolutions, range noise and ranges: shape in
+    /// metres and angles (no point counts, sums over points or point-to-point curvature) and the
+    /// neighbouring beams' occlusion
+    portable,
 };
 
 /// The feature indices of a set, ascending.
 std::vector<int> leg_feature_indices(LegFeatureSet set);
-/// Parses "lt17" | "all" | "robust"; throws emonav::Error naming the text otherwise.
+/// Parses "lt17" | "all" | "robust" | "portable"; throws emonav::Error naming the text otherwise.
 LegFeatureSet parse_leg_feature_set(std::string_view text);
-/// "lt17" | "all" | "robust".
+/// "lt17" | "all" | "robust" | "portable".
 std::string_view to_string(LegFeatureSet set);
 
 /// Computes feature vectors of clusters. Holds scratch buffers: no allocation per call once they have
@@ -78,6 +84,9 @@ public:
     void compute(const core::LaserScan& scan, const Segmentation& seg, std::size_t k, float* out);
 
 private:
+    /// The median of the current cluster's x (axis 0) or y (axis 1) coordinates.
+    double median(std::size_t axis);
+
     std::vector<core::Vec2> pts_;
     std::vector<double> scratch_;
 };

@@ -17,7 +17,9 @@ namespace emonav::perception {
 /// Tracker parameters. Sources: leg_tracker = angusleigh/leg_tracker joint_leg_tracker.py; leg_detector =
 /// wg-perception/people leg_detector; emonav = chosen here (docs/perception.md explains each).
 struct PeopleTrackerParams {
-    /// [probability] leg candidates below are ignored; emonav 0.5 (the classifier's decision threshold).
+    /// [probability] leg candidates below are ignored; emonav 0.5 for legs from an uncalibrated
+    /// classifier. With a LegDetector set it to LegDetector::threshold(), the model's threshold chosen on
+    /// held-out recordings (the simulator's loop and `emonav legs track` do).
     double min_leg_probability = 0.5;
     /// [m] two legs farther apart are never one person; leg_tracker `max_leg_pairing_dist` 0.8.
     double max_leg_pairing_distance = 0.8;

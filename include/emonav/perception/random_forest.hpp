@@ -87,8 +87,8 @@ public:
     float predict(const float* x) const;
 
     /// predict() for `rows` samples at x + r * stride (stride >= input_count()), into out[0 .. rows).
-    /// Faster than repeated predict() (trees outer, samples inner, several samples walked together) and
-    /// bit-identical to it. `out` is caller-owned; no allocation.
+    /// Faster than repeated predict() (eight samples walked together, each through all trees in order)
+    /// and bit-identical to it. `out` is caller-owned; no allocation.
     void predict_batch(const float* x, std::size_t rows, std::size_t stride, float* out) const;
 
     /// Fraction of trees whose leaf probability is > 0.5 (OpenCV-style vote), for comparison.
@@ -102,8 +102,14 @@ public:
     /// Free-form description stored with the model (one line, e.g. training command and seed).
     const std::string& description() const { return description_; }
     void set_description(std::string text);
+    /// The decision threshold that goes with the model: a sample is positive when its probability is
+    /// > this. Chosen on held-out recordings by `legs train` (0.5 for a forest that was not calibrated,
+    /// e.g. a version 1 file). Stored in the model file.
+    double decision_threshold() const { return decision_threshold_; }
+    /// Sets decision_threshold(); throws emonav::Error unless it lies in [0, 1].
+    void set_decision_threshold(double threshold);
 
-    /// Writes the forest in the emonav_forest v1 text format. Throws emonav::Error when empty.
+    /// Writes the forest in the emonav_forest version 2 text format. Throws emonav::Error when empty.
     void save(std::ostream& out) const;
     /// Saves to a file; throws emonav::Error when it cannot be written.
     void save(const std::string& path) const;
@@ -119,21 +125,27 @@ public:
     const std::vector<std::uint32_t>& roots() const { return roots_; }
 
 private:
-    /// Inference layout: leaves loop onto themselves (threshold +inf), so a sample walks exactly
-    /// depth(tree) steps without branches; leaf probabilities live in leaf_value_.
+    /// Inference layout (walk_[i] for nodes_[i]): an internal node keeps its threshold and, packed into
+    /// `link`, its feature (low 8 bits) and the offset to its left child (high 24 bits, >= 1); a leaf
+    /// keeps its value in `threshold` and link 0.
     struct WalkNode {
-        float threshold;     ///< +inf for a leaf
-        std::uint32_t link;  ///< feature in the low 8 bits, offset from this node to its left child above
+        float threshold;
+        std::uint32_t link;
     };
+    /// One step from internal node i of `w` towards its leaf; a NaN feature goes left.
+    static std::uint32_t step(const WalkNode* w, std::uint32_t i, const float* x) {
+        const std::uint32_t link = w[i].link;
+        return i + (link >> 8) + (x[link & 0xFFu] > w[i].threshold ? 1u : 0u);
+    }
     void build_walk();
 
     std::size_t inputs_ = 0;
-    std::vector<WalkNode> walk_;
-    std::vector<float> leaf_value_;
-    std::vector<std::uint32_t> depth_;   ///< depth of each tree (edges from the root to its deepest leaf)
+    std::vector<WalkNode> walk_;              ///< nodes_.size() + 1: the last is a leaf of value 0
+    std::vector<std::uint32_t> walk_roots_;   ///< roots_, then the index of that last leaf
     std::vector<Node> nodes_;            ///< all trees' nodes; tree t starts at roots_[t]
     std::vector<std::uint32_t> roots_;   ///< offset of each tree's root in nodes_
     std::string description_;
+    double decision_threshold_ = 0.5;
 };
 
 }  // namespace emonav::perception

@@ -41,7 +41,7 @@ struct Cluster {
 struct Segmentation {
     std::vector<Cluster> clusters;      ///< in order of their first beam
     std::vector<std::uint32_t> beams;   ///< beam indices, grouped by cluster
-    std::vector<core::Vec2> points;     ///< the point of every beam of the scan (any for invalid beams) [m]
+    std::vector<core::Vec2> points;     ///< the point of every beam of the scan (+inf for invalid beams) [m]
     std::vector<std::uint8_t> valid;    ///< 1 when the beam carries a return (see Segmenter::segment)
 };
 
@@ -79,6 +79,7 @@ private:
     SegmentationParams params_;
     std::vector<std::uint32_t> parent_;
     std::vector<std::uint32_t> count_;
+    std::vector<std::uint32_t> window_end_;  // per valid beam: one past the last beam its window reaches
     std::vector<std::int32_t> cluster_of_root_;
     std::vector<double> cos_, sin_;  // beam directions of the last scan geometry
     std::vector<GridPoint> grid_;    // grid search (dense scans): points sorted by cell

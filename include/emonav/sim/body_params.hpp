@@ -4,6 +4,7 @@
 /// Sources: the social-metrics-pepper reference, sections 4 (Pepper) and 5 (walking and crowds).
 
 #include <cmath>
+#include <cstdint>
 #include <string_view>
 
 #include "emonav/core/error.hpp"
@@ -75,6 +76,17 @@ struct SocialForceParams {
     }
 };
 
+/// What the laser sees of a person at leg height.
+enum class Clothing : std::uint8_t {
+    none,   ///< two leg circles
+    skirt,  ///< one circle around both legs (radius leg_separation / 2 + leg_radius + 0.03 m) about their midpoint
+    coat,   ///< the convex hull of the two leg circles (a long coat bridging the legs)
+};
+/// "none" | "skirt" | "coat".
+std::string_view to_string(Clothing c);
+/// Parses "none" | "skirt" | "coat"; throws emonav::Error naming `where` otherwise.
+Clothing parse_clothing(std::string_view text, std::string_view where = "clothing");
+
 /// A pedestrian's body and legs. The defaults are for an adult; for_age() scales them.
 struct LegParams {
     double body_radius = 0.25;    ///< [m] collision circle of the body (covers the standing legs)
@@ -83,6 +95,9 @@ struct LegParams {
     double leg_separation = 0.25; ///< [m] standing leg-centre separation (reference 5: 0.2-0.3)
     double cadence = 1.9;         ///< [steps/s] (reference 5: about 1.9 steps/s, 0.7 m steps at 1.34 m/s)
     double desired_speed = 1.34;  ///< [m/s] default walking speed, pedsim's mean N(1.34, 0.26)
+    /// [-] scale of the fore-aft leg swing (1 = step length speed / cadence); emonav 1, in [0, 3]
+    double stride_scale = 1.0;
+    Clothing clothing = Clothing::none;  ///< emonav default: bare legs
 
     /// Defaults for an age group: children have thinner, closer legs (r 0.045, 0.18 m) and walk at
     /// 1.1 m/s; elderly people walk at 0.9 m/s with 1.6 steps/s. Engineering estimates, not sourced.
@@ -111,6 +126,8 @@ struct LegParams {
         pos(cadence, "cadence");
         require(std::isfinite(desired_speed) && desired_speed >= 0.0, where, "desired_speed", desired_speed, "must be >= 0");
         require(leg_separation > 2.0 * leg_radius, where, "leg_separation", leg_separation, "legs must not overlap (> 2 leg_radius)");
+        require(std::isfinite(stride_scale) && stride_scale >= 0.0 && stride_scale <= 3.0, where, "stride_scale",
+                stride_scale, "must be in [0, 3]");
     }
 };
 

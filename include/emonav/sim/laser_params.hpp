@@ -35,6 +35,10 @@ struct LaserParams {
     double noise_std = 0.01;
     /// Probability that a beam with a return reports none (NaN) [-], in [0, 1).
     double dropout = 0.0;
+    /// Probability [-] that a beam next to a depth edge (two neighbouring returns more than 0.05 m apart)
+    /// returns a mixed pixel: a range drawn uniformly between the two surfaces (the beam's footprint
+    /// straddles the edge), labelled as the surface it lies nearer to; in [0, 1]. 0: exact edges.
+    double mixed_pixels = 0.0;
     /// Sensor pose in the robot base frame [m, rad]. Default: at the base centre, facing forward.
     core::Pose2 mount{0.0, 0.0, 0.0};
     /// Beam index ranges [first, last) that never return (NaN), e.g. the gaps between Pepper's three lasers.
@@ -85,6 +89,8 @@ struct LaserParams {
         require(std::isfinite(noise_std) && noise_std >= 0.0, where, "noise_std", noise_std, "must be >= 0");
         require(std::isfinite(dropout) && dropout >= 0.0 && dropout < 1.0, where, "dropout", dropout,
                 "must be in [0, 1)");
+        require(std::isfinite(mixed_pixels) && mixed_pixels >= 0.0 && mixed_pixels <= 1.0, where, "mixed_pixels",
+                mixed_pixels, "must be in [0, 1]");
         mount.validate(std::string(where) + ".mount");
         for (const auto& r : blank_ranges)
             require(r.first >= 0 && r.first < r.second && r.second <= beams, where, "blank_ranges",

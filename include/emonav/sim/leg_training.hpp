@@ -9,14 +9,10 @@
 #include "emonav/core/laser_scan.hpp"
 #include "emonav/perception/random_forest.hpp"
 #include "emonav/sim/scenario.hpp"
+#include "emonav/sim/scan_recording.hpp"
 #include "emonav/sim/world.hpp"
 
 namespace emonav::sim {
-
-/// Runs `scenario` with straight_to_goal (0.4 m/s) until the goal or the duration, calling `sink` with
-/// every laser scan (at the laser's rate) and its per-beam labels. Returns the number of scans.
-long record_labelled_scans(const Scenario& scenario,
-                           const std::function<void(double t, const core::LaserScan&, const BeamLabels&)>& sink);
 
 /// Records every scenario's scans, segments them and trains a forest (perception defaults: leg_tracker's
 /// segmentation, all features, class-balanced) with `trees` trees and `seed`. Deterministic.

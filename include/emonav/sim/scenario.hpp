@@ -26,16 +26,19 @@ struct Obstacle {
 };
 
 /// Furniture: solid over its whole footprint for the bodies (a table top stops a torso) but seen by the
-/// laser at leg height only as its four thin legs, the classic false positives of a leg detector.
+/// laser at leg height only as its thin legs, the classic false positives of a leg detector. A post is
+/// one round column (a pole, a bin, a plant pot, a pillar), seen whole.
 struct Furniture {
-    enum class Kind : std::uint8_t { table, chair };
+    enum class Kind : std::uint8_t { table, chair, post };
     Kind kind = Kind::table;
     core::Vec2 center = core::Vec2::Zero();  ///< [m]
     double yaw = 0.0;                        ///< [rad]
-    core::Vec2 size{1.2, 0.8};               ///< [m] footprint; chair default 0.45 x 0.45
-    double leg_radius = 0.025;               ///< [m] table 0.025, chair 0.015
-    /// The four leg centres in the world frame, inset by 1.5 leg radii from the corners [m].
+    core::Vec2 size{1.2, 0.8};               ///< [m] footprint; chair default 0.45 x 0.45; post: 2 leg_radius square
+    double leg_radius = 0.025;               ///< [m] table 0.025, chair 0.015; a post's radius
+    /// The leg centres in the world frame [m]: four, inset by 1.5 leg radii from the corners; a post's centre.
     std::vector<core::Vec2> leg_centers() const;
+    /// A post of `radius` [m] at `center`, its footprint the enclosing square.
+    static Furniture post(const core::Vec2& center, double radius);
 };
 
 /// How a pedestrian moves.

@@ -25,6 +25,8 @@ struct PersonState {
     double yaw = 0.0;                          ///< [rad] facing direction
     std::array<core::Vec2, 2> legs{core::Vec2::Zero(), core::Vec2::Zero()};  ///< [m] leg centres (left, right)
     double leg_radius = 0.06;                  ///< [m]
+    Clothing clothing = Clothing::none;        ///< what the laser sees at leg height (LegParams::clothing)
+    double skirt_radius = 0.0;                 ///< [m] radius of the skirt circle about the legs' midpoint
     proxemics::Emotion emotion = proxemics::Emotion::neutral;  ///< true emotion
     bool emotion_known = true;
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;

@@ -5,44 +5,13 @@
 #include "emonav/perception/leg_dataset.hpp"
 #include "emonav/perception/leg_detector.hpp"
 #include "scan_shapes.hpp"
+#include "synthetic_leg_scans.hpp"
 
 using namespace emonav;
 using namespace emonav::perception;
 
 namespace {
-/// Scans of legs (circles of 4-7 cm radius) among walls and boxes, with per-beam labels.
-std::vector<LabelledScan> synthetic_scans(int count, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::vector<LabelledScan> out;
-    for (int s = 0; s < count; ++s) {
-        std::vector<test::CircleShape> legs;
-        std::vector<test::SegmentShape> clutter;
-        for (int k = 0; k < 3; ++k) {
-            const double r = 1.0 + 4.0 * u(rng), a = -1.5 + 3.0 * u(rng);
-            const core::Vec2 c(r * std::cos(a), r * std::sin(a));
-            legs.push_back({c, 0.04 + 0.03 * u(rng)});
-        }
-        for (int k = 0; k < 4; ++k) {
-            const double r = 1.0 + 5.0 * u(rng), a = -2.0 + 4.0 * u(rng), len = 0.2 + 1.5 * u(rng), o = 3.0 * u(rng);
-            const core::Vec2 c(r * std::cos(a), r * std::sin(a)), d(std::cos(o), std::sin(o));
-            clutter.push_back({c - 0.5 * len * d, c + 0.5 * len * d});
-        }
-        LabelledScan ls;
-        ls.file = "synthetic_" + std::to_string(s % 4);
-        ls.scan = test::cast_scan(legs, clutter);
-        ls.labels.assign(ls.scan.size(), kBeamUnknown);
-        for (std::size_t i = 0; i < ls.scan.size(); ++i) {
-            if (!ls.scan.is_valid(i)) continue;
-            const core::Vec2 p = ls.scan.point(i);
-            bool leg = false;
-            for (const auto& c : legs) leg = leg || std::abs((p - c.center).norm() - c.radius) < 1e-3;
-            ls.labels[i] = leg ? kBeamLeg : kBeamNotLeg;
-        }
-        out.push_back(std::move(ls));
-    }
-    return out;
-}
+std::vector<LabelledScan> synthetic_scans(int count, unsigned seed) { return test::synthetic_leg_scans(count, seed, 4); }
 
 RandomForest train_synthetic() {
     LegSamples samples;
@@ -113,21 +82,6 @@ TEST_CASE("binary metrics equal brute force definitions") {
     CHECK(perfect.ap == 1.0);
     CHECK(perfect.f1 == 1.0);
     CHECK_THROWS_AS(evaluate_binary({0.1f}, {}), Error);
-}
-
-TEST_CASE("grouped folds keep recordings together") {
-    std::vector<LabelledScan> scans(20);
-    for (std::size_t i = 0; i < scans.size(); ++i) {
-        scans[i].file = i < 12 ? "pos_" + std::to_string(i / 3) : "neg";
-        scans[i].labels = {static_cast<std::int8_t>(i < 12 ? 1 : 0)};
-    }
-    const auto f = grouped_folds(scans, 3);
-    for (std::size_t i = 0; i < 12; ++i) CHECK(f[i] == f[(i / 3) * 3]);  // each positive recording in one fold
-    // The single negative recording is cut into 3 contiguous blocks.
-    CHECK(f[12] == 0);
-    CHECK(f[19] == 2);
-    for (std::size_t i = 13; i < 20; ++i) CHECK(f[i] >= f[i - 1]);
-    CHECK_THROWS_AS(grouped_folds(scans, 1), Error);
 }
 
 TEST_CASE("leg detector finds legs among walls and boxes") {

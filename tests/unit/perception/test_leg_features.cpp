@@ -1,8 +1,11 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <random>
 
+#include "emonav/perception/detail/fast_atan2.hpp"
 #include "emonav/perception/leg_features.hpp"
 #include "scan_shapes.hpp"
 
@@ -139,4 +142,23 @@ TEST_CASE("feature sets and names") {
     CHECK(parse_leg_feature_set("lt17") == LegFeatureSet::lt17);
     CHECK_THROWS_AS(parse_leg_feature_set("x"), Error);
     CHECK_THROWS_AS(leg_feature_name(kLegFeatureCount), Error);
+}
+
+TEST_CASE("fast_atan2 agrees with std::atan2 to 1e-9 rad in every octant") {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double worst = 0.0;
+    for (int i = 0; i < 200000; ++i) {
+        const double scale = std::pow(10.0, 6.0 * u(rng));
+        const double y = u(rng) * scale, x = u(rng) * scale;
+        worst = std::max(worst, std::abs(perception::detail::fast_atan2(y, x) - std::atan2(y, x)));
+    }
+    CHECK(worst < 1e-9);
+    // Axes, diagonals and the reduction's boundary tan(pi/8).
+    for (double a = -core::kPi; a <= core::kPi; a += core::kPi / 8.0) {
+        const double y = std::sin(a), x = std::cos(a);
+        CHECK(std::abs(perception::detail::fast_atan2(y, x) - std::atan2(y, x)) < 1e-9);
+    }
+    CHECK(perception::detail::fast_atan2(0.0, 0.0) == 0.0);
+    CHECK(perception::detail::fast_atan2(0.0, -1.0) == Approx(core::kPi));
 }

@@ -208,7 +208,7 @@ TEST_CASE("forest load rejects truncated garbled and mismatched files") {
     CHECK(load_error(text, 5).empty());
     CHECK(load_error(text, 29).find("does not match the expected feature count 29") != std::string::npos);
     CHECK(load_error("hello 1\n").find("m.forest:1: magic") != std::string::npos);
-    CHECK(load_error("emonav_forest 2\n").find("m.forest:1: version = 2") != std::string::npos);
+    CHECK(load_error("emonav_forest 3\n").find("m.forest:1: version = 3") != std::string::npos);
     const std::string head = "emonav_forest 1\ninputs 2\ndescription \ntrees 1\n";
     CHECK(load_error(head + "tree 0 3\n0 0x1p-1 1\n-1 0x0p+0 0\n-1 0x1p+0 0\nend\n").empty());
     CHECK(load_error(head + "tree 0 3\n5 0x1p-1 1\n-1 0x0p+0 0\n-1 0x1p+0 0\nend\n").find("m.forest:6: feature = 5") !=

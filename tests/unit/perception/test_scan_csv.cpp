@@ -122,6 +122,45 @@ TEST_CASE("scans csv writer rejects bad fields before writing") {
     CHECK_THROWS_AS(write_scans_csv(out, rows), Error);
 }
 
+TEST_CASE("the streaming scans writer: a rejected row leaves nothing, the others read back bit for bit") {
+    std::stringstream io;
+    ScanCsvWriter writer(io, "mem");
+    LabelledScan s;
+    s.dataset = "sim";
+    s.file = "scene";
+    s.topic = "/scan";
+    s.stamp = 0.1 + 0.2;  // not a short decimal
+    s.scan.angle_min = -2.0 / 3.0;
+    s.scan.angle_increment = 1.0 / 300.0;
+    s.scan.range_min = 0.05;
+    s.scan.range_max = 10.0;
+    s.scan.ranges = {1.0f / 3.0f, 9.87654321f, INFINITY, -INFINITY, 0.01f, NAN, 10.0f};
+    s.labels = {1, 0, -1, -1, 0, -1, 0};
+    writer.write(s);
+    const std::string after_first = io.str();
+    LabelledScan bad = s;
+    bad.labels[0] = 2;
+    CHECK_THROWS_WITH(writer.write(bad), Catch::Contains("mem") && Catch::Contains("label = 2") && Catch::Contains("row 2"));
+    bad = s;
+    bad.topic = "a\nb";
+    CHECK_THROWS_WITH(writer.write(bad), Catch::Contains("topic"));
+    CHECK_THROWS_WITH(writer.write(s.dataset, s.file, s.topic, 1, NAN, s.scan, s.labels), Catch::Contains("stamp"));
+    CHECK(io.str() == after_first);
+    CHECK(writer.rows() == 1);
+    writer.write(s);
+    std::vector<LabelledScan> back;
+    read_scans_csv(io, "mem", back);
+    REQUIRE(back.size() == 2);
+    CHECK(back[1].stamp == s.stamp);
+    CHECK(back[1].scan.angle_min == s.scan.angle_min);
+    CHECK(back[1].scan.angle_increment == s.scan.angle_increment);
+    CHECK(back[1].scan.ranges[0] == s.scan.ranges[0]);
+    CHECK(back[1].scan.ranges[1] == s.scan.ranges[1]);
+    for (std::size_t i : {2u, 3u, 4u, 5u}) CHECK(std::isnan(back[1].scan.ranges[i]));  // no valid return
+    CHECK(back[1].scan.ranges[6] == 10.0f);
+    CHECK(back[1].labels == s.labels);
+}
+
 TEST_CASE("scans csv reads the head of the shared real file") {
     const auto path = test::shared_file("data/legs/lt_train_scans.csv");
     EMONAV_SKIP_IF_EMPTY(path);

@@ -1,6 +1,7 @@
 // Scenario YAML: the shipped scenarios load; unknown keys and bad values name the key and the file.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -118,19 +119,21 @@ TEST_CASE("unknown keys and bad values are errors naming the file and the key") 
     CHECK_THROWS_AS(sim::load_scenario("/nonexistent/x.yaml"), Error);
 }
 
-TEST_CASE("the scans CSV has the shared format") {
+TEST_CASE("the simulator writes scans in the shared format, losslessly") {
     const auto path = std::filesystem::temp_directory_path() / "emonav_test_scans.csv";
     sim::Scenario s = sim::parse_scenario(std::string(kMinimal) + "people: [{id: 1, start: [2.5, 1, 3.14159]}]\n", "c.yaml");
     sim::World w(s);
     core::LaserScan scan;
     sim::BeamLabels labels;
     {
-        sim::ScanCsvWriter writer(path.string());
+        perception::ScanCsvWriter writer(path.string());
         w.laser_scan(scan, &labels);
         writer.write("emonav_sim", "c.yaml", "/scan", 0, w.time(), scan, labels);
-        labels.pop_back();
-        CHECK_THROWS_AS(writer.write("emonav_sim", "c.yaml", "/scan", 1, w.time(), scan, labels), Error);
+        auto short_labels = labels;
+        short_labels.pop_back();
+        CHECK_THROWS_AS(writer.write("emonav_sim", "c.yaml", "/scan", 1, w.time(), scan, short_labels), Error);
         CHECK(writer.rows() == 1);
+        writer.flush();
     }
     std::ifstream in(path);
     std::string header, row;
@@ -151,6 +154,18 @@ TEST_CASE("the scans CSV has the shared format") {
     }
     CHECK(n == 720);
     CHECK(legs > 0);
+    // Read back: every valid range bit for bit, the header numbers exactly, the rejected row absent.
+    const auto back = perception::read_scans_csv(path.string());
+    REQUIRE(back.size() == 1);
+    CHECK(back[0].scan.angle_min == scan.angle_min);
+    CHECK(back[0].scan.angle_increment == scan.angle_increment);
+    CHECK(back[0].scan.range_min == scan.range_min);
+    CHECK(back[0].stamp == w.time());
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+        if (scan.is_valid(i)) CHECK(back[0].scan.ranges[i] == scan.ranges[i]);
+        else CHECK(std::isnan(back[0].scan.ranges[i]));
+        CHECK(back[0].labels[i] == labels[i]);
+    }
     std::filesystem::remove(path);
 }
 
