@@ -54,13 +54,14 @@ void add_train_options(CLI::App* cmd, TrainOptions& o) {
                     "keep every k-th negative cluster (leg_tracker undersamples with 50)")
         ->capture_default_str();
     cmd->add_option("--augment-decimation", o.augment_decimation,
-                    "also train on every scan at K times coarser angular resolution, for each K given (e.g. 2 3)")
-        ->expected(0, -1)
+                    "also train on every scan at K times coarser angular resolution, for each K given; 1: none")
+        ->expected(1, -1)
         ->capture_default_str();
 }
 
 ep::LegTrainingParams recipe_of(const TrainOptions& o) {
     ep::LegTrainingParams p;
+    p.augment_decimation.clear();
     p.forest.trees = o.trees;
     p.forest.max_depth = o.max_depth;
     p.forest.min_samples_split = o.min_samples_split;
@@ -75,7 +76,8 @@ ep::LegTrainingParams recipe_of(const TrainOptions& o) {
     else throw field_error("--balance", "value", o.balance, "expected weighted or none");
     require(o.negative_keep_every >= 1, "--negative-keep-every", "value", o.negative_keep_every, "must be >= 1");
     p.negative_keep_every = o.negative_keep_every;
-    p.augment_decimation = o.augment_decimation;
+    for (int k : o.augment_decimation)
+        if (k != 1) p.augment_decimation.push_back(k);  // 1 = as recorded: `--augment-decimation 1` turns it off
     p.validate();
     return p;
 }

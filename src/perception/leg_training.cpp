@@ -9,6 +9,8 @@ namespace emonav::perception {
 
 ForestParams LegTrainingParams::leg_forest_defaults() {
     ForestParams p;
+    p.features_per_split = 2;               // leg_tracker
+    p.balance = ClassBalance::none;         // leg_tracker (with its 1/50 negatives)
     p.out_of_bag = false;  // model selection uses held-out recordings, never out-of-bag samples
     return p;
 }

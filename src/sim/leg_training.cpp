@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "emonav/perception/leg_dataset.hpp"
+#include "emonav/perception/leg_training.hpp"
 
 namespace emonav::sim {
 
@@ -25,13 +25,10 @@ perception::RandomForest train_leg_forest(const std::vector<Scenario>& scenarios
             scans.push_back(std::move(ls));
         });
     }
-    perception::LegSamples samples;
-    perception::extract_leg_samples(scans, perception::SegmentationParams{}, samples);
-    perception::ForestParams fp;
-    fp.trees = trees;
-    fp.seed = seed;
-    fp.out_of_bag = false;
-    return perception::RandomForest::train(samples.set, fp);
+    perception::LegTrainingParams params;
+    params.forest.trees = trees;
+    params.forest.seed = seed;
+    return perception::train_leg_model(scans, params);
 }
 
 }  // namespace emonav::sim

@@ -19,18 +19,23 @@
 
 namespace emonav::perception {
 
-/// The recipe. Defaults: chosen by leave-one-recording-out on leg_tracker's training recordings and by
-/// sim-to-real and real-to-sim transfer (docs/perception.md, "Model selection").
+/// The recipe. Defaults: chosen by held-out recordings (docs/perception.md, "Model selection"): leave one
+/// recording out of leg_tracker's training recordings at their own and at 2x and 3x coarser resolution,
+/// and real-to-simulated transfer. They coincide with leg_tracker's recipe (2 features per split, 1 negative
+/// in 50, no class weights) plus all features and resolution augmentation.
 struct LegTrainingParams {
-    /// The forest; its defaults here differ from ForestParams' leg_tracker defaults where model
-    /// selection said so (see leg_training_defaults()).
+    /// The forest: ForestParams' leg_tracker defaults (100 trees, depth 20, min split 2) with
+    /// features_per_split 2 and balance none (leg_tracker's), see leg_forest_defaults().
     ForestParams forest = leg_forest_defaults();
-    /// The features the trees may split on (sets forest.active_features when training).
-    LegFeatureSet features = LegFeatureSet::robust;
+    /// The features the trees may split on (sets forest.active_features when training); model selection:
+    /// `all` transferred to new recordings and sensors better than `robust` and `lt17`.
+    LegFeatureSet features = LegFeatureSet::all;
     /// When not empty: these feature indices (LegFeature) instead of `features`.
     std::vector<int> feature_indices;
-    /// [-] keep every k-th negative cluster (in row order); 1 keeps all; leg_tracker 50. >= 1
-    int negative_keep_every = 1;
+    /// [-] keep every k-th negative cluster (in row order); 1 keeps all. 50 (leg_tracker's undersampling):
+    /// model selection found it transfers to new scenes far better than all negatives with class weights.
+    /// >= 1
+    int negative_keep_every = 50;
     /// The decision threshold stored with the model; empty: calibrated (best F1 over the pooled
     /// out-of-fold predictions of calibration_folds folds of whole recordings). In [0, 1] when set.
     std::optional<double> threshold;
@@ -38,7 +43,8 @@ struct LegTrainingParams {
     int calibration_folds = 3;
     /// Resolution augmentation: for each k here, every training scan also joins the training set seen
     /// at k times coarser angular resolution (decimate_scan, offset scan_id mod k). Each k in [2, 16].
-    std::vector<int> augment_decimation;
+    /// {2, 3}: leg_tracker's 0.35 deg scans also teach 0.7 and 1.05 deg (low-cost lidars).
+    std::vector<int> augment_decimation{2, 3};
     SegmentationParams segmentation;  ///< leg_tracker's segmentation
 
     /// The forest defaults of the recipe (ForestParams with the fields model selection changed).

@@ -14,8 +14,9 @@
 
 namespace emonav::sim {
 
-/// Records every scenario's scans, segments them and trains a forest (perception defaults: leg_tracker's
-/// segmentation, all features, class-balanced) with `trees` trees and `seed`. Deterministic.
+/// Records every scenario's scans (one recording each) and trains a forest with the perception training
+/// recipe (perception::LegTrainingParams defaults: the `emonav legs train` defaults, threshold calibrated
+/// on held-out scenarios) with `trees` trees and `seed`. Deterministic.
 perception::RandomForest train_leg_forest(const std::vector<Scenario>& scenarios, int trees = 30,
                                           std::uint64_t seed = 42);
 

@@ -66,7 +66,30 @@ void check_no_recording_on_both_sides(const std::vector<LabelledScan>& scans, co
             }
 }
 
+/// A small recipe for the synthetic scans (few negatives: keep them all), independent of the defaults.
+LegTrainingParams small_recipe(int trees) {
+    LegTrainingParams p;
+    p.forest.trees = trees;
+    p.negative_keep_every = 1;
+    p.augment_decimation.clear();
+    return p;
+}
+
 }  // namespace
+
+TEST_CASE("the training recipe's defaults are the ones model selection chose") {
+    const LegTrainingParams p;
+    CHECK(p.features == LegFeatureSet::all);
+    CHECK(p.forest.trees == 100);
+    CHECK(p.forest.max_depth == 20);
+    CHECK(p.forest.features_per_split == 2);
+    CHECK(p.forest.balance == ClassBalance::none);
+    CHECK(p.negative_keep_every == 50);
+    CHECK(p.augment_decimation == std::vector<int>{2, 3});
+    CHECK_FALSE(p.threshold);
+    CHECK(p.calibration_folds == 3);
+    CHECK_NOTHROW(p.validate());
+}
 
 TEST_CASE("cross-validation splits never put a recording on both sides") {
     const auto scans = tagged_scans();
@@ -105,8 +128,7 @@ TEST_CASE("cross-validation splits never put a recording on both sides") {
 TEST_CASE("cross_validate_legs scores each scan once, never from a model that saw its recording") {
     auto scans = test::synthetic_leg_scans(48, 5, 4);
     const auto extra = test::synthetic_leg_scans(12, 6, 2);  // only ever in training
-    LegTrainingParams params;
-    params.forest.trees = 6;
+    LegTrainingParams params = small_recipe(6);
     params.forest.max_depth = 8;
     LegSamples all;
     extract_leg_samples(scans, params.segmentation, all);
@@ -148,8 +170,7 @@ TEST_CASE("single-class folds report what is defined and the pooled AUC against 
         else
             for (auto& l : s.labels) l = l == kBeamNotLeg ? kBeamUnknown : l;  // positives only
     }
-    LegTrainingParams params;
-    params.forest.trees = 6;
+    const LegTrainingParams params = small_recipe(6);
     const auto r = cross_validate_legs(scans, {}, params, CvOptions{});
     REQUIRE(r.folds.size() == 6);
     for (const auto& f : r.folds) {
@@ -219,8 +240,7 @@ TEST_CASE("decimate_scan keeps every k-th beam with its label") {
 
 TEST_CASE("train_leg_model calibrates its threshold on held-out recordings and stores it") {
     const auto scans = test::synthetic_leg_scans(60, 21, 6);
-    LegTrainingParams params;
-    params.forest.trees = 8;
+    LegTrainingParams params = small_recipe(8);
     LegTrainingReport report;
     const auto forest = train_leg_model(scans, params, &report);
     CHECK(report.calibrated);
@@ -253,8 +273,7 @@ TEST_CASE("train_leg_model calibrates its threshold on held-out recordings and s
 
 TEST_CASE("resolution augmentation adds the decimated scans' clusters to training") {
     const auto scans = test::synthetic_leg_scans(12, 4, 3);
-    LegTrainingParams params;
-    params.forest.trees = 2;
+    LegTrainingParams params = small_recipe(2);
     params.threshold = 0.5;
     LegTrainingReport plain, augmented;
     train_leg_model(scans, params, &plain);
