@@ -25,6 +25,8 @@ namespace {
 struct SimOptions {
     std::vector<std::string> scenarios;
     std::string record_scans;
+    std::string record_truth;
+    std::string record_odom;
     std::string out_dir = "out";
     bool json = false;
     std::string people_source{sim::to_string(sim::RunnerParams{}.people_source)};
@@ -75,22 +77,23 @@ std::string outcome_text(const sim::RunResult& r) {
     return os.str();
 }
 
-void record_scans(const std::vector<sim::Scenario>& scenarios, const std::string& path) {
+void record_scans(const std::vector<sim::Scenario>& scenarios, const SimOptions& o) {
     Progress progress(std::cerr, Progress::stderr_is_terminal(), "sim", static_cast<double>(scenarios.size()));
-    sim::ScanCsvWriter writer(path);
+    sim::RecordingWriter writer(o.record_scans, o.record_truth, o.record_odom);
     long total = 0;
     for (std::size_t k = 0; k < scenarios.size(); ++k) {
         const sim::Scenario& sc = scenarios[k];
-        long scan_id = 0;
+        long long scan_id = 0;
         const std::string file = std::filesystem::path(sc.source).filename().string();
-        const long n = sim::record_labelled_scans(sc, [&](double t, const core::LaserScan& scan, const sim::BeamLabels& labels) {
-            writer.write("emonav_sim", file.empty() ? sc.name : file, "/scan", scan_id++, t, scan, labels);
+        const long n = sim::record_labelled_scans(sc, [&](const sim::ScanRecord& r) {
+            writer.write("emonav_sim", file.empty() ? sc.name : file, "/scan", scan_id++, r);
         });
         total += n;
         progress.item(static_cast<double>(k + 1), sc.name + ": " + std::to_string(n) + " scans");
     }
+    writer.flush();
     progress.finish("sim: " + std::to_string(total) + " labelled scans of " + std::to_string(scenarios.size()) +
-                    " scenarios in " + clock_text(progress.elapsed()) + "; written to " + path);
+                    " scenarios in " + clock_text(progress.elapsed()) + "; written to " + o.record_scans);
 }
 
 /// Writes summary.md: the runner's settings, the table, and every expectation that did not pass.
@@ -123,9 +126,13 @@ int run_sim(const SimOptions& o) {
     require_unique_names(scenarios);
     const sim::RunnerParams rp = runner_params(o);
     check_runnable(scenarios, rp);
+    if (o.record_scans.empty() && (!o.record_truth.empty() || !o.record_odom.empty()))
+        throw Error("--record-truth and --record-odom need --record-scans");
     if (!o.record_scans.empty()) {
         report::require_writable_file(o.record_scans, "emonav sim --record-scans");
-        record_scans(scenarios, o.record_scans);
+        if (!o.record_truth.empty()) report::require_writable_file(o.record_truth, "emonav sim --record-truth");
+        if (!o.record_odom.empty()) report::require_writable_file(o.record_odom, "emonav sim --record-odom");
+        record_scans(scenarios, o);
         return kExitOk;
     }
     if (o.train_model && !o.leg_model.empty())
@@ -198,6 +205,12 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--record-scans", opts->record_scans,
                     "Write every scan, labelled per beam (1 leg, 0 other), to this CSV (the shared scans format); "
                     "the robot drives straight at its goal");
+    cmd->add_option("--record-truth", opts->record_truth,
+                    "With --record-scans: also write the people visible in each scan (stamp,person_id,x,y in the scan's "
+                    "frame; >= 3 beams on them), the ground truth of emonav legs mot");
+    cmd->add_option("--record-odom", opts->record_odom,
+                    "With --record-scans: also write the laser's odometry pose per scan (stamp,x,y,yaw), the --odom "
+                    "input of emonav legs track");
     cmd->add_option("--out", opts->out_dir,
                     "Output folder for metrics, trajectories and figures (default out); an earlier emonav run's "
                     "folder is replaced whole, any other non-empty folder is refused");

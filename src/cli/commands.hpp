@@ -8,6 +8,9 @@ namespace emonav::cli {
 
 // Register one line per subcommand here and in main.cpp.
 void add_legs_command(CLI::App& app, int& exit_code);
+// Subcommands of `legs` (registered by add_legs_command).
+void add_legs_track_command(CLI::App& legs, int& exit_code);
+void add_legs_mot_command(CLI::App& legs, int& exit_code);
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_metrics_command(CLI::App& app, int& exit_code);
 #ifdef EMONAV_WITH_SIM
@@ -27,6 +30,7 @@ void add_study_merge_command(CLI::App& study, int& exit_code);
 void write_study_shard_outputs(const std::vector<sim::StudyRow>& rows, const sim::StudyConfig& config,
                                const std::string& config_path, const sim::StudyShard& shard,
                                const std::string& out_dir);
+void add_legs_simulate_command(CLI::App& legs, int& exit_code);
 #endif
 
 }  // namespace emonav::cli

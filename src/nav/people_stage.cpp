@@ -22,10 +22,22 @@ proxemics::ProxemicsParams with_robot_radius(proxemics::ProxemicsParams p, const
     return p;
 }
 
+/// The tracker's parameters; with a detector, its legs count from the detector's decision threshold (the
+/// model's calibrated one unless the detector's parameters set another).
+perception::PeopleTrackerParams tracker_params(const NavigatorParams& params,
+                                               const std::optional<perception::RandomForest>& forest) {
+    perception::PeopleTrackerParams p = params.tracker;
+    if (forest)
+        p.min_leg_probability = params.detector.leg_threshold ? *params.detector.leg_threshold : forest->decision_threshold();
+    return p;
+}
+
 }  // namespace
 
 PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception::RandomForest> forest)
-    : params_(params), policy_(with_robot_radius(params.proxemics, params.footprint)), tracker_(params.tracker) {
+    : params_(params),
+      policy_(with_robot_radius(params.proxemics, params.footprint)),
+      tracker_(tracker_params(params, forest)) {
     floor_ = policy_.safety_distance() + params_.recovery.safety_margin;
     if (forest) detector_.emplace(std::move(*forest), params_.detector);
     for (auto* v : {&people_, &standing_}) v->reserve(kReservePeople);

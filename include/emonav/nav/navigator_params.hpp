@@ -183,7 +183,9 @@ struct NavigatorParams {
 
     // ------------------------------------------------------------- people
     perception::LegDetectorParams detector;  ///< leg_tracker's segmentation defaults
-    perception::PeopleTrackerParams tracker; ///< see PeopleTrackerParams
+    /// See PeopleTrackerParams; with a detector, min_leg_probability is replaced by the detector's threshold
+    /// (LegDetectorParams::leg_threshold, else the model's calibrated decision threshold).
+    perception::PeopleTrackerParams tracker;
     proxemics::ProxemicsParams proxemics;    ///< paper radii 0.5 / 1.0 / 1.5 m
     /// [m] added to every planned zone radius (e.g. for tracking error); emonav 0.
     double zone_margin = 0.0;
