@@ -44,7 +44,13 @@ file(GLOB _emonav_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/planning/*.cpp
      ${PROJECT_SOURCE_DIR}/src/metrics/*.cpp
      ${PROJECT_SOURCE_DIR}/src/report/*.cpp)
-add_library(emonav ${_emonav_sources})
+# The replay page's skeleton, style and script (src/report/replay/) become string constants of the library.
+include(EmonavEmbedAssets)
+emonav_embed_assets(OUTPUT ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp NAMESPACE emonav::report::detail
+  ASSETS kReplayPage ${PROJECT_SOURCE_DIR}/src/report/replay/page.html
+         kReplayStyle ${PROJECT_SOURCE_DIR}/src/report/replay/replay.css
+         kReplayScript ${PROJECT_SOURCE_DIR}/src/report/replay/replay.js)
+add_library(emonav ${_emonav_sources} ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp)
 add_library(emonav::emonav ALIAS emonav)
 target_compile_features(emonav PUBLIC cxx_std_17)
 target_include_directories(emonav PUBLIC

@@ -54,8 +54,17 @@ int main() {
         er::FigurePath path{"robot", {}, ""};
         for (const em::TrajectoryStep& s : back.steps) path.points.push_back(s.robot.position);
         fig.paths.push_back(path);
-        fig.people.push_back({Vec2(0.0, 1.0), 1.5, 1.0, "angry"});   // true 1.5 m, robot assumed neutral 1.0 m
-        fig.people.push_back({Vec2(0.0, -1.0), 0.5, 0.0, "happy"});  // drawn where the robot passed it
+        auto person = [](Vec2 at, double true_zone, double planned_zone, emonav::proxemics::Emotion e) {
+            er::FigurePerson p;
+            p.position = at;
+            p.true_radius = true_zone;
+            p.planned_radius = planned_zone;
+            p.label = std::string(emonav::proxemics::to_string(e));
+            p.colour = er::palette::emotion(e);  // colour-blind-safe emotion colours
+            return p;
+        };
+        fig.people.push_back(person(Vec2(0.0, 1.0), 1.5, 1.0, emonav::proxemics::Emotion::angry));  // robot assumed neutral
+        fig.people.push_back(person(Vec2(0.0, -1.0), 0.5, 0.0, emonav::proxemics::Emotion::happy));
         fig.has_start = true;
         fig.start = back.steps.front().robot.position;
         fig.has_goal = true;

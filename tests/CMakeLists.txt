@@ -24,7 +24,7 @@ foreach(_dir ${_module_dirs})
     continue()
   endif()
   add_executable(test_${_module} ${_sources} $<TARGET_OBJECTS:emonav_catch_main>)
-  target_link_libraries(test_${_module} PRIVATE emonav Catch2::Catch2)
+  target_link_libraries(test_${_module} PRIVATE emonav Catch2::Catch2 nlohmann_json::nlohmann_json)
   if(_module STREQUAL "sim" OR _module STREQUAL "cli")
     target_link_libraries(test_${_module} PRIVATE emonav_sim)
   endif()
@@ -58,6 +58,24 @@ if(EMONAV_BUILD_CLI AND EMONAV_WITH_SIM)
                    --leg-model ${PROJECT_SOURCE_DIR}/models/legs_default.forest)
   set_tests_properties(soak_small PROPERTIES LABELS "soak" TIMEOUT 900
                        FAIL_REGULAR_EXPRESSION "ERROR: AddressSanitizer|runtime error|LeakSanitizer")
+endif()
+
+# The replay page in a real browser: headless Chromium with the network off opens the page `emonav sim`
+# writes for tests/data/replay_scene.yaml, and one with every optional part filled (replay_fixture), and
+# checks them from the page's own state (tests/browser/replay_browser_test.py). Skips (77) without
+# Chromium unless EMONAV_REQUIRE_BROWSER=1, which ./scripts/test sets after installing it.
+find_package(Python3 COMPONENTS Interpreter)
+if(EMONAV_BUILD_CLI AND EMONAV_WITH_SIM AND Python3_Interpreter_FOUND AND NOT EMONAV_SANITIZE)
+  add_executable(replay_fixture browser/replay_fixture.cpp)
+  target_link_libraries(replay_fixture PRIVATE emonav_sim)
+  emonav_set_warnings(replay_fixture)
+  add_test(NAME browser_replay
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay_browser_test.py
+                   --emonav $<TARGET_FILE:emonav_cli> --fixture $<TARGET_FILE:replay_fixture>
+                   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/replay_scene.yaml
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/browser_replay
+                   --screenshot ${CMAKE_CURRENT_BINARY_DIR}/browser_replay/replay.png --timeout 150)
+  set_tests_properties(browser_replay PROPERTIES LABELS "browser" TIMEOUT 180 SKIP_RETURN_CODE 77)
 endif()
 
 # Docs that cannot go stale: the hello-world code block of docs/index.md is extracted at configure time,

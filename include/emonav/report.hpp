@@ -1,6 +1,9 @@
 #pragma once
 /// \file
 /// Umbrella header of emonav::report.
+#include "emonav/report/episode_index.hpp"
 #include "emonav/report/figures.hpp"
+#include "emonav/report/palette.hpp"
+#include "emonav/report/replay.hpp"
 #include "emonav/report/summary_table.hpp"
 #include "emonav/report/svg.hpp"

@@ -100,6 +100,9 @@ void add_sim_command(CLI::App& app, int& exit_code) {
             if (rp.people_source == sim::PeopleSource::detector) f << "leg model: " << runner.params().leg_model << "\n";
             f << "\n" << summary;
         }
+        sim::write_episode_index(results, opts->out_dir, "emonav sim",
+                                 "people source: " + std::string(sim::to_string(rp.people_source)) +
+                                     ", local planner: " + std::string(sim::to_string(rp.local_planner)));
         if (opts->json) {
             std::cout << "[";
             for (std::size_t i = 0; i < results.size(); ++i) std::cout << (i ? ",\n" : "\n") << sim::metrics_json(results[i]);

@@ -26,6 +26,7 @@ struct StudyOptions {
     long long seed = -1;
     std::string out_dir;
     bool json = false;
+    int replays = 0;
 };
 
 std::string clock_text(double s) {
@@ -48,6 +49,10 @@ void add_study_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--seed", opts->seed, "Study seed (overrides the config)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--out", opts->out_dir, "Output folder: episodes.csv, summary.json, summary.md, figures")->required();
     cmd->add_flag("--json", opts->json, "Print summary.json to stdout");
+    cmd->add_option("--replays", opts->replays,
+                    "Write replay pages of this many episode-conditions (every collision first, then the highest "
+                    "max SII) to OUT/<name>/ with OUT/index.html")
+        ->check(CLI::Range(0, 100000));
     cmd->callback([opts, &exit_code]() {
         sim::StudyConfig config = opts->config.empty() ? sim::StudyConfig{} : sim::load_study_config(opts->config);
         if (opts->episodes > 0) config.episodes = opts->episodes;
@@ -80,6 +85,7 @@ void add_study_command(CLI::App& app, int& exit_code) {
         if (tty) std::cerr << "\n";
         const sim::StudySummary summary = sim::analyse_study(rows, config.bootstrap_resamples, config.seed);
         sim::write_study_outputs(rows, summary, config, opts->out_dir);
+        if (opts->replays > 0) sim::write_study_replays(config, rows, opts->replays, opts->out_dir);
         const unsigned jobs = opts->jobs > 0 ? static_cast<unsigned>(opts->jobs) : std::max(1u, std::thread::hardware_concurrency());
         std::cerr << "emonav study: " << rows.size() << " episode-conditions in " << elapsed << " s ("
                   << static_cast<double>(rows.size()) / std::max(1e-9, elapsed) << " per second, " << jobs

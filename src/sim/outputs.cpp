@@ -3,10 +3,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "emonav/report/episode_index.hpp"
 #include "emonav/report/figures.hpp"
+#include "emonav/report/palette.hpp"
+#include "emonav/report/replay.hpp"
+#include "emonav/sim/replay.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,7 +29,74 @@ std::ofstream open_out(const std::filesystem::path& p) {
     return f;
 }
 
+/// The tick at which person `i` is closest to the robot (0 without ticks).
+std::size_t closest_tick(const RunResult& r, std::size_t i) {
+    std::size_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < r.ticks.size(); ++k) {
+        const double d = (r.person_at(k, i).position - r.ticks[k].robot.position).norm();
+        if (d < best_d) {
+            best_d = d;
+            best = k;
+        }
+    }
+    return best;
+}
+
 }  // namespace
+
+report::PathsFigureInput paths_figure(const RunResult& r) {
+    report::PathsFigureInput fig;
+    char title[256];
+    std::snprintf(title, sizeof title, "%s: path %.2f m, max SII %.3f, goal %s", r.name.c_str(),
+                  r.metrics.path_length_m, r.metrics.max_sii_true, r.reached_goal ? "reached" : "not reached");
+    fig.title = title;
+    fig.costmap = &r.static_map;
+    fig.robot_radius = r.robot_radius;
+    report::FigurePath robot_path;
+    robot_path.label = "Pepper";
+    robot_path.colour = report::palette::robot;
+    for (const auto& s : r.ticks) robot_path.points.push_back(s.robot.position);
+    fig.paths.push_back(robot_path);
+    if (!r.ticks.empty()) {
+        for (std::size_t i = 0; i < r.people_count; ++i) {
+            const proxemics::Person& first = r.person_at(0, i);
+            const std::string colour = report::palette::emotion(first.emotion);
+            report::FigurePath pp;
+            pp.label = "person " + std::to_string(first.id) + " walking";
+            pp.colour = colour;
+            for (std::size_t k = 0; k < r.ticks.size(); ++k) pp.points.push_back(r.person_at(k, i).position);
+            double moved = 0.0;
+            for (std::size_t k = 1; k < pp.points.size(); ++k) moved += (pp.points[k] - pp.points[k - 1]).norm();
+            if (moved > 0.05) fig.paths.push_back(pp);
+            double used = 0.0;
+            for (std::size_t k = 0; k < r.ticks.size(); ++k) used = std::max(used, r.planned_radius_at(k, i));
+            const std::size_t k = closest_tick(r, i);
+            report::FigurePerson fp;
+            fp.position = r.person_at(k, i).position;
+            fp.true_radius = i < r.true_radius.size() ? r.true_radius[i] : 1.0;
+            fp.planned_radius = used;
+            fp.colour = colour;
+            char label[160];
+            if (used > 0.0)
+                std::snprintf(label, sizeof label, "#%d %s, planned %.2f m", first.id,
+                              std::string(proxemics::to_string(first.emotion)).c_str(), used);
+            else
+                std::snprintf(label, sizeof label, "#%d %s, unseen", first.id,
+                              std::string(proxemics::to_string(first.emotion)).c_str());
+            fp.label = label;
+            fp.has_encounter = true;
+            fp.encounter_robot = r.ticks[k].robot.position;
+            fp.encounter_t = r.ticks[k].t;
+            fig.people.push_back(fp);
+        }
+        fig.has_start = true;
+        fig.start = r.ticks.front().robot.position;
+    }
+    fig.has_goal = true;
+    fig.goal = r.goal;
+    return fig;
+}
 
 std::string metrics_json(const RunResult& r, int indent) {
     const auto& m = r.metrics;
@@ -106,60 +178,69 @@ void write_episode_outputs(const RunResult& r, const std::string& dir) {
         }
     }
     // paths.svg (paper Fig. 2) and sii.svg (Fig. 3) through the report module.
-    report::PathsFigureInput fig;
-    char title[256];
-    std::snprintf(title, sizeof title, "%s: path %.2f m, max SII %.3f, goal %s", r.name.c_str(),
-                  r.metrics.path_length_m, r.metrics.max_sii_true, r.reached_goal ? "reached" : "not reached");
-    fig.title = title;
-    fig.costmap = &r.static_map;
-    report::FigurePath robot_path;
-    robot_path.label = "Pepper";
-    for (const auto& s : r.ticks) robot_path.points.push_back(s.robot.position);
-    fig.paths.push_back(robot_path);
-    if (!r.ticks.empty()) {
-        for (std::size_t i = 0; i < r.people_count; ++i) {
-            const proxemics::Person& first = r.person_at(0, i);
-            report::FigurePath pp;
-            pp.label = "person " + std::to_string(first.id);
-            for (std::size_t k = 0; k < r.ticks.size(); ++k) pp.points.push_back(r.person_at(k, i).position);
-            double moved = 0.0;
-            for (std::size_t k = 1; k < pp.points.size(); ++k) moved += (pp.points[k] - pp.points[k - 1]).norm();
-            if (moved > 0.05) fig.paths.push_back(pp);
-            double used = 0.0;
-            for (std::size_t k = 0; k < r.ticks.size(); ++k) used = std::max(used, r.planned_radius_at(k, i));
-            report::FigurePerson fp;
-            fp.position = first.position;
-            fp.true_radius = i < r.true_radius.size() ? r.true_radius[i] : 1.0;
-            fp.planned_radius = used;
-            fp.label = std::string(proxemics::to_string(first.emotion)) + " (planned " +
-                       (used > 0.0 ? std::to_string(used).substr(0, 4) + " m)" : "unseen)");
-            fig.people.push_back(fp);
-        }
-        fig.has_start = true;
-        fig.start = r.ticks.front().robot.position;
-    }
-    fig.has_goal = true;
-    fig.goal = r.goal;
+    const report::PathsFigureInput fig = paths_figure(r);
     report::write_text_file((d / "paths.svg").string(), report::paths_figure_svg(fig));
     report::write_text_file((d / "sii.svg").string(),
                             report::sii_figure_svg(r.sii, r.metrics.sii_comfort_threshold, r.metrics.sii_safety_threshold,
                                                    r.name + ": SII with the true zones"));
+    report::write_text_file((d / "replay.html").string(), report::replay_html(replay_data(r)));
+}
+
+std::vector<std::string> summary_header() {
+    return {"scenario", "goal", "collisions", "time [s]", "path [m]", "min dist [m]", "max SII", "time SII>0.14 [s]",
+            "psych", "phys", "RTF"};
+}
+
+std::vector<std::string> summary_cells(const RunResult& r) {
+    const auto& m = r.metrics;
+    auto num = [](const char* format, double v) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, format, v);
+        return std::string(buf);
+    };
+    return {r.name,
+            r.reached_goal ? "yes" : "no",
+            std::to_string(r.world_collisions),
+            num("%.1f", r.sim_time_s),
+            num("%.2f", m.path_length_m),
+            num("%.2f", finite_or(m.min_centre_distance_m, -1.0)),
+            num("%.3f", m.max_sii_true),
+            num("%.1f", m.time_above_comfort_true_s),
+            m.psych_violation ? "yes" : "no",
+            m.phys_violation ? "yes" : "no",
+            num("%.0fx", r.real_time_factor)};
 }
 
 std::string summary_markdown(const std::vector<RunResult>& results) {
     std::ostringstream os;
-    os << "| scenario | goal | collisions | time [s] | path [m] | min dist [m] | max SII | time SII>0.14 [s] | psych | phys | RTF |\n";
-    os << "|---|---|---|---|---|---|---|---|---|---|---|\n";
-    char line[512];
+    const std::vector<std::string> header = summary_header();
+    os << "|";
+    for (const std::string& h : header) os << " " << h << " |";
+    os << "\n|";
+    for (std::size_t i = 0; i < header.size(); ++i) os << "---|";
+    os << "\n";
     for (const auto& r : results) {
-        const auto& m = r.metrics;
-        std::snprintf(line, sizeof line, "| %s | %s | %d | %.1f | %.2f | %.2f | %.3f | %.1f | %s | %s | %.0fx |\n",
-                      r.name.c_str(), r.reached_goal ? "yes" : "no", r.world_collisions, r.sim_time_s, m.path_length_m,
-                      finite_or(m.min_centre_distance_m, -1.0), m.max_sii_true, m.time_above_comfort_true_s,
-                      m.psych_violation ? "yes" : "no", m.phys_violation ? "yes" : "no", r.real_time_factor);
-        os << line;
+        os << "|";
+        for (const std::string& c : summary_cells(r)) os << " " << c << " |";
+        os << "\n";
     }
     return os.str();
+}
+
+void write_episode_index(const std::vector<RunResult>& results, const std::string& dir, const std::string& title,
+                         const std::string& intro) {
+    std::vector<report::IndexRow> rows;
+    for (const RunResult& r : results)
+        rows.push_back({summary_cells(r),
+                        {{"replay", r.name + "/replay.html"},
+                         {"paths", r.name + "/paths.svg"},
+                         {"SII", r.name + "/sii.svg"},
+                         {"metrics", r.name + "/metrics.json"}}});
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw Error(dir + ": cannot create folder: " + ec.message());
+    report::write_text_file((std::filesystem::path(dir) / "index.html").string(),
+                            report::episode_index_html(title, intro, summary_header(), rows));
 }
 
 }  // namespace emonav::sim

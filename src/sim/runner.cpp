@@ -39,14 +39,18 @@ proxemics::ProxemicsPolicy policy(const RunnerParams& rp, const Scenario& sc, do
 }
 
 // The static world for the figures.
-void describe_world(const Scenario& sc, const proxemics::ProxemicsPolicy& truth, RunResult& out) {
+void describe_world(const Scenario& sc, const World& world, const proxemics::ProxemicsPolicy& truth, RunResult& out) {
     out.name = sc.name;
     out.bounds_min = sc.bounds_min;
     out.bounds_max = sc.bounds_max;
     out.goal = sc.goal.position;
-    for (const auto& o : sc.obstacles) out.outlines.push_back(o.vertices);
-    for (const auto& f : sc.furniture) out.outlines.push_back(Obstacle::box(f.center, f.size, f.yaw).vertices);
-    for (const auto& p : sc.people) out.true_radius.push_back(truth.radius(p.emotion, 1.0, p.age));
+    out.goal_tolerance = sc.goal_tolerance;
+    out.robot_radius = sc.pepper.radius;
+    out.outlines = world.static_outlines();
+    for (const auto& p : sc.people) {
+        out.true_radius.push_back(truth.radius(p.emotion, 1.0, p.age));
+        out.body_radius.push_back(p.body.body_radius);
+    }
 }
 
 }  // namespace
@@ -81,7 +85,7 @@ struct Runner::Impl {
 
         World world(sc);
         RunResult out;
-        describe_world(sc, true_policy, out);
+        describe_world(sc, world, true_policy, out);
         out.static_map = world.static_map();
 
         detail::PeopleStage people(rp, sc, forest ? &*forest : nullptr);
@@ -111,7 +115,7 @@ struct Runner::Impl {
             const core::Pose2 pose = world.robot_pose();
 
             // Metrics on ground truth.
-            out.ticks.push_back({t, pose});
+            out.ticks.push_back({t, pose, world.collisions()});
             for (std::size_t i = 0; i < n_people; ++i) {
                 const PersonState& ps = world.people()[i];
                 metrics::HumanState& h = humans[i];

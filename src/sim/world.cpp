@@ -438,6 +438,7 @@ core::Twist2 World::robot_velocity() const { return impl_->velocity; }
 core::Pose2 World::odom_pose() const { return impl_->odom; }
 const std::vector<PersonState>& World::people() const { return impl_->people; }
 int World::collisions() const { return impl_->contacts.onsets; }
+const std::vector<std::vector<Vec2>>& World::static_outlines() const { return impl_->solids; }
 bool World::in_contact() const { return impl_->contacts.touching > 0; }
 std::uint64_t World::state_hash() const { return impl_->hash(); }
 

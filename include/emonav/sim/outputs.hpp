@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "emonav/report/figures.hpp"
 #include "emonav/sim/runner.hpp"
 
 namespace emonav::sim {
@@ -16,12 +17,30 @@ namespace emonav::sim {
 /// more (docs/simulation.md lists every field).
 std::string metrics_json(const RunResult& result, int indent = 2);
 
-/// Writes DIR/{metrics.json, trajectory.csv, paths.svg, sii.svg}, creating DIR. Throws emonav::Error
-/// naming the file when one cannot be written, or naming the field when the result's tick logs do not
-/// hold ticks.size() * people_count entries.
+/// Writes DIR/{metrics.json, trajectory.csv, paths.svg, sii.svg, replay.html}, creating DIR. Throws
+/// emonav::Error naming the file when one cannot be written, or naming the field when the result's tick
+/// logs do not hold ticks.size() * people_count entries.
 void write_episode_outputs(const RunResult& result, const std::string& dir);
+
+/// Paper Fig. 2 of an episode (what paths.svg draws): the static map, the robot's path, each walker's path,
+/// and each person's true zone and the largest zone the robot planned with, drawn where the person was at
+/// the moment of closest approach to the robot, with the robot's footprint and the time of that moment.
+/// The result points at result.static_map (keep `result` alive while using it).
+report::PathsFigureInput paths_figure(const RunResult& result);
+
+/// The columns of the summary table: scenario, goal, collisions, time [s], path [m], min dist [m], max
+/// SII, time SII>0.14 [s], psych, phys, RTF.
+std::vector<std::string> summary_header();
+/// One episode's summary row, formatted as in summary.md (one cell per summary_header() column).
+std::vector<std::string> summary_cells(const RunResult& result);
 
 /// The Markdown summary table of several episodes (one row each).
 std::string summary_markdown(const std::vector<RunResult>& results);
+
+/// Writes DIR/index.html: `title`, `intro` and the summary row of every episode with links to its replay,
+/// figures and metrics (DIR/<name>/..., relative). Throws emonav::Error naming the file when it cannot be
+/// written.
+void write_episode_index(const std::vector<RunResult>& results, const std::string& dir,
+                         const std::string& title = "emonav episodes", const std::string& intro = "");
 
 }  // namespace emonav::sim

@@ -116,6 +116,7 @@ struct RunnerParams {
 struct TickSample {
     double t = 0.0;                   ///< [s]
     core::Pose2 robot;                ///< [m, rad]
+    int collisions = 0;               ///< contact onsets of the robot with anything so far (Box2D)
 };
 
 /// The outcome of one episode.
@@ -134,6 +135,8 @@ struct RunResult {
     /// Planned zone radius [m] of person `i` at tick `k`; both must be in range.
     double planned_radius_at(std::size_t k, std::size_t i) const { return planned_radius_log[k * people_count + i]; }
     std::vector<double> true_radius;         ///< per person (scenario order): true zone radius [m]
+    std::vector<double> body_radius;         ///< per person (scenario order): body circle radius [m]
+    double robot_radius = 0.30;              ///< [m] the robot's collision circle (the scenario's PepperParams)
     int world_collisions = 0;                ///< contact onsets robot vs anything (Box2D)
     bool reached_goal = false;
     double sim_time_s = 0.0;                 ///< simulated time [s]
@@ -149,6 +152,7 @@ struct RunResult {
     std::vector<std::vector<core::Vec2>> outlines;
     core::Vec2 bounds_min = core::Vec2::Zero(), bounds_max = core::Vec2::Zero();
     core::Vec2 goal = core::Vec2::Zero();
+    double goal_tolerance = 0.2;             ///< [m] the scenario's goal tolerance
 };
 
 /// Runs scenarios. Not thread-safe; one Runner per thread.

@@ -81,6 +81,10 @@ public:
     /// time: equal hashes across runs mean bit-identical trajectories.
     std::uint64_t state_hash() const;
 
+    /// [m] Every static outline, as closed polygons in the map frame: the bounds' walls, the map's boxes,
+    /// obstacles and furniture footprints (what the bodies collide with).
+    const std::vector<std::vector<core::Vec2>>& static_outlines() const;
+
     /// The static world (walls, obstacles, furniture footprints) rasterised at the scenario's
     /// map_resolution: lethal where a cell's centre lies inside an outline, free elsewhere.
     costmap::Costmap2D static_map() const;

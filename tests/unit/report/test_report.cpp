@@ -94,7 +94,12 @@ r::PathsFigureInput scene(emonav::costmap::Costmap2D& map) {
     in.costmap = &map;
     in.paths.push_back({"emotion known", {Vec2(-0.5, 0), Vec2(1, 0.5), Vec2(2.5, 0)}, ""});
     in.paths.push_back({"emotion unknown", {Vec2(-0.5, 0), Vec2(1, 0.2), Vec2(2.5, 0)}, ""});
-    in.people.push_back({Vec2(1.0, -0.5), 1.5, 1.0, "angry"});
+    r::FigurePerson angry;
+    angry.position = Vec2(1.0, -0.5);
+    angry.true_radius = 1.5;
+    angry.planned_radius = 1.0;
+    angry.label = "angry";
+    in.people.push_back(angry);
     in.has_start = true;
     in.start = Vec2(-0.5, 0.0);
     in.has_goal = true;
@@ -191,4 +196,58 @@ TEST_CASE("Summary table has one row per episode") {
     CHECK(md.find("12.500") != std::string::npos);
     CHECK(md.find("| - |") != std::string::npos);  // no goal, infinite min distance
     CHECK(count(r::summary_table_markdown({}), "\n") == 2);
+}
+
+TEST_CASE("Paths figure: legend below the plot, labels apart, encounters drawn") {
+    emonav::costmap::Costmap2D map;
+    r::PathsFigureInput in = scene(map);
+    // Three people at nearly one place (an F-formation), each with a long label and an encounter.
+    in.people.clear();
+    for (int i = 0; i < 3; ++i) {
+        r::FigurePerson p;
+        p.position = Vec2(1.0 + 0.1 * i, -0.5 + 0.05 * i);
+        p.planned_radius = 1.0;
+        p.label = "#" + std::to_string(i) + " neutral, planned 1.00 m";
+        p.colour = r::palette::emotion(emonav::proxemics::Emotion::neutral);
+        p.has_encounter = true;
+        p.encounter_robot = Vec2(1.0, 0.6);
+        p.encounter_t = 3.4 + i;
+        in.people.push_back(p);
+    }
+    const std::string svg = r::paths_figure_svg(in);
+    CHECK(xml_problem(svg).empty());
+    CHECK(svg.find(r::palette::emotion(emonav::proxemics::Emotion::neutral)) != std::string::npos);
+    CHECK(svg.find(">3.4 s<") != std::string::npos);
+    CHECK(svg.find("robot at the closest approach") != std::string::npos);
+    // The legend starts below the plot frame (the first rect of the axes group).
+    auto number_after = [&](std::size_t from, const std::string& attr) {
+        const std::size_t at = svg.find(attr + "=\"", from) + attr.size() + 2;
+        return std::stod(svg.substr(at, svg.find('"', at) - at));
+    };
+    const std::size_t axes = svg.find("<g id=\"axes\">");
+    const double plot_bottom = number_after(axes, "y") + number_after(axes, "height");
+    const std::size_t legend = svg.find("<g id=\"legend\">");
+    REQUIRE(legend != std::string::npos);
+    for (std::size_t at = svg.find(" y=\"", legend); at != std::string::npos && at < svg.find("</g>", legend);
+         at = svg.find(" y=\"", at + 1))
+        CHECK(std::stod(svg.substr(at + 4)) > plot_bottom);
+    // Labels: estimated boxes (0.6 em per character, 13 px high, text baseline 3 px above the box bottom)
+    // do not overlap.
+    struct Box { double x0, y0, x1, y1; };
+    std::vector<Box> boxes;
+    const std::size_t labels = svg.find("<g id=\"labels\">");
+    const std::size_t labels_end = svg.find("</g>", labels);
+    for (std::size_t at = svg.find("<text", labels); at < labels_end; at = svg.find("<text", at + 1)) {
+        const double x = number_after(at, "x"), y = number_after(at, "y");
+        const std::size_t open = svg.find('>', at) + 1;
+        const std::string text = svg.substr(open, svg.find('<', open) - open);
+        boxes.push_back({x, y + 3.0 - 13.0, x + 0.6 * 11.0 * static_cast<double>(text.size()), y + 3.0});
+    }
+    REQUIRE(boxes.size() == 6);  // three labels, three encounter times
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j) {
+            const bool overlap = std::min(boxes[i].x1, boxes[j].x1) > std::max(boxes[i].x0, boxes[j].x0) + 1e-9 &&
+                                 std::min(boxes[i].y1, boxes[j].y1) > std::max(boxes[i].y0, boxes[j].y0) + 1e-9;
+            CHECK_FALSE(overlap);
+        }
 }
