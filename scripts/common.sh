@@ -8,6 +8,10 @@ EMONAV_JOBS="${EMONAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 EMONAV_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libfcl-dev libccd-dev libbox2d-dev catch2
                  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev)
 EMONAV_BENCH_PACKAGES=(libopencv-dev libboost-graph-dev)
+# scripts/test: the replay page's browser test (headless Chromium driven by a Python standard-library
+# script; DejaVu fonts so that text renders on a bare system; unshare from util-linux for the network-less
+# namespace).
+EMONAV_BROWSER_PACKAGES=(chromium python3 fonts-dejavu-core util-linux)
 # scripts/fuzz: clang with libFuzzer and the sanitizer runtimes.
 EMONAV_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 

@@ -65,6 +65,9 @@ endif()
 # checks them from the page's own state (tests/browser/replay_browser_test.py). Skips (77) without
 # Chromium unless EMONAV_REQUIRE_BROWSER=1, which ./scripts/test sets after installing it.
 find_package(Python3 COMPONENTS Interpreter)
+if("$ENV{EMONAV_REQUIRE_BROWSER}" STREQUAL "1" AND NOT Python3_Interpreter_FOUND)
+  message(FATAL_ERROR "EMONAV_REQUIRE_BROWSER=1 but no Python 3 interpreter was found for the browser test")
+endif()
 if(EMONAV_BUILD_CLI AND EMONAV_WITH_SIM AND Python3_Interpreter_FOUND AND NOT EMONAV_SANITIZE)
   add_executable(replay_fixture browser/replay_fixture.cpp)
   target_link_libraries(replay_fixture PRIVATE emonav_sim)

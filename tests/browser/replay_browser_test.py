@@ -41,7 +41,7 @@ CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-back
                   "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic",
                   "--disable-extensions", "--mute-audio", "--remote-debugging-pipe",
                   "--proxy-server=http://127.0.0.1:9", "--proxy-bypass-list=<-loopback>"]
-VIEW_W, VIEW_H = 1360, 980
+VIEW = [1360, 980]  # [px] the viewport (--viewport)
 
 
 class Failure(Exception):
@@ -162,7 +162,7 @@ class Page:
         for domain in ("Page", "Runtime", "Log", "Network"):
             self.call(domain + ".enable")
         self.call("Emulation.setDeviceMetricsOverride",
-                  {"width": VIEW_W, "height": VIEW_H, "deviceScaleFactor": 1, "mobile": False})
+                  {"width": VIEW[0], "height": VIEW[1], "deviceScaleFactor": 1, "mobile": False})
 
     def call(self, method, params=None):
         result = self.tools.send(method, params, self.session)
@@ -414,7 +414,7 @@ def run(args):
     profile = tempfile.mkdtemp(prefix="emonav-chromium-")
     print("browser: %s; network: %s" % (chromium, isolation))
     tools = DevTools(wrapper + [chromium] + CHROMIUM_FLAGS + ["--user-data-dir=" + profile,
-                                                             "--window-size=%d,%d" % (VIEW_W, VIEW_H)], deadline)
+                                                             "--window-size=%d,%d" % tuple(VIEW)], deadline)
     try:
         for path, page_poses, shot, optional in pages:
             check_page(tools, path, page_poses, shot, optional)
@@ -436,7 +436,9 @@ def main():
     ap.add_argument("--fixture", help="replay_fixture binary: also check a page with every optional part filled")
     ap.add_argument("--chromium", help="Chromium binary (default: chromium on PATH)")
     ap.add_argument("--timeout", type=float, default=120.0, help="bound on the whole run [s]")
+    ap.add_argument("--viewport", default="%dx%d" % tuple(VIEW), help="viewport WIDTHxHEIGHT [px]")
     args = ap.parse_args()
+    VIEW[:] = [int(v) for v in args.viewport.lower().split("x")]
     if not (args.chromium or shutil.which("chromium")):
         if os.environ.get("EMONAV_REQUIRE_BROWSER") == "1":
             print("FAILED: chromium is not installed (EMONAV_REQUIRE_BROWSER=1)")
