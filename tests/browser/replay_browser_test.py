@@ -446,6 +446,8 @@ def main():
         print("skipped: chromium is not installed")
         return SKIP
     os.makedirs(args.work, exist_ok=True)
+    # Terminated (e.g. by a test driver's timeout): unwind, so that the browser is ended too.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit("FAILED: terminated"))
     try:
         run(args)
     except (Failure, subprocess.TimeoutExpired, OSError) as e:

@@ -332,9 +332,11 @@
     for (const e of edges) el('polyline', {points: e.join(' '), fill: 'none', stroke: C.grey, 'stroke-width': 1.2, 'stroke-dasharray': '4,3'}, g);
     for (const s of segments) el('polyline', {points: s.join(' '), fill: 'none', stroke: C.robot, 'stroke-width': 1.5}, g);
     const dl = el('text', {x: TL.left + tlPlotW + 4, y: distTop + 10, fill: C.robot}, g);
-    dl.textContent = 'nearest person';
-    const el2 = el('text', {x: TL.left + tlPlotW + 4, y: distTop + 23, fill: C.grey}, g);
-    el2.textContent = 'their zone edge';
+    dl.textContent = data.people.length ? 'nearest person' : 'nobody here';
+    if (data.people.length) {
+      const edgeLabel = el('text', {x: TL.left + tlPlotW + 4, y: distTop + 23, fill: C.grey}, g);
+      edgeLabel.textContent = 'their zone edge';
+    }
     // Events in one lane per kind between the two panels, nudged apart so that marks never overlap;
     // click one to jump to it.
     const strip = el('g', {id: 'event-marks'}, tl);
