@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     params.features_per_split = 2;
     params.balance = ep::ClassBalance::weighted;
     params.active_features = ep::leg_feature_indices(ep::LegFeatureSet::robust);
-    const auto& active = params.active_features;
+    [[maybe_unused]] const auto& active = params.active_features;  // read by the OpenCV peer only
 
     auto t0 = std::chrono::steady_clock::now();
     const auto forest = ep::RandomForest::train(train, params);

@@ -45,6 +45,47 @@ std::size_t closest_tick(const RunResult& r, std::size_t i) {
 
 }  // namespace
 
+namespace {
+
+/// Person `i`'s path over the episode, or no points when the person moved less than 5 cm (standing).
+report::FigurePath walker_path(const RunResult& r, std::size_t i) {
+    report::FigurePath path;
+    const proxemics::Person& first = r.person_at(0, i);
+    path.label = "person " + std::to_string(first.id) + " walking";
+    path.colour = report::palette::emotion(first.emotion);
+    double moved = 0.0;
+    for (std::size_t k = 0; k < r.ticks.size(); ++k) {
+        path.points.push_back(r.person_at(k, i).position);
+        if (k > 0) moved += (path.points[k] - path.points[k - 1]).norm();
+    }
+    if (moved <= 0.05) path.points.clear();
+    return path;
+}
+
+/// Person `i` at the tick of closest approach, with the largest zone the robot planned for them.
+report::FigurePerson encounter(const RunResult& r, std::size_t i) {
+    const proxemics::Person& first = r.person_at(0, i);
+    double used = 0.0;
+    for (std::size_t k = 0; k < r.ticks.size(); ++k) used = std::max(used, r.planned_radius_at(k, i));
+    const std::size_t k = closest_tick(r, i);
+    report::FigurePerson fp;
+    fp.position = r.person_at(k, i).position;
+    fp.true_radius = i < r.true_radius.size() ? r.true_radius[i] : 1.0;
+    fp.planned_radius = used;
+    fp.colour = report::palette::emotion(first.emotion);
+    const std::string emotion(proxemics::to_string(first.emotion));
+    char label[160];
+    if (used > 0.0) std::snprintf(label, sizeof label, "#%d %s, planned %.2f m", first.id, emotion.c_str(), used);
+    else std::snprintf(label, sizeof label, "#%d %s, unseen", first.id, emotion.c_str());
+    fp.label = label;
+    fp.has_encounter = true;
+    fp.encounter_robot = r.ticks[k].robot.position;
+    fp.encounter_t = r.ticks[k].t;
+    return fp;
+}
+
+}  // namespace
+
 report::PathsFigureInput paths_figure(const RunResult& r) {
     report::PathsFigureInput fig;
     char title[256];
@@ -60,35 +101,8 @@ report::PathsFigureInput paths_figure(const RunResult& r) {
     fig.paths.push_back(robot_path);
     if (!r.ticks.empty()) {
         for (std::size_t i = 0; i < r.people_count; ++i) {
-            const proxemics::Person& first = r.person_at(0, i);
-            const std::string colour = report::palette::emotion(first.emotion);
-            report::FigurePath pp;
-            pp.label = "person " + std::to_string(first.id) + " walking";
-            pp.colour = colour;
-            for (std::size_t k = 0; k < r.ticks.size(); ++k) pp.points.push_back(r.person_at(k, i).position);
-            double moved = 0.0;
-            for (std::size_t k = 1; k < pp.points.size(); ++k) moved += (pp.points[k] - pp.points[k - 1]).norm();
-            if (moved > 0.05) fig.paths.push_back(pp);
-            double used = 0.0;
-            for (std::size_t k = 0; k < r.ticks.size(); ++k) used = std::max(used, r.planned_radius_at(k, i));
-            const std::size_t k = closest_tick(r, i);
-            report::FigurePerson fp;
-            fp.position = r.person_at(k, i).position;
-            fp.true_radius = i < r.true_radius.size() ? r.true_radius[i] : 1.0;
-            fp.planned_radius = used;
-            fp.colour = colour;
-            char label[160];
-            if (used > 0.0)
-                std::snprintf(label, sizeof label, "#%d %s, planned %.2f m", first.id,
-                              std::string(proxemics::to_string(first.emotion)).c_str(), used);
-            else
-                std::snprintf(label, sizeof label, "#%d %s, unseen", first.id,
-                              std::string(proxemics::to_string(first.emotion)).c_str());
-            fp.label = label;
-            fp.has_encounter = true;
-            fp.encounter_robot = r.ticks[k].robot.position;
-            fp.encounter_t = r.ticks[k].t;
-            fig.people.push_back(fp);
+            if (report::FigurePath walked = walker_path(r, i); !walked.points.empty()) fig.paths.push_back(walked);
+            fig.people.push_back(encounter(r, i));
         }
         fig.has_start = true;
         fig.start = r.ticks.front().robot.position;
