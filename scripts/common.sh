@@ -16,6 +16,10 @@ EMONAV_WITH_BENCH_PEERS=(-DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=OFF -DCMAKE_DISABLE
                          -DEMONAV_REQUIRE_BENCH_PEERS=ON)
 # The Slurm test of the sharded study (tests/slurm/study_slurm_test.sh): a single-node cluster.
 EMONAV_SLURM_PACKAGES=(slurm-wlm munge)
+# scripts/test: the replay page's browser test (headless Chromium driven by a Python standard-library
+# script; DejaVu fonts so that text renders on a bare system; unshare from util-linux for the network-less
+# namespace).
+EMONAV_BROWSER_PACKAGES=(chromium python3 fonts-dejavu-core util-linux)
 # scripts/fuzz: clang with libFuzzer and the sanitizer runtimes.
 EMONAV_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 

@@ -181,6 +181,9 @@ int run_sim(const SimOptions& o) {
         if (!skipped.empty()) std::cerr << "sim: " << rep.scenario << ": expectation skipped: " << skipped << "\n";
     }
     write_summary(out.file("summary.md"), runner, results, reports);
+    sim::write_episode_index(results, o.out_dir, "emonav sim",
+                             "people source: " + std::string(sim::to_string(rp.people_source)) +
+                                 ", local planner: " + std::string(nav::to_string(rp.navigator.local_controller)));
     out.seal();
     if (o.json) {
         std::cout << "[";
@@ -192,7 +195,7 @@ int run_sim(const SimOptions& o) {
     if (!o.no_expect)
         last += failed_scenarios ? ", " + std::to_string(failed_scenarios) + " failing their expect: block"
                                  : ", expectations met";
-    progress.finish(last + "; outputs in " + o.out_dir + " (summary.md, one folder per scenario)");
+    progress.finish(last + "; outputs in " + o.out_dir + " (summary.md, index.html, one folder per scenario)");
     return failed_scenarios ? kExitNegative : kExitOk;
 }
 

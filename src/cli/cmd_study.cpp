@@ -26,6 +26,7 @@ struct StudyOptions {
     std::string out_dir;
     std::string shard;  ///< "K/N", empty: the whole study
     bool json = false;
+    int replays = 0;
 };
 
 /// What the study will run, printed before it starts (a cut or wrong config shows here).
@@ -54,6 +55,10 @@ void add_study_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--shard", opts->shard, "Run only shard K of N (episodes e with e % N == K), for `study merge`")
         ->type_name("K/N");
     cmd->add_flag("--json", opts->json, "Print summary.json to stdout");
+    cmd->add_option("--replays", opts->replays,
+                    "Write replay pages of this many episode-conditions (every collision first, then the highest "
+                    "max SII) to OUT/<name>/ with OUT/index.html")
+        ->check(CLI::Range(0, 100000));
     add_study_merge_command(*cmd, exit_code);
     cmd->callback([opts, cmd, &exit_code]() {
         if (cmd->got_subcommand("merge")) return;
@@ -86,6 +91,7 @@ void add_study_command(CLI::App& app, int& exit_code) {
         }
         const sim::StudySummary summary = sim::analyse_study(rows, config.bootstrap_resamples, config.seed);
         sim::write_study_outputs(rows, summary, config, opts->out_dir);
+        if (opts->replays > 0) sim::write_study_replays(config, rows, opts->replays, opts->out_dir);
         out.seal();
         char rate[64];
         std::snprintf(rate, sizeof rate, "%.1f per second", static_cast<double>(rows.size()) / std::max(1e-9, elapsed));

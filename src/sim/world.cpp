@@ -557,6 +557,7 @@ const std::vector<PersonState>& World::people() const { return impl_->people; }
 int World::collisions() const { return impl_->contacts.stats.onsets; }
 const ContactStats& World::contacts() const { return impl_->contacts.stats; }
 const std::vector<ContactEvent>& World::contact_events() const { return impl_->contacts.events; }
+const std::vector<std::vector<Vec2>>& World::static_outlines() const { return impl_->solids; }
 bool World::in_contact() const { return impl_->contacts.touching > 0; }
 std::uint64_t World::state_hash() const { return impl_->hash(); }
 

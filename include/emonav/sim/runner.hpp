@@ -96,6 +96,7 @@ nav::NavigatorParams navigator_params(const RunnerParams& params, const Scenario
 struct TickSample {
     double t = 0.0;                   ///< [s]
     core::Pose2 robot;                ///< [m, rad]
+    int collisions = 0;               ///< contact onsets of the robot with anything so far (Box2D)
 };
 
 /// The navigator's diagnostics of one tick (RunnerParams::record_diagnostics); ranges index RunResult's flat
@@ -128,6 +129,8 @@ struct RunResult {
     /// Planned zone radius [m] of person `i` at tick `k`; both must be in range.
     double planned_radius_at(std::size_t k, std::size_t i) const { return planned_radius_log[k * people_count + i]; }
     std::vector<double> true_radius;         ///< per person (scenario order): true zone radius [m]
+    std::vector<double> body_radius;         ///< per person (scenario order): body circle radius [m]
+    double robot_radius = 0.30;              ///< [m] the robot's collision circle (the scenario's PepperParams)
     int world_collisions = 0;                ///< contact onsets robot vs anything (Box2D); = contacts.onsets
     ContactStats contacts;                   ///< the contacts split by fault (robot-caused or other)
     std::vector<ContactEvent> contact_events;  ///< every contact onset, in time order
@@ -155,6 +158,7 @@ struct RunResult {
     std::vector<planning::Path> plans;              ///< every global plan followed, in order
     std::vector<core::Pose2> trajectory_poses;      ///< the chosen local trajectories, flat
     std::vector<planning::MovingZone> zone_log;     ///< the predicted zones, flat
+    double goal_tolerance = 0.2;             ///< [m] the scenario's goal tolerance
 };
 
 /// Runs scenarios. Not thread-safe; one Runner per thread.
