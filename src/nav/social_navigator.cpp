@@ -173,7 +173,10 @@ struct SocialNavigator::Impl {
             out.status = NavStatus::goal_reached;
             return brake(in.velocity);
         }
-        if (!in.people && people.has_detector() && in.time - last_scan_time > params.scan_timeout) {
+        // A stale scan stops the robot when the people come from it (the detector), and once scans have
+        // been given at all: the obstacle layers then rely on them.
+        const bool needs_scan = (!in.people && people.has_detector()) || std::isfinite(last_scan_time);
+        if (needs_scan && in.time - last_scan_time > params.scan_timeout) {
             out.status = NavStatus::sensor_timeout;
             return brake(in.velocity);
         }

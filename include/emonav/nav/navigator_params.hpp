@@ -177,8 +177,9 @@ struct NavigatorParams {
     double footprint_padding = 0.05;
     /// [m] the goal counts as reached within this distance of the robot's centre; emonav's simulation 0.25.
     double goal_tolerance = 0.25;
-    /// [s] with the detector as the people source, a scan older than this stops the robot (status
-    /// sensor_timeout): never a drive on stale data. emonav 0.5 s (five 10 Hz scans).
+    /// [s] a scan older than this stops the robot (status sensor_timeout): never a drive on stale data.
+    /// Applies with the detector as the people source, and with the caller's people once any scan has been
+    /// given (a caller without a laser, who never gives one, is not stopped). emonav 0.5 s (five 10 Hz scans).
     double scan_timeout = 0.5;
 
     // ------------------------------------------------------------- people
