@@ -38,6 +38,8 @@ emonav::metrics::EpisodeParams episode_params(const sim::Scenario& sc) {
     return ep;
 }
 
+constexpr double kNavigatorWait = 60.0;  // [s] of wall time the lockstep waits for a navigator to start
+
 geometry_msgs::TransformStamped stamped(const emonav::core::Pose2& p, const std::string& parent,
                                         const std::string& child, const ros::Time& stamp) {
     geometry_msgs::TransformStamped t;
@@ -138,10 +140,22 @@ int SimNode::run() {
     map_pub_.publish(map_msg);
     static_tf_.sendTransform(stamped(scenario_.laser.mount, params_.base_frame, params_.laser_frame, ros::Time(0)));
 
+    geometry_msgs::PoseStamped goal;  // latched: a navigator started later still gets it
+    goal.header.frame_id = params_.map_frame;
+    goal.pose = to_pose_msg(scenario_.goal);
+    goal_pub_.publish(goal);
+
+    // In lockstep the episode starts when a navigator listens (its cmd_vel publisher is up).
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(kNavigatorWait);
+    while (params_.lockstep && ros::ok() && cmd_sub_.getNumPublishers() == 0 && ros::WallTime::now() < give_up)
+        ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+    if (params_.lockstep && cmd_sub_.getNumPublishers() == 0)
+        ROS_WARN("emonav_sim: no cmd_vel publisher after %.0f s: running without a navigator", kNavigatorWait);
+
     const double dt = scenario_.control_dt();
     const auto dt_ns = static_cast<std::uint64_t>(std::llround(dt * 1e9));
     const long ticks = static_cast<long>(std::ceil(scenario_.duration * scenario_.control_rate - 1e-9));
-    bool goal_sent = false, ended = false;
+    bool ended = false;
     double ended_at = 0.0;
     ros::WallTime next_wall = ros::WallTime::now();
 
@@ -152,14 +166,6 @@ int SimNode::run() {
         clock.clock = stamp;
         publish_state(stamp);
         clock_pub_.publish(clock);
-        if (!goal_sent && cmd_sub_.getNumPublishers() > 0) {
-            geometry_msgs::PoseStamped goal;
-            goal.header.stamp = stamp;
-            goal.header.frame_id = params_.map_frame;
-            goal.pose = to_pose_msg(scenario_.goal);
-            goal_pub_.publish(goal);
-            goal_sent = true;
-        }
 
         if (!ended) {
             const emonav::core::Pose2 pose = world_->robot_pose();
@@ -186,9 +192,10 @@ int SimNode::run() {
         // The navigator's answer to this state, then one control period of physics.
         const unsigned long seen = commands_;
         const ros::WallTime now = ros::WallTime::now();
-        if (params_.lockstep && goal_sent) wait_for_command(seen, now + ros::WallDuration(params_.lockstep_timeout));
-        if (params_.rate > 0.0) {
-            next_wall += ros::WallDuration(dt / params_.rate);
+        if (params_.lockstep && !ended) wait_for_command(seen, now + ros::WallDuration(params_.lockstep_timeout));
+        const double rate = ended ? 1.0 : params_.rate;  // after the episode: real time
+        if (rate > 0.0) {
+            next_wall += ros::WallDuration(dt / rate);
             while (ros::ok() && ros::WallTime::now() < next_wall)
                 ros::getGlobalCallbackQueue()->callAvailable(next_wall - ros::WallTime::now());
             if (ros::WallTime::now() - next_wall > ros::WallDuration(1.0)) next_wall = ros::WallTime::now();
