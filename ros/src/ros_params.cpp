@@ -14,12 +14,13 @@ namespace emonav_ros {
 namespace {
 
 std::string shown(XmlRpc::XmlRpcValue& v) {
-    std::string text = v.toXml();
-    // <value><double>1.5</double></value> -> 1.5 (the XML wrapper says nothing to a user)
-    const auto open = text.find('>', text.find('>') + 1);
-    const auto close = text.rfind("</", text.rfind("</") - 1);
-    if (open != std::string::npos && close != std::string::npos && close > open) text = text.substr(open + 1, close - open - 1);
-    return text;
+    switch (v.getType()) {
+        case XmlRpc::XmlRpcValue::TypeString: return "\"" + static_cast<std::string>(v) + "\"";
+        case XmlRpc::XmlRpcValue::TypeInt: return std::to_string(static_cast<int>(v));
+        case XmlRpc::XmlRpcValue::TypeDouble: return std::to_string(static_cast<double>(v));
+        case XmlRpc::XmlRpcValue::TypeBoolean: return static_cast<bool>(v) ? "true" : "false";
+        default: return v.toXml();  // a list or dictionary
+    }
 }
 
 emonav::Error wrong_type(const std::string& name, XmlRpc::XmlRpcValue& v, const char* expected) {

@@ -1,6 +1,4 @@
 // emonav_sim: see include/emonav_ros/sim_node.hpp and docs/ros.md.
-#include <cstdio>
-
 #include <ros/ros.h>
 
 #include "emonav/core/error.hpp"
@@ -13,7 +11,6 @@ int main(int argc, char** argv) {
         return node.run();
     } catch (const emonav::Error& e) {
         ROS_FATAL("emonav_sim: %s", e.what());
-        std::fprintf(stderr, "emonav_sim: %s\n", e.what());
         return 1;
     }
 }

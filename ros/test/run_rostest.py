@@ -7,6 +7,7 @@ usage: run_rostest.py --devel DEVEL_DIR --timeout SECONDS TEST_FILE [arg:=value 
 """
 import argparse
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -89,6 +90,9 @@ def failures_in(results):
         for name in files:
             if name.endswith(".xml"):
                 tree = ET.parse(os.path.join(root, name))
+                for out in tree.iter("system-out"):
+                    if out.text and out.text.strip():
+                        print(out.text.strip(), flush=True)
                 for case in tree.iter("testcase"):
                     cases += 1
                     if case.find("failure") is not None or case.find("error") is not None:
@@ -141,7 +145,9 @@ def main():
             code = test.wait(timeout=max(1.0, deadline - time.monotonic()))
             failed = failures_in(results)
             if failed:
-                print("run_rostest: failed: %s" % ", ".join(failed), file=sys.stderr)
+                print("run_rostest: failed: %s (logs in %s)" % (", ".join(failed), home), file=sys.stderr)
+            elif code == 0:
+                shutil.rmtree(home, ignore_errors=True)
             return code or (1 if failed else 0)
         except subprocess.TimeoutExpired:
             print("run_rostest: %s did not finish within %.0f s" % (a.test_file, a.timeout), file=sys.stderr)
