@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bag_input.hpp"
 #include "commands.hpp"
 #include "emonav/perception/leg_dataset.hpp"
 
@@ -29,10 +30,12 @@ struct TrainOptions {
     std::string balance = "weighted";
     int threads = 1;
     int negative_keep_every = 1;
+    BagOptions bags;
 };
 
 void add_train_options(CLI::App* cmd, TrainOptions& o) {
-    cmd->add_option("--scans", o.scans, "labelled scans CSV file(s)")->required()->expected(1, -1);
+    cmd->add_option("--scans", o.scans, "labelled scans CSV file(s) (or --bag)")->expected(1, -1);
+    add_bag_options(cmd, o.bags);
     cmd->add_option("--seed", o.seed, "random seed")->capture_default_str();
     cmd->add_option("--trees", o.trees, "number of trees")->capture_default_str();
     cmd->add_option("--max-depth", o.max_depth, "maximum tree depth")->capture_default_str();
@@ -120,7 +123,7 @@ std::vector<float> predict_all(const ep::RandomForest& forest, const ep::Trainin
 
 void run_train(const TrainOptions& o, const std::string& out_path) {
     const ep::ForestParams params = forest_params(o);
-    const auto scans = read_all(o.scans);
+    const auto scans = read_scan_inputs(o.scans, o.bags);
     ep::LegSamples samples;
     ep::extract_leg_samples(scans, {}, samples);
     const ep::TrainingSet set = undersample(samples.set, o.negative_keep_every);
@@ -145,10 +148,11 @@ void run_train(const TrainOptions& o, const std::string& out_path) {
     std::printf("saved %s\n", out_path.c_str());
 }
 
-void run_eval(const std::string& model, const std::vector<std::string>& files, bool json, double threshold) {
+void run_eval(const std::string& model, const std::vector<std::string>& files, const BagOptions& bags, bool json,
+              double threshold) {
     require(threshold >= 0.0 && threshold <= 1.0, "--threshold", "value", threshold, "must lie in [0, 1]");
     const auto forest = ep::RandomForest::load(model, ep::kLegFeatureCount);
-    const auto scans = read_all(files);
+    const auto scans = read_scan_inputs(files, bags);
     ep::LegSamples samples;
     ep::extract_leg_samples(scans, {}, samples);
     const auto m = ep::evaluate_binary(predict_all(forest, samples.set), samples.set.y, threshold);
@@ -172,7 +176,7 @@ void run_cv(const TrainOptions& o, int folds, bool json, double threshold, const
     require(range.empty() || (range.size() == 2 && range[0] <= range[1]), "--eval-range", "values", range.size(),
             "expected two values LO HI with LO <= HI");
     const ep::ForestParams params = forest_params(o);
-    const auto scans = read_all(o.scans);
+    const auto scans = read_scan_inputs(o.scans, o.bags);
     ep::LegSamples samples;
     ep::extract_leg_samples(scans, {}, samples);
     const auto fold_of_scan = ep::grouped_folds(scans, folds);
@@ -231,11 +235,13 @@ void add_legs_command(CLI::App& app, int& exit_code) {
     auto threshold = std::make_shared<double>(0.5);
     auto* eval = legs->add_subcommand("eval", "evaluate a model on labelled scans");
     eval->add_option("--model", *model, "model file")->required();
-    eval->add_option("--scans", *eval_scans, "labelled scans CSV file(s)")->required()->expected(1, -1);
+    auto eval_bags = std::make_shared<BagOptions>();
+    eval->add_option("--scans", *eval_scans, "labelled scans CSV file(s) (or --bag)")->expected(1, -1);
+    add_bag_options(eval, *eval_bags);
     eval->add_flag("--json", *json, "print one JSON object");
     eval->add_option("--threshold", *threshold, "probability threshold (p > T is a leg)")->capture_default_str();
-    eval->callback([model, eval_scans, json, threshold, &exit_code]() {
-        run_eval(*model, *eval_scans, *json, *threshold);
+    eval->callback([model, eval_scans, eval_bags, json, threshold, &exit_code]() {
+        run_eval(*model, *eval_scans, *eval_bags, *json, *threshold);
         exit_code = 0;
     });
 
