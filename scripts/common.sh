@@ -10,6 +10,16 @@ EMONAV_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libfcl-dev libccd-dev l
 EMONAV_BENCH_PACKAGES=(libopencv-dev libboost-graph-dev)
 # scripts/fuzz: clang with libFuzzer and the sanitizer runtimes.
 EMONAV_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
+# ROS 1 (Debian 12's ros_comm 1.15): the ros/ package (catkin, message generation, the nodes' libraries),
+# `emonav legs --bag` (librosbag) and the rostests (master, rostest, rospy and the message modules).
+EMONAV_ROS_PACKAGES=(libroscpp-dev librosbag-dev libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev
+                     libnav-msgs-dev libvisualization-msgs-dev libdiagnostic-msgs-dev libros-rosgraph-msgs-dev
+                     libtf2-ros-dev libtf2-geometry-msgs-dev catkin ros-message-generation python3-genmsg
+                     python3-gencpp ros-std-msgs ros-geometry-msgs ros-rosgraph-msgs ros-diagnostic-msgs ros-core
+                     python3-rosmaster python3-roslaunch python3-rostest python3-rospy python3-rosbag
+                     python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs
+                     python3-diagnostic-msgs python3-visualization-msgs python3-rosgraph-msgs python3-tf2-msgs
+                     python3-yaml)
 
 # Installs whichever of the named packages is missing: with apt-get when root, otherwise prints the exact
 # command to run and stops.
@@ -40,4 +50,15 @@ emonav_configure() {
 
 emonav_build() {
   cmake --build "$1" -j "$EMONAV_JOBS"
+}
+
+# emonav_build_ros BUILD_DIR ROS_BUILD_DIR: stages an install of the emonav build in BUILD_DIR/ros-prefix,
+# then configures and builds the ros/ package against it in ROS_BUILD_DIR (a catkin devel space there).
+emonav_build_ros() {
+  local build="$1" ros_build="$2"
+  rm -rf "$build/ros-prefix"
+  cmake --install "$build" --prefix "$build/ros-prefix" >/dev/null
+  cmake -S "$EMONAV_ROOT/ros" -B "$ros_build" -DCMAKE_BUILD_TYPE=Release -DEMONAV_ROS_WERROR=ON \
+    -DCMAKE_PREFIX_PATH="$EMONAV_ROOT/$build/ros-prefix" >/dev/null
+  cmake --build "$ros_build" -j "$EMONAV_JOBS"
 }
