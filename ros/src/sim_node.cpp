@@ -11,6 +11,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/String.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "emonav/core/error.hpp"
 #include "emonav/metrics/metrics_json.hpp"
@@ -70,6 +71,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
     truth_pub_ = pnh_.advertise<EmotionPeople>("true_people", 5);
     goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base_simple/goal", 1, true);
     episode_pub_ = pnh_.advertise<std_msgs::String>("episode", 1, true);
+    zones_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("true_zones", 1);
     cmd_sub_ = nh_.subscribe("cmd_vel", 1, &SimNode::on_cmd, this);
 }
 
@@ -109,6 +111,7 @@ void SimNode::publish_state(const ros::Time& stamp) {
     }
     if (params_.publish_people) people_pub_.publish(seen);
     truth_pub_.publish(truth);
+    if (zones_pub_.getNumSubscribers() > 0) publish_true_zones(robot, stamp);
 
     if (params_.publish_scan && world_->scan_due()) {
         world_->laser_scan(scan_);
@@ -118,6 +121,37 @@ void SimNode::publish_state(const ros::Time& stamp) {
         msg.header.frame_id = params_.laser_frame;
         scan_pub_.publish(msg);
     }
+}
+
+void SimNode::publish_true_zones(const emonav::core::Pose2& robot, const ros::Time& stamp) {
+    visualization_msgs::MarkerArray zones;
+    auto ring = [&](int id, const emonav::core::Vec2& c, double r, const std_msgs::ColorRGBA& colour) {
+        visualization_msgs::Marker m;
+        m.header.frame_id = params_.map_frame;
+        m.header.stamp = stamp;
+        m.ns = id < 0 ? "robot" : "true_zone";
+        m.id = id;
+        m.type = visualization_msgs::Marker::LINE_STRIP;
+        m.pose.orientation.w = 1.0;
+        m.scale.x = 0.04;
+        m.color = colour;
+        constexpr int kSegments = 64;
+        for (int k = 0; k <= kSegments; ++k) {
+            geometry_msgs::Point p;
+            p.x = c.x() + r * std::cos(2.0 * M_PI * k / kSegments);
+            p.y = c.y() + r * std::sin(2.0 * M_PI * k / kSegments);
+            p.z = 0.05;
+            m.points.push_back(p);
+        }
+        zones.markers.push_back(m);
+    };
+    const auto& people = world_->people();
+    for (std::size_t i = 0; i < people.size(); ++i)
+        ring(people[i].id, people[i].position, true_radius_[i], emotion_colour(people[i].emotion, 1.0f));
+    std_msgs::ColorRGBA white;
+    white.r = white.g = white.b = white.a = 1.0f;
+    ring(-1, robot.position, scenario_.pepper.radius, white);
+    zones_pub_.publish(zones);
 }
 
 void SimNode::publish_episode() {

@@ -4,7 +4,7 @@
 /// scenario and publishes /clock, the scan, odometry, tf (map -> odom -> base_link -> laser), the map
 /// (latched), the people (ground truth; the true emotion where the scenario says the robot knows it,
 /// else "unknown"), the goal (latched) and, at the episode's end, its metrics judged on ground truth
-/// (~episode, JSON, latched); drives Pepper from cmd_vel. Topics and parameters: docs/ros.md.
+/// (~episode, JSON, latched), and the true zones for RViz (~true_zones); drives Pepper from cmd_vel. Topics and parameters: docs/ros.md.
 
 #include <memory>
 #include <string>
@@ -36,6 +36,8 @@ private:
     void on_cmd(const geometry_msgs::Twist::ConstPtr& msg);
     void publish_state(const ros::Time& stamp);
     void publish_episode();
+    /// ~true_zones: each person's TRUE zone (the one the metrics judge) and the robot's outline, for RViz.
+    void publish_true_zones(const emonav::core::Pose2& robot, const ros::Time& stamp);
     void wait_for_command(unsigned long seen, const ros::WallTime& deadline);
 
     ros::NodeHandle nh_, pnh_;
@@ -52,7 +54,8 @@ private:
     emonav::core::LaserScan scan_;
     tf2_ros::TransformBroadcaster tf_;
     tf2_ros::StaticTransformBroadcaster static_tf_;
-    ros::Publisher clock_pub_, scan_pub_, odom_pub_, map_pub_, people_pub_, truth_pub_, goal_pub_, episode_pub_;
+    ros::Publisher clock_pub_, scan_pub_, odom_pub_, map_pub_, people_pub_, truth_pub_, goal_pub_, episode_pub_,
+        zones_pub_;
     ros::Subscriber cmd_sub_;
 };
 
