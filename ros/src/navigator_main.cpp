@@ -1,4 +1,6 @@
 // emonav_navigator: see include/emonav_ros/navigator_node.hpp and docs/ros.md.
+#include <cstdio>
+
 #include <ros/ros.h>
 
 #include "emonav/core/error.hpp"
@@ -11,7 +13,7 @@ int main(int argc, char** argv) {
         ros::spin();
     } catch (const emonav::Error& e) {
         // A bad parameter or model: the library's message, and the node stops.
-        ROS_FATAL("emonav_navigator: %s", e.what());
+        std::fprintf(stderr, "emonav_navigator: %s\n", e.what());
         return 1;
     }
     return 0;

@@ -1,4 +1,6 @@
 // emonav_sim: see include/emonav_ros/sim_node.hpp and docs/ros.md.
+#include <cstdio>
+
 #include <ros/ros.h>
 
 #include "emonav/core/error.hpp"
@@ -10,7 +12,7 @@ int main(int argc, char** argv) {
         emonav_ros::SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
         return node.run();
     } catch (const emonav::Error& e) {
-        ROS_FATAL("emonav_sim: %s", e.what());
+        std::fprintf(stderr, "emonav_sim: %s\n", e.what());
         return 1;
     }
 }
