@@ -71,7 +71,7 @@ private:
     EmotionPeople::ConstPtr people_msg_;
     ros::Time people_received_;
 
-    // Reused buffers (no allocation per tick once grown).
+    // Buffers reused from tick to tick (they keep their capacity).
     emonav::core::LaserScan scan_buffer_;
     std::vector<emonav::proxemics::Person> people_buffer_;
     emonav::core::Pose2 last_sensor_pose_;
