@@ -71,14 +71,18 @@ NavigatorNode::~NavigatorNode() = default;
 
 void NavigatorNode::on_map(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     try {
-        const auto map = from_occupancy_grid(*msg, params_.navigator.track_unknown_space);
-        navigator_ = std::make_unique<nav::SocialNavigator>(map, params_.navigator, forest_);
-        if (pending_goal_) navigator_->set_goal(*pending_goal_);
-        last_tick_time_ = -1.0;
+        static_map_ = from_occupancy_grid(*msg, params_.navigator.track_unknown_space);
+        restart();
         ROS_INFO("emonav_navigator: map %ux%u at %.3f m", msg->info.width, msg->info.height, msg->info.resolution);
     } catch (const emonav::Error& e) {
         ROS_ERROR("emonav_navigator: map rejected: %s", e.what());
     }
+}
+
+void NavigatorNode::restart() {
+    navigator_ = std::make_unique<nav::SocialNavigator>(*static_map_, params_.navigator, forest_);
+    if (pending_goal_) navigator_->set_goal(*pending_goal_);
+    last_tick_time_ = -1.0;
 }
 
 void NavigatorNode::on_scan(const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -137,10 +141,11 @@ void NavigatorNode::on_tick(const ros::TimerEvent&) {
     const auto robot = lookup(params_.node.base_frame, ros::Time(0), 0.0, error);
     if (!robot) return stop(now, DiagnosticStatus::ERROR, "no robot pose: " + error);
     if (!scan_seen_) return stop(now, DiagnosticStatus::WARN, "waiting for the first scan on " + scan_sub_.getTopic());
-    if (now.toSec() < last_tick_time_) {  // the clock went back (a simulator or bag restarted)
-        ROS_WARN("emonav_navigator: time went back %.3f s: waiting for the next map", last_tick_time_ - now.toSec());
-        navigator_.reset();
-        return stop(now, DiagnosticStatus::WARN, "time went back: waiting for the map");
+    if (now.toSec() < last_tick_time_) {  // the clock went back (a simulator or bag restarted): start afresh
+        ROS_WARN("emonav_navigator: time went back %.3f s: navigator restarted", last_tick_time_ - now.toSec());
+        restart();
+        scan_fresh_ = false;
+        return stop(now, DiagnosticStatus::WARN, "time went back: navigator restarted");
     }
     last_tick_time_ = now.toSec();
 

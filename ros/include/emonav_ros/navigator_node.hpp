@@ -46,6 +46,8 @@ private:
     void on_goal(const geometry_msgs::PoseStamped::ConstPtr& msg);
     void on_people(const EmotionPeople::ConstPtr& msg);
     void on_tick(const ros::TimerEvent& event);
+    /// A fresh navigator on the static map, with the goal if one was given (a new map, or time going back).
+    void restart();
 
     /// The pose of `frame` in the global frame at `stamp` (latest when zero), waiting up to `timeout`.
     std::optional<emonav::core::Pose2> lookup(const std::string& frame, const ros::Time& stamp, double timeout,
@@ -57,6 +59,7 @@ private:
     ros::NodeHandle nh_, pnh_;
     NavigatorNodeParams params_;
     std::optional<emonav::perception::RandomForest> forest_;
+    std::optional<emonav::costmap::Costmap2D> static_map_;
     std::unique_ptr<emonav::nav::SocialNavigator> navigator_;
     std::optional<emonav::core::Pose2> pending_goal_;
 
