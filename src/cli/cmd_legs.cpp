@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bag_input.hpp"
 #include "commands.hpp"
 #include "emonav/perception/leg_training.hpp"
 #include "emonav/report/output_folder.hpp"
@@ -37,10 +38,12 @@ struct TrainOptions {
     int negative_keep_every = ep::LegTrainingParams{}.negative_keep_every;
     std::vector<int> augment_decimation = ep::LegTrainingParams{}.augment_decimation;
     std::vector<std::string> features;
+    BagOptions bags;
 };
 
 void add_train_options(CLI::App* cmd, TrainOptions& o) {
-    cmd->add_option("--scans", o.scans, "labelled scans CSV file(s)")->required()->expected(1, -1);
+    cmd->add_option("--scans", o.scans, "labelled scans CSV file(s) (or --bag)")->expected(1, -1);
+    add_bag_options(cmd, o.bags);
     cmd->add_option("--seed", o.seed, "random seed")->capture_default_str();
     cmd->add_option("--trees", o.trees, "number of trees")->capture_default_str();
     cmd->add_option("--max-depth", o.max_depth, "maximum tree depth")->capture_default_str();
@@ -167,7 +170,7 @@ void run_train(const TrainOptions& o, const std::string& out_path, const std::st
     params.calibration_folds = calibration_folds;
     params.validate();
     report::require_writable_file(out_path, "legs train --out");  // before the training, not after it
-    const auto scans = read_all(o.scans);
+    const auto scans = read_scan_inputs(o.scans, o.bags);
     Progress progress(std::cerr, Progress::stderr_is_terminal(), "legs train", 1.0);
     ep::LegTrainingReport report;
     auto forest = ep::train_leg_model(scans, params, &report);
@@ -189,11 +192,11 @@ void run_train(const TrainOptions& o, const std::string& out_path, const std::st
     std::printf("saved %s\n", out_path.c_str());
 }
 
-void run_eval(const std::string& model, const std::vector<std::string>& files, bool json,
+void run_eval(const std::string& model, const std::vector<std::string>& files, const BagOptions& bags, bool json,
               const std::optional<double>& threshold) {
     if (threshold) require(*threshold >= 0.0 && *threshold <= 1.0, "--threshold", "value", *threshold, "must lie in [0, 1]");
     const auto forest = ep::RandomForest::load(model, ep::kLegFeatureCount);
-    const auto scans = read_all(files);
+    const auto scans = read_scan_inputs(files, bags);
     ep::LegSamples samples;
     ep::extract_leg_samples(scans, {}, samples);
     std::vector<float> p(samples.set.rows());
@@ -247,7 +250,7 @@ void run_cv(const TrainOptions& o, const ep::CvOptions& options, bool json, cons
             const std::string& predictions) {
     const ep::LegTrainingParams params = recipe_of(o);
     if (!predictions.empty()) report::require_writable_file(predictions, "legs cv --predictions");
-    const auto scans = read_all(o.scans);
+    const auto scans = read_scan_inputs(o.scans, o.bags);
     const auto extra = extra_train.empty() ? std::vector<ep::LabelledScan>() : read_all(extra_train);
     Progress progress(std::cerr, Progress::stderr_is_terminal(), "legs cv", 1.0);
     const auto r = ep::cross_validate_legs(scans, extra, params, options);
@@ -323,11 +326,13 @@ void add_legs_command(CLI::App& app, int& exit_code) {
     auto threshold = std::make_shared<std::optional<double>>();
     auto* eval = legs->add_subcommand("eval", "evaluate a model on labelled scans");
     eval->add_option("--model", *model, "model file")->required();
-    eval->add_option("--scans", *eval_scans, "labelled scans CSV file(s)")->required()->expected(1, -1);
+    auto eval_bags = std::make_shared<BagOptions>();
+    eval->add_option("--scans", *eval_scans, "labelled scans CSV file(s) (or --bag)")->expected(1, -1);
+    add_bag_options(eval, *eval_bags);
     eval->add_flag("--json", *json, "print one JSON object");
     eval->add_option("--threshold", *threshold, "probability threshold, p > T is a leg (default: the model's)");
-    eval->callback([model, eval_scans, json, threshold, &exit_code]() {
-        run_eval(*model, *eval_scans, *json, *threshold);
+    eval->callback([model, eval_scans, eval_bags, json, threshold, &exit_code]() {
+        run_eval(*model, *eval_scans, *eval_bags, *json, *threshold);
         exit_code = 0;
     });
 
