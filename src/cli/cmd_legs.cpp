@@ -215,7 +215,7 @@ void run_eval(const std::string& model, const std::vector<std::string>& files, c
         std::cout << j.dump() << "\n";
     } else {
         print_metrics(m, "eval");
-        std::printf("model threshold %.4f: f1=%s", model_threshold, text(at_model.f1).c_str());
+        std::printf("model threshold %.3f: f1=%s", model_threshold, text(at_model.f1).c_str());
         if (best) std::printf("; best threshold %.4f: f1=%.4f", best->threshold, best->f1);
         std::printf("\n");
     }

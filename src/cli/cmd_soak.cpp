@@ -107,7 +107,7 @@ void write_episodes_csv(const std::string& path, const sim::SoakReport& r) {
     for (std::size_t k = 0; k < r.episodes.size(); ++k) {
         const sim::SoakEpisode& e = r.episodes[k];
         f << k << "," << e.seed << "," << e.people << "," << (e.reached_goal ? 1 : 0) << "," << sim::to_string(e.end) << ","
-          << (e.feasible ? 1 : 0) << "," << e.sim_time_s << "," << e.wall_time_s << "," << e.world_collisions << ","
+          << (e.feasible_without_people ? 1 : 0) << "," << e.sim_time_s << "," << e.wall_time_s << "," << e.world_collisions << ","
           << e.robot_caused_contacts << "," << e.other_contacts << "," << e.people_collisions << ","
           << (e.psych_violation ? 1 : 0) << "," << mib(e.rss_bytes) << "\n";
     }

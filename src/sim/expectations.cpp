@@ -24,6 +24,7 @@ struct KeySpec {
 constexpr KeySpec kKeys[] = {
     {"max_collisions", Kind::count},
     {"max_person_collisions", Kind::count},
+    {"max_robot_caused_contacts", Kind::count},
     {"max_sii_above", Kind::fraction},
     {"max_sii_below", Kind::fraction},
     {"max_time_to_goal_s", Kind::duration},
@@ -161,6 +162,9 @@ ExpectationReport ScenarioExpectations::check(const RunResult& r,
         } else if (key == "max_person_collisions") {
             o.actual = std::to_string(m.collisions);
             ok = m.collisions <= std::stoll(value);
+        } else if (key == "max_robot_caused_contacts") {
+            o.actual = std::to_string(r.contacts.robot_caused);
+            ok = r.contacts.robot_caused <= std::stoll(value);
         } else if (key == "max_sii_below") {
             o.actual = text(m.max_sii_true);
             ok = m.max_sii_true < number_value(value);

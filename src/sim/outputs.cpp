@@ -124,6 +124,9 @@ std::string metrics_json(const RunResult& r, int indent) {
     j["reached_goal"] = r.reached_goal;
     j["collisions"] = r.world_collisions;
     j["person_collisions"] = m.collisions;
+    j["robot_caused_contacts"] = r.contacts.robot_caused;
+    j["other_contacts"] = r.contacts.other;
+    j["end"] = std::string(to_string(r.end));
     j["time_s"] = r.sim_time_s;
     j["time_to_goal_s"] = number_or_null(m.time_to_goal_s);
     j["path_length_m"] = m.path_length_m;
@@ -145,6 +148,16 @@ std::string metrics_json(const RunResult& r, int indent) {
     j["plan_failures"] = r.plan_failures;
     j["dwa_no_trajectory"] = r.dwa_no_trajectory;
     j["real_time_factor"] = r.real_time_factor;
+    nlohmann::ordered_json nav;
+    nav["safety_cuts"] = r.navigator.safety_cuts;
+    nav["waits"] = r.navigator.waits;
+    nav["backoffs"] = r.navigator.backoffs;
+    nav["zone_shrink_steps"] = r.navigator.zone_shrink_steps;
+    nav["zone_shrunk_time_s"] = r.navigator.zone_shrunk_time_s;
+    nav["max_zone_shrink_m"] = r.navigator.max_zone_shrink_m;
+    nav["blocked_time_s"] = r.navigator.blocked_time_s;
+    nav["no_path_time_s"] = r.navigator.no_path_time_s;
+    j["navigator"] = nav;
     nlohmann::ordered_json people = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < m.people.size(); ++i) {
         const auto& p = m.people[i];

@@ -27,7 +27,7 @@ void require_logs(const RunResult& r) {
 std::string outcome_line(const RunResult& r) {
     const auto& m = r.metrics;
     char nearest[48] = "nobody";
-    if (std::isfinite(m.min_centre_distance_m)) std::snprintf(nearest, sizeof nearest, "%.2f m", m.min_centre_distance_m);
+    if (std::isfinite(m.min_center_distance_m)) std::snprintf(nearest, sizeof nearest, "%.2f m", m.min_center_distance_m);
     char line[320];
     std::snprintf(line, sizeof line, "goal %s after %.1f s; path %.2f m; nearest person %s; max SII %.3f; %d collision%s",
                   r.reached_goal ? "reached" : "not reached", r.sim_time_s, m.path_length_m, nearest, m.max_sii_true,

@@ -120,7 +120,8 @@ json row_json(const StudyRow& r) {
                 {"path_length_m", number(r.path_length_m)},
                 {"straight_m", number(r.straight_m)},
                 {"time_s", number(r.time_s)},
-                {"min_distance_m", number(r.min_distance_m)},
+                {"min_center_distance_m", number(r.min_center_distance_m)},
+                {"min_surface_distance_m", number(r.min_surface_distance_m)},
                 {"time_above_threshold_s", number(r.time_above_threshold_s)},
                 {"true_zone_entries", r.true_zone_entries},
                 {"plan_failures", r.plan_failures}};
@@ -149,7 +150,8 @@ StudyRow parse_row(const json& j, const std::string& source, std::size_t index) 
     r.path_length_m = f.real("path_length_m");
     r.straight_m = f.real("straight_m");
     r.time_s = f.real("time_s");
-    r.min_distance_m = f.real("min_distance_m");
+    r.min_center_distance_m = f.real("min_center_distance_m");
+    r.min_surface_distance_m = f.real("min_surface_distance_m");
     r.time_above_threshold_s = f.real("time_above_threshold_s");
     r.true_zone_entries = static_cast<int>(f.integer("true_zone_entries", 0, kMaxInt));
     r.plan_failures = static_cast<int>(f.integer("plan_failures", 0, kMaxInt));

@@ -25,4 +25,4 @@ people:
 expect:
   reached_goal: "true"
   max_collisions: "0"
-  min_distance_above: "1.5"
+  min_center_distance_above: "1.5"

@@ -13,6 +13,7 @@
 /// | `reached_goal` | true / false | RunResult::reached_goal equals it |
 /// | `max_collisions` | integer >= 0 | robot contact onsets with anything (Box2D) <= it |
 /// | `max_person_collisions` | integer >= 0 | metric surface contacts with people <= it |
+/// | `max_robot_caused_contacts` | integer >= 0 | contact onsets the robot caused (ContactStats::robot_caused: it moved towards the other body) <= it |
 /// | `max_sii_below` | number in [0, 1] | the episode's max SII (true zones) < it |
 /// | `max_sii_above` | number in [0, 1] | the episode's max SII (true zones) > it |
 /// | `min_center_distance_above` | number >= 0 [m] | the minimum robot-person centre distance > it |

@@ -70,7 +70,7 @@ TEST_CASE("memory estimate: the issue's 1000 m world is refused; the limit can b
 TEST_CASE("memory estimate: the Runner refuses before building anything") {
     sim::RunnerParams rp;
     rp.people_source = sim::PeopleSource::ground_truth;
-    rp.local_planner = sim::LocalPlanner::follower;
+    rp.navigator.local_controller = sim::LocalPlanner::follower;
     sim::Runner runner(rp);
     const auto t0 = std::chrono::steady_clock::now();
     CHECK_THROWS_WITH(runner.run(world(1000.0, 1000.0, 0.025)), Catch::Contains("memory estimate"));

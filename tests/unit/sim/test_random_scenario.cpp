@@ -86,7 +86,7 @@ TEST_CASE("soak seeds: a hash of (seed, k), so different soak seeds share no epi
     sp.generator.max_people = 1;
     sim::RunnerParams rp;
     rp.people_source = sim::PeopleSource::ground_truth;
-    rp.local_planner = sim::LocalPlanner::follower;
+    rp.navigator.local_controller = sim::LocalPlanner::follower;
     const sim::SoakReport r = sim::run_soak(sp, rp, perception::RandomForest());
     CHECK(r.episodes[0].seed == sim::soak_episode_seed(5, 0));
     CHECK(r.episodes[1].seed == sim::soak_episode_seed(5, 1));

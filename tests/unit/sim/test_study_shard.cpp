@@ -50,7 +50,7 @@ sim::StudyShardResult shard_result(const sim::StudyConfig& c, sim::StudyShard sh
     r.episodes = c.episodes;
     r.seed = c.seed;
     r.config_source = "<test>";
-    r.config_yaml = "episodes: 5\nseed: 23\naccuracies: [1.0, 0.6]\nbootstrap_resamples: 200\n";
+    r.config_yaml = "version: 1\nepisodes: 5\nseed: 23\naccuracies: [1.0, 0.6]\nbootstrap_resamples: 200\n";
     r.rows = sim::run_study(c, run);
     return r;
 }
@@ -140,7 +140,7 @@ TEST_CASE("study shard: study_shard.json round-trips every field, non-finite val
     row.path_length_m = 1e-300;
     row.straight_m = 12.000000000000002;
     row.time_s = std::nan("");
-    row.min_distance_m = HUGE_VAL;
+    row.min_center_distance_m = HUGE_VAL;
     row.time_above_threshold_s = -HUGE_VAL;
     row.true_zone_entries = 7;
     row.plan_failures = 11;
@@ -173,7 +173,7 @@ TEST_CASE("study shard: study_shard.json round-trips every field, non-finite val
     CHECK(b.path_length_m == row.path_length_m);
     CHECK(b.straight_m == row.straight_m);
     CHECK(std::isnan(b.time_s));
-    CHECK(b.min_distance_m == HUGE_VAL);
+    CHECK(b.min_center_distance_m == HUGE_VAL);
     CHECK(b.time_above_threshold_s == -HUGE_VAL);
     CHECK(b.true_zone_entries == 7);
     CHECK(b.plan_failures == 11);
