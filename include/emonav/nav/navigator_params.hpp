@@ -190,9 +190,9 @@ struct NavigatorParams {
     proxemics::ProxemicsParams proxemics;    ///< paper radii 0.5 / 1.0 / 1.5 m
     /// [m] added to every planned zone radius (e.g. for tracking error); emonav 0.
     double zone_margin = 0.0;
-    /// Social layer of both costmaps. emonav: covariance 0.05 m^2 instead of ROS's 0.25, so that the
-    /// Gaussian tail beyond the zone reaches 0.45 m (not 1.01 m) and the clearance the robot keeps follows
-    /// the zone radius, as in the paper (docs/simulation.md).
+    /// Social layer of both costmaps. emonav: covariance 0.03 m^2 instead of ROS's 0.25, so that the
+    /// Gaussian tail beyond the zone reaches about 0.35 m (not 1.01 m) and the clearance the robot keeps
+    /// follows the zone radius, as in the paper (docs/simulation.md, docs/navigation.md).
     costmap::SocialLayerParams social = default_social();
     /// The global plan also sees people (standing people's zones, walkers' predicted lanes). The paper's
     /// global costmap has 3 layers and leaves people to the local planner; see docs/navigation.md.
@@ -241,7 +241,7 @@ struct NavigatorParams {
         p.vth_samples = 8;
         return p;
     }
-    /// SocialLayerParams defaults with covariance 0.05 m^2 (see `social`).
+    /// SocialLayerParams defaults with covariance 0.03 m^2 (see `social`).
     static costmap::SocialLayerParams default_social() {
         costmap::SocialLayerParams p;
         p.covariance = 0.03;
