@@ -202,7 +202,6 @@ int main(int argc, char** argv) {
                   ours_m.precision, ours_m.recall);
 #ifdef EMONAV_HAVE_OPENCV
     // The same data (active feature columns only), the same settings; priors = the same class weights.
-    const auto& active = params.active_features;
     auto to_mat = [&](const ep::TrainingSet& set) {
         cv::Mat m(static_cast<int>(set.rows()), static_cast<int>(active.size()), CV_32F);
         for (std::size_t i = 0; i < set.rows(); ++i)

@@ -323,6 +323,7 @@ void DwaPlanner::check_people(Rollout& r) const {
     // In time order, every zone at the time of each pose.
     const double inv2s2 = 1.0 / (2.0 * params_.people_cost_distance * params_.people_cost_distance);
     double least_gap = std::numeric_limits<double>::infinity();
+    const core::Vec2 start(traj_x_[0], traj_y_[0]);
     for (int k = 0; k <= steps_; ++k) {
         const std::size_t i = static_cast<std::size_t>(k);
         const double t = k * dt_;
@@ -333,8 +334,15 @@ void DwaPlanner::check_people(Rollout& r) const {
             const double gap = d - zone.radius_at(t);
             if (zones_[z].inside || (soft_walkers_ && zone.velocity.squaredNorm() > 0.0)) {
                 // Inside from the start (or yielding to a walker): never within the contact radius of the
-                // person's centre, and the depth inside the zone is scored.
+                // person's centre, and the depth inside the zone is scored. Inside from the start, also never
+                // deeper than standing at the start would be at the same time: the person may come closer,
+                // the robot may not move towards them (a robot too fast to keep to that brakes instead).
                 if ((p - zone.centre_at(t)).norm() < zone.contact_radius) {
+                    r.rejection = DwaRejection::person;
+                    r.zone = z;
+                    return;
+                }
+                if (zones_[z].inside && gap < 0.0 && d < zone.spine_distance(start, t) - params_.zone_tolerance) {
                     r.rejection = DwaRejection::person;
                     r.zone = z;
                     return;

@@ -124,6 +124,25 @@ TEST_CASE("DWA: a walker coming straight at the robot is yielded to, never withi
     CHECK(r.chosen.scores.people_intrusion > 0.0);
 }
 
+TEST_CASE("DWA: inside a walker's zone, no chosen trajectory moves towards them") {
+    const Costmap2D map = open_map();
+    // The path leads across the walker's line (y = 1); the walker comes along it, already within 1.6 m.
+    emonav::planning::Path path;
+    for (double y = 0.0; y <= 3.0 + 1e-9; y += 0.05) path.poses.emplace_back(0.0, y, 1.5707963);
+    const MovingZone walker = zone(Vec2(1.0, 1.0), Vec2(-1.0, 0.0), 1.6);
+    REQUIRE(walker.gap(Vec2(0.0, 0.0), 0.0) < 0.0);
+    DwaPlanner planner;
+    DwaResult r;
+    planner.compute({Pose2(0.0, 0.0, 1.5707963), Twist2{}}, path, map, std::vector<MovingZone>{walker}, r);
+    CHECK(r.person_rejections > 0);  // the samples towards the walker's line were refused
+    const double tol = planner.params().zone_tolerance;
+    for (std::size_t k = 0; k < r.trajectory.poses.size(); ++k) {
+        const double t = r.trajectory.dt * static_cast<double>(k);
+        INFO("pose " << k << " status " << emonav::planning::to_string(r.status));
+        CHECK(walker.spine_distance(r.trajectory.poses[k].position, t) >= walker.spine_distance(Vec2(0.0, 0.0), t) - tol);
+    }
+}
+
 TEST_CASE("DWA: a standing person's zone stays hard (no yielding into it)") {
     const Costmap2D map = open_map();
     const auto path = straight(-3.0, 3.0, 0.0);
