@@ -67,7 +67,7 @@ install(TARGETS emonav_ros emonav_navigator emonav_sim emonav_ros_params
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/emonav_ros DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
-install(DIRECTORY launch rviz config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ------------------------------------------------------------------------------------------------- tests
 # Each rostest runs through test/run_rostest.py: a master of its own on 127.0.0.1 on a free port, the

@@ -27,3 +27,4 @@ people:
 expect:
   reached_goal: "true"
   max_collisions: "0"
+  max_time_to_goal_s: "60"
