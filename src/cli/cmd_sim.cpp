@@ -55,6 +55,7 @@ sim::RunnerParams runner_params(const SimOptions& o) {
     rp.leg_model = o.leg_model;
     rp.navigator.local_controller = sim::parse_local_planner(o.local_planner, "--local-planner");
     rp.memory_limit_mib = o.memory_limit_mib;
+    rp.record_diagnostics = true;  // replay.html draws the plans, local trajectories and predicted paths
     rp.validate();
     return rp;
 }

@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -48,6 +50,60 @@ Json flat_poses(const std::vector<core::Pose2>& poses) {
         out.push_back(rounded(p.yaw, kAngle));
     }
     return out;
+}
+
+/// [m] a plan's or trajectory's point is left out of the page when the polyline without it stays this
+/// close to it (the page's own precision): a DWA arc of 35 poses needs about 5, a straight one 2.
+constexpr double kThinTolerance = 1e-3;
+
+double segment_distance(const core::Vec2& p, const core::Vec2& a, const core::Vec2& b) {
+    const core::Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (a + ab * u - p).norm();
+}
+
+/// Which points Douglas-Peucker keeps at kThinTolerance: the first, the last, and every point farther than
+/// that from the polyline of the kept ones.
+std::vector<char> thinned(const std::vector<core::Vec2>& p) {
+    std::vector<char> keep(p.size(), p.size() <= 2 ? 1 : 0);
+    if (p.size() <= 2) return keep;
+    keep.front() = keep.back() = 1;
+    std::vector<std::pair<std::size_t, std::size_t>> todo{{0, p.size() - 1}};
+    while (!todo.empty()) {
+        const auto [a, b] = todo.back();
+        todo.pop_back();
+        double worst = 0.0;
+        std::size_t at = a;
+        for (std::size_t i = a + 1; i < b; ++i)
+            if (const double d = segment_distance(p[i], p[a], p[b]); d > worst) {
+                worst = d;
+                at = i;
+            }
+        if (worst <= kThinTolerance) continue;
+        keep[at] = 1;
+        todo.push_back({a, at});
+        todo.push_back({at, b});
+    }
+    return keep;
+}
+
+Json thinned_points(const std::vector<core::Vec2>& points) {
+    const std::vector<char> keep = thinned(points);
+    std::vector<core::Vec2> kept;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (keep[i]) kept.push_back(points[i]);
+    return flat_points(kept);
+}
+
+Json thinned_poses(const std::vector<core::Pose2>& poses) {
+    std::vector<core::Vec2> positions;
+    for (const core::Pose2& p : poses) positions.push_back(p.position);
+    const std::vector<char> keep = thinned(positions);
+    std::vector<core::Pose2> kept;
+    for (std::size_t i = 0; i < poses.size(); ++i)
+        if (keep[i]) kept.push_back(poses[i]);
+    return flat_poses(kept);
 }
 
 bool same(const core::Vec2& a, const core::Vec2& b) { return a == b; }
@@ -168,8 +224,8 @@ Json data_json(const ReplayData& d) {
     j["nearest"] = nearest;
     j["collisions"] = collisions;
     j["people"] = people_json(d);
-    j["global_plans"] = deduplicated(d.ticks, &ReplayTick::global_plan, flat_points);
-    j["local_trajectories"] = deduplicated(d.ticks, &ReplayTick::local_trajectory, flat_poses);
+    j["global_plans"] = deduplicated(d.ticks, &ReplayTick::global_plan, thinned_points);
+    j["local_trajectories"] = deduplicated(d.ticks, &ReplayTick::local_trajectory, thinned_poses);
     j["tracks"] = tracks_json(d);
     Json events = Json::array();
     for (const ReplayEvent& e : replay_events(d))

@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "emonav/core/error.hpp"
+#include "emonav/report/replay.hpp"
+#include "emonav/sim/replay.hpp"
 
 namespace emonav::sim {
 
@@ -17,7 +19,25 @@ constexpr double kFigureBytesPerPoint = 64.0;
 /// Cells of a square or rectangle of `w` x `h` metres at `res`, as doubles (no overflow for any input).
 double cells(double w, double h, double res) { return std::ceil(w / res) * std::ceil(h / res); }
 
+/// [bytes] of replay.html's text per number (3 decimals, a sign, a separator).
+constexpr double kPageBytesPerNumber = 8.0;
+
 }  // namespace
+
+double diagnostic_bytes_per_tick(const Scenario& sc, const RunnerParams& rp) {
+    if (!rp.record_diagnostics) return 0.0;
+    const planning::DwaParams& dwa = rp.navigator.dwa;
+    const double poses = std::ceil(dwa.sim_time / dwa.sim_granularity - 1e-9) + 1.0;
+    const double predicted = std::ceil(dwa.sim_time / kReplayPredictionStep - 1e-9);
+    const double zones = static_cast<double>(sc.people.size()) + kExtraTracksEstimate;
+    const double pose = sizeof(core::Pose2), point = sizeof(core::Vec2);
+    const double trajectory = poses * (2.0 * pose + 3.0 * kPageBytesPerNumber);
+    const double zone = sizeof(planning::MovingZone) + sizeof(report::ReplayTrack) +
+                        predicted * (point + 2.0 * kPageBytesPerNumber) + 3.0 * kPageBytesPerNumber;
+    const double plan =
+        sizeof(planning::Path) + kPlanVerticesEstimate * (pose + point + 2.0 * kPageBytesPerNumber);
+    return static_cast<double>(sizeof(NavTickLog)) + trajectory + zones * zone + plan;
+}
 
 MemoryEstimate estimate_episode_memory(const Scenario& sc, const RunnerParams& rp) {
     MemoryEstimate e;
@@ -32,7 +52,8 @@ MemoryEstimate estimate_episode_memory(const Scenario& sc, const RunnerParams& r
     const double per_tick = static_cast<double>(sizeof(TickSample)) + 2.0 * static_cast<double>(sizeof(metrics::SiiSample)) +
                             people * static_cast<double>(sizeof(proxemics::Person) + sizeof(double)) +
                             (people + 2.0) * kFigureBytesPerPoint;
-    e.log_bytes = e.ticks * per_tick;
+    e.diagnostic_bytes = e.ticks * diagnostic_bytes_per_tick(sc, rp);
+    e.log_bytes = e.ticks * per_tick + e.diagnostic_bytes;
     return e;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace emonav::sim {
 
@@ -22,6 +23,51 @@ void require_logs(const RunResult& r) {
             "must equal people_count");
 }
 
+// The navigator's diagnostics: one entry per tick but the last, each range inside its log.
+void require_diagnostics(const RunResult& r) {
+    if (r.nav_log.empty()) return;
+    require(r.nav_log.size() + 1 == r.ticks.size(), "replay_data", "nav_log.size()", r.nav_log.size(),
+            "must be ticks.size() - 1 = " + std::to_string(r.ticks.size() - 1) + " (the last tick has none)");
+    require(std::isfinite(r.local_horizon_s) && r.local_horizon_s >= 0.0, "replay_data", "local_horizon_s",
+            r.local_horizon_s, "must be finite and >= 0");
+    for (std::size_t k = 0; k < r.nav_log.size(); ++k) {
+        const NavTickLog& n = r.nav_log[k];
+        const std::string at = "nav_log[" + std::to_string(k) + "].";
+        require(n.plan < r.plans.size(), "replay_data", at + "plan", n.plan,
+                "must be < plans.size() = " + std::to_string(r.plans.size()));
+        const std::size_t poses = r.trajectory_poses.size(), zones = r.zone_log.size();
+        require(n.trajectory_begin <= n.trajectory_end && n.trajectory_end <= poses, "replay_data",
+                at + "trajectory_end", n.trajectory_end,
+                "must lie in [trajectory_begin, trajectory_poses.size() = " + std::to_string(poses) + "]");
+        require(n.zones_begin <= n.zones_end && n.zones_end <= zones, "replay_data", at + "zones_end",
+                n.zones_end, "must lie in [zones_begin, zone_log.size() = " + std::to_string(zones) + "]");
+    }
+}
+
+// A predicted zone as the page draws it: where it is, the radius kept, and for a moving zone its centre
+// every kReplayPredictionStep over the horizon, ending at the horizon.
+report::ReplayTrack predicted_track(const planning::MovingZone& z, double horizon) {
+    report::ReplayTrack tr;
+    tr.position = z.position;
+    tr.planned_radius = z.radius;
+    if (z.velocity.isZero() || horizon <= 0.0) return tr;
+    for (int i = 1; i * kReplayPredictionStep < horizon - 1e-9; ++i)
+        tr.predicted.push_back(z.centre_at(i * kReplayPredictionStep));
+    tr.predicted.push_back(z.centre_at(horizon));
+    return tr;
+}
+
+// Tick k's plan, trajectory and tracks from the diagnostics (the last tick: those of the tick before).
+void fill_diagnostics(const RunResult& r, std::size_t k, report::ReplayTick& tick) {
+    const NavTickLog& n = r.nav_log[std::min(k, r.nav_log.size() - 1)];
+    for (const core::Pose2& p : r.plans[n.plan].poses) tick.global_plan.push_back(p.position);
+    const auto poses = r.trajectory_poses.begin();
+    tick.local_trajectory.assign(poses + static_cast<std::ptrdiff_t>(n.trajectory_begin),
+                                 poses + static_cast<std::ptrdiff_t>(n.trajectory_end));
+    for (std::size_t z = n.zones_begin; z < n.zones_end; ++z)
+        tick.tracks.push_back(predicted_track(r.zone_log[z], r.local_horizon_s));
+}
+
 }  // namespace
 
 std::string outcome_line(const RunResult& r) {
@@ -37,6 +83,7 @@ std::string outcome_line(const RunResult& r) {
 
 report::ReplayData replay_data(const RunResult& r) {
     require_logs(r);
+    require_diagnostics(r);
     report::ReplayData d;
     d.name = r.name;
     d.summary = outcome_line(r);
@@ -65,6 +112,7 @@ report::ReplayData replay_data(const RunResult& r) {
             const proxemics::Person& p = r.person_at(k, i);
             tick.people[i] = {p.position, p.velocity, r.planned_radius_at(k, i)};
         }
+        if (!r.nav_log.empty()) fill_diagnostics(r, k, tick);
     }
     return d;
 }

@@ -2,6 +2,7 @@
 // truth), nav::SocialNavigator commands Pepper, and the metrics judge on ground truth.
 #include "emonav/sim/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -72,6 +73,20 @@ EpisodeEnd time_limit_reason(const RunResult& r, nav::NavStatus last) {
     return end.t >= kStuckWindow ? EpisodeEnd::stuck : EpisodeEnd::slow;
 }
 
+bool same_poses(const planning::Path& a, const planning::Path& b) {
+    return a.size() == b.size() && std::equal(a.poses.begin(), a.poses.end(), b.poses.begin(),
+                                              [](const core::Pose2& p, const core::Pose2& q) {
+                                                  return p.position == q.position && p.yaw == q.yaw;
+                                              });
+}
+
+// The index in out.plans of `plan` (as its vertices), appended unless it is the last one stored.
+std::size_t record_plan(const planning::Path& plan, RunResult& out) {
+    planning::Path vertices = plan_vertices(plan);
+    if (out.plans.empty() || !same_poses(out.plans.back(), vertices)) out.plans.push_back(std::move(vertices));
+    return out.plans.size() - 1;
+}
+
 // Appends this tick's navigator diagnostics to the run's logs.
 void record_diagnostics(const nav::NavigatorOutput& o, RunResult& out) {
     NavTickLog log;
@@ -79,8 +94,8 @@ void record_diagnostics(const nav::NavigatorOutput& o, RunResult& out) {
     log.local_status = o.local_status;
     log.safety_cut = o.safety_cut;
     log.speed_limit = o.speed_limit;
-    if (o.replanned || out.plans.empty()) out.plans.push_back(*o.plan);
-    log.plan = o.plan->empty() ? out.plans.size() : out.plans.size() - 1;
+    // Only a replan changes the plan; the first tick stores whatever is held (possibly none).
+    log.plan = o.replanned || out.plans.empty() ? record_plan(*o.plan, out) : out.plans.size() - 1;
     log.trajectory_begin = out.trajectory_poses.size();
     out.trajectory_poses.insert(out.trajectory_poses.end(), o.trajectory->poses.begin(), o.trajectory->poses.end());
     log.trajectory_end = out.trajectory_poses.size();
@@ -90,7 +105,30 @@ void record_diagnostics(const nav::NavigatorOutput& o, RunResult& out) {
     out.nav_log.push_back(log);
 }
 
+// Whether `p` lies on the segment a-b (within kOnSegment).
+bool on_segment(const core::Vec2& p, const core::Vec2& a, const core::Vec2& b) {
+    constexpr double kOnSegment = 1e-6;  // [m]
+    const core::Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (a + ab * u - p).norm() <= kOnSegment;
+}
+
 }  // namespace
+
+planning::Path plan_vertices(const planning::Path& path) {
+    constexpr double kSameHeading = 1e-6;  // [rad]
+    planning::Path out;
+    const std::vector<core::Pose2>& p = path.poses;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const bool interior = i > 0 && i + 1 < p.size();
+        if (interior && on_segment(p[i].position, out.poses.back().position, p[i + 1].position) &&
+            std::abs(core::normalize_angle(p[i].yaw - out.poses.back().yaw)) <= kSameHeading)
+            continue;
+        out.poses.push_back(p[i]);
+    }
+    return out;
+}
 
 struct Runner::Impl {
     RunnerParams params;
@@ -125,6 +163,7 @@ struct Runner::Impl {
         World world(sc);
         RunResult out;
         describe_world(sc, world, true_policy, out);
+        out.local_horizon_s = np.dwa.sim_time;
         out.static_map = world.static_map();
         out.feasible_without_people = feasible_without_people(out.static_map, np, sc);
 

@@ -50,7 +50,8 @@ RunResult rerun_study_row(const StudyConfig& config, const StudyRow& row, const 
     const StudyCondition condition = config.conditions()[condition_index(config, row)];
     const StudyEpisode episode = generate_study_episode(config, row.episode);
     Scenario scenario = apply_study_condition(episode, condition);
-    const RunnerParams params = study_runner_params(config, condition);
+    RunnerParams params = study_runner_params(config, condition);
+    params.record_diagnostics = true;  // for the replay page; the run itself is the same
     std::optional<Runner> runner;
     if (params.people_source == PeopleSource::detector && forest) runner.emplace(params, *forest);
     else runner.emplace(params);

@@ -7,12 +7,15 @@ over the DevTools protocol on a pipe (no port, no network), and checks that:
   - rendering every tick puts the robot where the data says (the page's self-test), labels do not overlap,
   - a click on the time slider moves the robot to that tick's pose, Play advances time, Pause stops it,
   - an event on the timeline jumps to its tick,
+  - the navigator's parts are drawn (the page `emonav sim` writes records them): the global plan and the
+    chosen local trajectory of a tick with as many points as the data holds for it, one predicted path per
+    perceived person (a walker's with every predicted point), and the legend lists them with nothing
+    "not recorded",
   - no console error, no uncaught exception, no error log entry (a CSP violation or a failed load would be
     one) and no request other than the file itself,
   - a screenshot is not blank (enough non-background pixels and colours); it is written to --screenshot.
-With --fixture, a second page with every optional part filled (global plan, local trajectory, perceived
-people with predictions; tests/browser/replay_fixture.cpp) passes the same checks and draws those parts;
-the episode's own page (those parts not recorded) must draw none of them.
+With --fixture, a second page with every optional part filled synthetically (global plan, local
+trajectory, perceived people with predictions; tests/browser/replay_fixture.cpp) passes the same checks.
 The browser runs in a new network namespace (`unshare -n`, or `unshare -rn` without root) so the page
 cannot reach any network; where neither works, through a proxy that refuses every connection. The whole
 run is bounded by --timeout; the browser is ended in every case.
@@ -295,7 +298,7 @@ def page_data(path):
     return json.loads(text[begin:text.index("</script>", begin)])
 
 
-def check_page(tools, path, poses, screenshot=None, optional=False):
+def check_page(tools, path, poses, screenshot=None):
     """Opens `path` in a new tab and checks it; `poses` are the robot's (x, y) per tick, from outside the page."""
     page = Page(tools)
     url = "file://" + os.path.abspath(path)
@@ -354,14 +357,45 @@ def check_page(tools, path, poses, screenshot=None, optional=False):
         check(int(state("tick")) == target[2], "event mark %d went to tick %s, not %s" % (i, state("tick"), target[2]))
     print("  event marks: %d, each jumps to its tick" % events)
 
-    # The optional parts are drawn when recorded, and absent otherwise.
-    drawn = page.eval("(function(){window.emonavReplay.seek(Math.floor(window.emonavReplay.tickCount / 3));"
-                      "return {plans: document.querySelector('#plans polyline').getAttribute('points').length,"
-                      " predicted: document.querySelectorAll('#predicted polyline[visibility=\"visible\"]').length};})()")
-    if optional:
-        check(drawn["plans"] > 0 and drawn["predicted"] > 0, "optional parts not drawn: %s" % drawn)
-    else:
-        check(drawn["plans"] == 0 and drawn["predicted"] == 0, "drew parts that were not recorded: %s" % drawn)
+    # The navigator's parts are drawn at a tick a third of the way: the global plan and the local trajectory
+    # with the points the data holds for that tick, a predicted path per perceived person, all in the legend.
+    drawn = page.eval("""(function(){
+      const R = window.emonavReplay, d = JSON.parse(document.getElementById('replay-data').textContent);
+      const k = Math.floor(R.tickCount / 3);
+      R.seek(k);
+      const lines = document.querySelectorAll('#plans > polyline');
+      const count = function (line) { const p = line.getAttribute('points').trim(); return p ? p.split(' ').length : 0; };
+      const gp = d.global_plans.tick_path[k], lt = d.local_trajectories.tick_path[k];
+      const legend = document.getElementById('legend').textContent;
+      return {tick: k, plan: count(lines[0]), plan_data: gp >= 0 ? d.global_plans.paths[gp].length / 2 : 0,
+              local: count(lines[1]), local_data: lt >= 0 ? d.local_trajectories.paths[lt].length / 3 : 0,
+              predicted: document.querySelectorAll('#predicted polyline[visibility="visible"]').length,
+              tracks: d.tracks.length ? d.tracks[k].length : 0,
+              legend: ['global plan', 'chosen local trajectory', 'as perceived'].every(function (s) { return legend.indexOf(s) >= 0; }),
+              not_recorded: legend.indexOf('not recorded') >= 0};
+    })()""")
+    # A walker's predicted path (where the episode has one) is drawn from its track with every predicted point.
+    walker = page.eval("""(function(){
+      const R = window.emonavReplay, d = JSON.parse(document.getElementById('replay-data').textContent);
+      for (let k = 0; k < d.tracks.length; ++k)
+        for (let j = 0; j < d.tracks[k].length; ++j)
+          if (d.tracks[k][j][3].length > 0) {
+            R.seek(k);
+            const line = document.querySelectorAll('#predicted polyline')[j];
+            return {tick: k, drawn: line.getAttribute('visibility') === 'visible' ? line.getAttribute('points').trim().split(' ').length : 0,
+                    data: 1 + d.tracks[k][j][3].length / 2, legend: document.getElementById('legend').textContent.indexOf('predicted path of') >= 0};
+          }
+      return null;
+    })()""")
+    if walker is not None:
+        check(walker["drawn"] == walker["data"] and walker["legend"], "a walker's predicted path is not drawn: %s" % walker)
+    check(drawn["plan"] >= 2 and drawn["plan"] == drawn["plan_data"], "global plan not drawn as recorded: %s" % drawn)
+    check(drawn["local"] >= 2 and drawn["local"] == drawn["local_data"], "local trajectory not drawn as recorded: %s" % drawn)
+    check(drawn["predicted"] > 0 and drawn["predicted"] == drawn["tracks"], "predicted paths not drawn: %s" % drawn)
+    check(drawn["legend"] and not drawn["not_recorded"], "the legend does not list the navigator's parts: %s" % drawn)
+    print("  navigator's parts at tick %d: plan %d points, local trajectory %d, %d predicted paths; %s"
+          % (drawn["tick"], drawn["plan"], drawn["local"], drawn["predicted"],
+             "a walker's predicted path of %d points at tick %d" % (walker["drawn"], walker["tick"]) if walker else "nobody walked"))
 
     # A screenshot at the moment of the highest SII.
     page.eval("(function(){const d=JSON.parse(document.getElementById('replay-data').textContent);"
@@ -399,7 +433,7 @@ def run(args):
         for row in csv.DictReader(f):
             poses.setdefault(float(row["t"]), (float(row["robot_x"]), float(row["robot_y"])))
     poses = [poses[t] for t in sorted(poses)]
-    pages = [(os.path.join(out, name, "replay.html"), poses, args.screenshot, False)]
+    pages = [(os.path.join(out, name, "replay.html"), poses, args.screenshot)]
     if args.fixture:
         full = os.path.join(args.work, "navigator_fixture.html")
         fx = subprocess.run([args.fixture, args.scenario, full], capture_output=True, text=True,
@@ -407,7 +441,7 @@ def run(args):
         check(fx.returncode == 0, "the fixture failed: " + fx.stderr)
         d = page_data(full)
         shot = os.path.splitext(args.screenshot)[0] + "_navigator.png" if args.screenshot else None
-        pages.append((full, list(zip(d["robot"]["x"], d["robot"]["y"])), shot, True))
+        pages.append((full, list(zip(d["robot"]["x"], d["robot"]["y"])), shot))
 
     chromium = args.chromium or shutil.which("chromium")
     wrapper, isolation = network_wrapper()
@@ -416,8 +450,8 @@ def run(args):
     tools = DevTools(wrapper + [chromium] + CHROMIUM_FLAGS + ["--user-data-dir=" + profile,
                                                              "--window-size=%d,%d" % tuple(VIEW)], deadline)
     try:
-        for path, page_poses, shot, optional in pages:
-            check_page(tools, path, page_poses, shot, optional)
+        for path, page_poses, shot in pages:
+            check_page(tools, path, page_poses, shot)
     except Failure:
         sys.stderr.write(tools.stderr_text()[-4000:])
         raise

@@ -1,7 +1,7 @@
-// Writes a replay page with every optional part filled, the way the navigator's diagnostics will fill
-// them: per tick a global plan (robot -> goal), the chosen local trajectory (the robot's next 1.7 s) and
-// the perceived people (true position, planned zone, constant-velocity prediction over 1.7 s). The
-// browser test opens it next to a page with the optional parts empty.
+// Writes a replay page with every optional part filled synthetically, independently of the navigator: per
+// tick a global plan (robot -> goal), the chosen local trajectory (the robot's next 1.7 s) and the
+// perceived people (true position, planned zone, constant-velocity prediction over 1.7 s). The browser
+// test opens it next to the page `emonav sim` writes (filled from the navigator's diagnostics).
 //
 // Usage: replay_fixture SCENARIO.yaml OUT.html   (prints the number of ticks)
 #include <algorithm>

@@ -108,7 +108,9 @@ double nearest_person_distance(const ReplayData& data, std::size_t tick);
 /// robot's footprint and heading, each person with the true zone (filled) and the planned zone (dashed),
 /// velocity, emotion and age; the global plan, local trajectory and predicted paths when recorded; a time
 /// slider with play/pause and speed; SII and the distance to the nearest person over time with the current
-/// time and the thresholds; events as marks to jump to. docs/simulation.md describes it. Deterministic.
+/// time and the thresholds; events as marks to jump to. docs/simulation.md describes it. Lengths are written
+/// in mm; a global plan or local trajectory keeps only the points needed to draw it within 1 mm
+/// (Douglas-Peucker), each distinct run of identical consecutive paths once. Deterministic.
 /// Throws emonav::Error when `data` is invalid.
 std::string replay_html(const ReplayData& data);
 

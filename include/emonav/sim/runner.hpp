@@ -72,7 +72,9 @@ struct RunnerParams {
     /// (max_linear), the control period and the goal tolerance from the scenario.
     nav::NavigatorParams navigator;
     /// Record the navigator's diagnostics per tick into RunResult (plans, local trajectories, predictions)
-    /// for the replay page; off by default (the logs of plans grow with the episode).
+    /// for the replay page; the run itself is the same. Off by default (the logs grow with the episode: about
+    /// 1 KB a tick, 3 KB with their replay; sim::diagnostic_bytes_per_tick counts them in the memory
+    /// estimate); `emonav sim` and the study's replays turn it on.
     bool record_diagnostics = false;
     /// [MiB] an episode whose memory estimate (sim::estimate_episode_memory: costmaps, planner buffers,
     /// trajectory logs) exceeds this is refused before anything is built. 2048 MiB = 2 GiB lets one episode
@@ -106,7 +108,7 @@ struct NavTickLog {
     planning::DwaStatus local_status = planning::DwaStatus::empty_path;
     bool safety_cut = false;
     double speed_limit = 0.0;              ///< [m/s] the manners' cap (inf: none)
-    std::size_t plan = 0;                  ///< index into RunResult::plans of the plan followed (plans.size(): none)
+    std::size_t plan = 0;                  ///< index into RunResult::plans of the plan followed (an empty Path: none)
     std::size_t trajectory_begin = 0;      ///< [begin, end) of RunResult::trajectory_poses: the chosen local trajectory
     std::size_t trajectory_end = 0;
     std::size_t zones_begin = 0;           ///< [begin, end) of RunResult::zone_log: the people's predicted zones
@@ -154,12 +156,26 @@ struct RunResult {
     core::Vec2 goal = core::Vec2::Zero();
 
     // Diagnostics (RunnerParams::record_diagnostics; empty otherwise).
-    std::vector<NavTickLog> nav_log;                ///< per tick (the last tick, at the end, has none)
-    std::vector<planning::Path> plans;              ///< every global plan followed, in order
+    /// Per tick but the last (at which the episode ends and the navigator does not run): ticks.size() - 1
+    /// entries, or none when the episode ended at its first tick.
+    std::vector<NavTickLog> nav_log;
+    /// Every global plan followed, in order, each stored once per run of ticks that followed it, as its
+    /// vertices: the poses the planner places along a straight segment (every pose_spacing_cells) are left
+    /// out, so the polyline is the same (sim::plan_vertices). An empty Path stands for "no plan".
+    std::vector<planning::Path> plans;
     std::vector<core::Pose2> trajectory_poses;      ///< the chosen local trajectories, flat
     std::vector<planning::MovingZone> zone_log;     ///< the predicted zones, flat
     double goal_tolerance = 0.2;             ///< [m] the scenario's goal tolerance
+    /// [s] the local planner's horizon (the navigator's DwaParams::sim_time): zone_log's zones are predicted
+    /// over [0, local_horizon_s].
+    double local_horizon_s = 0.0;
 };
+
+/// `path` without the poses that lie on the straight segment from the last pose kept to the next pose
+/// (within 1e-6 m) and share the last kept pose's heading (within 1e-6 rad), as the planner's resampling
+/// of a straight segment places them: the same polyline, from the same first to the same last pose, each
+/// left-out pose's heading that of the pose kept before it. Empty stays empty.
+planning::Path plan_vertices(const planning::Path& path);
 
 /// Runs scenarios. Not thread-safe; one Runner per thread.
 class Runner {

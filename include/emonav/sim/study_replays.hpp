@@ -24,7 +24,8 @@ std::vector<std::size_t> select_replay_sample(const std::vector<StudyRow>& rows,
 std::string replay_name(const StudyRow& row);
 
 /// Re-runs the episode-condition of `row` (the same generated scenario, seed and RunnerParams as
-/// run_study, so the same result) and names it replay_name(row). With PeopleSource::detector `forest` is
+/// run_study, so the same result), recording the navigator's diagnostics for the replay page
+/// (RunnerParams::record_diagnostics), and names it replay_name(row). With PeopleSource::detector `forest` is
 /// used when given, else config.leg_model is loaded. Throws emonav::Error when the row's condition is not
 /// one of config.conditions() or the episode index is out of range.
 RunResult rerun_study_row(const StudyConfig& config, const StudyRow& row,

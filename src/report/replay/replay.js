@@ -437,17 +437,27 @@
       legendItem(box, function (s) { el('line', {x1: 2, y1: 8, x2: 26, y2: 8, stroke: C.global_plan, 'stroke-width': 2, 'stroke-dasharray': '7,4'}, s); }, 'global plan');
     if (hasLocal)
       legendItem(box, function (s) { el('line', {x1: 2, y1: 8, x2: 26, y2: 8, stroke: C.local_trajectory, 'stroke-width': 3}, s); }, 'chosen local trajectory');
+    if (hasTracks)
+      legendItem(box, function (s) { el('path', {d: 'M14,3 L19,8 L14,13 L9,8 z', fill: 'none', stroke: C.predicted, 'stroke-width': 1.5}, s); },
+                 'person as perceived (estimated position)');
     if (hasPredicted)
       legendItem(box, function (s) { el('line', {x1: 2, y1: 8, x2: 26, y2: 8, stroke: C.predicted, 'stroke-width': 1.5, 'stroke-dasharray': '1,3', 'stroke-linecap': 'round'}, s); },
                  'predicted path of a perceived person');
     legendItem(box, function (s) { el('rect', {x: 9, y: 3, width: 10, height: 10, fill: C.start}, s); }, 'start');
     if (data.goal)
       legendItem(box, function (s) { el('path', {d: 'M8,2 L20,14 M8,14 L20,2', stroke: C.goal, 'stroke-width': 2.5}, s); }, 'goal');
-    const missing = [];
-    if (!hasPlans) missing.push('global plan');
-    if (!hasLocal) missing.push('local trajectory');
-    if (!hasPredicted) missing.push('predicted paths');
-    if (missing.length) html('div', 'not recorded in this episode: ' + missing.join(', '), box, 'item');
+    // Without the navigator's diagnostics: say so; with them, name what the episode had none of (no local
+    // trajectory with the carrot follower, no predicted path when nobody perceived walked).
+    if (!hasPlans && !hasLocal && !hasTracks) {
+      html('div', "not recorded in this episode: the navigator's global plan, local trajectory and predicted paths", box, 'item');
+      return;
+    }
+    const none = [];
+    if (!hasPlans) none.push('global plan');
+    if (!hasLocal) none.push('local trajectory');
+    if (!hasTracks) none.push('perceived people');
+    else if (!hasPredicted) none.push('predicted paths (no perceived person walked)');
+    if (none.length) html('div', 'none in this episode: ' + none.join(', '), box, 'item');
   }
 
   function drawEvents() {

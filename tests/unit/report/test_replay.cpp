@@ -2,6 +2,7 @@
 // as written, nothing outside itself.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -184,6 +185,37 @@ TEST_CASE("replay page: the optional parts, each path stored once per run of ide
     CHECK(j["local_trajectories"]["paths"][1] == nlohmann::json({0.1, 0, 0, 0.6, 0.1, 0.2}));
     REQUIRE(j["tracks"].size() == 6);
     CHECK(j["tracks"][2][0] == nlohmann::json({5.02, 0.49, 1, {5.02, 0.49, 5.1, 0.5}}));
+}
+
+TEST_CASE("replay page: plans and trajectories keep the points needed to draw them within 1 mm") {
+    r::ReplayData d = straight_pass(2);
+    // A straight trajectory sampled every 2 cm, and an arc of radius 5 m sampled every 2 cm (the DWA's
+    // 35 poses at 0.4 m/s and 0.08 rad/s).
+    for (int i = 0; i <= 34; ++i) d.ticks[0].local_trajectory.push_back(Pose2(0.02 * i, 0.0, 0.0));
+    std::vector<Vec2> arc;
+    for (int i = 0; i <= 34; ++i) arc.push_back(5.0 * Vec2(std::sin(0.004 * i), 1.0 - std::cos(0.004 * i)));
+    for (const Vec2& p : arc) d.ticks[1].local_trajectory.push_back(Pose2(p, 0.0));
+    d.ticks[1].global_plan = arc;
+    const nlohmann::json j = embedded_data(r::replay_html(d));
+    const nlohmann::json& straight = j["local_trajectories"]["paths"][0];
+    CHECK(straight == nlohmann::json({0, 0, 0, 0.68, 0, 0}));  // the ends only
+    const nlohmann::json& curved = j["local_trajectories"]["paths"][1];
+    CHECK(curved.size() % 3 == 0);
+    CHECK(curved.size() / 3 < 12);  // of 35 poses
+    CHECK(j["global_plans"]["paths"][0].size() == 2 * (curved.size() / 3));
+    // Every pose left out is within 1 mm (and the rounding to mm) of the polyline drawn.
+    std::vector<Vec2> kept;
+    for (std::size_t i = 0; i + 2 < curved.size(); i += 3)
+        kept.emplace_back(curved[i].get<double>(), curved[i + 1].get<double>());
+    for (const Vec2& p : arc) {
+        double best = 1e9;
+        for (std::size_t i = 0; i + 1 < kept.size(); ++i) {
+            const Vec2 ab = kept[i + 1] - kept[i];
+            const double u = std::clamp((p - kept[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+            best = std::min(best, (kept[i] + ab * u - p).norm());
+        }
+        CHECK(best <= 1.0e-3 + 1.0e-3);
+    }
 }
 
 TEST_CASE("episode index: summary rows with relative links only") {

@@ -5,8 +5,11 @@
 #include <chrono>
 #include <string>
 
+#include "emonav/report/replay.hpp"
 #include "emonav/sim/memory_estimate.hpp"
+#include "emonav/sim/replay.hpp"
 #include "emonav/sim/runner.hpp"
+#include "test_paths.hpp"
 
 using namespace emonav;
 
@@ -75,4 +78,50 @@ TEST_CASE("memory estimate: the Runner refuses before building anything") {
     const auto t0 = std::chrono::steady_clock::now();
     CHECK_THROWS_WITH(runner.run(world(1000.0, 1000.0, 0.025)), Catch::Contains("memory estimate"));
     CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0);
+}
+
+namespace {
+
+/// [bytes] what a run's diagnostics take: the logs, their copy in the replay data and in the page's text.
+double measured_diagnostic_bytes(const sim::RunResult& r) {
+    double bytes = double(r.nav_log.size() * sizeof(sim::NavTickLog)) +
+                   double(r.trajectory_poses.size() * sizeof(core::Pose2)) +
+                   double(r.zone_log.size() * sizeof(planning::MovingZone));
+    for (const planning::Path& p : r.plans) bytes += double(sizeof(planning::Path) + p.size() * sizeof(core::Pose2));
+    report::ReplayData d = sim::replay_data(r);
+    for (const report::ReplayTick& t : d.ticks) {
+        bytes += double(t.global_plan.size() * sizeof(core::Vec2) + t.local_trajectory.size() * sizeof(core::Pose2));
+        for (const report::ReplayTrack& tr : t.tracks)
+            bytes += double(sizeof(report::ReplayTrack) + tr.predicted.size() * sizeof(core::Vec2));
+    }
+    const double page = double(report::replay_html(d).size());
+    for (report::ReplayTick& t : d.ticks) {
+        t.global_plan.clear();
+        t.local_trajectory.clear();
+        t.tracks.clear();
+    }
+    return bytes + page - double(report::replay_html(d).size());
+}
+
+}  // namespace
+
+TEST_CASE("memory estimate: the navigator's diagnostics count when recorded, and bound a real run's") {
+    const sim::Scenario sc = sim::load_scenario((test::source_dir() / "tests/data/replay_scene.yaml").string());
+    sim::RunnerParams rp;
+    rp.people_source = sim::PeopleSource::ground_truth;
+    const sim::MemoryEstimate off = sim::estimate_episode_memory(sc, rp);
+    CHECK(off.diagnostic_bytes == 0.0);
+    CHECK(sim::diagnostic_bytes_per_tick(sc, rp) == 0.0);
+    rp.record_diagnostics = true;
+    const sim::MemoryEstimate on = sim::estimate_episode_memory(sc, rp);
+    CHECK(on.diagnostic_bytes == Approx(on.ticks * sim::diagnostic_bytes_per_tick(sc, rp)));
+    CHECK(on.log_bytes == Approx(off.log_bytes + on.diagnostic_bytes));
+    CHECK(sim::diagnostic_bytes_per_tick(sc, rp) > 2000.0);  // 35 trajectory poses alone take 1.7 KB
+    const sim::RunResult r = sim::Runner(rp).run(sc);
+    const double measured = measured_diagnostic_bytes(r);
+    INFO("measured " << measured << " bytes over " << r.ticks.size() << " ticks, estimate " << on.diagnostic_bytes
+                     << " over " << on.ticks);
+    CHECK(measured > 0.0);
+    CHECK(measured <= on.diagnostic_bytes);
+    CHECK(measured / double(r.ticks.size()) <= sim::diagnostic_bytes_per_tick(sc, rp));  // per tick, too
 }
