@@ -6,8 +6,10 @@
 #   study_slurm_test.sh EMONAV_EXECUTABLE SOURCE_DIR
 #
 # Exits 77 (skipped) when not root or when Slurm / munge are not installed, unless EMONAV_REQUIRE_SLURM=1
-# (scripts/test sets it: there the packages are installed, so a skip would hide a failure). Every wait is
-# bounded; the daemons are stopped on every exit path.
+# (scripts/test sets it: there the packages are installed, so a skip would hide a failure). Also skipped,
+# whatever EMONAV_REQUIRE_SLURM says, on a system without a cgroup filesystem under /sys/fs/cgroup (a bare
+# chroot): Debian 12's slurmd (22.05) always initialises its cgroup plugin and cannot start there. Every
+# wait is bounded; the daemons are stopped on every exit path.
 set -euo pipefail
 emonav="$1"
 source_dir="$2"
@@ -22,6 +24,10 @@ for tool in munged slurmctld slurmd sbatch sinfo scontrol; do
   command -v "$tool" >/dev/null || [ -x "/usr/sbin/$tool" ] || skip "$tool is not installed (Debian: slurm-wlm munge)"
 done
 export PATH="$PATH:/usr/sbin"
+if ! awk '$2 ~ "^/sys/fs/cgroup" && ($3 == "cgroup" || $3 == "cgroup2") { found = 1 } END { exit !found }' /proc/mounts; then
+  echo "slurm test: skipped: no cgroup filesystem under /sys/fs/cgroup (slurmd 22.05 cannot start without one)"
+  exit 77
+fi
 
 # A short path: the munge socket's path must fit a sockaddr_un (108 bytes).
 work="$(mktemp -d /tmp/emonav-slurm.XXXXXX)"
@@ -109,9 +115,11 @@ export SLURM_CONF="$work/slurm.conf"
 slurmctld -D -f "$SLURM_CONF" >>"$work/log/slurmctld.log" 2>&1 &
 pids+=($!)
 slurmd -D -f "$SLURM_CONF" -N "$node" >>"$work/log/slurmd.log" 2>&1 &
-pids+=($!)
+slurmd_pid=$!
+pids+=($slurmd_pid)
 state=""
 while [ "$(left)" -gt 0 ]; do
+  kill -0 "$slurmd_pid" 2>/dev/null || fail "slurmd stopped while starting"
   state="$(timeout 10 sinfo -h -n "$node" -o %t 2>/dev/null || true)"
   [ "$state" = idle ] && break
   sleep 0.5
