@@ -155,7 +155,7 @@ const std::vector<ParamSpec<N>>& navigator_param_table() {
         EMONAV_PARAM(N, double, "recovery/stall_time", "s", p.navigator.recovery.stall_time, "no progress this long counts as stuck"),
         EMONAV_PARAM(N, bool, "safety/enabled", "", p.navigator.safety.enabled, "last-line safety check on every command"),
         EMONAV_PARAM(N, double, "safety/person_margin", "m", p.navigator.safety.person_margin, "beyond robot + body radius"),
-        EMONAV_PARAM(N, double, "tracker/min_leg_probability", "1", p.navigator.tracker.min_leg_probability, "leg candidates below are ignored"),
+        EMONAV_PARAM(N, double, "tracker/min_leg_probability", "1", p.navigator.tracker.min_leg_probability, "leg candidates below are ignored; with the node's leg detector it is replaced by the model's calibrated threshold"),
         EMONAV_PARAM(N, double, "tracker/max_missed_time", "s", p.navigator.tracker.max_missed_time, "a track unseen this long is dropped"),
     };
     // clang-format on
