@@ -54,6 +54,20 @@ emonav_ensure_packages() {
   fi
 }
 
+# emonav_ensure_localhost: roslaunch resolves the name "localhost" for every local process. A Debian
+# install has it in /etc/hosts; a bare chroot or container may have no /etc/hosts at all. Adds the
+# standard loopback line (as root) only when the name does not resolve; otherwise says what is missing.
+emonav_ensure_localhost() {
+  getent hosts localhost >/dev/null 2>&1 && return 0
+  if [ "$(id -u)" -eq 0 ]; then
+    echo "emonav: 'localhost' does not resolve; adding '127.0.0.1 localhost' to /etc/hosts (roslaunch needs it)"
+    printf '127.0.0.1\tlocalhost\n::1\tlocalhost ip6-localhost ip6-loopback\n' >>/etc/hosts
+  else
+    echo "emonav: 'localhost' does not resolve; add '127.0.0.1 localhost' to /etc/hosts (roslaunch needs it)" >&2
+    exit 1
+  fi
+}
+
 # emonav_configure BUILD_DIR [cmake args...]
 emonav_configure() {
   local dir="$1"; shift
