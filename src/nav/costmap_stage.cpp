@@ -22,6 +22,7 @@ costmap::NavigationCostmap local_costmap(const NavigatorParams& params, const co
 CostmapStage::CostmapStage(const NavigatorParams& params, const costmap::Costmap2D& static_map)
     : params_(params),
       social_in_plan_(params.social_in_global_plan),
+      static_map_(static_map),
       social_local_(std::make_shared<costmap::SocialLayer>(params.social)),
       global_(costmap::make_global_costmap(static_map, global_costmap_params(params))),
       local_(local_costmap(params, static_map, social_local_)),

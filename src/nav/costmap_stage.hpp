@@ -35,6 +35,8 @@ public:
                        const core::Pose2& sensor, const core::Pose2& robot, double t,
                        const std::vector<PlannedPerson>& people, double robot_speed, const core::Vec2& travel);
 
+    /// The map the stage was built on, as given (no obstacles or inflation).
+    const costmap::Costmap2D& static_map() const { return static_map_; }
     const costmap::Costmap2D& global() const { return global_.costmap(); }
     const costmap::Costmap2D& plan_map() const { return social_in_plan_ ? plan_map_ : global_.costmap(); }
     const costmap::Costmap2D& local() const { return local_.costmap(); }
@@ -45,6 +47,7 @@ public:
 private:
     const NavigatorParams& params_;
     bool social_in_plan_;
+    costmap::Costmap2D static_map_;
     std::shared_ptr<costmap::SocialLayer> social_local_;  // owned with local_ (its last layer)
     costmap::NavigationCostmap global_;
     costmap::NavigationCostmap local_;

@@ -6,19 +6,24 @@
 
 namespace emonav::nav {
 
-double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon) {
+double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon,
+                      const core::Vec2& heading) {
     constexpr double kStep = 0.25;  // [s]
     double least = std::numeric_limits<double>::infinity();
     for (const planning::MovingZone& z : zones) {
-        for (double t = 0.0; t <= horizon + 1e-9; t += kStep) least = std::min(least, z.gap(robot, t));
+        for (double t = 0.0; t <= horizon + 1e-9; t += kStep) {
+            if ((z.centre_at(t) - robot).dot(heading) < 0.0) continue;  // behind: being left
+            least = std::min(least, z.gap(robot, t));
+        }
     }
     return least;
 }
 
 double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
-                               double horizon, double max_speed, const MannersParams& manners) {
+                               double horizon, double max_speed, const MannersParams& manners,
+                               const core::Vec2& heading) {
     if (!manners.slow_down || zones.empty()) return std::numeric_limits<double>::infinity();
-    const double gap = least_zone_gap(robot, zones, horizon);
+    const double gap = least_zone_gap(robot, zones, horizon, heading);
     if (!(gap < manners.slow_distance)) return std::numeric_limits<double>::infinity();
     const double top = std::max(max_speed, manners.near_speed);
     const double w = std::clamp(gap / manners.slow_distance, 0.0, 1.0);

@@ -83,6 +83,7 @@ void RecoveryParams::validate() const {
 void SafetyParams::validate() const {
     constexpr std::string_view self = "SafetyParams";
     non_negative(obstacle_margin, self, "obstacle_margin");
+    non_negative(unmapped_margin, self, "unmapped_margin");
     non_negative(person_margin, self, "person_margin");
     non_negative(look_ahead, self, "look_ahead");
     require(look_ahead <= 10.0, self, "look_ahead", look_ahead, "must be <= 10 s");
@@ -103,6 +104,7 @@ void NavigatorParams::validate() const {
     require(footprint_padding <= 1.0, self, "footprint_padding", footprint_padding, "must be <= 1 m");
     positive(scan_timeout, self, "scan_timeout");
     non_negative(zone_margin, self, "zone_margin");
+    non_negative(people_memory, self, "people_memory");
     positive(local_size, self, "local_size");
     non_negative(local_update_period, self, "local_update_period");
     non_negative(inflation_radius, self, "inflation_radius");

@@ -16,6 +16,8 @@ constexpr double kShrinkMemory = 2.0;
 // [m] a return this much beyond a person's body radius from their centre is still theirs (a walking leg
 // reaches about 0.35 m from the body centre, and the estimate lags a walker by about 0.1 m).
 constexpr double kLegReach = 0.25;
+// [m] a tracked person this near a remembered one is the same person, seen again.
+constexpr double kSamePerson = 0.6;
 
 proxemics::ProxemicsParams with_robot_radius(proxemics::ProxemicsParams p, const core::Footprint& footprint) {
     p.robot_radius = footprint.circumscribed_radius();
@@ -48,6 +50,7 @@ PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception
     shrinks_.reserve(kReservePeople);
     walkers_.reserve(kReservePeople);
     walkers_next_.reserve(kReservePeople);
+    remembered_.reserve(kReservePeople);
 }
 
 void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose2& sensor,
@@ -62,8 +65,54 @@ void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose
         people_.clear();
     }
     if (emotions_) emotions_->annotate(people_, t);
+    if (!external && detector_ && scan) recall_remembered(t, *scan, sensor);
     annotate_and_predict(t);
     if (scan) mark_person_beams(*scan, sensor);
+}
+
+void PeopleStage::recall_remembered(double t, const core::LaserScan& scan, const core::Pose2& sensor) {
+    if (!(params_.people_memory > 0.0)) return;
+    const auto tracked_now = [&](int id) {
+        return std::any_of(people_.begin(), people_.end(), [&](const proxemics::Person& q) { return q.id == id; });
+    };
+    const auto remembered = [&](int id) {
+        return std::any_of(remembered_.begin(), remembered_.end(), [&](const Remembered& r) { return r.person.id == id; });
+    };
+    // Last tick's standing people (planned_ still holds them) whose tracks have ended.
+    for (const PlannedPerson& p : planned_) {
+        if (p.walker || p.person.id < 0 || tracked_now(p.person.id) || remembered(p.person.id)) continue;
+        if (remembered_.size() >= kReservePeople) break;
+        Remembered r;
+        r.person = p.person;
+        r.person.velocity = core::Vec2::Zero();
+        r.since = t;
+        remembered_.push_back(r);
+    }
+    const auto forget = [&](const Remembered& r) {
+        if (t - r.since > params_.people_memory) return true;
+        for (const proxemics::Person& q : people_)
+            if ((q.position - r.person.position).norm() < kSamePerson) return true;
+        return seen_through(r.person.position, scan, sensor);
+    };
+    remembered_.erase(std::remove_if(remembered_.begin(), remembered_.end(), forget), remembered_.end());
+    for (const Remembered& r : remembered_) people_.push_back(r.person);
+}
+
+bool PeopleStage::seen_through(const core::Vec2& p, const core::LaserScan& scan, const core::Pose2& sensor) const {
+    if (scan.size() < 2) return false;
+    const core::Vec2 local = sensor.to_local(p);
+    const double distance = local.norm();
+    if (!(distance < scan.range_max)) return false;
+    const double bearing = std::atan2(local.y(), local.x());
+    // The beam nearest the bearing: the angle from the first beam, turned the way the scan turns.
+    double swept = std::fmod((bearing - scan.angle_min) * (scan.angle_increment > 0.0 ? 1.0 : -1.0), 2.0 * core::kPi);
+    if (swept < 0.0) swept += 2.0 * core::kPi;
+    const double index = swept / std::abs(scan.angle_increment);
+    if (!(index <= static_cast<double>(scan.size()) - 0.5)) return false;  // outside the field of view
+    const auto i = static_cast<std::size_t>(std::clamp(std::lround(index), 0L, static_cast<long>(scan.size()) - 1));
+    const double r = scan.ranges[i];
+    const bool no_return = !std::isnan(r) && (r > scan.range_max || std::isinf(r));
+    return no_return || (scan.is_valid(i) && r > distance + params_.proxemics.body_radius);
 }
 
 void PeopleStage::mark_person_beams(const core::LaserScan& scan, const core::Pose2& sensor) {

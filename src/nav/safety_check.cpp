@@ -13,10 +13,13 @@ namespace {
 
 constexpr double kStep = 0.05;        // [s] simulation step of the check
 // [m] a command is blamed only when it keeps this much less clearance than braking would (motion along a
-// wall at the footprint's edge varies the clearance by millimetres).
-constexpr double kTie = 0.02;
+// wall at the footprint's edge varies the clearance by a millimetre or two; a larger tie lets a slow creep
+// into a wall pass).
+constexpr double kTie = 0.003;
 // [m] a person coming within person_distance plus this of a braking robot is a threat: no motion towards them.
 constexpr double kThreatMargin = 0.3;
+// [rad] a step away keeps this far inside the scan's field of view (what lies beyond its edge is unseen).
+constexpr double kViewMargin = 20.0 * core::kPi / 180.0;
 
 double toward(double value, double target, double step) {
     if (std::abs(target - value) <= step) return target;
@@ -37,6 +40,7 @@ SafetyCheck::SafetyCheck(const SafetyParams& params, const SafetyLimits& limits)
     require(std::isfinite(limits.person_distance) && limits.person_distance >= 0.0, self, "person_distance",
             limits.person_distance, "must be finite and >= 0");
     scan_points_.reserve(1024);
+    unmapped_points_.reserve(1024);
     cell_points_.reserve(1024);
 }
 
@@ -44,7 +48,7 @@ double SafetyCheck::reach() const {
     // The robot's own travel: one period at top speed, then braking; plus its radius and the margin.
     const double acc = std::min(limits_.acc_x, limits_.acc_y);
     const double travel = limits_.max_speed * (limits_.control_period + limits_.max_speed / acc);
-    return travel + limits_.robot_radius + params_.obstacle_margin + 0.1;
+    return travel + limits_.robot_radius + params_.obstacle_margin + params_.unmapped_margin + 0.1;
 }
 
 void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot,
@@ -52,11 +56,20 @@ void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::Pose2& 
     const double r = reach();
     if (scan) {
         scan_points_.clear();
+        unmapped_points_.clear();
         for (std::size_t i = 0; i < scan->size(); ++i) {
             if (!scan->is_valid(i)) continue;
             const core::Vec2 p = sensor.to_parent(scan->point(i));
-            if ((p - robot.position).squaredNorm() <= r * r) scan_points_.push_back(p);
+            if ((p - robot.position).squaredNorm() > r * r) continue;
+            (mapped(p) ? scan_points_ : unmapped_points_).push_back(p);
         }
+    }
+    if (scan && scan->size() > 1) {
+        const double relative_yaw = core::normalize_angle(sensor.yaw - robot.yaw);
+        const double a = scan->angle_min, b = scan->angle_max();
+        full_view_ = std::abs(b - a) >= 2.0 * core::kPi - 2.0 * kViewMargin;
+        view_min_ = relative_yaw + std::min(a, b) + kViewMargin;
+        view_max_ = relative_yaw + std::max(a, b) - kViewMargin;
     }
     cell_points_.clear();
     if (obstacles.cell_count() == 0) return;
@@ -69,6 +82,18 @@ void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::Pose2& 
                 const core::Vec2 c = obstacles.map_to_world(mx, my);
                 if ((c - robot.position).squaredNorm() <= r * r) cell_points_.push_back(c);
             }
+}
+
+bool SafetyCheck::mapped(const core::Vec2& p) const {
+    if (!static_map_ || static_map_->cell_count() == 0) return false;
+    const double res = static_map_->resolution();
+    const costmap::CellWindow w =
+        static_map_->window_of(p - core::Vec2(res, res), p + core::Vec2(res + 1e-9, res + 1e-9));
+    for (int my = w.min_y; my < w.max_y; ++my)
+        for (int mx = w.min_x; mx < w.max_x; ++mx)
+            if (static_map_->cost(static_cast<unsigned>(mx), static_cast<unsigned>(my)) == costmap::cost::lethal)
+                return true;
+    return false;
 }
 
 template <typename Visit>
@@ -106,17 +131,21 @@ void SafetyCheck::simulate(const core::Pose2& robot, const core::Twist2& velocit
     for (int k = 0; k < standing; ++k) advance(rest);
 }
 
-double SafetyCheck::clearance_of(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
-                                 const std::vector<planning::MovingZone>& people, bool hold) const {
+SafetyCheck::Clearance SafetyCheck::clearance_of(const core::Pose2& robot, const core::Twist2& velocity,
+                                                 const core::Twist2& u,
+                                                 const std::vector<planning::MovingZone>& people, bool hold) const {
     const double keep = limits_.robot_radius + params_.obstacle_margin;
-    double least = std::numeric_limits<double>::infinity();
+    const double keep_unmapped = keep + params_.unmapped_margin;
+    Clearance c;
     simulate(robot, velocity, u, hold, [&](double t, const core::Vec2& q) {
-        for (const core::Vec2& p : scan_points_) least = std::min(least, (p - q).norm() - keep);
-        for (const core::Vec2& p : cell_points_) least = std::min(least, (p - q).norm() - cell_slack_ - keep);
+        for (const core::Vec2& p : scan_points_) c.obstacles = std::min(c.obstacles, (p - q).norm() - keep);
+        for (const core::Vec2& p : unmapped_points_)
+            c.obstacles = std::min(c.obstacles, (p - q).norm() - keep_unmapped);
+        for (const core::Vec2& p : cell_points_) c.obstacles = std::min(c.obstacles, (p - q).norm() - cell_slack_ - keep);
         for (const planning::MovingZone& z : people)
-            least = std::min(least, (z.centre_at(t) - q).norm() - limits_.person_distance);
+            c.people = std::min(c.people, (z.centre_at(t) - q).norm() - limits_.person_distance);
     });
-    return least;
+    return c;
 }
 
 core::Twist2 SafetyCheck::not_towards_threats(const core::Pose2& robot, const core::Twist2& velocity,
@@ -150,14 +179,18 @@ SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const core::Twist2& 
         verdict.cmd = away;
         verdict.cut = true;
     }
-    const double mine = clearance_of(robot, velocity, verdict.cmd, people, false);
+    const double mine = clearance_of(robot, velocity, verdict.cmd, people, false).least();
     verdict.clearance = mine;
     if (mine >= 0.0) return verdict;
     const core::Twist2 brake;
-    const double braking = clearance_of(robot, velocity, brake, people, false);
-    if (mine >= braking - kTie) return verdict;  // no closer than braking at once: not to blame
-    // Replace it with the candidate that keeps the most clearance.
-    verdict = safest(robot, velocity, people);
+    const double braking = clearance_of(robot, velocity, brake, people, false).least();
+    const bool to_blame = mine < braking - kTie;
+    // Not to blame, and clear even when braking: the command stands. A contact that braking cannot avoid
+    // either (someone walks into the robot): the best step away, if it keeps more clearance.
+    if (!to_blame && braking >= 0.0) return verdict;
+    const SafetyVerdict best = safest(robot, velocity, people);
+    if (!to_blame && !(best.clearance > mine + kTie)) return verdict;
+    verdict = best;
     verdict.cut = true;
     return verdict;
 }
@@ -171,22 +204,46 @@ double SafetyCheck::person_clearance(const core::Pose2& robot, const core::Twist
     return least;
 }
 
+bool SafetyCheck::visible(const core::Vec2& body_direction) const {
+    if (full_view_) return true;
+    const double mid = 0.5 * (view_min_ + view_max_);
+    const double off = core::normalize_angle(std::atan2(body_direction.y(), body_direction.x()) - mid);
+    return std::abs(off) <= 0.5 * (view_max_ - view_min_) + 1e-9;
+}
+
+core::Vec2 SafetyCheck::nearest_visible(const core::Vec2& body_direction) const {
+    const double angle = std::atan2(body_direction.y(), body_direction.x());
+    if (visible(body_direction)) return core::Vec2(std::cos(angle), std::sin(angle));
+    const double mid = 0.5 * (view_min_ + view_max_);
+    const double off = core::normalize_angle(angle - mid);
+    const double edge = mid + (off >= 0.0 ? 1.0 : -1.0) * 0.5 * (view_max_ - view_min_);
+    return core::Vec2(std::cos(edge), std::sin(edge));
+}
+
 SafetyVerdict SafetyCheck::safest(const core::Pose2& robot, const core::Twist2& velocity,
                                   const std::vector<planning::MovingZone>& people) const {
     SafetyVerdict verdict;
     const core::Twist2 brake;
     verdict.cmd = brake;
     // All candidates over the same (held) horizon: braking then standing, or stepping away.
-    verdict.clearance = clearance_of(robot, velocity, brake, people, true);
+    const Clearance braking = clearance_of(robot, velocity, brake, people, true);
+    verdict.clearance = braking.least();
+    // A step away may not bring the robot nearer an obstacle than the footprint allows, or, when braking
+    // already does, nearer than braking: it dodges people, never into a wall.
+    const double obstacle_floor = std::min(0.0, braking.obstacles) - kTie;
     for (int k = 0; k < 8; ++k) {
-        // Full acceleration towards direction k (body frame) for one period, then braking.
+        // Full acceleration towards direction k (body frame), kept up over the horizon.
         const double a = k * core::kPi / 4.0;
+        const core::Vec2 direction(std::cos(a), std::sin(a));
+        if (!visible(direction)) continue;
         core::Twist2 away;
-        away.vx = limits_.max_speed * std::cos(a);
-        away.vy = limits_.max_speed * std::sin(a);
-        const double c = clearance_of(robot, velocity, away, people, true);
-        if (c > verdict.clearance + kTie) {
-            verdict.clearance = c;
+        away.vx = limits_.max_speed * direction.x();
+        away.vy = limits_.max_speed * direction.y();
+        away = not_towards_threats(robot, velocity, away, people);
+        const Clearance c = clearance_of(robot, velocity, away, people, true);
+        if (c.obstacles < obstacle_floor) continue;
+        if (c.least() > verdict.clearance + kTie) {
+            verdict.clearance = c.least();
             verdict.cmd = away;
         }
     }

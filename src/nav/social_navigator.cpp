@@ -109,6 +109,7 @@ struct SocialNavigator::Impl {
           dwa(params.dwa),
           ladder(params.recovery),
           safety(params.safety, safety_limits(params)) {
+        safety.set_static_map(&maps.static_map());
         blockers.reserve(64);
         no_trajectory.poses.clear();
         out.plan = &tracker.path();
@@ -262,9 +263,10 @@ struct SocialNavigator::Impl {
         if (params.local_controller == LocalController::follower)
             return tracker.follow(in.robot_pose, goal->position, params.follower);
         planning::DwaState state{in.robot_pose, in.velocity};
-        state.speed_limit = speed_limit_near_people(in.robot_pose.position, people.zones(), params.dwa.sim_time,
-                                                    params.dwa.max_vel_trans, params.manners);
         state.speed_limit_axis = tracker.direction_ahead(in.robot_pose.position, kSpeedLimitLookahead);
+        state.speed_limit = speed_limit_near_people(in.robot_pose.position, people.zones(), params.dwa.sim_time,
+                                                    params.dwa.max_vel_trans, params.manners,
+                                                    state.speed_limit_axis);
         out.speed_limit = state.speed_limit;
         dwa.compute(state, tracker.remaining(), maps.local(), people.zones(), dwa_result);
         out.local_status = dwa_result.status;
@@ -372,8 +374,8 @@ struct SocialNavigator::Impl {
     }
 
     // Away from the people around, the blockers weighing most (a repulsion summed over everyone within
-    // kBackoffInfluence, each by 1 / distance^2, where they will be in a second); turning in place when no
-    // one is near.
+    // kBackoffInfluence, each by 1 / distance^2, where they will be in a second), turned into the scan's
+    // field of view; turning in place when no one is near.
     core::Twist2 back_off(const NavigatorInput& in) const {
         const core::Vec2 robot = in.robot_pose.position;
         core::Vec2 push = core::Vec2::Zero();
@@ -386,8 +388,9 @@ struct SocialNavigator::Impl {
         }
         core::Twist2 target;
         if (push.norm() > 1e-9) {
-            const core::Vec2 away = push.normalized();
-            const core::Vec2 body = in.robot_pose.rotation().inverse() * (away * params.recovery.backoff_speed);
+            // Away from them, but not into what the laser cannot see (a 270 degree scanner is blind behind).
+            const core::Vec2 away = safety.nearest_visible(in.robot_pose.rotation().inverse() * push.normalized());
+            const core::Vec2 body = away * params.recovery.backoff_speed;
             target.vx = std::clamp(body.x(), params.dwa.min_vel_x, params.dwa.max_vel_x);
             target.vy = std::clamp(body.y(), params.dwa.min_vel_y, params.dwa.max_vel_y);
         } else {

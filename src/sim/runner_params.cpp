@@ -97,6 +97,7 @@ void RunnerParams::apply_overrides(const std::map<std::string, std::string>& ove
         else if (key == "runner.local_size") p.navigator.local_size = num();
         else if (key == "runner.local_update_period") p.navigator.local_update_period = num();
         else if (key == "runner.emotion_accuracy") p.emotion_accuracy = num();
+        else if (key == "runner.people_memory") p.navigator.people_memory = num();
         else if (key == "runner.social_in_global_plan") p.navigator.social_in_global_plan = boolean();
         else if (key == "runner.memory_limit_mib") p.memory_limit_mib = num();
         else if (key == "runner.people_source") p.people_source = parse_people_source(text, source + ": overrides." + key);
@@ -132,6 +133,9 @@ void RunnerParams::apply_overrides(const std::map<std::string, std::string>& ove
         else if (key == "recovery.shrink_step") p.navigator.recovery.shrink_step = num();
         else if (key == "recovery.shrink_period") p.navigator.recovery.shrink_period = num();
         else if (key == "safety.enabled") p.navigator.safety.enabled = boolean();
+        else if (key == "safety.obstacle_margin") p.navigator.safety.obstacle_margin = num();
+        else if (key == "safety.person_margin") p.navigator.safety.person_margin = num();
+        else if (key == "safety.unmapped_margin") p.navigator.safety.unmapped_margin = num();
         else throw field_error(source, "overrides." + key, text, "unknown override (see docs/scenarios.md)");
         // clang-format on
     }

@@ -14,14 +14,18 @@ namespace emonav::nav {
 
 /// The smallest clearance [m] from `robot` to any of `zones` (MovingZone::gap, < 0 inside) at the
 /// prediction times 0, 0.25 s, ... up to `horizon` [s] (so that a walker coming closer counts at their
-/// closest); +infinity without zones.
-double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon);
+/// closest); +infinity without zones. With a `heading` (the robot's direction of travel, any length; zero:
+/// none), a zone whose predicted centre lies behind the robot (a negative component along `heading`) does
+/// not count at that time: a person already passed is being left, not approached.
+double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon,
+                      const core::Vec2& heading = core::Vec2::Zero());
 
 /// The planar speed cap of "slow down near people" [m/s]:
 ///   near_speed + (max_speed - near_speed) * clamp(gap / slow_distance, 0, 1)
-/// with gap = least_zone_gap(robot, zones, horizon); +infinity when manners.slow_down is off or there are
-/// no zones. At most max(max_speed, near_speed).
+/// with gap = least_zone_gap(robot, zones, horizon, heading); +infinity when manners.slow_down is off or there
+/// are no zones. At most max(max_speed, near_speed).
 double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
-                               double horizon, double max_speed, const MannersParams& manners);
+                               double horizon, double max_speed, const MannersParams& manners,
+                               const core::Vec2& heading = core::Vec2::Zero());
 
 }  // namespace emonav::nav

@@ -140,9 +140,14 @@ struct RecoveryParams {
 /// stepping away) that keeps the most clearance.
 struct SafetyParams {
     bool enabled = true;             ///< emonav: on
-    /// [m] beyond the footprint's circumscribed radius; emonav 0: the local planner already keeps the centre
-    /// off inscribed cells, and a margin beyond that would cut its passes through doors.
-    double obstacle_margin = 0.0;
+    /// [m] beyond the footprint's circumscribed radius; emonav 0.02 m: a contact begins a centimetre before
+    /// the footprint meets a wall (the simulator's collision skin, a real base's bumper), and a wider margin
+    /// would cut the local planner's passes through doors.
+    double obstacle_margin = 0.02;
+    /// [m] more clearance, on top of obstacle_margin, to scan points that the static map does not explain
+    /// (SafetyCheck::set_static_map): they may be a person the detector missed, whose body reaches past the
+    /// legs the laser sees; emonav 0.1 m.
+    double unmapped_margin = 0.1;
     /// [m] the physical-safety distance of the check is robot radius + person body radius (ProxemicsParams)
     /// + this margin; emonav 0.1 m.
     double person_margin = 0.1;
@@ -190,6 +195,11 @@ struct NavigatorParams {
     proxemics::ProxemicsParams proxemics;    ///< paper radii 0.5 / 1.0 / 1.5 m
     /// [m] added to every planned zone radius (e.g. for tracking error); emonav 0.
     double zone_margin = 0.0;
+    /// [s] with the detector, a standing person whose track ends (out of the laser's view, occluded, or
+    /// missed) is remembered where they stood, zone and all, for up to this long, until a beam of the scan
+    /// passes through where they stood or a tracked person appears there: a robot that turns away from
+    /// someone must not plan through them. emonav 30 s; 0: off.
+    double people_memory = 30.0;
     /// Social layer of both costmaps. emonav: covariance 0.03 m^2 instead of ROS's 0.25, so that the
     /// Gaussian tail beyond the zone reaches about 0.35 m (not 1.01 m) and the clearance the robot keeps
     /// follows the zone radius, as in the paper (docs/simulation.md, docs/navigation.md).

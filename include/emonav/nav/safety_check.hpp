@@ -3,6 +3,8 @@
 /// The last-line safety check on every command: the robot must never drive into anyone or anything. See
 /// SafetyParams and docs/navigation.md ("Never hit").
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "emonav/core/geometry.hpp"
@@ -40,14 +42,22 @@ struct SafetyVerdict {
 /// to a person's predicted centre than person_distance, AND that least clearance is below what braking at once keeps
 /// (motions that gain clearance are always allowed; the robot may be walked into, never drive into
 /// anyone). Before that, a command loses its velocity component towards any person who comes within
-/// person_distance + 0.3 m of the robot even if it brakes at once (a threat). A failing command is replaced by the candidate with the most clearance among braking and eight
-/// steps away (one period of full acceleration towards each of eight directions, then braking); the command
-/// sent is that candidate's target velocity, which the base reaches within its acceleration limits. Not thread-safe;
+/// person_distance + 0.3 m of the robot even if it brakes at once (a threat). A failing command is replaced by
+/// the candidate with the most clearance among braking and up to eight steps away (full acceleration towards
+/// each of eight directions; only directions the scan covers, each without its component towards a threat);
+/// the command sent is that candidate's target velocity, which the base reaches within its acceleration
+/// limits. A command that fails even though braking would fail too (someone walks into the robot) is
+/// replaced the same way when a candidate keeps more clearance. Not thread-safe;
 /// buffers are reserved once and reused.
 class SafetyCheck {
 public:
     /// Throws emonav::Error on invalid params or limits.
     SafetyCheck(const SafetyParams& params, const SafetyLimits& limits);
+
+    /// The map whose lethal cells explain scan points (they keep obstacle_margin; any other point keeps
+    /// obstacle_margin + unmapped_margin). Non-owning: `map` must outlive the check; null (the default)
+    /// treats every point as unmapped.
+    void set_static_map(const costmap::Costmap2D* map) { static_map_ = map; }
 
     /// Takes this tick's obstacles within reach of the robot at `robot`: the points of `scan` (null keeps the
     /// previous scan's points) and the lethal cells of `obstacles` (e.g. the global costmap, which holds the
@@ -65,13 +75,27 @@ public:
     SafetyVerdict safest(const core::Pose2& robot, const core::Twist2& velocity,
                          const std::vector<planning::MovingZone>& people) const;
 
+    /// Whether motion along `body_direction` (robot frame, any length > 0) stays in what the last scan covers:
+    /// within its field of view less 20 degrees on either side (a 270 degree scanner is blind behind). True
+    /// when no scan has been given or the scan covers the full circle.
+    bool visible(const core::Vec2& body_direction) const;
+    /// `body_direction` turned to the nearest visible direction (itself when visible); a unit vector.
+    core::Vec2 nearest_visible(const core::Vec2& body_direction) const;
+
     const SafetyParams& params() const { return params_; }
 
 private:
+    /// Least clearances [m] of a simulated command, to obstacles and to people apart.
+    struct Clearance {
+        double obstacles = std::numeric_limits<double>::infinity();
+        double people = std::numeric_limits<double>::infinity();
+        double least() const { return std::min(obstacles, people); }
+    };
     /// Least clearance [m] of command `u` over the horizon: min over steps of (distance to the nearest
-    /// obstacle point - robot_radius - obstacle_margin) and (distance to a person - person_distance).
-    double clearance_of(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
-                        const std::vector<planning::MovingZone>& people, bool hold) const;
+    /// obstacle point - robot_radius - obstacle_margin [- unmapped_margin for an unmapped point]) and
+    /// (distance to a person - person_distance).
+    Clearance clearance_of(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
+                           const std::vector<planning::MovingZone>& people, bool hold) const;
     /// [m] how far from the robot an obstacle can matter.
     double reach() const;
     /// Simulates command `u` as described in the class comment (with `hold`: `u` kept up instead of braking,
@@ -89,7 +113,15 @@ private:
 
     SafetyParams params_;
     SafetyLimits limits_;
-    std::vector<core::Vec2> scan_points_;  // scan points near the robot, map frame
+    /// Whether the static map has a lethal cell within one cell of `p`.
+    bool mapped(const core::Vec2& p) const;
+
+    const costmap::Costmap2D* static_map_ = nullptr;
+    // The last scan's covered bearings in the robot frame: [view_min_, view_max_] (full_view_: all around).
+    bool full_view_ = true;
+    double view_min_ = 0.0, view_max_ = 0.0;
+    std::vector<core::Vec2> scan_points_;      // scan points near the robot on the static map, map frame
+    std::vector<core::Vec2> unmapped_points_;  // the other scan points near the robot, map frame
     std::vector<core::Vec2> cell_points_;  // lethal cell centres near the robot, map frame
     double cell_slack_ = 0.0;              // [m] half a cell's diagonal of the last obstacles costmap
 };

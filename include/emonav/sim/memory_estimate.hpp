@@ -6,10 +6,10 @@
 ///
 /// The estimate has three parts:
 /// - grids: the planner map built from world.bounds at world.resolution (padded by 0.2 m on each side,
-///   as sim::World::static_map) costs kBytesPerGlobalCell per cell: seven one-byte grids (the world's
-///   and the result's static map, the global costmap's master, static and obstacle grids, the map the
-///   planner plans on, the planner's padded copy) and the planner's 8-byte potential, 15 bytes, plus
-///   about 2 bytes of scratch (measured); the rolling local costmap's cells are counted the same way;
+///   as sim::World::static_map) costs kBytesPerGlobalCell per cell: eight one-byte grids (the world's,
+///   the result's and the navigator's static map, the global costmap's master, static and obstacle grids,
+///   the map the planner plans on, the planner's padded copy) and the planner's 8-byte potential, 16 bytes,
+///   plus about 2 bytes of scratch (measured); the rolling local costmap's cells are counted the same way;
 /// - logs: per control tick (duration x control_rate), the trajectory sample, two SII samples, and per
 ///   person their logged state and planned radius, plus the figures' text; with
 ///   RunnerParams::record_diagnostics also the navigator's diagnostics and their copy in the replay (see
@@ -25,8 +25,9 @@
 
 namespace emonav::sim {
 
-/// [bytes] per cell of the global grid; measured 16.7-16.9 (Release, 1e6-1.6e7 cells), rounded up.
-inline constexpr double kBytesPerGlobalCell = 17.0;
+/// [bytes] per cell of the global grid: the 17 measured (16.7-16.9, Release, 1e6-1.6e7 cells) before the
+/// navigator kept its own copy of the static map (SafetyParams::unmapped_margin), plus that byte.
+inline constexpr double kBytesPerGlobalCell = 18.0;
 /// [bytes] the fixed part; measured 11 MiB peak for a 50 m world without people, rounded up.
 inline constexpr double kBaseEpisodeBytes = 16.0 * 1024.0 * 1024.0;
 

@@ -68,9 +68,9 @@ TEST_CASE("safety: close to a wall, moving away or along it is never cut") {
     sc.set_obstacles(&scan, Pose2(), Pose2(), empty);
     CHECK_FALSE(sc.filter(Pose2(), Twist2{}, Twist2{-0.2, 0.0, 0.0}, {}).cut);
     CHECK_FALSE(sc.filter(Pose2(), Twist2{}, Twist2{0.0, -0.3, 0.0}, {}).cut);
-    // From rest a push towards it gains 6 mm at most (within the 2 cm the check tolerates); moving at 0.3 m/s
-    // it would hit.
-    CHECK_FALSE(sc.filter(Pose2(), Twist2{}, Twist2{0.3, 0.0, 0.0}, {}).cut);
+    // Already inside the margin, even from rest a push towards it is cut (it gains 6 mm, more than the 3 mm
+    // the check tolerates: a slow creep into a wall must not pass); moving at 0.3 m/s it would hit.
+    CHECK(sc.filter(Pose2(), Twist2{}, Twist2{0.3, 0.0, 0.0}, {}).cut);
     CHECK(sc.filter(Pose2(), Twist2{0.3, 0.0, 0.0}, Twist2{0.3, 0.0, 0.0}, {}).cut);
 }
 
