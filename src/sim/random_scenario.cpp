@@ -115,6 +115,20 @@ Scenario random_scenario(std::uint64_t seed, const RandomScenarioParams& params)
     const proxemics::AgeGroup ages[] = {proxemics::AgeGroup::child, proxemics::AgeGroup::adult,
                                         proxemics::AgeGroup::elderly};
     const Behaviour behaviours[] = {Behaviour::standing, Behaviour::waypoints, Behaviour::social_force};
+    // A room too full for min_people gives up its last piece of furniture, then its last box, until they fit
+    // (taken holds start, goal, the boxes, the furniture, then the people).
+    const auto make_room = [&]() {
+        std::size_t at = 2 + s.obstacles.size() + s.furniture.size();
+        if (!s.furniture.empty()) {
+            s.furniture.pop_back();
+        } else if (!s.obstacles.empty()) {
+            s.obstacles.pop_back();
+        } else {
+            return false;
+        }
+        taken.erase(taken.begin() + static_cast<std::ptrdiff_t>(at - 1));
+        return true;
+    };
     for (int i = 0; i < wanted; ++i) {
         PersonSpec p;
         p.id = i + 1;
@@ -126,7 +140,13 @@ Scenario random_scenario(std::uint64_t seed, const RandomScenarioParams& params)
         p.speed = p.body.desired_speed * rng.uniform(0.6, 1.2);
         p.start_delay = rng.chance(0.3) ? rng.uniform(0.0, 10.0) : 0.0;
         Vec2 at;
-        if (!free_point(p.body.body_radius + 0.3, at)) break;
+        if (!free_point(p.body.body_radius + 0.3, at)) {
+            if (i < params.min_people && make_room()) {
+                --i;  // this person again, in the room made
+                continue;
+            }
+            break;
+        }
         p.start = core::Pose2(at, rng.uniform(-3.14159, 3.14159));
         taken.push_back({at, p.body.body_radius + 0.3});
         if (p.behaviour != Behaviour::standing) {

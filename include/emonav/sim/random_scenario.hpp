@@ -31,8 +31,9 @@ struct RandomScenarioParams {
 /// its own splitmix64 stream, not the standard library's distributions). Named "random_<seed>"; its own
 /// `seed` (laser noise etc.) is `seed` too. Always passes Scenario::validate(). Positions are sampled by
 /// rejection against the furniture, boxes and people already placed; when a person finds no free spot
-/// in 200 tries the scenario has fewer people (never fewer than min_people unless the room is full:
-/// then it throws emonav::Error naming the seed). Throws emonav::Error on invalid params.
+/// in 200 tries the scenario has fewer people; below min_people the room gives up its last piece of
+/// furniture, then its last box, and tries again (it throws emonav::Error naming the seed only when even the
+/// empty room has no spot). Throws emonav::Error on invalid params.
 /// Thread-safe (no shared state).
 Scenario random_scenario(std::uint64_t seed, const RandomScenarioParams& params = {});
 

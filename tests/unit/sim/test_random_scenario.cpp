@@ -53,6 +53,24 @@ TEST_CASE("random scenarios are deterministic per seed and valid") {
     CHECK(differ);
 }
 
+TEST_CASE("a room too full for min_people gives up furniture or boxes until they fit") {
+    // Soak seed 2's episode 124: its boxes and furniture left no free spot for the one person it needs.
+    sim::SoakParams soak;
+    const std::uint64_t seed = sim::soak_episode_seed(2, 123);
+    REQUIRE(seed == 554505383012072ull);
+    sim::RandomScenarioParams p = soak.generator;
+    p.min_people = 1;
+    sim::Scenario sc;
+    REQUIRE_NOTHROW(sc = sim::random_scenario(seed, p));
+    REQUIRE_NOTHROW(sc.validate());
+    CHECK(sc.people.size() >= 1);
+    // Without people wanted, nothing is given up: the same room with more clutter.
+    p.min_people = 0;
+    p.max_people = 0;
+    const sim::Scenario cluttered = sim::random_scenario(seed, p);
+    CHECK(cluttered.obstacles.size() + cluttered.furniture.size() > sc.obstacles.size() + sc.furniture.size());
+}
+
 TEST_CASE("random scenario params validate") {
     sim::RandomScenarioParams p;
     p.max_people = 0;
