@@ -95,6 +95,7 @@ const std::vector<ParamSpec<N>>& navigator_param_table() {
         EMONAV_PARAM(N, double, "goal_tolerance", "m", p.navigator.goal_tolerance, "goal reached within this distance"),
         EMONAV_PARAM(N, double, "scan_timeout", "s", p.navigator.scan_timeout, "a scan older than this stops the robot (sensor_timeout)"),
         EMONAV_PARAM(N, double, "zone_margin", "m", p.navigator.zone_margin, "added to every planned zone radius"),
+        EMONAV_PARAM(N, double, "people_memory", "s", p.navigator.people_memory, "a standing person whose track ends is kept where they stood this long, until seen gone; 0 off"),
         EMONAV_PARAM(N, bool, "social_in_global_plan", "", p.navigator.social_in_global_plan, "the global plan also sees people"),
         EMONAV_PARAM(N, double, "local_size", "m", p.navigator.local_size, "side of the rolling local costmap"),
         EMONAV_PARAM(N, double, "local_update_period", "s", p.navigator.local_update_period, "local costmap update period"),
@@ -155,6 +156,8 @@ const std::vector<ParamSpec<N>>& navigator_param_table() {
         EMONAV_PARAM(N, double, "recovery/stall_time", "s", p.navigator.recovery.stall_time, "no progress this long counts as stuck"),
         EMONAV_PARAM(N, bool, "safety/enabled", "", p.navigator.safety.enabled, "last-line safety check on every command"),
         EMONAV_PARAM(N, double, "safety/person_margin", "m", p.navigator.safety.person_margin, "beyond robot + body radius"),
+        EMONAV_PARAM(N, double, "safety/obstacle_margin", "m", p.navigator.safety.obstacle_margin, "beyond the footprint, from scan points and lethal cells"),
+        EMONAV_PARAM(N, double, "safety/unmapped_margin", "m", p.navigator.safety.unmapped_margin, "more, from scan points the static map does not explain"),
         EMONAV_PARAM(N, double, "tracker/min_leg_probability", "1", p.navigator.tracker.min_leg_probability, "leg candidates below are ignored; with the node's leg detector it is replaced by the model's calibrated threshold"),
         EMONAV_PARAM(N, double, "tracker/max_missed_time", "s", p.navigator.tracker.max_missed_time, "a track unseen this long is dropped"),
     };

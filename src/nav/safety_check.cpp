@@ -189,7 +189,8 @@ SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const core::Twist2& 
     // either (someone walks into the robot): the best step away, if it keeps more clearance.
     if (!to_blame && braking >= 0.0) return verdict;
     const SafetyVerdict best = safest(robot, velocity, people);
-    if (!to_blame && !(best.clearance > mine + kTie)) return verdict;
+    const bool steps_away = best.cmd.vx != 0.0 || best.cmd.vy != 0.0;  // a step keeps more than braking
+    if (!to_blame && !steps_away) return verdict;
     verdict = best;
     verdict.cut = true;
     return verdict;

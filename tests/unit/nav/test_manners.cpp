@@ -44,3 +44,21 @@ TEST_CASE("a walker coming closer counts at their closest within the horizon") {
     CHECK(nav::least_zone_gap(Vec2(1.0, 0.0), zones, 0.0) == Approx(2.0));
     CHECK(nav::least_zone_gap(Vec2(1.0, 0.0), {}, 1.5) == std::numeric_limits<double>::infinity());
 }
+
+TEST_CASE("a person already passed (behind the robot's heading) does not slow it; one abeam does") {
+    nav::MannersParams m;
+    const std::vector<planning::MovingZone> behind{standing(Vec2(-1.5, 0.0), 1.0)};
+    const std::vector<planning::MovingZone> abeam{standing(Vec2(0.0, 1.5), 1.0)};
+    const Vec2 heading(1.0, 0.0);
+    CHECK(nav::least_zone_gap(Vec2::Zero(), behind, 1.7) == Approx(0.5));  // no heading: counted
+    CHECK(nav::least_zone_gap(Vec2::Zero(), behind, 1.7, heading) == std::numeric_limits<double>::infinity());
+    CHECK(nav::least_zone_gap(Vec2::Zero(), abeam, 1.7, heading) == Approx(0.5));
+    CHECK(nav::speed_limit_near_people(Vec2::Zero(), behind, 1.7, 0.55, m, heading) ==
+          std::numeric_limits<double>::infinity());
+    CHECK(nav::speed_limit_near_people(Vec2::Zero(), abeam, 1.7, 0.55, m, heading) == Approx(0.25 + 0.30 * 0.5));
+    // A walker overtaking from behind counts once their predicted centre is level with the robot.
+    planning::MovingZone overtaking = standing(Vec2(-1.0, 1.2), 1.0);
+    overtaking.velocity = Vec2(1.0, 0.0);
+    const std::vector<planning::MovingZone> over{overtaking};
+    CHECK(nav::least_zone_gap(Vec2::Zero(), over, 1.7, heading) == Approx(0.2));  // at t = 1 s: (0, 1.2)
+}

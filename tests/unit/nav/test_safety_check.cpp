@@ -116,6 +116,85 @@ TEST_CASE("safety: the safest command steps out of a walker's way, and a disable
     CHECK(v.cmd.vx == 0.55);
 }
 
+TEST_CASE("safety: scan points the static map does not explain keep unmapped_margin more") {
+    // A wall 0.45 m ahead: 0.13 m beyond the footprint + obstacle_margin (0.32 m), 0.03 m inside the
+    // unmapped distance (0.42 m).
+    const core::LaserScan scan = wall_scan(0.45);
+    const costmap::Costmap2D empty;
+    costmap::Costmap2D map(100, 100, 0.05, Vec2(-2.5, -2.5));
+    for (unsigned y = 0; y < 100; ++y) map.set_cost(59, y, costmap::cost::lethal);  // centres at x = 0.475 m
+    // At 0.2 m/s the robot stops 0.056 m on (0.02 in the period, 0.036 braking).
+    auto mapped = check();
+    mapped.set_static_map(&map);
+    mapped.set_obstacles(&scan, Pose2(), Pose2(), empty);
+    CHECK_FALSE(mapped.filter(Pose2(), Twist2{0.2, 0.0, 0.0}, Twist2{0.2, 0.0, 0.0}, {}).cut);
+    auto unmapped = check();  // no static map: every point may be a person the detector missed
+    unmapped.set_obstacles(&scan, Pose2(), Pose2(), empty);
+    const auto v = unmapped.filter(Pose2(), Twist2{0.2, 0.0, 0.0}, Twist2{0.2, 0.0, 0.0}, {});
+    CHECK(v.cut);
+    CHECK(v.cmd.vx <= 0.0);
+    nav::SafetyParams none;
+    none.unmapped_margin = 0.0;
+    nav::SafetyCheck plain(none, nav::SafetyLimits{});
+    plain.set_obstacles(&scan, Pose2(), Pose2(), empty);
+    CHECK_FALSE(plain.filter(Pose2(), Twist2{0.2, 0.0, 0.0}, Twist2{0.2, 0.0, 0.0}, {}).cut);
+}
+
+TEST_CASE("safety: steps away stay within the scan's view and out of obstacles") {
+    const costmap::Costmap2D empty;
+    // A 270 degree scan (blind behind), nothing in range.
+    core::LaserScan scan;
+    scan.angle_min = -0.75 * core::kPi;
+    scan.angle_increment = 1.5 * core::kPi / 269.0;
+    scan.range_min = 0.05;
+    scan.range_max = 10.0;
+    scan.ranges.assign(270, INFINITY);
+    auto sc = check();
+    sc.set_obstacles(&scan, Pose2(), Pose2(), empty);
+    CHECK(sc.visible(Vec2(1.0, 0.0)));
+    CHECK(sc.visible(Vec2(0.0, -1.0)));
+    CHECK_FALSE(sc.visible(Vec2(-1.0, 0.0)));
+    CHECK_FALSE(sc.visible(Vec2(-1.0, 1.0)));  // 135 deg: the field's edge, inside the 20 deg margin
+    const Vec2 turned = sc.nearest_visible(Vec2(-1.0, 0.05));
+    CHECK(std::atan2(turned.y(), turned.x()) == Approx(core::deg_to_rad(115.0)).margin(1e-9));
+    // A walker coming head-on: the step away is sideways or back at 45 deg at most, never straight back.
+    const std::vector<planning::MovingZone> people{person(Vec2(2.0, 0.0), Vec2(-1.0, 0.0))};
+    const auto s = sc.safest(Pose2(), Twist2{}, people);
+    REQUIRE(std::hypot(s.cmd.vx, s.cmd.vy) > 0.0);
+    CHECK(sc.visible(Vec2(s.cmd.vx, s.cmd.vy)));
+    // The same walker with walls 0.45 m to both sides (on the map): no sideways step, the robot brakes.
+    core::LaserScan corridor = scan;
+    for (std::size_t i = 0; i < corridor.size(); ++i) {
+        const double a = corridor.angle(i);
+        if (std::abs(std::sin(a)) > 0.05) corridor.ranges[i] = static_cast<float>(0.45 / std::abs(std::sin(a)));
+    }
+    costmap::Costmap2D map(100, 100, 0.05, Vec2(-2.5, -2.5));
+    for (unsigned x = 0; x < 100; ++x) {
+        map.set_cost(x, 59, costmap::cost::lethal);  // y = 0.475 m
+        map.set_cost(x, 40, costmap::cost::lethal);  // y = -0.475 m
+    }
+    auto walled = check();
+    walled.set_static_map(&map);
+    walled.set_obstacles(&corridor, Pose2(), Pose2(), empty);
+    const auto b = walled.safest(Pose2(), Twist2{}, people);
+    CHECK(b.cmd.vy == 0.0);
+}
+
+TEST_CASE("safety: when someone walks into a braking robot, it steps out of their way") {
+    auto sc = check();
+    const costmap::Costmap2D empty;
+    sc.set_obstacles(nullptr, Pose2(), Pose2(), empty);
+    // At rest, a walker 1.2 m ahead at 1.2 m/s: braking (standing) does not keep them off.
+    const std::vector<planning::MovingZone> people{person(Vec2(1.2, 0.0), Vec2(-1.2, 0.0))};
+    const auto v = sc.filter(Pose2(), Twist2{}, Twist2{}, people);
+    CHECK(v.cut);
+    CHECK(std::hypot(v.cmd.vx, v.cmd.vy) > 0.0);
+    CHECK(v.cmd.vx <= 1e-9);  // away or aside, never towards them
+    // Far enough that standing keeps them off: standing stays.
+    const std::vector<planning::MovingZone> later{person(Vec2(5.0, 0.0), Vec2(-1.2, 0.0))};
+    CHECK_FALSE(sc.filter(Pose2(), Twist2{}, Twist2{}, later).cut);
+}
+
 TEST_CASE("safety: invalid limits throw") {
     nav::SafetyLimits l;
     l.acc_x = 0.0;
