@@ -18,6 +18,8 @@ constexpr double kStep = 0.05;        // [s] simulation step of the check
 constexpr double kTie = 0.003;
 // [m] a person coming within person_distance plus this of a braking robot is a threat: no motion towards them.
 constexpr double kThreatMargin = 0.3;
+// [m/s] the speed of a slow step away (the other steps go at the robot's top speed).
+constexpr double kSlowStep = 0.2;
 // [rad] a step away keeps this far inside the scan's field of view (what lies beyond its edge is unseen).
 constexpr double kViewMargin = 20.0 * core::kPi / 180.0;
 
@@ -52,13 +54,14 @@ double SafetyCheck::reach() const {
 }
 
 void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot,
-                                const costmap::Costmap2D& obstacles) {
+                                const costmap::Costmap2D& obstacles, const std::vector<std::uint8_t>* person_beams) {
     const double r = reach();
     if (scan) {
         scan_points_.clear();
         unmapped_points_.clear();
         for (std::size_t i = 0; i < scan->size(); ++i) {
             if (!scan->is_valid(i)) continue;
+            if (person_beams && i < person_beams->size() && (*person_beams)[i]) continue;  // a tracked person's
             const core::Vec2 p = sensor.to_parent(scan->point(i));
             if ((p - robot.position).squaredNorm() > r * r) continue;
             (mapped(p) ? scan_points_ : unmapped_points_).push_back(p);
@@ -232,14 +235,16 @@ SafetyVerdict SafetyCheck::safest(const core::Pose2& robot, const core::Twist2& 
     // A step away may not bring the robot nearer an obstacle than the footprint allows, or, when braking
     // already does, nearer than braking: it dodges people, never into a wall.
     const double obstacle_floor = std::min(0.0, braking.obstacles) - kTie;
-    for (int k = 0; k < 8; ++k) {
-        // Full acceleration towards direction k (body frame), kept up over the horizon.
-        const double a = k * core::kPi / 4.0;
+    for (int k = 0; k < 16; ++k) {
+        // Towards direction k % 8 (body frame) at full or at a slow step's speed, kept up over the horizon
+        // (a slow step edges out of a tight spot that a full one would cross).
+        const double a = (k % 8) * core::kPi / 4.0;
+        const double speed = k < 8 ? limits_.max_speed : std::min(kSlowStep, limits_.max_speed);
         const core::Vec2 direction(std::cos(a), std::sin(a));
         if (!visible(direction)) continue;
         core::Twist2 away;
-        away.vx = limits_.max_speed * direction.x();
-        away.vy = limits_.max_speed * direction.y();
+        away.vx = speed * direction.x();
+        away.vy = speed * direction.y();
         away = not_towards_threats(robot, velocity, away, people);
         const Clearance c = clearance_of(robot, velocity, away, people, true);
         if (c.obstacles < obstacle_floor) continue;

@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "costmap_stage.hpp"
 #include "emonav/core/error.hpp"
+#include "emonav/costmap/cost_values.hpp"
 #include "emonav/nav/manners.hpp"
 #include "emonav/nav/recovery_ladder.hpp"
 #include "emonav/nav/safety_check.hpp"
@@ -41,6 +43,7 @@ constexpr double kBackoffLookahead = 1.0;  // [s] ... from where they will be th
 constexpr double kNearBlocker = 0.5;  // [m] a person blocking the plan stops the robot within this of their zone
 constexpr double kSpeedLimitLookahead = 0.5;  // [m] the slow-down applies along the path this far ahead
 constexpr double kMinReplanInterval = 0.2;  // [s] between early replans (a blocked path, no local trajectory)
+constexpr double kEscapeRadius = 0.5;  // [m] a plan may start this far from a robot standing on a blocked cell
 
 // The params as the navigator uses them: the footprint copied into the nested structs, the DWA's goal
 // tolerance inside the navigator's.
@@ -210,7 +213,7 @@ struct SocialNavigator::Impl {
         const core::Vec2 travel = goal->position - in.robot_pose.position;
         maps.update_global(in.scan, people.person_beams(), in.sensor_pose, in.robot_pose, in.time, people.people(),
                            params.dwa.max_vel_trans, travel);
-        planner.plan(maps.plan_map(), in.robot_pose, *goal, plan);
+        plan_from(maps.plan_map(), in.robot_pose, plan);
         ++stats.replans;
         out.replanned = true;
         plan_blocked_by_people = false;
@@ -220,7 +223,7 @@ struct SocialNavigator::Impl {
         } else {
             ++stats.plan_failures;
             // Without people: is it the people or the map?
-            planner.plan(maps.global(), in.robot_pose, *goal, free_plan);
+            plan_from(maps.global(), in.robot_pose, free_plan);
             if (free_plan.status == planning::PlanStatus::ok) {
                 plan_blocked_by_people = true;
                 tracker.set_path(free_plan.path, *goal);
@@ -230,6 +233,38 @@ struct SocialNavigator::Impl {
             }
         }
         restore_passed_zones(in.robot_pose.position);
+    }
+
+    // A plan from the robot to the goal on `map`. With the robot's centre on a cell the planner may not
+    // start from (an obstacle mark or a zone came within the footprint), it plans from the nearest cell it
+    // may start from within kEscapeRadius and reaches that cell first, as nav2's planners do with their
+    // start tolerance: the local planner drives out (its escape mode), instead of no_path for good.
+    void plan_from(const costmap::Costmap2D& map, const core::Pose2& robot, planning::PlanResult& result) {
+        planner.plan(map, robot, *goal, result);
+        if (result.status != planning::PlanStatus::start_in_obstacle) return;
+        const core::Vec2 span(kEscapeRadius, kEscapeRadius);
+        const costmap::CellWindow w = map.window_of(robot.position - span, robot.position + span);
+        double best = kEscapeRadius;
+        std::optional<core::Vec2> exit;
+        for (int my = w.min_y; my < w.max_y; ++my)
+            for (int mx = w.min_x; mx < w.max_x; ++mx) {
+                const std::uint8_t c = map.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my));
+                const bool startable = c < costmap::cost::inscribed ||
+                                       (c == costmap::cost::unknown && params.dijkstra.allow_unknown);
+                if (!startable) continue;
+                const core::Vec2 at = map.map_to_world(mx, my);
+                const double d = (at - robot.position).norm();
+                if (d < best) {
+                    best = d;
+                    exit = at;
+                }
+            }
+        if (!exit) return;
+        planner.plan(map, core::Pose2(*exit, robot.yaw), *goal, result);
+        if (result.status == planning::PlanStatus::ok) {
+            result.path.poses.insert(result.path.poses.begin(), robot);
+            result.length_m += best;
+        }
     }
 
     // Plan hysteresis: a periodic replan keeps the path being followed while it is traversable on the new
@@ -401,7 +436,7 @@ struct SocialNavigator::Impl {
 
     // ------------------------------------------------------------------ safety and bookkeeping
     core::Twist2 guard(const NavigatorInput& in, const core::Twist2& cmd) {
-        safety.set_obstacles(in.scan, in.sensor_pose, in.robot_pose, maps.global());
+        safety.set_obstacles(in.scan, in.sensor_pose, in.robot_pose, maps.global(), &people.person_beams());
         const SafetyVerdict v = safety.filter(in.robot_pose, in.velocity, cmd, people.zones());
         if (v.cut) {
             ++stats.safety_cuts;
@@ -418,7 +453,7 @@ struct SocialNavigator::Impl {
 
     // Standing still, or stepping out of a walker's way when that keeps more clearance (SafetyCheck).
     core::Twist2 safest(const NavigatorInput& in) {
-        safety.set_obstacles(in.scan, in.sensor_pose, in.robot_pose, maps.global());
+        safety.set_obstacles(in.scan, in.sensor_pose, in.robot_pose, maps.global(), &people.person_beams());
         return safety.safest(in.robot_pose, in.velocity, people.zones()).cmd;
     }
 

@@ -4,6 +4,7 @@
 /// SafetyParams and docs/navigation.md ("Never hit").
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -43,8 +44,9 @@ struct SafetyVerdict {
 /// (motions that gain clearance are always allowed; the robot may be walked into, never drive into
 /// anyone). Before that, a command loses its velocity component towards any person who comes within
 /// person_distance + 0.3 m of the robot even if it brakes at once (a threat). A failing command is replaced by
-/// the candidate with the most clearance among braking and up to eight steps away (full acceleration towards
-/// each of eight directions; only directions the scan covers, each without its component towards a threat);
+/// the candidate with the most clearance among braking and up to sixteen steps away (towards each of eight
+/// directions at top speed or at 0.2 m/s; only directions the scan covers, each without its component
+/// towards a threat, none nearer an obstacle than the footprint allows or than braking gets);
 /// the command sent is that candidate's target velocity, which the base reaches within its acceleration
 /// limits. A command that fails even though braking would fail too (someone walks into the robot) is
 /// replaced the same way when a candidate keeps more clearance. Not thread-safe;
@@ -61,17 +63,21 @@ public:
 
     /// Takes this tick's obstacles within reach of the robot at `robot`: the points of `scan` (null keeps the
     /// previous scan's points) and the lethal cells of `obstacles` (e.g. the global costmap, which holds the
-    /// static map; may be empty). No allocation once the buffers have grown.
+    /// static map; may be empty). Beams flagged non-zero in `person_beams` (one per beam, or null) hit a
+    /// tracked person, whom the people given to filter() cover: they are not obstacle points. No allocation
+    /// once the buffers have grown.
     void set_obstacles(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot,
-                       const costmap::Costmap2D& obstacles);
+                       const costmap::Costmap2D& obstacles,
+                       const std::vector<std::uint8_t>* person_beams = nullptr);
 
     /// The verdict on `cmd` for the robot at `robot` moving at `velocity` (body frame), with `people` (their
     /// predicted motion; radius fields are not used) and the obstacles of the last set_obstacles().
     SafetyVerdict filter(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& cmd,
                          const std::vector<planning::MovingZone>& people);
 
-    /// The candidate that keeps the most clearance: braking, or full acceleration towards one of eight
-    /// directions kept up over the horizon (braking wins ties), whatever the planner wanted; `cut` is false.
+    /// The candidate that keeps the most clearance: braking, or a step towards one of eight directions (at
+    /// top speed or 0.2 m/s, kept up over the horizon; see the class comment; braking wins ties), whatever
+    /// the planner wanted; `cut` is false.
     SafetyVerdict safest(const core::Pose2& robot, const core::Twist2& velocity,
                          const std::vector<planning::MovingZone>& people) const;
 
