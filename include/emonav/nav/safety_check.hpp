@@ -39,7 +39,8 @@ struct SafetyVerdict {
 /// predicted motion. For a command u the robot is simulated from its current velocity: u (reached within the
 /// acceleration limits) for one control period, then braking at the limits to rest, then standing for
 /// look_ahead, every 0.05 s. A command fails when, at some step, the robot comes closer to a scan point or
-/// a lethal cell (its centre, less half the cell's diagonal) than robot_radius + obstacle_margin, or closer
+/// a lethal cell (its centre, less half the cell's diagonal) than robot_radius + obstacle_margin (+ unmapped_margin
+/// for a scan point the static map does not explain), or closer
 /// to a person's predicted centre than person_distance, AND that least clearance is below what braking at once keeps
 /// (motions that gain clearance are always allowed; the robot may be walked into, never drive into
 /// anyone). Before that, a command loses its velocity component towards any person who comes within
