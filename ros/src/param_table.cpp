@@ -96,6 +96,7 @@ const std::vector<ParamSpec<N>>& navigator_param_table() {
         EMONAV_PARAM(N, double, "scan_timeout", "s", p.navigator.scan_timeout, "a scan older than this stops the robot (sensor_timeout)"),
         EMONAV_PARAM(N, double, "zone_margin", "m", p.navigator.zone_margin, "added to every planned zone radius"),
         EMONAV_PARAM(N, double, "people_memory", "s", p.navigator.people_memory, "a standing person whose track ends is kept where they stood this long, until seen gone; 0 off"),
+        EMONAV_PARAM(N, double, "walker_memory", "s", p.navigator.walker_memory, "a walker whose track ends is believed to walk on this long; 0 off"),
         EMONAV_PARAM(N, bool, "social_in_global_plan", "", p.navigator.social_in_global_plan, "the global plan also sees people"),
         EMONAV_PARAM(N, double, "local_size", "m", p.navigator.local_size, "side of the rolling local costmap"),
         EMONAV_PARAM(N, double, "local_update_period", "s", p.navigator.local_update_period, "local costmap update period"),

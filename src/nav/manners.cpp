@@ -12,8 +12,9 @@ double least_zone_gap(const core::Vec2& robot, const std::vector<planning::Movin
     double least = std::numeric_limits<double>::infinity();
     for (const planning::MovingZone& z : zones) {
         for (double t = 0.0; t <= horizon + 1e-9; t += kStep) {
-            if ((z.centre_at(t) - robot).dot(heading) < 0.0) continue;  // behind: being left
-            least = std::min(least, z.gap(robot, t));
+            const double gap = z.gap(robot, t);
+            if (gap > 0.0 && (z.centre_at(t) - robot).dot(heading) < 0.0) continue;  // passed, being left
+            least = std::min(least, gap);
         }
     }
     return least;

@@ -105,6 +105,7 @@ void NavigatorParams::validate() const {
     positive(scan_timeout, self, "scan_timeout");
     non_negative(zone_margin, self, "zone_margin");
     non_negative(people_memory, self, "people_memory");
+    non_negative(walker_memory, self, "walker_memory");
     positive(local_size, self, "local_size");
     non_negative(local_update_period, self, "local_update_period");
     non_negative(inflation_radius, self, "inflation_radius");

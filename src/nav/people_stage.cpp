@@ -71,25 +71,31 @@ void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose
 }
 
 void PeopleStage::recall_remembered(double t, const core::LaserScan& scan, const core::Pose2& sensor) {
-    if (!(params_.people_memory > 0.0)) return;
+    const double standing_memory = params_.people_memory, walker_memory = params_.walker_memory;
+    if (!(standing_memory > 0.0) && !(walker_memory > 0.0)) return;
     const auto tracked_now = [&](int id) {
         return std::any_of(people_.begin(), people_.end(), [&](const proxemics::Person& q) { return q.id == id; });
     };
     const auto remembered = [&](int id) {
         return std::any_of(remembered_.begin(), remembered_.end(), [&](const Remembered& r) { return r.person.id == id; });
     };
-    // Last tick's standing people (planned_ still holds them) whose tracks have ended.
+    // Last tick's people (planned_ still holds them) whose tracks have ended: a standing person stays where
+    // they stood, a walker walks on at their last velocity.
     for (const PlannedPerson& p : planned_) {
-        if (p.walker || p.person.id < 0 || tracked_now(p.person.id) || remembered(p.person.id)) continue;
+        if (p.person.id < 0 || tracked_now(p.person.id) || remembered(p.person.id)) continue;
+        if (!((p.walker ? walker_memory : standing_memory) > 0.0)) continue;
         if (remembered_.size() >= kReservePeople) break;
         Remembered r;
         r.person = p.person;
-        r.person.velocity = core::Vec2::Zero();
+        r.walker = p.walker;
+        if (!p.walker) r.person.velocity = core::Vec2::Zero();
+        r.last_seen_at = p.person.position;
         r.since = t;
         remembered_.push_back(r);
     }
+    for (Remembered& r : remembered_) r.person.position = r.last_seen_at + r.person.velocity * (t - r.since);
     const auto forget = [&](const Remembered& r) {
-        if (t - r.since > params_.people_memory) return true;
+        if (t - r.since > (r.walker ? walker_memory : standing_memory)) return true;
         for (const proxemics::Person& q : people_)
             if ((q.position - r.person.position).norm() < kSamePerson) return true;
         return seen_through(r.person.position, scan, sensor);

@@ -70,8 +70,8 @@ public:
 
 private:
     void annotate_and_predict(double t);
-    /// With the detector: remembers the standing people of the last tick whose tracks ended, forgets those
-    /// out of time, seen through by `scan` or tracked again, and appends the rest to this tick's people.
+    /// With the detector: remembers the people of the last tick whose tracks ended, forgets those out of
+    /// time, seen through by `scan` or tracked again, and appends the rest to this tick's people.
     void recall_remembered(double t, const core::LaserScan& scan, const core::Pose2& sensor);
     /// Whether `scan` has a beam towards `p` that reaches past a body there (no return, or one beyond).
     bool seen_through(const core::Vec2& p, const core::LaserScan& scan, const core::Pose2& sensor) const;
@@ -93,9 +93,12 @@ private:
     std::vector<Shrink> shrinks_;
     std::vector<int> walkers_, walkers_next_;      // ids classified as walkers (hysteresis)
     std::vector<std::uint8_t> person_beams_;
-    /// A standing person out of the tracker, kept where they stood (NavigatorParams::people_memory).
+    /// A person out of the tracker: standing, kept where they stood (NavigatorParams::people_memory); a
+    /// walker, walking on at their last velocity (NavigatorParams::walker_memory).
     struct Remembered {
-        proxemics::Person person;
+        proxemics::Person person;         ///< as last tracked; position: where they are believed now
+        core::Vec2 last_seen_at = core::Vec2::Zero();  ///< [m] their position when the track ended
+        bool walker = false;
         double since = 0.0;  ///< [s] when the track ended
     };
     std::vector<Remembered> remembered_;

@@ -98,6 +98,7 @@ void RunnerParams::apply_overrides(const std::map<std::string, std::string>& ove
         else if (key == "runner.local_update_period") p.navigator.local_update_period = num();
         else if (key == "runner.emotion_accuracy") p.emotion_accuracy = num();
         else if (key == "runner.people_memory") p.navigator.people_memory = num();
+        else if (key == "runner.walker_memory") p.navigator.walker_memory = num();
         else if (key == "runner.social_in_global_plan") p.navigator.social_in_global_plan = boolean();
         else if (key == "runner.memory_limit_mib") p.memory_limit_mib = num();
         else if (key == "runner.people_source") p.people_source = parse_people_source(text, source + ": overrides." + key);

@@ -16,7 +16,8 @@ namespace emonav::nav {
 /// prediction times 0, 0.25 s, ... up to `horizon` [s] (so that a walker coming closer counts at their
 /// closest); +infinity without zones. With a `heading` (the robot's direction of travel, any length; zero:
 /// none), a zone whose predicted centre lies behind the robot (a negative component along `heading`) does
-/// not count at that time: a person already passed is being left, not approached.
+/// not count at that time unless the robot is inside it: a person already passed is being left, not
+/// approached, but a pass inside someone's zone stays a slow pass.
 double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon,
                       const core::Vec2& heading = core::Vec2::Zero());
 

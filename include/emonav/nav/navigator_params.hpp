@@ -200,6 +200,10 @@ struct NavigatorParams {
     /// passes through where they stood or a tracked person appears there: a robot that turns away from
     /// someone must not plan through them. emonav 30 s; 0: off.
     double people_memory = 30.0;
+    /// [s] the same for a walker: their track ended (out of view behind a robot that turned, or occluded),
+    /// they are believed to walk on at their last velocity, predicted as before, for up to this long.
+    /// emonav 2 s (a walker at 1 m/s is 2 m on by then); 0: off.
+    double walker_memory = 2.0;
     /// Social layer of both costmaps. emonav: covariance 0.03 m^2 instead of ROS's 0.25, so that the
     /// Gaussian tail beyond the zone reaches about 0.35 m (not 1.01 m) and the clearance the robot keeps
     /// follows the zone radius, as in the paper (docs/simulation.md, docs/navigation.md).

@@ -56,6 +56,9 @@ TEST_CASE("a person already passed (behind the robot's heading) does not slow it
     CHECK(nav::speed_limit_near_people(Vec2::Zero(), behind, 1.7, 0.55, m, heading) ==
           std::numeric_limits<double>::infinity());
     CHECK(nav::speed_limit_near_people(Vec2::Zero(), abeam, 1.7, 0.55, m, heading) == Approx(0.25 + 0.30 * 0.5));
+    // Inside a zone, it counts even from behind.
+    const std::vector<planning::MovingZone> close_behind{standing(Vec2(-0.6, 0.0), 1.0)};
+    CHECK(nav::least_zone_gap(Vec2::Zero(), close_behind, 1.7, heading) == Approx(-0.4));
     // A walker overtaking from behind counts once their predicted centre is level with the robot.
     planning::MovingZone overtaking = standing(Vec2(-1.0, 1.2), 1.0);
     overtaking.velocity = Vec2(1.0, 0.0);

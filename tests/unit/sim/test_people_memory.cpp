@@ -1,5 +1,6 @@
 // The navigator remembers a standing person whose track ends when the robot turns its 270 degree laser
-// away from them (NavigatorParams::people_memory), and sees them as one person again when it turns back.
+// away from them (NavigatorParams::people_memory), and sees them as one person again when it turns back; a
+// walker is believed to walk on at their last velocity for a while (walker_memory).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -19,7 +20,8 @@ namespace {
 
 // Turns the robot in place (0.8 rad/s) for `ticks` control periods and returns, per tick, how many of the
 // navigator's people lie within 0.5 m of the standing person and whether the person is behind the laser.
-std::vector<std::pair<int, bool>> turn_in_place(double people_memory, int ticks) {
+std::vector<std::pair<int, bool>> turn_in_place(double people_memory, int ticks, const sim::PersonSpec* walker = nullptr,
+                                                double walker_memory = 2.0) {
     sim::Scenario sc;
     sc.name = "memory";
     sc.bounds_min = Vec2(0, 0);
@@ -30,10 +32,11 @@ std::vector<std::pair<int, bool>> turn_in_place(double people_memory, int ticks)
     sim::PersonSpec p;
     p.id = 1;
     p.start = core::Pose2(Vec2(6.0, 4.0), core::kPi);
-    sc.people.push_back(p);
+    sc.people.push_back(walker ? *walker : p);
 
     sim::RunnerParams rp;
     rp.navigator.people_memory = people_memory;
+    rp.navigator.walker_memory = walker_memory;
     const nav::NavigatorParams np = sim::navigator_params(rp, sc);
     sim::World world(sc);
     auto forest = perception::RandomForest::load((test::source_dir() / "models/legs_default.forest").string(),
@@ -86,4 +89,32 @@ TEST_CASE("people memory: a standing person behind the laser stays planned, as o
     CHECK(lost_behind >= behind_ticks / 2);  // without memory the track ends (0.8 s unseen)
     CHECK(duplicates == 0);                  // seen again, the memory gives way to the new track
     CHECK(seen_in_front > 30);
+}
+
+TEST_CASE("people memory: a walker behind the laser is believed to walk on, for walker_memory") {
+    // Walking across the robot's front, 2 m away, at 0.8 m/s (no social forces: a constant velocity).
+    sim::PersonSpec w;
+    w.id = 1;
+    w.start = core::Pose2(Vec2(6.0, 1.0), core::kPi / 2.0);
+    w.behaviour = sim::Behaviour::waypoints;
+    w.waypoints = {Vec2(6.0, 7.5)};
+    w.speed = 0.8;
+    const int ticks = 60;
+    const auto with = turn_in_place(30.0, ticks, &w, 5.0);  // longer than the walker is out of view
+    const auto without = turn_in_place(30.0, ticks, &w, 0.0);
+    int behind_ticks = 0, kept_first_second = 0, kept_first_second_without = 0, lost = 0;
+    for (int k = 0; k < ticks; ++k) {
+        const auto& [near_with, behind] = with[static_cast<std::size_t>(k)];
+        if (!behind) continue;
+        ++behind_ticks;
+        if (behind_ticks <= 10 && near_with == 1) ++kept_first_second;
+        if (behind_ticks <= 10 && without[static_cast<std::size_t>(k)].first == 1) ++kept_first_second_without;
+        if (without[static_cast<std::size_t>(k)].first == 0) ++lost;
+    }
+    REQUIRE(behind_ticks >= 10);
+    // Where they really walk, within 0.5 m, for the first second out of view (the tracker's velocity is a
+    // little off: 0.96 m/s for 0.8 in this run, so the belief drifts by about 0.16 m a second).
+    CHECK(kept_first_second == 10);
+    CHECK(kept_first_second_without < 10);  // the tracker's own coasting ends sooner
+    CHECK(lost >= behind_ticks / 2);  // without walker memory the track ends
 }
