@@ -1,5 +1,6 @@
 #pragma once
-// Labelled scans from a ROS 1 bag (librosbag), for `emonav legs train|eval --bag FILE --topic T`. Built
+// Labelled scans and odometry from a ROS 1 bag (librosbag), for `emonav legs train|eval --bag FILE --topic T`
+// and `emonav legs track --bag B --scan-topic T --odom-topic O`. Built
 // only when emonav is configured with ROS (EMONAV_WITH_ROSBAG); not part of the installed library, whose
 // core has no ROS dependency.
 
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "emonav/perception/scan_csv.hpp"
+#include "emonav/perception/tracking_csv.hpp"
 
 namespace emonav::bag {
 
@@ -33,5 +35,25 @@ struct BagScanParams {
 /// opened as a bag, when the scan topic is missing (listing the bag's topics) or holds another type, or
 /// when a scan is malformed (LaserScan::validate).
 std::vector<perception::LabelledScan> read_bag_scans(const std::string& path, const BagScanParams& params);
+
+/// How a bag's odometry is read as poses of a scan topic's frame.
+struct BagOdometryParams {
+    std::string odom_topic;                      ///< the nav_msgs/Odometry topic; required
+    std::string scan_topic;                      ///< the LaserScan topic whose frame is posed; required
+    std::string tf_static_topic = "/tf_static";  ///< tf2_msgs/TFMessage: the robot's fixed frames
+    /// Throws emonav::Error naming "BagOdometryParams", the field and the value when invalid.
+    void validate() const;
+};
+
+/// One OdometrySample per nav_msgs/Odometry message on `params.odom_topic`, in bag order: stamp = the
+/// header stamp, pose = the first scan's frame (its header.frame_id) in the odometry's frame, planar (x, y,
+/// yaw; z, roll and pitch are dropped). The odometry poses its child_frame_id; when that is not the scan's
+/// frame, the static transforms on `tf_static_topic` must link the two (scan frame up through its parents
+/// to child_frame_id, as robot_state_publisher writes them). Throws emonav::Error naming the file when it
+/// is not a bag, a topic is missing (listing the bag's topics) or holds another type, the scan topic is
+/// empty, or no static transform chain links the frames (naming both). Stamps are checked by
+/// perception::OdometryInterpolator.
+std::vector<perception::OdometrySample> read_bag_odometry(const std::string& path,
+                                                          const BagOdometryParams& params);
 
 }  // namespace emonav::bag

@@ -1,4 +1,4 @@
-// `--bag FILE --topic T` for `emonav legs` (bag_input.hpp).
+// Bags as input of `emonav legs` (bag_input.hpp).
 #include "bag_input.hpp"
 
 #include <iterator>
@@ -39,6 +39,28 @@ std::vector<perception::LabelledScan> read_scan_inputs(const std::vector<std::st
     return scans;
 #else
     throw Error("--bag " + o.bags.front() + ": this emonav was built without ROS bag support (librosbag-dev)");
+#endif
+}
+
+BagRecording read_bag_recording(const std::string& path, const std::string& scan_topic,
+                                const std::string& odom_topic) {
+#ifdef EMONAV_WITH_ROSBAG
+    BagRecording r;
+    bag::BagScanParams scans;
+    scans.scan_topic = scan_topic;
+    scans.positions_topic.clear();  // tracking needs no labels
+    r.scans = bag::read_bag_scans(path, scans);
+    if (!odom_topic.empty()) {
+        bag::BagOdometryParams odometry;
+        odometry.odom_topic = odom_topic;
+        odometry.scan_topic = scan_topic;
+        r.odometry = bag::read_bag_odometry(path, odometry);
+    }
+    return r;
+#else
+    (void)scan_topic;
+    (void)odom_topic;
+    throw Error("--bag " + path + ": this emonav was built without ROS bag support (librosbag-dev)");
 #endif
 }
 

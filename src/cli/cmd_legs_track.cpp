@@ -1,5 +1,5 @@
-// `emonav legs track`: leg detector + people tracker over a recording, one row per track per scan.
-// `emonav legs mot`: CLEAR MOT scores of such tracks against annotated people.
+// `emonav legs track`: leg detector + people tracker over a recording (scans CSV or ROS bag), one row per
+// track per scan. `emonav legs mot`: CLEAR MOT scores of such tracks against annotated people.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "bag_input.hpp"
 #include "commands.hpp"
+#include "emonav/core/error.hpp"
 #include "emonav/perception/clear_mot.hpp"
 #include "emonav/perception/default_model.hpp"
 #include "emonav/perception/track_recording.hpp"
@@ -21,12 +23,30 @@ namespace ep = emonav::perception;
 struct TrackOptions {
     std::string scans;
     std::string odom;
+    std::string bag;
+    std::string scan_topic;
+    std::string odom_topic;
     std::string model;
     std::string out;
     std::optional<double> threshold;
 };
 
+// Exactly one recording: --scans, or --bag with --scan-topic; one odometry at most.
+void check_inputs(const TrackOptions& o) {
+    if (o.scans.empty() == o.bag.empty())
+        throw Error(o.bag.empty()
+                        ? "legs track: give the recording with --scans F.csv or --bag B --scan-topic T"
+                        : "legs track: --scans and --bag are alternatives: give one");
+    if (!o.bag.empty() && o.scan_topic.empty())
+        throw Error("legs track --bag: needs --scan-topic (the LaserScan topic)");
+    if (o.bag.empty() && !o.scan_topic.empty()) throw Error("legs track --scan-topic: needs --bag");
+    if (o.bag.empty() && !o.odom_topic.empty()) throw Error("legs track --odom-topic: needs --bag");
+    if (!o.odom.empty() && !o.odom_topic.empty())
+        throw Error("legs track: --odom and --odom-topic are alternatives: give one");
+}
+
 void run_track(const TrackOptions& o) {
+    check_inputs(o);
     const std::string model_path = o.model.empty() ? ep::default_leg_model_path() : o.model;
     ep::LegDetectorParams dp;
     dp.leg_threshold = o.threshold;
@@ -35,8 +55,15 @@ void run_track(const TrackOptions& o) {
     tp.min_leg_probability = detector.threshold();
     ep::PeopleTracker tracker(tp);
 
-    const auto scans = ep::read_scans_csv(o.scans);
+    std::vector<ep::LabelledScan> scans;
     std::optional<ep::OdometryInterpolator> odometry;
+    if (!o.bag.empty()) {
+        BagRecording r = read_bag_recording(o.bag, o.scan_topic, o.odom_topic);
+        scans = std::move(r.scans);
+        if (!o.odom_topic.empty()) odometry.emplace(std::move(r.odometry), 0.2, o.bag + " " + o.odom_topic);
+    } else {
+        scans = ep::read_scans_csv(o.scans);
+    }
     if (!o.odom.empty()) odometry.emplace(ep::read_odometry_csv(o.odom), 0.2, o.odom);
     ep::LabelledScanSource source(scans, odometry ? &*odometry : nullptr);
     ep::TrackingCsvWriter writer(ep::TrackingCsvWriter::Kind::tracks, o.out);
@@ -98,10 +125,16 @@ void run_mot(const MotOptions& o) {
 void add_legs_track_command(CLI::App& legs, int& exit_code) {
     auto o = std::make_shared<TrackOptions>();
     auto* cmd = legs.add_subcommand("track", "run the leg detector and people tracker over a recording");
-    cmd->add_option("--scans", o->scans, "the recording: a scans CSV of one sensor, in time order")->required();
+    cmd->add_option("--scans", o->scans,
+                    "the recording: a scans CSV of one sensor, in time order (or --bag)");
     cmd->add_option("--odom", o->odom,
                     "odometry CSV (stamp,x,y,yaw: the scan frame in the odometry frame), to track in a frame that "
                     "does not move with the robot");
+    cmd->add_option("--bag", o->bag, "the recording: a ROS 1 bag (instead of --scans; needs --scan-topic)");
+    cmd->add_option("--scan-topic", o->scan_topic, "the bag's sensor_msgs/LaserScan topic");
+    cmd->add_option(
+        "--odom-topic", o->odom_topic,
+        "the bag's nav_msgs/Odometry topic (optional; the scan frame is placed on it through /tf_static)");
     cmd->add_option("--model", o->model, "forest file (default: the shipped model, or $EMONAV_LEG_MODEL)");
     cmd->add_option("--threshold", o->threshold, "leg probability threshold (default: the model's calibrated one)");
     cmd->add_option("--out", o->out, "tracks CSV to write (stamp,track_id,x,y,vx,vy,confidence)")->required();
