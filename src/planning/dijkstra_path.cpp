@@ -112,11 +112,18 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
     // The staircase polyline: start point, the cell centres, the end point, with its exact cost integral.
     points_.clear();
     prefix_cost_.clear();
+    // At most the cells and the two end points: reserved, so that a first plan's pushes never reallocate.
+    const std::size_t max_points = cell_path_.size() + 2;
+    points_.reserve(max_points);
+    prefix_cost_.reserve(max_points);
+    smooth_.reserve(max_points);
+    smooth_prefix_.reserve(max_points);
     auto push_point = [&](const core::Vec2& p, double cost_from_previous) {
         if (!points_.empty() && (p - points_.back()).squaredNorm() == 0.0) return;
         prefix_cost_.push_back(points_.empty() ? 0.0 : prefix_cost_.back() + cost_from_previous);
         points_.push_back(p);
     };
+    const std::uint8_t* grid = grid_data();
     double c = 0.0;
     double grid_cost = 0.0;
     push_point(start.position, 0.0);
@@ -131,7 +138,7 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
             const std::size_t prev = cell_path_[k - 1];
             const std::size_t step = idx > prev ? idx - prev : prev - idx;
             const double len = (step == 1 || step == stride_) ? 1.0 : 1.41421356237309504880;
-            c = len * (half_cost_lut_[grid_[idx]] + half_cost_lut_[grid_[prev]]);
+            c = len * (half_cost_lut_[grid[idx]] + half_cost_lut_[grid[prev]]);
             grid_cost += c;
         }
         push_point(centre, c);
@@ -161,6 +168,13 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
     double length = 0.0;
     const double spacing = params_.pose_spacing_cells * costmap.resolution();
     const std::size_t n = verts->size();
+    auto pieces_of = [&](std::size_t k) {
+        const double len = ((*verts)[k + 1] - (*verts)[k]).norm();
+        return spacing > 0.0 ? std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / spacing))) : 1;
+    };
+    std::size_t pose_count = 2;
+    for (std::size_t k = 0; k + 1 < n; ++k) pose_count += pieces_of(k);
+    poses.reserve(pose_count);
     for (std::size_t k = 0; k + 1 < n; ++k) {
         const core::Vec2& a = (*verts)[k];
         const core::Vec2& b = (*verts)[k + 1];
@@ -168,7 +182,7 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
         const double len = d.norm();
         length += len;
         const double yaw = std::atan2(d.y(), d.x());
-        const std::size_t pieces = spacing > 0.0 ? std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / spacing))) : 1;
+        const std::size_t pieces = pieces_of(k);
         for (std::size_t p = 0; p < pieces; ++p)
             poses.emplace_back(a + d * (static_cast<double>(p) / static_cast<double>(pieces)), yaw);
     }

@@ -106,8 +106,14 @@ void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     ny_ = costmap.size_y();
     stride_ = static_cast<std::size_t>(nx_) + 2;
     const std::size_t total = stride_ * (static_cast<std::size_t>(ny_) + 2);
-    grid_.resize(total);
-    potential_.resize(total);
+    cells_ = total;
+    // The potentials start at +infinity. assign() writes a new block once; resize() would zero it first.
+    const std::size_t words = total + (total + sizeof(Potential) - 1) / sizeof(Potential);
+    if (scratch_.size() != words) {
+        scratch_.assign(words, kInfF);
+    } else {
+        std::fill_n(potential_data(), total, kInfF);
+    }
     // A bucket holds one band of the search front (plus stale entries): reserve a few map perimeters, so
     // that replanning on a map whose costs change (people moving) rarely has to grow a bucket.
     const std::size_t band = 4 * (static_cast<std::size_t>(nx_) + ny_) + 64;
@@ -116,22 +122,22 @@ void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     } else {
         for (auto& b : dial_buckets_) b.reserve(band);
     }
-    std::memset(grid_.data(), costmap::cost::lethal, stride_);
-    std::memset(grid_.data() + total - stride_, costmap::cost::lethal, stride_);
+    std::uint8_t* grid = grid_data();
+    std::memset(grid, costmap::cost::lethal, stride_);
+    std::memset(grid + total - stride_, costmap::cost::lethal, stride_);
     const std::uint8_t* src = costmap.data();
     for (std::size_t y = 0; y < ny_; ++y) {
-        std::uint8_t* row = grid_.data() + (y + 1) * stride_;
+        std::uint8_t* row = grid + (y + 1) * stride_;
         row[0] = costmap::cost::lethal;
         std::memcpy(row + 1, src + y * nx_, nx_);
         row[nx_ + 1] = costmap::cost::lethal;
     }
-    std::fill(potential_.begin(), potential_.end(), kInfF);
     have_potentials_ = true;
 }
 
 double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
     if (!have_potentials_ || mx >= nx_ || my >= ny_) return kInf;
-    return static_cast<double>(potential_[(static_cast<std::size_t>(my) + 1) * stride_ + mx + 1]);
+    return static_cast<double>(potential_data()[(static_cast<std::size_t>(my) + 1) * stride_ + mx + 1]);
 }
 
 // Dijkstra with Dinitz's bucket rule: buckets of width w = the smallest edge cost. A cell taken from bucket
@@ -149,12 +155,12 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
     const double inv_width = 1.0 / min_cell_cost_;
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
-    double* pot = potential_.data();
-    const std::uint8_t* grid = grid_.data();
+    double* pot = potential_data();
+    const std::uint8_t* grid = grid_data();
     const double* half = half_f_;
     std::vector<std::uint32_t>* ring = dial_buckets_.data();
 
-    if (!stop_at_target) target = potential_.size();  // never a cell index
+    if (!stop_at_target) target = cells_;  // never a cell index
     pot[start] = 0.0;
     ring[0].push_back(static_cast<std::uint32_t>(start));
     std::size_t pending = 1;
@@ -225,8 +231,8 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
     const std::size_t mask = buckets_.size() - 1;
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
-    double* pot = potential_.data();
-    const std::uint8_t* grid = grid_.data();
+    double* pot = potential_data();
+    const std::uint8_t* grid = grid_data();
     const double* half = half_f_;
     const double width = static_cast<double>(min_cell_cost_);
     const double inv_width = 1.0 / width;
@@ -302,12 +308,12 @@ void DijkstraPlanner::extract_cell_path(std::size_t end) {
     cell_path_.clear();
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
-    const double* pot = potential_.data();
-    const std::uint8_t* grid = grid_.data();
+    const double* pot = potential_data();
+    const std::uint8_t* grid = grid_data();
     const double* half = half_f_;
     std::size_t v = end;
     cell_path_.push_back(static_cast<std::uint32_t>(v));
-    const std::size_t max_steps = grid_.size();
+    const std::size_t max_steps = cells_;
     for (std::size_t step = 0; pot[v] > 0.0 && step < max_steps; ++step) {
         const double hv = half[grid[v]];
         const double he = half[grid[v + 1]];
@@ -416,14 +422,14 @@ void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2&
     std::size_t end = target;
     if (!reached) {
         // The search exhausted the start's component: every finite potential is final.
-        end = grid_.size();
+        end = cells_;
         for (std::uint32_t c : candidates_) {
-            if (potential_[c] < kInfF) {
+            if (potential_data()[c] < kInfF) {
                 end = c;
                 break;
             }
         }
-        if (end == grid_.size()) return finish(goal_free ? PlanStatus::no_path : PlanStatus::goal_in_obstacle);
+        if (end == cells_) return finish(goal_free ? PlanStatus::no_path : PlanStatus::goal_in_obstacle);
     }
     const unsigned ex = static_cast<unsigned>(end % stride_ - 1);
     const unsigned ey = static_cast<unsigned>(end / stride_ - 1);

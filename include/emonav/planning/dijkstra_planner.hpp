@@ -177,8 +177,17 @@ private:
     std::size_t stride_ = 0;         ///< padded row length
     template <typename T>
     using LargeVector = std::vector<T, core::detail::LargePageAllocator<T>>;
-    LargeVector<std::uint8_t> grid_;      ///< padded copy of the costmap values (border: lethal)
-    LargeVector<Potential> potential_;    ///< padded potentials
+    /// Both per-map grids in one block: the padded potentials (cells_ of them), then the padded copy of the
+    /// costmap values (cells_ bytes, border lethal), rounded up to whole Potentials. One block puts the
+    /// value grid on the potentials' huge pages: on its own, a 1000 x 1000 map's grid (0.96 MiB) is under
+    /// the allocator's 1 MiB threshold, and its first touch cost 245 page faults (3-7 ms) in a first plan.
+    LargeVector<Potential> scratch_;
+    std::size_t cells_ = 0;  ///< padded cell count of the last map
+    Potential* potential_data() { return scratch_.data(); }
+    const Potential* potential_data() const { return scratch_.data(); }
+    /// The grid's bytes, read and written as unsigned char (which may alias the block's doubles).
+    std::uint8_t* grid_data() { return reinterpret_cast<std::uint8_t*>(scratch_.data() + cells_); }
+    const std::uint8_t* grid_data() const { return reinterpret_cast<const std::uint8_t*>(scratch_.data() + cells_); }
     /// Dijkstra's ring of buckets: padded cell indices, one live entry per cell and bucket (see
     /// search_dijkstra).
     std::vector<std::vector<std::uint32_t>> dial_buckets_;
