@@ -17,7 +17,7 @@ option(EMONAV_WITH_SIM "Build emonav::sim, the Box2D world" ON)
 option(EMONAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(EMONAV_WERROR "Treat compiler warnings as errors" OFF)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(_emonav_top AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)  # never override a parent project
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 if(_emonav_top)
@@ -60,16 +60,13 @@ target_include_directories(emonav PUBLIC
 target_link_libraries(emonav PUBLIC Eigen3::Eigen PRIVATE fcl yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 set_target_properties(emonav PROPERTIES EXPORT_NAME emonav POSITION_INDEPENDENT_CODE ON
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-emonav_set_warnings(emonav)
+emonav_set_target_options(emonav)
 # Where perception::default_leg_model_path() looks for the shipped model (installed copy first).
 target_compile_definitions(emonav PRIVATE
   EMONAV_MODEL_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/emonav/models"
   EMONAV_MODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/models")
 
 file(GLOB _emonav_sim_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
-if(EMONAV_WITH_SIM AND NOT _emonav_sim_sources)
-  set(EMONAV_WITH_SIM OFF)  # the simulator's sources are not in this tree yet
-endif()
 if(EMONAV_WITH_SIM)
   find_package(box2d 2.4 REQUIRED)
   add_library(emonav_sim ${_emonav_sim_sources})
@@ -78,7 +75,7 @@ if(EMONAV_WITH_SIM)
   set_target_properties(emonav_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON
                         VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   target_compile_definitions(emonav_sim PUBLIC EMONAV_WITH_SIM=1)
-  emonav_set_warnings(emonav_sim)
+  emonav_set_target_options(emonav_sim)
 endif()
 
 # ---------------------------------------------------------------------------------------------- bags
@@ -95,7 +92,7 @@ if(EMONAV_BUILD_CLI)
     target_include_directories(emonav_bag PUBLIC ${PROJECT_SOURCE_DIR}/src/bag)
     target_link_libraries(emonav_bag PUBLIC emonav Rosbag::reader)
     target_compile_definitions(emonav_bag PUBLIC EMONAV_WITH_ROSBAG=1)
-    emonav_set_warnings(emonav_bag)
+    emonav_set_target_options(emonav_bag)
   endif()
 endif()
 
@@ -113,7 +110,7 @@ if(EMONAV_BUILD_CLI)
   if(EMONAV_WITH_ROSBAG)
     target_link_libraries(emonav_cli PRIVATE emonav_bag)
   endif()
-  emonav_set_warnings(emonav_cli)
+  emonav_set_target_options(emonav_cli)
 endif()
 
 # ---------------------------------------------------------------------------------------------- install

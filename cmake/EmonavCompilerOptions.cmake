@@ -1,8 +1,11 @@
-# Warnings and sanitizers for emonav's own targets (never forced on a consumer).
+# Warnings, floating-point rules and sanitizers for emonav's own targets (never forced on a consumer).
 
-function(emonav_set_warnings target)
+# emonav_set_target_options(target): warnings (errors with EMONAV_WERROR), and no contraction of a*b+c
+# into fused multiply-adds, so that the simulator's bit-identical outputs do not change with a target that
+# has FMA instructions (GCC contracts by default wherever the instruction set allows it).
+function(emonav_set_target_options target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off)
     if(EMONAV_WERROR)
       target_compile_options(${target} PRIVATE -Werror)
     endif()

@@ -6,7 +6,7 @@ function(emonav_add_example source link_target)
   target_link_libraries(example_${_name} PRIVATE ${link_target})
   # Where the examples find their data (maps, scenarios) when $EMONAV_SOURCE_DIR is not set.
   target_compile_definitions(example_${_name} PRIVATE EMONAV_EXAMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  emonav_set_warnings(example_${_name})
+  emonav_set_target_options(example_${_name})
   if(EMONAV_BUILD_TESTS)
     add_test(NAME example_${_name} COMMAND example_${_name}
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -3,6 +3,7 @@
 #include "emonav/perception/random_forest.hpp"
 
 #include "emonav/core/detail/parse_number.hpp"
+#include "emonav/core/detail/splitmix64.hpp"
 
 #include <cerrno>
 
@@ -26,12 +27,7 @@ namespace {
 /// splitmix64: a small, portable generator (the streams must not depend on the standard library).
 struct Rng {
     std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-        return z ^ (z >> 31);
-    }
+    std::uint64_t next() { return core::detail::splitmix64_next(state); }
     /// Uniform in [0, n) (multiply-shift; the bias is below 2^-32 for the sizes used here).
     std::uint32_t below(std::uint32_t n) {
         return static_cast<std::uint32_t>(((next() >> 32) * static_cast<std::uint64_t>(n)) >> 32);

@@ -15,8 +15,6 @@ namespace {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kInfF = kInf;
-constexpr double kSqrt2F = kSqrt2;
 
 /// A 32-bit fold of a potential's bits: the queue's staleness key.
 inline std::uint32_t fingerprint(double value) {
@@ -110,9 +108,9 @@ void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     // The potentials start at +infinity. assign() writes a new block once; resize() would zero it first.
     const std::size_t words = total + (total + sizeof(Potential) - 1) / sizeof(Potential);
     if (scratch_.size() != words) {
-        scratch_.assign(words, kInfF);
+        scratch_.assign(words, kInf);
     } else {
-        std::fill_n(potential_data(), total, kInfF);
+        std::fill_n(potential_data(), total, kInf);
     }
     // A bucket holds one band of the search front (plus stale entries): reserve a few map perimeters, so
     // that replanning on a map whose costs change (people moving) rarely has to grow a bucket.
@@ -206,10 +204,10 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
             const double hnw = half[grid[u + s - 1]];
             const double hse = half[grid[u - s + 1]];
             const double hsw = half[grid[u - s - 1]];
-            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(u + s + 1, du + kSqrt2F * (hu + hne));
-            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(u + s - 1, du + kSqrt2F * (hu + hnw));
-            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(u - s + 1, du + kSqrt2F * (hu + hse));
-            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(u - s - 1, du + kSqrt2F * (hu + hsw));
+            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(u + s + 1, du + kSqrt2 * (hu + hne));
+            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(u + s - 1, du + kSqrt2 * (hu + hnw));
+            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(u - s + 1, du + kSqrt2 * (hu + hse));
+            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(u - s - 1, du + kSqrt2 * (hu + hsw));
         }
         if (!found) {
             pending -= bucket.size();
@@ -244,7 +242,7 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
     auto heuristic = [&](long x, long y) {
         const double ddx = static_cast<double>(std::labs(x - tx));
         const double ddy = static_cast<double>(std::labs(y - ty));
-        return hscale * (std::max(ddx, ddy) + (kSqrt2F - 1.0) * std::min(ddx, ddy));
+        return hscale * (std::max(ddx, ddy) + (kSqrt2 - 1.0) * std::min(ddx, ddy));
     };
 
     pot[start] = 0.0;
@@ -292,14 +290,14 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
             const double hnw = half[grid[u + s - 1]];
             const double hse = half[grid[u - s + 1]];
             const double hsw = half[grid[u - s - 1]];
-            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(s + 1, 1, 1, kSqrt2F * (hu + hne));
-            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(s - 1, -1, 1, kSqrt2F * (hu + hnw));
-            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(-s + 1, 1, -1, kSqrt2F * (hu + hse));
-            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(-s - 1, -1, -1, kSqrt2F * (hu + hsw));
+            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(s + 1, 1, 1, kSqrt2 * (hu + hne));
+            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(s - 1, -1, 1, kSqrt2 * (hu + hnw));
+            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(-s + 1, 1, -1, kSqrt2 * (hu + hse));
+            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(-s - 1, -1, -1, kSqrt2 * (hu + hsw));
         }
     }
     expanded_ = expanded;
-    return pot[target] < kInfF;
+    return pot[target] < kInf;
 }
 
 // Walks from `end` down the potential to the start: each step goes to the neighbour u (over an edge of the
@@ -335,10 +333,10 @@ void DijkstraPlanner::extract_cell_path(std::size_t end) {
         consider(-1, hw, 1.0);
         consider(s, hn, 1.0);
         consider(-s, hs, 1.0);
-        if (cut || (hn > 0.0 && he > 0.0)) consider(s + 1, half[grid[v + s + 1]], kSqrt2F);
-        if (cut || (hn > 0.0 && hw > 0.0)) consider(s - 1, half[grid[v + s - 1]], kSqrt2F);
-        if (cut || (hs > 0.0 && he > 0.0)) consider(-s + 1, half[grid[v - s + 1]], kSqrt2F);
-        if (cut || (hs > 0.0 && hw > 0.0)) consider(-s - 1, half[grid[v - s - 1]], kSqrt2F);
+        if (cut || (hn > 0.0 && he > 0.0)) consider(s + 1, half[grid[v + s + 1]], kSqrt2);
+        if (cut || (hn > 0.0 && hw > 0.0)) consider(s - 1, half[grid[v + s - 1]], kSqrt2);
+        if (cut || (hs > 0.0 && he > 0.0)) consider(-s + 1, half[grid[v - s + 1]], kSqrt2);
+        if (cut || (hs > 0.0 && hw > 0.0)) consider(-s - 1, half[grid[v - s - 1]], kSqrt2);
         if (best == v || !(pot[best] < pot[v])) break;  // cannot happen for an expanded cell; guards a loop
         v = best;
         cell_path_.push_back(static_cast<std::uint32_t>(v));
@@ -424,7 +422,7 @@ void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2&
         // The search exhausted the start's component: every finite potential is final.
         end = cells_;
         for (std::uint32_t c : candidates_) {
-            if (potential_data()[c] < kInfF) {
+            if (potential_data()[c] < kInf) {
                 end = c;
                 break;
             }

@@ -4,18 +4,15 @@
 
 #include <cstdint>
 
+#include "emonav/core/detail/splitmix64.hpp"
+
 namespace emonav::sim::detail {
 
 /// splitmix64 over a seed; uniform doubles from the top 53 bits.
 class SeededStream {
 public:
     explicit SeededStream(std::uint64_t seed) : state_(seed ^ 0x6a09e667f3bcc909ULL) {}
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
+    std::uint64_t next() { return core::detail::splitmix64_next(state_); }
     /// Uniform in [lo, hi).
     double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
     /// Uniform integer in [lo, hi].

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "emonav/core/detail/splitmix64.hpp"
 #include "emonav/core/error.hpp"
 
 namespace emonav::sim {
@@ -20,19 +21,9 @@ void SoakParams::validate() const {
     generator.validate();
 }
 
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-    std::uint64_t z = x + 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-}
-
-}  // namespace
-
 std::uint64_t soak_episode_seed(std::uint64_t seed, int k) {
-    return splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(k)) >> 11;
+    using core::detail::splitmix64_hash;
+    return splitmix64_hash(splitmix64_hash(seed) ^ static_cast<std::uint64_t>(k)) >> 11;
 }
 
 std::size_t resident_set_bytes() {

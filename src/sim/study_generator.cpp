@@ -4,18 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "emonav/core/detail/splitmix64.hpp"
+
 namespace emonav::sim {
 
 using core::Vec2;
 
 namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-    x += 0x9E3779B97F4A7C15ull;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-    return x ^ (x >> 31);
-}
 
 double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
@@ -175,7 +170,8 @@ private:
 }  // namespace
 
 std::uint64_t study_episode_seed(std::uint64_t study_seed, int index) {
-    return splitmix64(splitmix64(study_seed) ^ (static_cast<std::uint64_t>(index) * 0xD1B54A32D192ED03ull + 1));
+    using core::detail::splitmix64_hash;
+    return splitmix64_hash(splitmix64_hash(study_seed) ^ (static_cast<std::uint64_t>(index) * 0xD1B54A32D192ED03ull + 1));
 }
 
 StudyEpisode generate_study_episode(const StudyConfig& config, int index) {

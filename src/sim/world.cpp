@@ -8,6 +8,7 @@
 #include <cstring>
 #include <random>
 
+#include "emonav/core/detail/splitmix64.hpp"
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/costmap/map_io.hpp"
 #include "emonav/sim/initial_overlap.hpp"
@@ -34,13 +35,6 @@ namespace {
 
 // What a Box2D fixture belongs to (stored in its user data).
 enum class Tag : std::uintptr_t { wall = 1, furniture = 2, robot = 3, person = 4 };
-
-std::uint64_t splitmix(std::uint64_t& x) {
-    std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
 
 // Counts the robot's contact onsets and classifies each by fault (ContactStats). Every body's user data
 // holds its index into `memory` (set when the world is built).
@@ -168,10 +162,7 @@ double polygon_distance(const std::vector<Vec2>& poly, const Vec2& p, Vec2* near
 }
 
 std::vector<Vec2> box_outline(const Vec2& center, const Vec2& size, double yaw) {
-    const Eigen::Rotation2Dd r(yaw);
-    const double hx = 0.5 * size.x(), hy = 0.5 * size.y();
-    return {center + r * Vec2(hx, -hy), center + r * Vec2(hx, hy), center + r * Vec2(-hx, hy),
-            center + r * Vec2(-hx, -hy)};
+    return Obstacle::box(center, size, yaw).vertices;
 }
 
 }  // namespace
@@ -213,8 +204,8 @@ struct World::Impl {
         contacts.time = &time;
         contacts.events.reserve(64);
         std::uint64_t seed = sc.seed;
-        laser_rng.seed(splitmix(seed));
-        odom_rng.seed(splitmix(seed));
+        laser_rng.seed(core::detail::splitmix64_next(seed));
+        odom_rng.seed(core::detail::splitmix64_next(seed));
         world.SetContactListener(&contacts);
         build_static();
         build_robot();

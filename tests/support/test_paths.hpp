@@ -11,7 +11,7 @@ inline std::filesystem::path source_dir() { return EMONAV_SOURCE_DIR; }
 inline std::filesystem::path binary_dir() { return EMONAV_BINARY_DIR; }
 
 /// A file under the shared folder beside the checkout (e.g. "data/legs/lt_train_scans.csv"), or an empty
-/// path when it is absent: tests that need it then SKIP (via the SKIP_WITHOUT macro below).
+/// path when it is absent: tests that need it then SKIP (via EMONAV_SKIP_IF_EMPTY below).
 inline std::filesystem::path shared_file(const std::string& relative) {
     const std::filesystem::path p = std::filesystem::path(EMONAV_SHARED_DIR) / relative;
     return std::filesystem::exists(p) ? p : std::filesystem::path();

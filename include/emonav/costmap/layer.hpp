@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// The layer protocol of costmap_2d / nav2: each cycle every layer first grows the dirty box
-/// (update_bounds), then writes its costs into the master grid inside that box (update_costs), combined
-/// by the layer's declared method.
+/// (update_bounds), then writes its costs into the master grid inside that box (update_costs). How a
+/// layer combines its costs with the master's is its own choice (a CombinationMethod member where it is
+/// configurable, as ObstacleLayer::combination; combine.hpp applies one).
 
 #include <algorithm>
 #include <cmath>
@@ -78,8 +79,8 @@ public:
     /// it. May also grow it by what a later layer needs (inflation pads by its radius).
     virtual void update_bounds(const UpdateContext& context, WorldBounds& bounds) = 0;
 
-    /// Writes this layer's costs into `master` inside `window` (already clipped to the master), with the
-    /// layer's combination method. Must not touch cells outside `window`.
+    /// Writes this layer's costs into `master` inside `window` (already clipped to the master), combined
+    /// as the layer documents. Must not touch cells outside `window`.
     virtual void update_costs(Costmap2D& master, const CellWindow& window) = 0;
 
     /// Drops all state that came from sensors (the obstacle and social layers); static content stays.

@@ -47,7 +47,7 @@ struct HumanState {
     int id = -1;                                         ///< person id, stable over an episode
     core::Vec2 position = core::Vec2::Zero();            ///< [m], map frame, centre of the body
     core::Vec2 velocity = core::Vec2::Zero();            ///< [m/s], map frame
-    double personal_distance = 1.0;                      ///< TRUE personal distance d_c [m], > 0 (SII sigma = d_c/2)
+    double personal_distance = proxemics::kNeutralZoneRadius;  ///< TRUE personal distance d_c [m], > 0 (SII sigma = d_c/2)
     double body_radius = BodyRadiusTable{}.adult;        ///< body cylinder radius [m], > 0 (an adult's, BodyRadiusTable)
     proxemics::Emotion emotion = proxemics::Emotion::neutral;  ///< true emotion (reported only)
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;      ///< age group (reported only)
@@ -70,10 +70,10 @@ struct HumanState {
 /// emotion is `unknown` is judged with the neutral radius. The age factors multiply the emotion radius; the
 /// paper reports that age matters (post-test I5, I7) but gives no numbers, so they default to 1.
 struct PersonalDistanceTable {
-    double happy = 0.5;         ///< [m] seed paper
-    double neutral = 1.0;       ///< [m] seed paper
-    double angry = 1.5;         ///< [m] seed paper
-    double unknown = 1.0;       ///< [m] neutral radius (seed paper's "unknown emotion" plans with neutral)
+    double happy = proxemics::kHappyZoneRadius;      ///< [m] seed paper (0.5)
+    double neutral = proxemics::kNeutralZoneRadius;  ///< [m] seed paper (1.0)
+    double angry = proxemics::kAngryZoneRadius;      ///< [m] seed paper (1.5)
+    double unknown = proxemics::kNeutralZoneRadius;  ///< [m] neutral radius (seed paper's "unknown emotion" plans with neutral)
     double child_factor = 1.0;  ///< [-] multiplies the emotion radius for children; no source, neutral default
     double adult_factor = 1.0;  ///< [-] for adults
     double elderly_factor = 1.0;  ///< [-] for elderly people; no source, neutral default

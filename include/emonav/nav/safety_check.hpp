@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "emonav/core/footprint.hpp"
 #include "emonav/core/geometry.hpp"
 #include "emonav/core/laser_scan.hpp"
 #include "emonav/costmap/costmap2d.hpp"
@@ -23,7 +24,7 @@ struct SafetyLimits {
     double acc_theta = 3.0;        ///< [rad/s^2]
     double control_period = 0.1;   ///< [s] a command is held this long before the robot could brake
     double max_speed = 0.55;       ///< [m/s] the robot's top planar speed (bounds what can be reached)
-    double robot_radius = 0.30;    ///< [m] circumscribed radius of the footprint
+    double robot_radius = core::kPepperRadius;  ///< [m] circumscribed radius of the footprint (Pepper, 0.30)
     /// [m] robot radius + person body radius + person_margin: closer to a person's centre is a contact.
     double person_distance = 0.6;
 };

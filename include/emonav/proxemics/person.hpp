@@ -16,6 +16,13 @@ namespace emonav::proxemics {
 /// plus `unknown` for a robot that has no estimate: it plans with the neutral zone.
 enum class Emotion : std::uint8_t { happy, neutral, angry, unknown };
 
+/// The seed paper's personal-zone radii by emotion [m] (section "Emotions": happy 0.5, neutral 1.0 after
+/// Hall's personal zone, angry 1.5). The one home of these values: the planning policy's defaults
+/// (ProxemicsParams) and the metrics' true zones (metrics::PersonalDistanceTable) both take them from here.
+inline constexpr double kHappyZoneRadius = 0.5;
+inline constexpr double kNeutralZoneRadius = 1.0;
+inline constexpr double kAngryZoneRadius = 1.5;
+
 /// Age groups that change the distance people expect a robot to keep (paper post-test I5, I7).
 enum class AgeGroup : std::uint8_t { child, adult, elderly };
 

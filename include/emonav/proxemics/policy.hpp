@@ -16,12 +16,12 @@ namespace emonav::proxemics {
 /// Parameters of ProxemicsPolicy. All distances are centre-to-centre (robot centre to person centre) [m].
 struct ProxemicsParams {
     /// [m] personal-zone radius of a happy person; paper ("Emotions": happy 0.5 m).
-    double happy_radius = 0.5;
+    double happy_radius = kHappyZoneRadius;
     /// [m] personal-zone radius of a neutral person, also used for `Emotion::unknown`; paper (1 m, after
     /// Hall's personal zone).
-    double neutral_radius = 1.0;
+    double neutral_radius = kNeutralZoneRadius;
     /// [m] personal-zone radius of an angry person; paper (angry 1.5 m).
-    double angry_radius = 1.5;
+    double angry_radius = kAngryZoneRadius;
 
     /// [m] added to the emotion radius of a child; engineering choice (quarter of the paper's 1 m neutral
     /// zone) backed by the direction of post-test I5/I7: people want more room around children.

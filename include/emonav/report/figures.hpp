@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "emonav/core/footprint.hpp"
 #include "emonav/core/geometry.hpp"
 #include "emonav/costmap/costmap2d.hpp"
 #include "emonav/metrics/episode.hpp"
@@ -55,7 +56,7 @@ struct PathsFigureInput {
     core::Vec2 start = core::Vec2::Zero();
     bool has_goal = false;
     core::Vec2 goal = core::Vec2::Zero();
-    double robot_radius = 0.30;  ///< [m] footprint drawn at encounters (Pepper, sim::PepperParams)
+    double robot_radius = core::kPepperRadius;  ///< [m] footprint drawn at encounters (Pepper, 0.30)
 };
 
 /// The paths figure: the costmap as run-length rectangles per row (lethal/inscribed dark, graded costs in

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "emonav/core/footprint.hpp"
 #include "emonav/core/geometry.hpp"
+#include "emonav/metrics/human_state.hpp"
 #include "emonav/proxemics/person.hpp"
 
 namespace emonav::report {
@@ -20,8 +22,9 @@ struct ReplayPerson {
     int id = 0;                                                ///< the scenario's person id
     proxemics::Emotion emotion = proxemics::Emotion::neutral;  ///< TRUE emotion
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;
-    double true_radius = 1.0;   ///< [m] TRUE personal zone (what SII and zone entries are judged against), >= 0
-    double body_radius = 0.25;  ///< [m] body circle (contacts), > 0; sim::LegParams adult default
+    /// [m] TRUE personal zone (what SII and zone entries are judged against), >= 0
+    double true_radius = proxemics::kNeutralZoneRadius;
+    double body_radius = metrics::BodyRadiusTable{}.adult;  ///< [m] body circle (contacts), > 0; an adult's
 };
 
 /// A person's ground truth at one tick.
@@ -65,7 +68,7 @@ struct ReplayData {
     bool has_goal = false;
     core::Vec2 goal = core::Vec2::Zero();  ///< [m]
     double goal_tolerance = 0.2;           ///< [m] drawn around the goal, >= 0
-    double robot_radius = 0.30;            ///< [m] the robot's circular footprint, > 0 (Pepper, sim::PepperParams)
+    double robot_radius = core::kPepperRadius;  ///< [m] the robot's circular footprint, > 0 (Pepper, 0.30)
     double comfort_threshold = 0.14;       ///< SII comfort threshold Tc (paper)
     double safety_threshold = 0.54;        ///< SII safety threshold Tp (paper)
     std::vector<ReplayPerson> people;

@@ -14,8 +14,8 @@ namespace emonav::sim {
 struct RandomScenarioParams {
     double min_room_size = 6.0;    ///< [m] smallest room side; emonav soak default 6 (>= 4)
     double max_room_size = 14.0;   ///< [m] largest room side; emonav soak default 14 (>= min_room_size)
-    int min_people = 1;            ///< [people] >= 0; issue 10: 1
-    int max_people = 20;           ///< [people] >= min_people, <= 64; issue 10: 20
+    int min_people = 1;            ///< [people] >= 0
+    int max_people = 20;           ///< [people] >= min_people, <= 64
     int max_obstacles = 4;         ///< [boxes] 0 .. this many boxes of 0.3-1.5 m sides; <= 32
     int max_furniture = 6;         ///< [pieces] 0 .. this many tables and chairs; <= 32
     double duration = 45.0;        ///< [s] episode time limit; > 0

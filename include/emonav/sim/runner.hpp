@@ -132,7 +132,7 @@ struct RunResult {
     double planned_radius_at(std::size_t k, std::size_t i) const { return planned_radius_log[k * people_count + i]; }
     std::vector<double> true_radius;         ///< per person (scenario order): true zone radius [m]
     std::vector<double> body_radius;         ///< per person (scenario order): body circle radius [m]
-    double robot_radius = 0.30;              ///< [m] the robot's collision circle (the scenario's PepperParams)
+    double robot_radius = core::kPepperRadius;  ///< [m] the robot's collision circle (the scenario's PepperParams)
     int world_collisions = 0;                ///< contact onsets robot vs anything (Box2D); = contacts.onsets
     ContactStats contacts;                   ///< the contacts split by fault (robot-caused or other)
     std::vector<ContactEvent> contact_events;  ///< every contact onset, in time order

@@ -94,7 +94,7 @@ struct Scenario {
     std::vector<PersonSpec> people;
     SocialForceParams social_force;
 
-    /// Free-form parameter overrides, "section.field" -> scalar text (e.g. "dwa.max_vx" -> "0.4"), applied
+    /// Free-form parameter overrides, "section.field" -> scalar text (e.g. "dwa.sim_time" -> "2.0"; docs/scenarios.md lists the keys), applied
     /// and validated by the loop that owns the section.
     std::map<std::string, std::string> overrides;
     /// The `expect:` block, key -> scalar text ("reached_goal" -> "true", "max_sii_below" -> "0.14", ...),

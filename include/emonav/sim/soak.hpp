@@ -17,7 +17,7 @@ namespace emonav::sim {
 
 /// What to run.
 struct SoakParams {
-    int scenarios = 200;          ///< [episodes] >= 1; issue 10: 200
+    int scenarios = 200;          ///< [episodes] >= 1
     std::uint64_t seed = 1;       ///< scenario k uses soak_episode_seed(seed, k)
     int jobs = 1;                 ///< [threads] >= 1, each with its own Runner; results do not depend on it
     RandomScenarioParams generator;  ///< the random scenarios' ranges

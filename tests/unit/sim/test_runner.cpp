@@ -177,7 +177,7 @@ TEST_CASE("outputs are written and the JSON names the required fields") {
                           "\"min_center_distance_m\"", "\"min_surface_distance_m\"", "\"max_sii\"", "\"sii_threshold\"", "\"time_above_sii_threshold_s\"",
                           "\"psych_violation\"", "\"phys_violation\""})
         CHECK(j.find(k) != std::string::npos);
-    CHECK(j.find("\"min_distance_m\"") == std::string::npos);  // one name per meaning (issue 15)
+    CHECK(j.find("\"min_distance_m\"") == std::string::npos);  // one name per meaning
     CHECK(sim::summary_markdown({r}).find("angry_unknown") != std::string::npos);
     std::filesystem::remove_all(dir);
 }
