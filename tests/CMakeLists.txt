@@ -159,3 +159,17 @@ if(NOT EMONAV_SANITIZE)
     emonav_set_warnings(emonav_sim_header_check)
   endif()
 endif()
+
+# The layering of docs/index.md (Architecture) is the include graph: scripts/check_layers fails on an
+# include its table does not allow, on a module folder that is not in the table, on an edge no file uses
+# and on docs that disagree; its self-test proves on made-up trees (in a temporary folder) that it does.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME check_layers
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers ${PROJECT_SOURCE_DIR})
+  add_test(NAME check_layers_self_test
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers --self-test)
+  set_tests_properties(check_layers check_layers_self_test PROPERTIES LABELS "lint" TIMEOUT 60)
+else()
+  message(WARNING "no Python 3 interpreter: the layering tests check_layers and check_layers_self_test "
+                  "are not added")
+endif()
