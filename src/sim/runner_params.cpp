@@ -5,6 +5,8 @@
 #include <string>
 
 #include "emonav/core/error.hpp"
+#include "emonav/core/field_table.hpp"
+#include "emonav/nav/navigator_fields.hpp"
 #include "emonav/sim/runner.hpp"
 
 namespace emonav::sim {
@@ -58,87 +60,57 @@ nav::NavigatorParams navigator_params(const RunnerParams& params, const Scenario
     return p;
 }
 
+namespace {
+
+// Override keys of the first scenario files, kept as names of the navigator's fields.
+std::string_view legacy_runner_key(std::string_view field) {
+    if (field == "max_speed") return "follower.max_speed";
+    if (field == "lookahead") return "follower.lookahead";
+    if (field == "local_planner") return "local_controller";
+    return field;
+}
+
+}  // namespace
+
 void RunnerParams::apply_overrides(const std::map<std::string, std::string>& overrides, const std::string& source) {
     RunnerParams p = *this;
+    const auto& fields = nav::navigator_fields();
     for (const auto& entry : overrides) {
-        // Named references, not structured bindings: C++17 lambdas cannot capture those (GCC allows it).
         const std::string& key = entry.first;
         const std::string& text = entry.second;
-        double v = 0.0;
-        std::size_t used = 0;
-        bool numeric = true;
-        try {
-            v = std::stod(text, &used);
-            numeric = used == text.size();
-        } catch (const std::exception&) {
-            numeric = false;
-        }
-        auto num = [&]() {
-            if (!numeric) throw field_error(source, "overrides." + key, text, "must be a number");
+        const std::string shown = "overrides." + key;
+        const auto number = [&]() {
+            double v = 0.0;
+            if (!core::detail::parse_whole_double(text, v)) throw field_error(source, shown, text, "must be a number");
             return v;
         };
-        auto boolean = [&]() {
-            if (text == "true") return true;
-            if (text == "false") return false;
-            throw field_error(source, "overrides." + key, text, "must be true or false");
-        };
-        // clang-format off
-        if (key == "runner.max_speed") p.navigator.follower.max_speed = num();
-        else if (key == "runner.lookahead") p.navigator.follower.lookahead = num();
-        else if (key == "runner.replan_period") p.navigator.replan_period = num();
-        else if (key == "runner.zone_margin") p.navigator.zone_margin = num();
-        else if (key == "runner.inflation_radius") p.navigator.inflation_radius = num();
-        else if (key == "runner.cost_scaling_factor") p.navigator.cost_scaling_factor = num();
-        else if (key == "runner.truth_position_std") p.truth_position_std = num();
-        else if (key == "runner.obstacle_range") {
-            p.navigator.obstacle_range = num();
-            p.navigator.raytrace_range = p.navigator.obstacle_range + 0.5;
+        // The runner's own fields, and the navigator's top-level fields under "runner.".
+        if (key == "runner.people_source") {
+            p.people_source = parse_people_source(text, source + ": " + shown);
+            continue;
         }
-        else if (key == "runner.local_size") p.navigator.local_size = num();
-        else if (key == "runner.local_update_period") p.navigator.local_update_period = num();
-        else if (key == "runner.emotion_accuracy") p.emotion_accuracy = num();
-        else if (key == "runner.people_memory") p.navigator.people_memory = num();
-        else if (key == "runner.walker_memory") p.navigator.walker_memory = num();
-        else if (key == "runner.social_in_global_plan") p.navigator.social_in_global_plan = boolean();
-        else if (key == "runner.memory_limit_mib") p.memory_limit_mib = num();
-        else if (key == "runner.people_source") p.people_source = parse_people_source(text, source + ": overrides." + key);
-        else if (key == "proxemics.happy_radius") p.navigator.proxemics.happy_radius = num();
-        else if (key == "proxemics.neutral_radius") p.navigator.proxemics.neutral_radius = num();
-        else if (key == "proxemics.angry_radius") p.navigator.proxemics.angry_radius = num();
-        else if (key == "proxemics.child_extra") p.navigator.proxemics.child_extra = num();
-        else if (key == "proxemics.elderly_extra") p.navigator.proxemics.elderly_extra = num();
-        else if (key == "social.amplitude") p.navigator.social.amplitude = num();
-        else if (key == "social.covariance") p.navigator.social.covariance = num();
-        else if (key == "social.factor") p.navigator.social.factor = num();
-        else if (key == "social.use_personal_zone") p.navigator.social.use_personal_zone = boolean();
-        else if (key == "runner.local_planner") p.navigator.local_controller = parse_local_planner(text, source + ": overrides." + key);
-        else if (key == "dwa.sim_time") p.navigator.dwa.sim_time = num();
-        else if (key == "dwa.field_radius") p.navigator.dwa.field_radius = num();
-        else if (key == "dwa.path_distance") p.navigator.dwa.weights.path_distance = num();
-        else if (key == "dwa.goal_distance") p.navigator.dwa.weights.goal_distance = num();
-        else if (key == "dwa.obstacle") p.navigator.dwa.weights.obstacle = num();
-        else if (key == "dijkstra.neutral_cost") p.navigator.dijkstra.neutral_cost = num();
-        else if (key == "dijkstra.cost_factor") p.navigator.dijkstra.cost_factor = num();
-        else if (key == "dijkstra.use_astar") p.navigator.dijkstra.use_astar = boolean();
-        else if (key == "prediction.walker_speed") p.navigator.prediction.walker_speed = num();
-        else if (key == "prediction.growth") p.navigator.prediction.growth = num();
-        else if (key == "prediction.front_time") p.navigator.prediction.front_time = num();
-        else if (key == "prediction.plan_horizon") p.navigator.prediction.plan_horizon = num();
-        else if (key == "manners.slow_down") p.navigator.manners.slow_down = boolean();
-        else if (key == "manners.near_speed") p.navigator.manners.near_speed = num();
-        else if (key == "manners.slow_distance") p.navigator.manners.slow_distance = num();
-        else if (key == "manners.keep_side") p.navigator.manners.keep_side = nav::parse_side(text, source + ": overrides." + key);
-        else if (key == "manners.side_cost") p.navigator.manners.side_cost = num();
-        else if (key == "recovery.wait_time") p.navigator.recovery.wait_time = num();
-        else if (key == "recovery.backoff_time") p.navigator.recovery.backoff_time = num();
-        else if (key == "recovery.shrink_step") p.navigator.recovery.shrink_step = num();
-        else if (key == "recovery.shrink_period") p.navigator.recovery.shrink_period = num();
-        else if (key == "safety.enabled") p.navigator.safety.enabled = boolean();
-        else if (key == "safety.obstacle_margin") p.navigator.safety.obstacle_margin = num();
-        else if (key == "safety.person_margin") p.navigator.safety.person_margin = num();
-        else if (key == "safety.unmapped_margin") p.navigator.safety.unmapped_margin = num();
-        else throw field_error(source, "overrides." + key, text, "unknown override (see docs/scenarios.md)");
-        // clang-format on
+        if (key == "runner.truth_position_std") p.truth_position_std = number();
+        else if (key == "runner.emotion_accuracy") p.emotion_accuracy = number();
+        else if (key == "runner.memory_limit_mib") p.memory_limit_mib = number();
+        else if (key == "runner.obstacle_range") {
+            // As scenario files have always used it: the raytrace range follows, 0.5 m further.
+            p.navigator.obstacle_range = number();
+            p.navigator.raytrace_range = p.navigator.obstacle_range + 0.5;
+        } else {
+            const std::string_view runner = "runner.";
+            const std::string name = key.compare(0, runner.size(), runner) == 0
+                                         ? std::string(legacy_runner_key(std::string_view(key).substr(runner.size())))
+                                         : key;
+            const auto* spec = core::find_field(fields, name);
+            if (!spec) throw field_error(source, shown, text, "unknown override (see docs/scenarios.md)");
+            try {
+                core::set_field_from_text(*spec, p.navigator, text, source, shown);
+            } catch (const Error& e) {
+                const std::string message = e.what();
+                if (message.compare(0, source.size(), source) == 0) throw;
+                throw Error(source + ": " + shown + ": " + message);  // a choice's own message
+            }
+        }
     }
     try {
         p.validate();

@@ -60,13 +60,14 @@ inline bool parse_whole_double(const std::string& text, double& out) {
 
 /// Sets the field of `spec` in `params` from scalar text: a number ("0.4", "1e-2"), an integer ("8"),
 /// "true" / "false", a word of a choice ("dwa"), or any text for a string field. Throws emonav::Error
-/// naming `where` and the field's name, with the text, when it does not parse or the choice rejects it;
-/// `params` is unchanged then. Ranges are not checked here: the struct's validate() checks them.
+/// "<where>: <shown_name> = '<text>': must be ..." when it does not parse, or the choice's own error when
+/// it rejects the word; `params` is unchanged then. `shown_name` is the name the user wrote (a file's key,
+/// a ROS parameter). Ranges are not checked here: the struct's validate() checks them.
 template <class Params>
 void set_field_from_text(const FieldSpec<Params>& spec, Params& params, const std::string& text,
-                         std::string_view where) {
+                         std::string_view where, std::string_view shown_name) {
     const auto fail = [&](std::string_view expected) {
-        return field_error(where, spec.name, text, std::string("must be ") + std::string(expected));
+        return field_error(where, shown_name, text, std::string("must be ") + std::string(expected));
     };
     struct Visitor {
         Params& p;

@@ -24,8 +24,7 @@ template <class Outer, NavigatorParams& (*Project)(Outer&)>
 std::vector<core::FieldSpec<Outer>> navigator_fields_of() {
     using Spec = core::FieldSpec<Outer>;
     using Choice = core::ChoiceField<Outer>;
-    const auto nav_of = [](const Outer& o) -> const NavigatorParams& { return Project(const_cast<Outer&>(o)); };
-    (void)nav_of;
+    // The choices' getters read through Project, which takes a mutable Outer; they never write.
 #define EMONAV_NAV_FIELD(T, name, unit, expr, what) \
     Spec { name, unit, what, +[](Outer& o) -> T& { NavigatorParams& p = Project(o); return expr; } }
     // clang-format off

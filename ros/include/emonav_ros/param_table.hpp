@@ -10,28 +10,20 @@
 #include <variant>
 #include <vector>
 
+#include "emonav/core/field_table.hpp"
 #include "emonav/nav/navigator_params.hpp"
 
 namespace emonav_ros {
 
-/// A parameter whose value is one of a few words (an enum), or a composite (the footprint radius).
+/// A parameter whose value is one of a few words (an enum), or a composite (the footprint radius); the
+/// server holds a number when `numeric`, else a string.
 template <class Params>
-struct ChoiceField {
-    std::string (*get)(const Params&);                         ///< the value as the parameter server holds it
-    void (*set)(Params&, double number, const std::string& text);  ///< from a number or text; throws emonav::Error
-    bool numeric;                                              ///< the server holds a number (else a string)
-};
+using ChoiceField = emonav::core::ChoiceField<Params>;
 
-/// One parameter: name, unit ("" for none), description, and the field it sets.
+/// One parameter: name, unit ("" for none), description, and the field it sets. The navigator's entries
+/// are the library's table (emonav::nav::navigator_fields_of) with '/' for '.'.
 template <class Params>
-struct ParamSpec {
-    std::string_view name;
-    std::string_view unit;
-    std::string_view description;
-    std::variant<double& (*)(Params&), int& (*)(Params&), bool& (*)(Params&), std::string& (*)(Params&),
-                 ChoiceField<Params>>
-        field;
-};
+using ParamSpec = emonav::core::FieldSpec<Params>;
 
 /// The navigator node's own settings (frames, rates, sources); the library's are in NavigatorParams.
 struct NodeParams {
