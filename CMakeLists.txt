@@ -16,6 +16,7 @@ option(EMONAV_BUILD_CLI "Build the emonav command-line tool" ${_emonav_top})
 option(EMONAV_WITH_SIM "Build emonav::sim, the Box2D world" ON)
 option(EMONAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(EMONAV_WERROR "Treat compiler warnings as errors" OFF)
+option(EMONAV_CHECK_HEADERS "Compile every public header on its own (with the tests)" OFF)
 
 if(_emonav_top AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)  # never override a parent project
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -28,6 +29,14 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(EmonavCompilerOptions)
 include(GNUInstallDirs)
+
+# The shared libraries' ABI version: before 1.0 every minor release may break it (0.1, 0.2, ...), after
+# it only a major one.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(EMONAV_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(EMONAV_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.6 REQUIRED)
@@ -59,7 +68,7 @@ target_include_directories(emonav PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(emonav PUBLIC Eigen3::Eigen PRIVATE fcl yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 set_target_properties(emonav PROPERTIES EXPORT_NAME emonav POSITION_INDEPENDENT_CODE ON
-                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+                      VERSION ${PROJECT_VERSION} SOVERSION ${EMONAV_SOVERSION})
 emonav_set_target_options(emonav)
 # Where perception::default_leg_model_path() looks for the shipped model (installed copy first).
 target_compile_definitions(emonav PRIVATE
@@ -73,7 +82,7 @@ if(EMONAV_WITH_SIM)
   add_library(emonav::sim ALIAS emonav_sim)
   target_link_libraries(emonav_sim PUBLIC emonav PRIVATE box2d::box2d yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
   set_target_properties(emonav_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON
-                        VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+                        VERSION ${PROJECT_VERSION} SOVERSION ${EMONAV_SOVERSION})
   target_compile_definitions(emonav_sim PUBLIC EMONAV_WITH_SIM=1)
   emonav_set_target_options(emonav_sim)
 endif()

@@ -133,8 +133,9 @@ else()
   message(FATAL_ERROR "docs/index.md has no '## Hello world' section with a ```cpp block")
 endif()
 
-# Every public header compiles on its own with -std=c++17 (one generated translation unit per header).
-if(NOT EMONAV_SANITIZE)
+# Every public header compiles on its own with -std=c++17 (one generated translation unit per header): on
+# with EMONAV_CHECK_HEADERS, which ./scripts/test sets; a developer's build skips these TUs.
+if(EMONAV_CHECK_HEADERS AND NOT EMONAV_SANITIZE)
   file(GLOB_RECURSE _public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
        ${PROJECT_SOURCE_DIR}/include/emonav/*.hpp)
   set(_header_tus "")
