@@ -71,11 +71,26 @@ if(EMONAV_WITH_SIM)
   find_package(box2d 2.4 REQUIRED)
   add_library(emonav_sim ${_emonav_sim_sources})
   add_library(emonav::sim ALIAS emonav_sim)
-  target_link_libraries(emonav_sim PUBLIC emonav PRIVATE box2d::box2d yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  target_link_libraries(emonav_sim PUBLIC emonav PRIVATE box2d::box2d yaml-cpp)
   set_target_properties(emonav_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON
                         VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   target_compile_definitions(emonav_sim PUBLIC EMONAV_WITH_SIM=1)
   emonav_set_target_options(emonav_sim)
+endif()
+
+# ---------------------------------------------------------------------------------------------- harness
+# The experiment harness on top of emonav::sim that the CLI, the tests and the benchmarks share: studies,
+# shards, soak, random scenarios, episode output writers, the scenario files' expect: checker and the
+# leg-detector recordings. A static library of the build tree only: never installed nor exported. Its
+# headers are src/harness/include/emonav_harness/*.hpp (namespace emonav::sim); it also reads YAML with the
+# simulator's internal reader (src/sim/yaml_reader.hpp).
+if(EMONAV_WITH_SIM AND (EMONAV_BUILD_CLI OR EMONAV_BUILD_TESTS OR EMONAV_BUILD_BENCHMARKS))
+  file(GLOB _emonav_harness_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/harness/*.cpp)
+  add_library(emonav_harness STATIC ${_emonav_harness_sources})
+  target_include_directories(emonav_harness PUBLIC ${PROJECT_SOURCE_DIR}/src/harness/include
+                             PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
+  target_link_libraries(emonav_harness PUBLIC emonav_sim PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+  emonav_set_target_options(emonav_harness)
 endif()
 
 # ---------------------------------------------------------------------------------------------- bags
@@ -105,7 +120,7 @@ if(EMONAV_BUILD_CLI)
   set_target_properties(emonav_cli PROPERTIES OUTPUT_NAME emonav)
   target_link_libraries(emonav_cli PRIVATE emonav CLI11::CLI11 yaml-cpp nlohmann_json::nlohmann_json)
   if(EMONAV_WITH_SIM)
-    target_link_libraries(emonav_cli PRIVATE emonav_sim)
+    target_link_libraries(emonav_cli PRIVATE emonav_harness)
   endif()
   if(EMONAV_WITH_ROSBAG)
     target_link_libraries(emonav_cli PRIVATE emonav_bag)
@@ -128,7 +143,13 @@ install(TARGETS ${_emonav_targets} EXPORT emonavTargets
 if(EMONAV_BUILD_CLI)
   install(TARGETS emonav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-install(DIRECTORY include/emonav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The headers of emonav::emonav; the simulator's (emonav/sim.hpp, emonav/sim/) only with the simulator.
+install(DIRECTORY include/emonav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN "sim" EXCLUDE PATTERN "sim.hpp" EXCLUDE)
+if(EMONAV_WITH_SIM)
+  install(DIRECTORY include/emonav/sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/emonav)
+  install(FILES include/emonav/sim.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/emonav)
+endif()
 install(EXPORT emonavTargets NAMESPACE emonav:: DESTINATION ${_emonav_cmake_dir})
 set(EMONAV_CONFIG_WITH_SIM ${EMONAV_WITH_SIM})
 configure_package_config_file(cmake/emonavConfig.cmake.in ${PROJECT_BINARY_DIR}/emonavConfig.cmake

@@ -1,4 +1,5 @@
-# Benchmarks: every bench/*.cpp becomes bench_<name> (bench/sim_*.cpp link the simulator). Each is
+# Benchmarks: every bench/*.cpp becomes bench_<name> (bench/sim_*.cpp link the simulator, sim_study also
+# the harness). Each is
 # registered twice: a full run (label 'bench', excluded from scripts/test) and a short smoke pass
 # (label 'smoke', run by scripts/test). Each prints lines
 #   BENCH name=<id> median_ns=<n> [peer=<id> ratio=<r>]
@@ -37,6 +38,9 @@ foreach(_source ${_benches})
                              EMONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(_name MATCHES "^sim_")
     target_link_libraries(bench_${_name} PRIVATE emonav_sim)
+  endif()
+  if(_name STREQUAL "sim_study")
+    target_link_libraries(bench_${_name} PRIVATE emonav_harness)  # the study runner (the CLI's harness)
   endif()
   if(_name STREQUAL "global_planner" AND TARGET emonav_cli)
     # The cold plan is measured through the command line tool itself (`emonav plan`, one plan per process).

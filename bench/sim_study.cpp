@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "emonav/sim.hpp"
+#include "emonav_harness/study_runner.hpp"
 #include "harness.hpp"
 
 int main(int argc, char** argv) {

@@ -48,7 +48,6 @@ find_package(yaml-cpp REQUIRED)
 emonav_add_fuzzer(scenario emonav::emonav yaml-cpp)
 target_sources(fuzz_scenario PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/scenario.cpp
                                      ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/yaml_reader.cpp
-                                     ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/expectations.cpp
                                      ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/initial_overlap.cpp)
 emonav_add_fuzzer(forest emonav::emonav)
 emonav_add_fuzzer(trajectory_csv emonav::emonav)

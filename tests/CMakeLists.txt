@@ -1,5 +1,6 @@
 # Unit tests: one Catch2 executable per module folder tests/unit/<module>/ (test_<module>), each file a
-# set of TEST_CASEs. Tests that need the simulator live in tests/unit/sim/ and link emonav::sim.
+# set of TEST_CASEs. Tests that need the simulator live in tests/unit/sim/ and link emonav::sim and the
+# harness (emonav_harness: studies, soak, outputs, the expect: checker).
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -31,8 +32,10 @@ foreach(_dir ${_module_dirs})
   endif()
   add_executable(test_${_module} ${_sources} $<TARGET_OBJECTS:emonav_catch_main>)
   target_link_libraries(test_${_module} PRIVATE emonav Catch2::Catch2 nlohmann_json::nlohmann_json)
-  if(_module STREQUAL "sim" OR _module STREQUAL "cli")
-    target_link_libraries(test_${_module} PRIVATE emonav_sim)  # both are skipped above without it
+  if(_module STREQUAL "sim")
+    target_link_libraries(test_${_module} PRIVATE emonav_harness)  # skipped above without the simulator
+  elseif(_module STREQUAL "cli")
+    target_link_libraries(test_${_module} PRIVATE emonav_sim)  # skipped above without it
   endif()
   if(_module STREQUAL "bag")
     target_link_libraries(test_${_module} PRIVATE emonav_bag)
@@ -160,5 +163,23 @@ if(NOT EMONAV_SANITIZE)
     target_link_libraries(emonav_sim_header_check PRIVATE emonav_sim)
     set_target_properties(emonav_sim_header_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
     emonav_set_target_options(emonav_sim_header_check)
+  endif()
+  # The harness's headers (not installed) compile on their own too.
+  if(TARGET emonav_harness)
+    file(GLOB _harness_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/src/harness/include
+         ${PROJECT_SOURCE_DIR}/src/harness/include/emonav_harness/*.hpp)
+    set(_harness_header_tus "")
+    foreach(_header ${_harness_headers})
+      string(MAKE_C_IDENTIFIER ${_header} _id)
+      set(_tu ${CMAKE_CURRENT_BINARY_DIR}/header_check/${_id}.cpp)
+      if(NOT EXISTS ${_tu})
+        file(WRITE ${_tu} "#include <${_header}>\n#include <${_header}>  // include guard check\n")
+      endif()
+      list(APPEND _harness_header_tus ${_tu})
+    endforeach()
+    add_library(emonav_harness_header_check OBJECT ${_harness_header_tus})
+    target_link_libraries(emonav_harness_header_check PRIVATE emonav_harness)
+    set_target_properties(emonav_harness_header_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+    emonav_set_target_options(emonav_harness_header_check)
   endif()
 endif()

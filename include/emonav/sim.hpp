@@ -1,24 +1,12 @@
 #pragma once
 /// \file
-/// Umbrella header of emonav::sim (link emonav::sim).
+/// Umbrella header of emonav::sim (link emonav::sim): the world, scenarios and the closed loop.
 #include "emonav/sim/body_params.hpp"
 #include "emonav/sim/laser_params.hpp"
 #include "emonav/sim/scenario.hpp"
+#include "emonav/sim/initial_overlap.hpp"
 #include "emonav/sim/world.hpp"
 #include "emonav/sim/straight_driver.hpp"
-#include "emonav/sim/outputs.hpp"
-#include "emonav/sim/replay.hpp"
 #include "emonav/sim/runner.hpp"
-#include "emonav/sim/leg_training.hpp"
-#include "emonav/sim/scan_recording.hpp"
-#include "emonav/sim/study_config.hpp"
-#include "emonav/sim/study_generator.hpp"
-#include "emonav/sim/study_runner.hpp"
-#include "emonav/sim/study_shard.hpp"
-#include "emonav/sim/study_analysis.hpp"
-#include "emonav/sim/study_replays.hpp"
-#include "emonav/sim/random_scenario.hpp"
-#include "emonav/sim/soak.hpp"
-#include "emonav/sim/expectations.hpp"
-#include "emonav/sim/initial_overlap.hpp"
 #include "emonav/sim/memory_estimate.hpp"
+#include "emonav/sim/replay.hpp"

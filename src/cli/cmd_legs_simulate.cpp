@@ -6,8 +6,8 @@
 #include <string>
 
 #include "commands.hpp"
-#include "emonav/sim/leg_scene.hpp"
-#include "emonav/sim/scan_recording.hpp"
+#include "emonav_harness/leg_scene.hpp"
+#include "emonav_harness/scan_recording.hpp"
 
 namespace emonav::cli {
 namespace {

@@ -15,6 +15,10 @@
 #include "commands.hpp"
 #include "emonav/report/output_folder.hpp"
 #include "emonav/sim.hpp"
+#include "emonav_harness/expectations.hpp"
+#include "emonav_harness/leg_training.hpp"
+#include "emonav_harness/outputs.hpp"
+#include "emonav_harness/scan_recording.hpp"
 #include "exit_codes.hpp"
 #include "progress.hpp"
 
@@ -122,8 +126,14 @@ void write_summary(const std::string& path, const sim::Runner& runner, const std
 
 int run_sim(const SimOptions& o) {
     // 1. Every input, before any work.
+    // The expect: blocks are read from the same files (the library's loader does not keep them) and are
+    // checked even with --no-expect, like every other key of a scenario file.
     std::vector<sim::Scenario> scenarios;
-    for (const auto& path : o.scenarios) scenarios.push_back(sim::load_scenario(path));
+    std::vector<sim::ScenarioExpectations> expectations;
+    for (const auto& path : o.scenarios) {
+        scenarios.push_back(sim::load_scenario(path));
+        expectations.push_back(sim::load_expectations(path));
+    }
     require_unique_names(scenarios);
     const sim::RunnerParams rp = runner_params(o);
     check_runnable(scenarios, rp);
@@ -140,10 +150,7 @@ int run_sim(const SimOptions& o) {
         throw Error("--train-model and --leg-model " + o.leg_model + " exclude each other");
     if (o.train_model && rp.people_source != sim::PeopleSource::detector)
         throw Error("--train-model needs --people-source detector, not " + o.people_source);
-    std::vector<sim::ScenarioExpectations> expectations;
-    for (const auto& sc : scenarios)
-        expectations.push_back(o.no_expect ? sim::ScenarioExpectations{}
-                                           : sim::ScenarioExpectations::parse(sc.expect, sc.source));
+    if (o.no_expect) expectations.assign(scenarios.size(), sim::ScenarioExpectations{});
     report::OutputFolder::check(o.out_dir, "emonav sim");  // before loading or training the model
     // --train-model: a forest trained here on these scenarios' own labelled scans (robot driving straight
     // at its goal, not the navigation run); otherwise the given or the shipped model.

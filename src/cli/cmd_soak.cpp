@@ -14,6 +14,7 @@
 #include "emonav/perception/default_model.hpp"
 #include "emonav/report/output_folder.hpp"
 #include "emonav/sim.hpp"
+#include "emonav_harness/soak.hpp"
 #include "exit_codes.hpp"
 #include "progress.hpp"
 

@@ -12,6 +12,11 @@
 #include "commands.hpp"
 #include "emonav/report/output_folder.hpp"
 #include "emonav/sim.hpp"
+#include "emonav_harness/study_analysis.hpp"
+#include "emonav_harness/study_config.hpp"
+#include "emonav_harness/study_replays.hpp"
+#include "emonav_harness/study_runner.hpp"
+#include "emonav_harness/study_shard.hpp"
 #include "progress.hpp"
 
 namespace emonav::cli {

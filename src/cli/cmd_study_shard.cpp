@@ -13,7 +13,8 @@
 #include "emonav/core/error.hpp"
 #include "emonav/report/output_folder.hpp"
 #include "emonav/sim.hpp"
-#include "emonav/sim/study_shard.hpp"
+#include "emonav_harness/study_analysis.hpp"
+#include "emonav_harness/study_shard.hpp"
 
 namespace emonav::cli {
 

@@ -22,7 +22,7 @@ void add_soak_command(CLI::App& app, int& exit_code);
 #include <string>
 #include <vector>
 
-#include "emonav/sim/study_runner.hpp"
+#include "emonav_harness/study_runner.hpp"
 
 namespace emonav::cli {
 // cmd_study_shard.cpp: `study merge` and the folder of a `study --shard K/N` run.

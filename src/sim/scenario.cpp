@@ -5,7 +5,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "emonav/costmap/map_io.hpp"
-#include "emonav/sim/expectations.hpp"
 #include "emonav/sim/initial_overlap.hpp"
 #include "yaml_reader.hpp"
 
@@ -330,8 +329,9 @@ public:
         if (root["people"]) people(root["people"], s);
         if (root["overrides"]) scalars(root["overrides"], "overrides", s.overrides);
         if (root["expect"]) {
-            scalars(root["expect"], "expect", s.expect);
-            ScenarioExpectations::parse(s.expect, source());  // strict keys and values, at load time
+            // Not the library's: `emonav sim` reads and checks the block itself. Only its shape is checked.
+            std::map<std::string, std::string> expect;
+            scalars(root["expect"], "expect", expect);
         }
         s.validate();
         require_no_initial_overlap(s);

@@ -13,6 +13,20 @@ function(run_step)
 endfunction()
 
 run_step(${CMAKE_COMMAND} --install "${EMONAV_BINARY_DIR}" --prefix "${prefix}")
+# The installed headers are exactly the source tree's include/ (the simulator's only with the simulator):
+# the CLI's harness (src/harness/) is never installed.
+get_filename_component(source_include "${EMONAV_CONSUMER_SOURCE}/../../include" ABSOLUTE)
+file(GLOB_RECURSE public_headers RELATIVE "${source_include}" "${source_include}/*")
+if(NOT EXISTS "${prefix}/lib/pkgconfig/emonav-sim.pc")
+  list(FILTER public_headers EXCLUDE REGEX "^emonav/sim(/|\\.hpp$)")
+endif()
+file(GLOB_RECURSE installed_headers RELATIVE "${prefix}/include" "${prefix}/include/*")
+list(SORT public_headers)
+list(SORT installed_headers)
+if(NOT public_headers STREQUAL installed_headers)
+  message(FATAL_ERROR "the installed headers differ from the public ones:\n  installed: ${installed_headers}\n"
+                      "  public: ${public_headers}")
+endif()
 run_step(${CMAKE_COMMAND} -S "${EMONAV_CONSUMER_SOURCE}" -B "${build}"
          -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})

@@ -97,9 +97,6 @@ struct Scenario {
     /// Free-form parameter overrides, "section.field" -> scalar text (e.g. "dwa.sim_time" -> "2.0"; docs/scenarios.md lists the keys), applied
     /// and validated by the loop that owns the section.
     std::map<std::string, std::string> overrides;
-    /// The `expect:` block, key -> scalar text ("reached_goal" -> "true", "max_sii_below" -> "0.14", ...),
-    /// validated at load and evaluated by sim::ScenarioExpectations (expectations.hpp).
-    std::map<std::string, std::string> expect;
 
     /// Control period 1 / control_rate [s].
     double control_dt() const { return 1.0 / control_rate; }
@@ -109,7 +106,9 @@ struct Scenario {
 
 /// Loads and validates a scenario file. Throws emonav::Error naming the file and the key on unreadable
 /// files, malformed YAML, unknown keys and bad values. Relative map_file paths are resolved against the
-/// file's folder.
+/// file's folder. A top-level `expect:` block (the expected outcomes `emonav sim` checks after a run,
+/// docs/scenarios.md) is accepted when it is a mapping of plain names to scalars, and is otherwise
+/// ignored: the Scenario does not keep it, and its keys and values are not checked here.
 Scenario load_scenario(const std::string& path);
 /// Parses scenario YAML text; `source` names it in error messages and resolves relative paths.
 Scenario parse_scenario(std::string_view yaml_text, const std::string& source = "<string>");

@@ -6,8 +6,8 @@
 #include <map>
 #include <string>
 
-#include "emonav/sim/expectations.hpp"
 #include "emonav/sim/scenario.hpp"
+#include "emonav_harness/expectations.hpp"
 
 using namespace emonav;
 using sim::ExpectationVerdict;
@@ -60,11 +60,32 @@ TEST_CASE("expectations: unknown keys and bad values name the file, the key and 
     CHECK_THAT(error_of({{"max_time_to_goal_s", "0"}}), Catch::Contains("expect.max_time_to_goal_s"));
     CHECK_THAT(error_of({{"shorter_than", "a b"}}), Catch::Contains("expect.shorter_than = 'a b'"));
     CHECK(error_of({{"reached_goal", "true"}, {"max_sii_below", "0.14"}, {"shorter_than", "other"}}).empty());
-    // The scenario loader refuses them when it reads the file.
+}
+
+TEST_CASE("expectations: read from the scenario file; the library's loader only checks the block's shape") {
     const std::string yaml = "name: s\nworld: {bounds: [0, 0, 6, 4]}\nrobot: {start: [1, 2, 0], goal: [5, 2]}\n";
-    CHECK_THROWS_WITH(sim::parse_scenario(yaml + "expect: {reached_gaol: true}\n", "s.yaml"),
-                      Catch::Contains("s.yaml: expect.reached_gaol"));
+    // The harness reads the block from the scenario text and refuses bad keys and values, naming the file.
+    CHECK_THROWS_WITH(sim::parse_expectations(yaml + "expect: {reached_gaol: true}\n", "s.yaml"),
+                      Catch::Contains("s.yaml: expect.reached_gaol = 'reached_gaol': unknown key (allowed:"));
+    CHECK_THROWS_WITH(sim::parse_expectations(yaml + "expect: {max_sii_below: 1.5}\n", "s.yaml"),
+                      Catch::Contains("s.yaml: expect.max_sii_below = '1.5': must be in [0, 1]"));
+    const auto e = sim::parse_expectations(yaml + "expect: {reached_goal: true, max_sii_below: 0.14}\n", "s.yaml");
+    CHECK(e.size() == 2);
+    CHECK(sim::parse_expectations(yaml, "s.yaml").empty());
+    CHECK_THROWS_WITH(sim::parse_expectations("name: [", "s.yaml"), Catch::Contains("s.yaml: malformed YAML"));
+    // The library's loader accepts any well-shaped block and keeps nothing of it ...
+    CHECK_NOTHROW(sim::parse_scenario(yaml + "expect: {reached_gaol: true}\n", "s.yaml"));
     CHECK_NOTHROW(sim::parse_scenario(yaml + "expect: {reached_goal: true}\n", "s.yaml"));
+    // ... and both refuse a block of the wrong shape, naming the file and the field.
+    for (const std::string bad : {"expect: [reached_goal]\n", "expect: {reached_goal: [true]}\n"}) {
+        INFO(bad);
+        const char* field = bad[8] == '[' ? "s.yaml: expect = " : "s.yaml: expect.reached_goal = ";
+        CHECK_THROWS_WITH(sim::parse_scenario(yaml + bad, "s.yaml"), Catch::Contains(field));
+        CHECK_THROWS_WITH(sim::parse_expectations(yaml + bad, "s.yaml"), Catch::Contains(field));
+    }
+    // From a file: the same checker, the file named in errors.
+    const std::string missing = "no_such_scenario_file.yaml";
+    CHECK_THROWS_WITH(sim::load_expectations(missing), Catch::Contains(missing + ": cannot open scenario file"));
 }
 
 TEST_CASE("expectations: each key is evaluated against the result") {

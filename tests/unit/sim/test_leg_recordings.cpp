@@ -12,7 +12,8 @@
 #include "emonav/perception/default_model.hpp"
 #include "emonav/perception/track_recording.hpp"
 #include "emonav/sim.hpp"
-#include "emonav/sim/leg_scene.hpp"
+#include "emonav_harness/leg_scene.hpp"
+#include "emonav_harness/scan_recording.hpp"
 #include "test_paths.hpp"
 
 using namespace emonav;

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "emonav/sim.hpp"
+#include "emonav_harness/random_scenario.hpp"
+#include "emonav_harness/soak.hpp"
 
 using namespace emonav;
 

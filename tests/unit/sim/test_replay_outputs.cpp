@@ -8,10 +8,10 @@
 #include <sstream>
 
 #include "emonav/report/palette.hpp"
-#include "emonav/sim/outputs.hpp"
 #include "emonav/sim/replay.hpp"
-#include "emonav/sim/study_generator.hpp"
-#include "emonav/sim/study_replays.hpp"
+#include "emonav_harness/outputs.hpp"
+#include "emonav_harness/study_generator.hpp"
+#include "emonav_harness/study_replays.hpp"
 #include "html_checks.hpp"
 #include "test_paths.hpp"
 

@@ -8,6 +8,9 @@
 #include <string>
 
 #include "emonav/sim.hpp"
+#include "emonav_harness/expectations.hpp"
+#include "emonav_harness/leg_training.hpp"
+#include "emonav_harness/outputs.hpp"
 #include "test_paths.hpp"
 
 using namespace emonav;
@@ -34,14 +37,15 @@ void check_expectations(const std::string& relative) {
     INFO(relative << ": reached " << r.reached_goal << " collisions " << r.world_collisions << " path "
                   << r.metrics.path_length_m << " max SII " << r.metrics.max_sii_true << " min distance "
                   << r.metrics.min_center_distance_m);
-    REQUIRE(!sc.expect.empty());
+    const sim::ScenarioExpectations expectations = sim::load_expectations(sc.source);
+    REQUIRE(!expectations.empty());
     // The same checker as `emonav sim`; shorter_than names another paper scenario.
-    const sim::ExpectationReport report = sim::ScenarioExpectations::parse(sc.expect, sc.source)
-                                              .check(r, [](const std::string& name) { return &run_cached("paper/" + name + ".yaml"); });
+    const sim::ExpectationReport report =
+        expectations.check(r, [](const std::string& name) { return &run_cached("paper/" + name + ".yaml"); });
     INFO("failed: " << report.describe());
     CHECK(report.failures() == 0);
     CHECK(report.describe(sim::ExpectationVerdict::skipped).empty());
-    CHECK(report.outcomes.size() == sc.expect.size());
+    CHECK(report.outcomes.size() == expectations.size());
     CHECK(r.metrics.collisions == 0);  // never a surface contact with a person either
 }
 

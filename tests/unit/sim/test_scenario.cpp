@@ -7,7 +7,9 @@
 #include <sstream>
 #include <string>
 
+#include "emonav/perception/scan_csv.hpp"
 #include "emonav/sim.hpp"
+#include "emonav_harness/expectations.hpp"
 #include "test_paths.hpp"
 
 using namespace emonav;
@@ -37,7 +39,7 @@ TEST_CASE("every shipped scenario loads and builds a world") {
         const sim::Scenario s = sim::load_scenario(entry.path().string());
         sim::World w(s);
         w.step({});
-        CHECK(!s.expect.empty());
+        CHECK(!sim::load_expectations(entry.path().string()).empty());  // every one is a regression test
         ++count;
     }
     CHECK(count >= 10);

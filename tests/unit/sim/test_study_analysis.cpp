@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "emonav/metrics/statistics.hpp"
-#include "emonav/sim/study_analysis.hpp"
+#include "emonav_harness/study_analysis.hpp"
 #include "test_paths.hpp"
 
 using namespace emonav;

@@ -6,8 +6,8 @@
 #include <map>
 #include <string>
 
-#include "emonav/sim/study_config.hpp"
-#include "emonav/sim/study_generator.hpp"
+#include "emonav_harness/study_config.hpp"
+#include "emonav_harness/study_generator.hpp"
 #include "test_paths.hpp"
 
 using namespace emonav;

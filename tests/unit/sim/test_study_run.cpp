@@ -4,8 +4,8 @@
 
 #include <atomic>
 
-#include "emonav/sim/study_analysis.hpp"
-#include "emonav/sim/study_generator.hpp"
+#include "emonav_harness/study_analysis.hpp"
+#include "emonav_harness/study_generator.hpp"
 
 using namespace emonav;
 using sim::StudyConditionKind;

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "emonav/sim/study_analysis.hpp"
-#include "emonav/sim/study_shard.hpp"
+#include "emonav_harness/study_analysis.hpp"
+#include "emonav_harness/study_shard.hpp"
 #include "test_paths.hpp"
 
 using namespace emonav;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "emonav/sim/study_runner.hpp"
+#include "emonav_harness/study_runner.hpp"
 
 namespace emonav::sim {
 

@@ -1,5 +1,5 @@
 // Episode outputs: JSON metrics, trajectory CSV, SVG figures, Markdown summary.
-#include "emonav/sim/outputs.hpp"
+#include "emonav_harness/outputs.hpp"
 
 #include <nlohmann/json.hpp>
 

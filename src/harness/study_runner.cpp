@@ -1,6 +1,6 @@
 // The study's parallel executor: (episode, condition) work items over a pool of threads, one Runner per
 // thread and condition, results written by index.
-#include "emonav/sim/study_runner.hpp"
+#include "emonav_harness/study_runner.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -12,7 +12,7 @@
 
 #include "emonav/core/error.hpp"
 #include "emonav/perception/default_model.hpp"
-#include "emonav/sim/study_generator.hpp"
+#include "emonav_harness/study_generator.hpp"
 
 namespace emonav::sim {
 

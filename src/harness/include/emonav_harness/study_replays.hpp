@@ -10,8 +10,8 @@
 
 #include "emonav/perception/random_forest.hpp"
 #include "emonav/sim/runner.hpp"
-#include "emonav/sim/study_config.hpp"
-#include "emonav/sim/study_runner.hpp"
+#include "emonav_harness/study_config.hpp"
+#include "emonav_harness/study_runner.hpp"
 
 namespace emonav::sim {
 

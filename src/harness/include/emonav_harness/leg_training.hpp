@@ -9,8 +9,8 @@
 #include "emonav/core/laser_scan.hpp"
 #include "emonav/perception/random_forest.hpp"
 #include "emonav/sim/scenario.hpp"
-#include "emonav/sim/scan_recording.hpp"
 #include "emonav/sim/world.hpp"
+#include "emonav_harness/scan_recording.hpp"
 
 namespace emonav::sim {
 

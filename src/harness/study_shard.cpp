@@ -1,6 +1,6 @@
 // A study over several machines: the shard folder's study_shard.json (lossless rows and the study they
 // belong to), and the merge of a complete set of shards back into the whole study's rows.
-#include "emonav/sim/study_shard.hpp"
+#include "emonav_harness/study_shard.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 
 #include "emonav/core/error.hpp"
 #include "emonav/report/figures.hpp"
-#include "emonav/sim/study_analysis.hpp"
+#include "emonav_harness/study_analysis.hpp"
 
 namespace emonav::sim {
 

@@ -1,5 +1,5 @@
 // Simulator recordings: scans with ground truth, and their files.
-#include "emonav/sim/scan_recording.hpp"
+#include "emonav_harness/scan_recording.hpp"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "emonav/sim/scenario.hpp"
-#include "emonav/sim/study_config.hpp"
+#include "emonav_harness/study_config.hpp"
 
 namespace emonav::sim {
 

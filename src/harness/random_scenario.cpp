@@ -1,5 +1,5 @@
 // Seeded random soak scenarios: random room, boxes, furniture and people.
-#include "emonav/sim/random_scenario.hpp"
+#include "emonav_harness/random_scenario.hpp"
 
 #include <cmath>
 #include <string>

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "emonav/report/svg.hpp"
-#include "emonav/sim/study_analysis.hpp"
+#include "emonav_harness/study_analysis.hpp"
 
 namespace emonav::sim {
 

@@ -1,5 +1,5 @@
 // The soak run over random scenarios.
-#include "emonav/sim/soak.hpp"
+#include "emonav_harness/soak.hpp"
 
 #include <unistd.h>
 

@@ -12,7 +12,7 @@
 
 #include "emonav/perception/random_forest.hpp"
 #include "emonav/sim/runner.hpp"
-#include "emonav/sim/study_config.hpp"
+#include "emonav_harness/study_config.hpp"
 
 namespace emonav::sim {
 

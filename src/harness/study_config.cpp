@@ -1,5 +1,5 @@
 // The study configuration: defaults, validation, family names and ranges.
-#include "emonav/sim/study_config.hpp"
+#include "emonav_harness/study_config.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "emonav/core/detail/regular_file.hpp"
-#include "emonav/sim/study_config.hpp"
+#include "emonav_harness/study_config.hpp"
 #include "yaml_reader.hpp"
 
 namespace emonav::sim {

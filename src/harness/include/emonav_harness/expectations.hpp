@@ -1,10 +1,11 @@
 #pragma once
 /// \file
 /// The expected outcomes a scenario file declares under `expect:` (docs/scenarios.md), as a checker of its
-/// own: parsed and validated strictly (an unknown key or a bad value is an error naming the file, the key
-/// and the value), then evaluated against a run's result, reporting each expectation as passed, failed
-/// or skipped. `emonav sim` checks them after each run and exits non-zero when one fails; users write
-/// their own scenario regression tests this way.
+/// own: read from the scenario file (load_expectations; the library's scenario loader does not keep the
+/// block), parsed and validated strictly (an unknown key or a bad value is an error naming the file, the
+/// key and the value), then evaluated against a run's result, reporting each expectation as passed,
+/// failed or skipped. `emonav sim` reads them when it loads each scenario, checks them after each run and
+/// exits with status 2 when one fails; the tests run the shipped scenarios through the same checker.
 ///
 /// Keys (all optional):
 ///
@@ -21,9 +22,11 @@
 /// | `max_time_to_goal_s` | number > 0 [s] | the goal is reached no later than it |
 /// | `shorter_than` | a scenario name | the path is shorter than that scenario's in the same run (skipped when that scenario is not run) |
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "emonav/sim/runner.hpp"
@@ -67,6 +70,8 @@ public:
 
     /// True when the block declares nothing.
     bool empty() const { return entries_.empty(); }
+    /// Number of expectations the block declares.
+    std::size_t size() const { return entries_.size(); }
     /// The scenario names this block compares with (shorter_than), possibly empty.
     std::vector<std::string> references() const;
     /// Evaluates every expectation against `result`. `other` returns the result of another scenario of the
@@ -77,5 +82,14 @@ public:
 private:
     std::map<std::string, std::string> entries_;
 };
+
+/// The validated `expect:` block of the scenario file at `path` (empty when the file has none). Throws
+/// emonav::Error naming the file on an unreadable file or malformed YAML, "<path>: expect = ...: must be a
+/// mapping of name: value" or "<path>: expect.<key> = ...: must be a scalar" on a block of the wrong shape,
+/// and as ScenarioExpectations::parse on an unknown key or a bad value. Only the `expect:` block is read:
+/// the rest of the file is sim::load_scenario's.
+ScenarioExpectations load_expectations(const std::string& path);
+/// The validated `expect:` block of scenario YAML text; `source` names it in error messages.
+ScenarioExpectations parse_expectations(std::string_view yaml_text, const std::string& source = "<string>");
 
 }  // namespace emonav::sim

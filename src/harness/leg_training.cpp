@@ -1,5 +1,5 @@
 // Labelled scans from scenarios and an in-process leg forest.
-#include "emonav/sim/leg_training.hpp"
+#include "emonav_harness/leg_training.hpp"
 
 #include <cmath>
 

@@ -1,13 +1,19 @@
 // The `expect:` block of a scenario: strict parsing and evaluation against a run's result.
-#include "emonav/sim/expectations.hpp"
+#include "emonav_harness/expectations.hpp"
+
+#include <yaml-cpp/yaml.h>
 
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "emonav/core/detail/parse_number.hpp"
+#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/core/error.hpp"
+#include "yaml_reader.hpp"
 
 namespace emonav::sim {
 
@@ -196,6 +202,38 @@ ExpectationReport ScenarioExpectations::check(const RunResult& r,
         report.outcomes.push_back(o);
     }
     return report;
+}
+
+ScenarioExpectations parse_expectations(std::string_view yaml_text, const std::string& source) {
+    YAML::Node root;
+    try {
+        root = YAML::Load(std::string(yaml_text));
+    } catch (const YAML::Exception& e) {
+        throw Error(source + ": malformed YAML: " + e.what());
+    }
+    const detail::YamlReader reader(source);
+    if (!root.IsMap()) reader.fail("<root>", detail::YamlReader::text(root), "must be a mapping");
+    const YAML::Node block = root["expect"];
+    if (!block) return {};
+    // The same shape rule as the scenario loader's, then the strict keys and values.
+    if (!block.IsMap()) reader.fail("expect", detail::YamlReader::text(block), "must be a mapping of name: value");
+    std::map<std::string, std::string> entries;
+    for (const auto& kv : block) {
+        if (!kv.first.IsScalar()) reader.fail("expect", detail::YamlReader::text(kv.first), "keys must be plain names");
+        const std::string key = kv.first.Scalar();
+        if (!kv.second.IsScalar()) reader.fail("expect." + key, detail::YamlReader::text(kv.second), "must be a scalar");
+        entries[key] = kv.second.Scalar();
+    }
+    return ScenarioExpectations::parse(entries, source);
+}
+
+ScenarioExpectations load_expectations(const std::string& path) {
+    core::detail::require_regular_file_or_absent(path, path, "file");
+    std::ifstream in(path);
+    if (!in) throw Error(path + ": cannot open scenario file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_expectations(text.str(), path);
 }
 
 }  // namespace emonav::sim

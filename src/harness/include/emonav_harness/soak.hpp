@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "emonav/perception/random_forest.hpp"
-#include "emonav/sim/random_scenario.hpp"
 #include "emonav/sim/runner.hpp"
+#include "emonav_harness/random_scenario.hpp"
 
 namespace emonav::sim {
 

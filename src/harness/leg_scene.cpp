@@ -1,5 +1,5 @@
 // Domain-randomised leg scenes (see leg_scene.hpp).
-#include "emonav/sim/leg_scene.hpp"
+#include "emonav_harness/leg_scene.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Random study episodes: the five scenario families built in code from one seeded generator.
-#include "emonav/sim/study_generator.hpp"
+#include "emonav_harness/study_generator.hpp"
 
 #include <algorithm>
 #include <cmath>

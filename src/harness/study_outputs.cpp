@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "emonav/report/figures.hpp"
-#include "emonav/sim/study_analysis.hpp"
+#include "emonav_harness/study_analysis.hpp"
 
 namespace emonav::sim {
 

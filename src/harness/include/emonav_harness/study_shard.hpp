@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "emonav/sim/study_config.hpp"
-#include "emonav/sim/study_runner.hpp"
+#include "emonav_harness/study_config.hpp"
+#include "emonav_harness/study_runner.hpp"
 
 namespace emonav::sim {
 

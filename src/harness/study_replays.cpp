@@ -1,13 +1,13 @@
 // A study's replay sample: the episodes with collisions and the highest SII, re-run and written out.
-#include "emonav/sim/study_replays.hpp"
+#include "emonav_harness/study_replays.hpp"
 
 #include <algorithm>
 #include <numeric>
 #include <optional>
 
 #include "emonav/perception/default_model.hpp"
-#include "emonav/sim/outputs.hpp"
-#include "emonav/sim/study_generator.hpp"
+#include "emonav_harness/outputs.hpp"
+#include "emonav_harness/study_generator.hpp"
 
 namespace emonav::sim {
 

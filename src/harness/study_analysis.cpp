@@ -1,5 +1,5 @@
 // The statistics of a study: cells per emotion and condition, paired comparisons against blind.
-#include "emonav/sim/study_analysis.hpp"
+#include "emonav_harness/study_analysis.hpp"
 
 #include <algorithm>
 #include <cmath>
