@@ -91,6 +91,22 @@ void PeopleTracker::correct(PersonTrack& tr, const core::Vec2& z, double std) co
 }
 
 const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<LegCandidate>& legs, double t) {
+    validate_update(legs, t);  // nothing is changed before this
+    const double dt = started_ ? t - last_time_ : 0.0;
+    started_ = true;
+    last_time_ = t;
+    for (auto& tr : tracks_) predict(tr, dt);
+    select_legs(legs);
+    associate(legs);
+    correct_assigned(legs, t);
+    drop_lost(t);
+    birth_from_pairs(legs, t);
+    if (params_.single_leg_birth) birth_from_single_legs(legs, t);
+    publish_people();
+    return people_;
+}
+
+void PeopleTracker::validate_update(const std::vector<LegCandidate>& legs, double t) const {
     require(std::isfinite(t), "PeopleTracker::update", "t", t, "must be finite [s]");
     if (started_) require(t >= last_time_, "PeopleTracker::update", "t", t, "earlier than the previous update");
     for (const auto& l : legs) {
@@ -99,11 +115,9 @@ const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<Le
         require(std::isfinite(l.probability), "PeopleTracker::update", "leg probability", l.probability,
                 "must be finite");
     }
-    const double dt = started_ ? t - last_time_ : 0.0;
-    started_ = true;
-    last_time_ = t;
-    for (auto& tr : tracks_) predict(tr, dt);
+}
 
+void PeopleTracker::select_legs(const std::vector<LegCandidate>& legs) {
     legs_.clear();
     dropped_legs_ = 0;
     const auto max_legs = static_cast<std::size_t>(params_.max_legs);
@@ -112,9 +126,11 @@ const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<Le
         if (legs_.size() < max_legs) legs_.push_back(static_cast<int>(i));
         else ++dropped_legs_;
     }
+}
+
+void PeopleTracker::associate(const std::vector<LegCandidate>& legs) {
     const std::size_t L = legs_.size();
     const std::size_t T = tracks_.size();
-
     // Gated cost matrix: two slots per person (a person has two legs), one column per usable leg.
     const double assoc_var = params_.association_std * params_.association_std;
     cost_.resize(2 * T * L);
@@ -141,8 +157,10 @@ const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<Le
         leg_track_[static_cast<std::size_t>(j)] = static_cast<int>(i);
         (track_leg_a_[i] < 0 ? track_leg_a_[i] : track_leg_b_[i]) = j;
     }
+}
 
-    // Update the people that received legs.
+void PeopleTracker::correct_assigned(const std::vector<LegCandidate>& legs, double t) {
+    const std::size_t T = tracks_.size();
     for (std::size_t i = 0; i < T; ++i) {
         PersonTrack& tr = tracks_[i];
         int a = track_leg_a_[i], b = track_leg_b_[i];
@@ -174,8 +192,9 @@ const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<Le
         tr.last_update = t;
         if (tr.hits >= params_.confirm_hits) tr.confirmed = true;
     }
+}
 
-    // Delete lost tracks.
+void PeopleTracker::drop_lost(double t) {
     const double max_var = params_.max_position_std * params_.max_position_std;
     tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                  [&](const PersonTrack& tr) {
@@ -183,27 +202,32 @@ const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<Le
                                             std::max(tr.covariance(0, 0), tr.covariance(1, 1)) > max_var;
                                  }),
                   tracks_.end());
+}
 
-    // Births: pair the unassigned legs greedily, closest pair first.
-    auto far_from_tracks = [&](const core::Vec2& p) {
-        for (const auto& tr : tracks_)
-            if ((tr.state.head<2>() - p).norm() < params_.birth_exclusion_radius) return false;
-        return true;
-    };
-    auto birth = [&](const core::Vec2& p, double probability) {
-        PersonTrack tr;
-        tr.id = next_id_++;
-        tr.state << p.x(), p.y(), 0.0, 0.0;
-        const double ps = params_.measurement_std * params_.measurement_std;
-        const double vs = params_.initial_velocity_std * params_.initial_velocity_std;
-        tr.covariance = Eigen::Vector4d(ps, ps, vs, vs).asDiagonal();
-        tr.hits = 1;
-        tr.last_update = t;
-        tr.confidence = probability;
-        tr.legs = 2;
-        tr.confirmed = tr.hits >= params_.confirm_hits;
-        tracks_.push_back(tr);
-    };
+bool PeopleTracker::far_from_tracks(const core::Vec2& p) const {
+    for (const auto& tr : tracks_)
+        if ((tr.state.head<2>() - p).norm() < params_.birth_exclusion_radius) return false;
+    return true;
+}
+
+void PeopleTracker::birth(const core::Vec2& p, double probability, double t) {
+    PersonTrack tr;
+    tr.id = next_id_++;
+    tr.state << p.x(), p.y(), 0.0, 0.0;
+    const double ps = params_.measurement_std * params_.measurement_std;
+    const double vs = params_.initial_velocity_std * params_.initial_velocity_std;
+    tr.covariance = Eigen::Vector4d(ps, ps, vs, vs).asDiagonal();
+    tr.hits = 1;
+    tr.last_update = t;
+    tr.confidence = probability;
+    tr.legs = 2;
+    tr.confirmed = tr.hits >= params_.confirm_hits;
+    tracks_.push_back(tr);
+}
+
+void PeopleTracker::birth_from_pairs(const std::vector<LegCandidate>& legs, double t) {
+    // Greedy: the closest pair of unassigned legs first, until no pair is within the pairing distance.
+    const std::size_t L = legs_.size();
     for (;;) {
         double best = params_.max_leg_pairing_distance;
         int ba = -1, bb = -1;
@@ -226,17 +250,21 @@ const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<Le
         const auto& lb = legs[static_cast<std::size_t>(legs_[static_cast<std::size_t>(bb)])];
         leg_track_[static_cast<std::size_t>(ba)] = leg_track_[static_cast<std::size_t>(bb)] = -2;  // used
         const core::Vec2 mid = 0.5 * (la.position + lb.position);
-        if (far_from_tracks(mid)) birth(mid, 0.5 * (la.probability + lb.probability));
+        if (far_from_tracks(mid)) birth(mid, 0.5 * (la.probability + lb.probability), t);
     }
-    if (params_.single_leg_birth) {
-        for (std::size_t a = 0; a < L; ++a) {
-            const auto& la = legs[static_cast<std::size_t>(legs_[a])];
-            if (leg_track_[a] != -1 || la.probability < params_.single_leg_birth_probability) continue;
-            leg_track_[a] = -2;
-            if (far_from_tracks(la.position)) birth(la.position, la.probability);
-        }
-    }
+}
 
+void PeopleTracker::birth_from_single_legs(const std::vector<LegCandidate>& legs, double t) {
+    const std::size_t L = legs_.size();
+    for (std::size_t a = 0; a < L; ++a) {
+        const auto& la = legs[static_cast<std::size_t>(legs_[a])];
+        if (leg_track_[a] != -1 || la.probability < params_.single_leg_birth_probability) continue;
+        leg_track_[a] = -2;
+        if (far_from_tracks(la.position)) birth(la.position, la.probability, t);
+    }
+}
+
+void PeopleTracker::publish_people() {
     people_.clear();
     for (const auto& tr : tracks_) {
         if (!tr.confirmed) continue;
@@ -248,7 +276,6 @@ const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<Le
         p.track_confidence = std::clamp(tr.confidence, 0.0, 1.0);
         people_.push_back(p);
     }
-    return people_;
 }
 
 }  // namespace emonav::perception

@@ -97,8 +97,36 @@ public:
     const PeopleTrackerParams& params() const { return params_; }
 
 private:
+    // The stages of update(), in order.
+    /// Throws on a non-finite or earlier `t`, or a non-finite leg; reads started_, last_time_, changes nothing.
+    void validate_update(const std::vector<LegCandidate>& legs, double t) const;
+    /// Kalman prediction of one track over `dt` (constant velocity, white-noise acceleration).
     void predict(PersonTrack& track, double dt) const;
+    /// Writes legs_ (the usable legs, at most max_legs) and dropped_legs_ (the usable ones beyond that).
+    void select_legs(const std::vector<LegCandidate>& legs);
+    /// Gated GNN of legs_ to tracks_ (two slots per track): writes cost_, assignment_, leg_track_,
+    /// track_leg_a_ and track_leg_b_.
+    void associate(const std::vector<LegCandidate>& legs);
+    /// Corrects each track with its one or two legs (keeps the nearer of two legs too far apart, freeing
+    /// the other in leg_track_); writes the tracks' state, confidence, legs, hits and confirmation.
+    void correct_assigned(const std::vector<LegCandidate>& legs, double t);
+    /// Erases from tracks_ those unseen for max_missed_time or with a position std above max_position_std.
+    void drop_lost(double t);
+    /// Births from the unassigned legs paired greedily, closest pair first; marks the used legs -2 in
+    /// leg_track_ and appends to tracks_.
+    void birth_from_pairs(const std::vector<LegCandidate>& legs, double t);
+    /// Births from the still unassigned single legs of high probability (single_leg_birth); as above.
+    void birth_from_single_legs(const std::vector<LegCandidate>& legs, double t);
+    /// Writes people_ from the confirmed tracks.
+    void publish_people();
+
+    // Helpers of the stages.
+    /// Kalman correction of one track with position measurement `z` of standard deviation `std`.
     void correct(PersonTrack& track, const core::Vec2& z, double std) const;
+    /// True when no track lies within birth_exclusion_radius of `p`.
+    bool far_from_tracks(const core::Vec2& p) const;
+    /// Appends a new track at `p` (at rest, id next_id_++) seen at `t` with confidence `probability`.
+    void birth(const core::Vec2& p, double probability, double t);
 
     PeopleTrackerParams params_;
     std::vector<PersonTrack> tracks_;
