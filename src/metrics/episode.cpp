@@ -80,7 +80,26 @@ StepMetrics EpisodeRecorder::record(double t, const core::Pose2& robot, const st
 }
 
 StepMetrics EpisodeRecorder::record(double t, const core::Pose2& robot, const HumanState* people, std::size_t count) {
-    // ---- validate everything before touching any state
+    validate_step(t, robot, people, count);  // nothing is changed before this
+    const std::size_t k = steps_;
+    const double dt = k > 0 ? t - t_hist_[0] : 0.0;
+    if (k > 0) credit_interval(k, dt);
+    const core::Vec2 robot_velocity = record_motion(t, robot, k, dt);
+    if (params_.has_goal) record_goal(t, robot);
+    StepMetrics out;
+    bool any[4] = {false, false, false, false};
+    for (std::size_t i = 0; i < count; ++i) record_person(people[i], robot, k, out, any);
+    if (count > 0) out.rmi = rmi(robot.position, robot_velocity, people, count, params_.rmi);
+    fold_step(out);
+    remember_step(out, any);
+    if (params_.keep_sii_series) series_.push_back({t, out.sii_true, out.sii_fixed});
+    last_pose_ = robot;
+    ++steps_;
+    return out;
+}
+
+void EpisodeRecorder::validate_step(double t, const core::Pose2& robot, const HumanState* people,
+                                    std::size_t count) const {
     const char* w = "EpisodeRecorder";
     require(std::isfinite(t), w, "t", t, "must be finite");
     if (steps_ > 0) require(t > t_hist_[0], w, "t", t, "must be greater than the previous step's t");
@@ -94,132 +113,127 @@ StepMetrics EpisodeRecorder::record(double t, const core::Pose2& robot, const Hu
         for (std::size_t j = 0; j < i; ++j)
             require(people[j].id != people[i].id, w, "person id", people[i].id, "duplicate within one step");
     }
+}
 
-    const std::size_t k = steps_;
-    const double dt = k > 0 ? t - t_hist_[0] : 0.0;
-
-    // ---- credit the interval [t_{k-1}, t_k] to the previous step's state
-    if (k > 0) {
-        if (prev_above_[0]) m_.time_above_comfort_true_s += dt;
-        if (prev_above_[1]) m_.time_above_safety_true_s += dt;
-        if (prev_above_[2]) m_.time_above_comfort_fixed_s += dt;
-        if (prev_above_[3]) m_.time_above_safety_fixed_s += dt;
-        if (prev_any_zone_[0]) m_.intimate.time_s += dt;
-        if (prev_any_zone_[1]) m_.personal.time_s += dt;
-        if (prev_any_zone_[2]) m_.social.time_s += dt;
-        if (prev_any_zone_[3]) m_.true_zone.time_s += dt;
-        if (prev_collision_) m_.time_in_collision_s += dt;
-        for (PersonTrack& tr : tracks_) {
-            if (tr.last_step != k - 1) continue;
-            if (tr.in_intimate) tr.metrics.intimate.time_s += dt;
-            if (tr.in_personal) tr.metrics.personal.time_s += dt;
-            if (tr.in_social) tr.metrics.social.time_s += dt;
-            if (tr.in_true) tr.metrics.true_zone.time_s += dt;
-        }
+void EpisodeRecorder::credit_interval(std::size_t k, double dt) {
+    if (prev_above_[0]) m_.time_above_comfort_true_s += dt;
+    if (prev_above_[1]) m_.time_above_safety_true_s += dt;
+    if (prev_above_[2]) m_.time_above_comfort_fixed_s += dt;
+    if (prev_above_[3]) m_.time_above_safety_fixed_s += dt;
+    if (prev_any_zone_[0]) m_.intimate.time_s += dt;
+    if (prev_any_zone_[1]) m_.personal.time_s += dt;
+    if (prev_any_zone_[2]) m_.social.time_s += dt;
+    if (prev_any_zone_[3]) m_.true_zone.time_s += dt;
+    if (prev_collision_) m_.time_in_collision_s += dt;
+    for (PersonTrack& tr : tracks_) {
+        if (tr.last_step != k - 1) continue;
+        if (tr.in_intimate) tr.metrics.intimate.time_s += dt;
+        if (tr.in_personal) tr.metrics.personal.time_s += dt;
+        if (tr.in_social) tr.metrics.social.time_s += dt;
+        if (tr.in_true) tr.metrics.true_zone.time_s += dt;
     }
+}
 
-    // ---- robot motion: path, finite-difference speed / acceleration / jerk (midpoint rule)
+core::Vec2 EpisodeRecorder::record_motion(double t, const core::Pose2& robot, std::size_t k, double dt) {
+    // Finite differences of the positions (midpoint rule); t_hist_ shifts in t first.
     for (int i = 3; i > 0; --i) t_hist_[i] = t_hist_[i - 1];
     t_hist_[0] = t;
     if (k == 0) {
         t_first_ = t;
-    } else {
-        const core::Vec2 step = robot.position - last_pose_.position;
-        const double len = step.norm();
-        m_.path_length_m += len;
-        const core::Vec2 v = step / dt;
-        const double speed = len / dt;
-        m_.max_speed = std::max(m_.max_speed, speed);
-        const double dyaw = core::angle_diff(robot.yaw, last_pose_.yaw);
-        m_.heading_change_rad += std::abs(dyaw);
-        if (speed < params_.still_speed && std::abs(dyaw) / dt < params_.still_yaw_rate) m_.time_not_moving_s += dt;
-        if (k >= 2) {
-            const core::Vec2 a = (v - last_velocity_) / (0.5 * (t_hist_[0] - t_hist_[2]));
-            const double am = a.norm();
-            m_.max_acceleration = std::max(m_.max_acceleration, am);
-            accel_sum_ += am;
-            ++accel_count_;
-            if (k >= 3) {
-                const double spacing = 0.25 * (t_hist_[0] + t_hist_[1] - t_hist_[2] - t_hist_[3]);
-                const double jm = ((a - last_acceleration_) / spacing).norm();
-                m_.max_jerk = std::max(m_.max_jerk, jm);
-                jerk_sum_ += jm;
-                ++jerk_count_;
-            }
-            last_acceleration_ = a;
-        }
-        last_velocity_ = v;
+        return core::Vec2::Zero();
     }
-    const core::Vec2 robot_velocity = k > 0 ? last_velocity_ : core::Vec2::Zero();
-
-    // ---- goal
-    if (params_.has_goal) {
-        const core::Vec2 to_goal = params_.goal - robot.position;
-        const double gd = to_goal.norm();
-        m_.final_goal_distance_m = gd;
-        if (!m_.reached_goal && gd <= params_.goal_tolerance) {
-            m_.reached_goal = true;
-            m_.time_to_goal_s = t - t_first_;
+    const core::Vec2 step = robot.position - last_pose_.position;
+    const double len = step.norm();
+    m_.path_length_m += len;
+    const core::Vec2 v = step / dt;
+    const double speed = len / dt;
+    m_.max_speed = std::max(m_.max_speed, speed);
+    const double dyaw = core::angle_diff(robot.yaw, last_pose_.yaw);
+    m_.heading_change_rad += std::abs(dyaw);
+    if (speed < params_.still_speed && std::abs(dyaw) / dt < params_.still_yaw_rate) m_.time_not_moving_s += dt;
+    if (k >= 2) {
+        const core::Vec2 a = (v - last_velocity_) / (0.5 * (t_hist_[0] - t_hist_[2]));
+        const double am = a.norm();
+        m_.max_acceleration = std::max(m_.max_acceleration, am);
+        accel_sum_ += am;
+        ++accel_count_;
+        if (k >= 3) {
+            const double spacing = 0.25 * (t_hist_[0] + t_hist_[1] - t_hist_[2] - t_hist_[3]);
+            const double jm = ((a - last_acceleration_) / spacing).norm();
+            m_.max_jerk = std::max(m_.max_jerk, jm);
+            jerk_sum_ += jm;
+            ++jerk_count_;
         }
-        if (gd > params_.goal_tolerance) {
-            irregularity_sum_ += std::abs(core::angle_diff(robot.yaw, std::atan2(to_goal.y(), to_goal.x())));
-            ++irregularity_count_;
-        }
+        last_acceleration_ = a;
     }
+    last_velocity_ = v;
+    return last_velocity_;
+}
 
-    // ---- people
-    StepMetrics out;
-    bool any[4] = {false, false, false, false};
-    for (std::size_t i = 0; i < count; ++i) {
-        const HumanState& h = people[i];
-        PersonTrack& tr = *find_or_add(h.id);
-        const bool seen_before = k > 0 && tr.last_step == k - 1;
-        if (!seen_before) tr.in_intimate = tr.in_personal = tr.in_social = tr.in_true = tr.colliding = false;
-        PersonMetrics& pm = tr.metrics;
-        pm.emotion = h.emotion;
-        pm.age = h.age;
-        pm.personal_distance = h.personal_distance;
-        pm.body_radius = h.body_radius;
-
-        const double d = (h.position - robot.position).norm();
-        const double s_true = sii_gaussian(d, h.personal_distance);
-        const double s_fixed = sii_gaussian(d, params_.sii.fixed_personal_distance);
-        const Clearance c = clearance_.query(robot, h.position, h.body_radius);
-        const bool colliding = c.distance < params_.collision_margin;
-
-        pm.min_center_distance = std::min(pm.min_center_distance, d);
-        pm.min_surface_distance = std::min(pm.min_surface_distance, c.distance);
-        pm.max_sii_true = std::max(pm.max_sii_true, s_true);
-        pm.max_sii_fixed = std::max(pm.max_sii_fixed, s_fixed);
-
-        const bool in[4] = {d < params_.intimate_radius, d < params_.personal_radius, d < params_.social_radius,
-                            d < h.personal_distance};
-        bool* was[4] = {&tr.in_intimate, &tr.in_personal, &tr.in_social, &tr.in_true};
-        ZoneStats* person_zone[4] = {&pm.intimate, &pm.personal, &pm.social, &pm.true_zone};
-        ZoneStats* total_zone[4] = {&m_.intimate, &m_.personal, &m_.social, &m_.true_zone};
-        for (int z = 0; z < 4; ++z) {
-            if (in[z] && !*was[z]) {
-                ++person_zone[z]->entries;
-                ++total_zone[z]->entries;
-            }
-            *was[z] = in[z];
-            any[z] = any[z] || in[z];
-        }
-        if (colliding && !tr.colliding) {
-            ++pm.collisions;
-            ++m_.collisions;
-        }
-        tr.colliding = colliding;
-        tr.last_step = k;
-
-        out.sii_true = std::max(out.sii_true, s_true);
-        out.sii_fixed = std::max(out.sii_fixed, s_fixed);
-        out.min_center_distance = std::min(out.min_center_distance, d);
-        out.min_surface_distance = std::min(out.min_surface_distance, c.distance);
-        out.collision = out.collision || colliding;
+void EpisodeRecorder::record_goal(double t, const core::Pose2& robot) {
+    const core::Vec2 to_goal = params_.goal - robot.position;
+    const double gd = to_goal.norm();
+    m_.final_goal_distance_m = gd;
+    if (!m_.reached_goal && gd <= params_.goal_tolerance) {
+        m_.reached_goal = true;
+        m_.time_to_goal_s = t - t_first_;
     }
-    if (count > 0) out.rmi = rmi(robot.position, robot_velocity, people, count, params_.rmi);
+    if (gd > params_.goal_tolerance) {
+        irregularity_sum_ += std::abs(core::angle_diff(robot.yaw, std::atan2(to_goal.y(), to_goal.x())));
+        ++irregularity_count_;
+    }
+}
 
+void EpisodeRecorder::record_person(const HumanState& h, const core::Pose2& robot, std::size_t k, StepMetrics& out,
+                                    bool (&any)[4]) {
+    PersonTrack& tr = *find_or_add(h.id);
+    const bool seen_before = k > 0 && tr.last_step == k - 1;
+    if (!seen_before) tr.in_intimate = tr.in_personal = tr.in_social = tr.in_true = tr.colliding = false;
+    PersonMetrics& pm = tr.metrics;
+    pm.emotion = h.emotion;
+    pm.age = h.age;
+    pm.personal_distance = h.personal_distance;
+    pm.body_radius = h.body_radius;
+
+    const double d = (h.position - robot.position).norm();
+    const double s_true = sii_gaussian(d, h.personal_distance);
+    const double s_fixed = sii_gaussian(d, params_.sii.fixed_personal_distance);
+    const Clearance c = clearance_.query(robot, h.position, h.body_radius);
+    const bool colliding = c.distance < params_.collision_margin;
+
+    pm.min_center_distance = std::min(pm.min_center_distance, d);
+    pm.min_surface_distance = std::min(pm.min_surface_distance, c.distance);
+    pm.max_sii_true = std::max(pm.max_sii_true, s_true);
+    pm.max_sii_fixed = std::max(pm.max_sii_fixed, s_fixed);
+
+    const bool in[4] = {d < params_.intimate_radius, d < params_.personal_radius, d < params_.social_radius,
+                        d < h.personal_distance};
+    bool* was[4] = {&tr.in_intimate, &tr.in_personal, &tr.in_social, &tr.in_true};
+    ZoneStats* person_zone[4] = {&pm.intimate, &pm.personal, &pm.social, &pm.true_zone};
+    ZoneStats* total_zone[4] = {&m_.intimate, &m_.personal, &m_.social, &m_.true_zone};
+    for (int z = 0; z < 4; ++z) {
+        if (in[z] && !*was[z]) {
+            ++person_zone[z]->entries;
+            ++total_zone[z]->entries;
+        }
+        *was[z] = in[z];
+        any[z] = any[z] || in[z];
+    }
+    if (colliding && !tr.colliding) {
+        ++pm.collisions;
+        ++m_.collisions;
+    }
+    tr.colliding = colliding;
+    tr.last_step = k;
+
+    out.sii_true = std::max(out.sii_true, s_true);
+    out.sii_fixed = std::max(out.sii_fixed, s_fixed);
+    out.min_center_distance = std::min(out.min_center_distance, d);
+    out.min_surface_distance = std::min(out.min_surface_distance, c.distance);
+    out.collision = out.collision || colliding;
+}
+
+void EpisodeRecorder::fold_step(const StepMetrics& out) {
     m_.max_sii_true = std::max(m_.max_sii_true, out.sii_true);
     m_.max_sii_fixed = std::max(m_.max_sii_fixed, out.sii_fixed);
     m_.max_rmi = std::max(m_.max_rmi, out.rmi);
@@ -227,18 +241,15 @@ StepMetrics EpisodeRecorder::record(double t, const core::Pose2& robot, const Hu
     m_.min_surface_distance_m = std::min(m_.min_surface_distance_m, out.min_surface_distance);
     if (out.sii_true > params_.sii.comfort_threshold) m_.psych_violation = true;
     if (out.sii_true > params_.sii.safety_threshold || out.min_surface_distance < 0.0) m_.phys_violation = true;
+}
 
+void EpisodeRecorder::remember_step(const StepMetrics& out, const bool (&any)[4]) {
     prev_above_[0] = out.sii_true > params_.sii.comfort_threshold;
     prev_above_[1] = out.sii_true > params_.sii.safety_threshold;
     prev_above_[2] = out.sii_fixed > params_.sii.comfort_threshold;
     prev_above_[3] = out.sii_fixed > params_.sii.safety_threshold;
     for (int z = 0; z < 4; ++z) prev_any_zone_[z] = any[z];
     prev_collision_ = out.collision;
-
-    if (params_.keep_sii_series) series_.push_back({t, out.sii_true, out.sii_fixed});
-    last_pose_ = robot;
-    ++steps_;
-    return out;
 }
 
 EpisodeMetrics EpisodeRecorder::metrics() const {

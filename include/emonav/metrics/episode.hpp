@@ -170,7 +170,30 @@ private:
         std::size_t last_step = 0;  ///< index of the last step the person was seen at
         bool in_intimate = false, in_personal = false, in_social = false, in_true = false, colliding = false;
     };
+    /// The track of person `id`, appended (unseen) when new; writes tracks_.
     PersonTrack* find_or_add(int id);
+
+    // The stages of record(), in order; `k` is the index of the step being recorded (steps_). Inline:
+    // defined and used in episode.cpp only, so that record() compiles as one function.
+    /// Throws on invalid input (see record()); reads steps_ and t_hist_, changes nothing.
+    inline void validate_step(double t, const core::Pose2& robot, const HumanState* people,
+                              std::size_t count) const;
+    /// Credits the interval `dt` before step k > 0 to the previous step's state (prev_* and the tracks seen
+    /// at k - 1): writes the time totals of m_ and of those tracks.
+    inline void credit_interval(std::size_t k, double dt);
+    /// Shifts t_hist_ in `t` and, for k > 0, adds path, speed, heading change, still time, acceleration and
+    /// jerk to m_ and the sums; returns the robot velocity of this step (0 at k = 0).
+    inline core::Vec2 record_motion(double t, const core::Pose2& robot, std::size_t k, double dt);
+    /// Writes the goal distance, the goal reached, its time and the path irregularity sums (has_goal only).
+    inline void record_goal(double t, const core::Pose2& robot);
+    /// One person of the step: writes their track (zones, collision, extremes), the zone entries and
+    /// collisions of m_, the step's extremes in `out`, and in `any` the zones someone is in.
+    inline void record_person(const HumanState& h, const core::Pose2& robot, std::size_t k, StepMetrics& out,
+                              bool (&any)[4]);
+    /// Folds the step's values `out` into the episode's extremes and violation flags of m_.
+    inline void fold_step(const StepMetrics& out);
+    /// Writes prev_above_, prev_any_zone_ and prev_collision_, credited over the next interval.
+    inline void remember_step(const StepMetrics& out, const bool (&any)[4]);
 
     EpisodeParams params_;
     ClearanceChecker clearance_;
