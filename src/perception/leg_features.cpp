@@ -229,6 +229,88 @@ double bulge_of(const std::vector<core::Vec2>& p, double width) {
     return sign * sum / static_cast<double>(p.size()) / width;
 }
 
+/// Copies the points of cluster `c` into `pts` (reserving `pts` and `scratch` once per scan size: no
+/// cluster is larger than the scan).
+void gather_points(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
+                   std::vector<core::Vec2>& pts, std::vector<double>& scratch) {
+    if (pts.capacity() < scan.ranges.size()) {
+        pts.reserve(scan.ranges.size());
+        scratch.reserve(scan.ranges.size());
+    }
+    pts.resize(c.count);
+    for (std::size_t i = 0; i < c.count; ++i) pts[i] = seg.points[seg.beams[c.begin + i]];
+}
+
+/// Mean distance of the points from `centre`.
+double mean_distance(const std::vector<core::Vec2>& p, const core::Vec2& centre) {
+    double sum = 0.0;
+    for (const auto& q : p) sum += (q - centre).norm();
+    return sum / static_cast<double>(p.size());
+}
+
+/// The spread of the cluster's ranges, max - min.
+double depth_extent(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c) {
+    double rmin = scan.ranges[c.first_beam], rmax = rmin;
+    for (std::size_t i = 0; i < c.count; ++i) {
+        const double r = scan.ranges[seg.beams[c.begin + i]];
+        rmin = std::min(rmin, r);
+        rmax = std::max(rmax, r);
+    }
+    return rmax - rmin;
+}
+
+/// What the features of one cluster are made of.
+struct ClusterMeasures {
+    std::size_t n = 0;                // number of points
+    Moments moments;
+    CircleFit circle;
+    Boundary boundary;
+    Neighbours neighbours;
+    double median_deviation = 0.0;    // mean distance from the median point
+    double width = 0.0;               // first to last point
+    double distance = 0.0;            // of the median point from the sensor
+    double angle_increment = 0.0;     // |scan.angle_increment|
+    double span = 0.0;                // last_beam - first_beam
+    double depth_extent = 0.0;
+    double bulge = 0.0;
+};
+
+/// The feature table, in double precision, from the cluster's measures.
+void fill_features(const ClusterMeasures& s, double* f) {
+    const double nd = static_cast<double>(s.n);
+    const Moments& m = s.moments;
+    f[kNumPoints] = nd;
+    f[kStd] = s.n > 1 ? std::sqrt((m.sxx + m.syy) / (nd - 1.0)) : 0.0;
+    f[kAvgMedianDev] = s.median_deviation;
+    f[kWidth] = s.width;
+    f[kLinearity] = m.lambda_min;
+    f[kCircularity] = s.circle.circularity;
+    f[kRadius] = s.circle.radius;
+    f[kBoundaryLength] = s.boundary.length;
+    f[kBoundaryRegularity] = s.boundary.regularity;
+    f[kMeanCurvature] = s.boundary.mean_curvature;
+    f[kMeanAngDiff] = s.boundary.mean_ang_diff;
+    f[kIav] = s.boundary.mean_iav;
+    f[kStdIav] = s.boundary.std_iav;
+    f[kDistance] = s.distance;
+    f[kDistancePerPoint] = s.distance / nd;
+    f[kOccludedPrev] = s.neighbours.occluded_prev;
+    f[kOccludedNext] = s.neighbours.occluded_next;
+    f[kPrevJump] = s.neighbours.prev_jump;
+    f[kNextJump] = s.neighbours.next_jump;
+    f[kCircleRms] = std::sqrt(s.circle.circularity / nd);
+    f[kLinearityRms] = std::sqrt(m.lambda_min / nd);
+    f[kAspect] = m.lambda_max > 0.0 ? m.lambda_min / m.lambda_max : 0.0;
+    f[kAngularWidth] = s.span * s.angle_increment * s.distance;
+    f[kBeamFill] = nd / (s.span + 1.0);
+    f[kDensityRatio] =
+        s.width > 1e-9 ? std::min(10.0, (nd - 1.0) * s.angle_increment * s.distance / s.width) : 10.0;
+    f[kDepthExtent] = s.depth_extent;
+    f[kBulge] = s.bulge;
+    f[kOcclusionDepthPrev] = s.neighbours.depth_prev;
+    f[kOcclusionDepthNext] = s.neighbours.depth_next;
+}
+
 }  // namespace
 
 double LegFeatureExtractor::median(std::size_t axis) {
@@ -244,66 +326,25 @@ void LegFeatureExtractor::compute(const core::LaserScan& scan, const Segmentatio
     require(seg.points.size() == scan.ranges.size() && seg.valid.size() == scan.ranges.size(),
             "LegFeatureExtractor::compute", "segmentation size", seg.points.size(), "does not match the scan");
     const Cluster& c = seg.clusters[k];
-    const std::size_t n = c.count;
-    if (pts_.capacity() < scan.ranges.size()) {  // once per scan size: no cluster is larger than the scan
-        pts_.reserve(scan.ranges.size());
-        scratch_.reserve(scan.ranges.size());
-    }
-    pts_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) pts_[i] = seg.points[seg.beams[c.begin + i]];
-    const double nd = static_cast<double>(n);
+    gather_points(scan, seg, c, pts_, scratch_);
     const auto& p = pts_;
-
-    const Moments m = moments_of(p);
+    ClusterMeasures s;
+    s.n = c.count;
+    s.moments = moments_of(p);
     const core::Vec2 median_point(median(0), median(1));
-    double med_dev = 0.0;
-    for (const auto& q : p) med_dev += (q - median_point).norm();
-    med_dev /= nd;
-    const double width = (p.front() - p.back()).norm();
-    const CircleFit circle = circle_fit(p, m);
-    const Boundary boundary = boundary_of(p);
-    const Neighbours nb = neighbours_of(scan, seg, c, p);
-    const double distance = median_point.norm();
-
-    double rmin = scan.ranges[c.first_beam], rmax = rmin;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double r = scan.ranges[seg.beams[c.begin + i]];
-        rmin = std::min(rmin, r);
-        rmax = std::max(rmax, r);
-    }
-    const double inc = std::abs(scan.angle_increment);
-    const double span = static_cast<double>(c.last_beam - c.first_beam);
+    s.median_deviation = mean_distance(p, median_point);
+    s.width = (p.front() - p.back()).norm();
+    s.circle = circle_fit(p, s.moments);
+    s.boundary = boundary_of(p);
+    s.neighbours = neighbours_of(scan, seg, c, p);
+    s.distance = median_point.norm();
+    s.depth_extent = depth_extent(scan, seg, c);
+    s.angle_increment = std::abs(scan.angle_increment);
+    s.span = static_cast<double>(c.last_beam - c.first_beam);
+    s.bulge = bulge_of(p, s.width);
 
     double f[kLegFeatureCount];
-    f[kNumPoints] = nd;
-    f[kStd] = n > 1 ? std::sqrt((m.sxx + m.syy) / (nd - 1.0)) : 0.0;
-    f[kAvgMedianDev] = med_dev;
-    f[kWidth] = width;
-    f[kLinearity] = m.lambda_min;
-    f[kCircularity] = circle.circularity;
-    f[kRadius] = circle.radius;
-    f[kBoundaryLength] = boundary.length;
-    f[kBoundaryRegularity] = boundary.regularity;
-    f[kMeanCurvature] = boundary.mean_curvature;
-    f[kMeanAngDiff] = boundary.mean_ang_diff;
-    f[kIav] = boundary.mean_iav;
-    f[kStdIav] = boundary.std_iav;
-    f[kDistance] = distance;
-    f[kDistancePerPoint] = distance / nd;
-    f[kOccludedPrev] = nb.occluded_prev;
-    f[kOccludedNext] = nb.occluded_next;
-    f[kPrevJump] = nb.prev_jump;
-    f[kNextJump] = nb.next_jump;
-    f[kCircleRms] = std::sqrt(circle.circularity / nd);
-    f[kLinearityRms] = std::sqrt(m.lambda_min / nd);
-    f[kAspect] = m.lambda_max > 0.0 ? m.lambda_min / m.lambda_max : 0.0;
-    f[kAngularWidth] = span * inc * distance;
-    f[kBeamFill] = nd / (span + 1.0);
-    f[kDensityRatio] = width > 1e-9 ? std::min(10.0, (nd - 1.0) * inc * distance / width) : 10.0;
-    f[kDepthExtent] = rmax - rmin;
-    f[kBulge] = bulge_of(p, width);
-    f[kOcclusionDepthPrev] = nb.depth_prev;
-    f[kOcclusionDepthNext] = nb.depth_next;
+    fill_features(s, f);
     for (int i = 0; i < kLegFeatureCount; ++i) out[i] = static_cast<float>(f[i]);
 }
 
