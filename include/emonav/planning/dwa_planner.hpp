@@ -120,38 +120,80 @@ private:
         core::Vec2 beyond = core::Vec2::Zero();
     };
 
-    // The stages of compute(), in order.
+    // The stages of compute(), in order (dwa_planner.cpp, dwa_sampling.cpp, dwa_fields.cpp).
+    /// Throws on invalid input (see compute()); reads only its arguments.
     void validate_inputs(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
                          const std::vector<MovingZone>& zones) const;
+    /// Clears `out` for this cycle (local goal and carrot at the robot).
     static void begin_result(const DwaState& state, DwaResult& out);
+    /// Reserves the grids when the map's resolution or size changed, and writes inscribed_d2_ and
+    /// circumscribed_d2_ in squared cells of `local`.
+    void prepare_grids(const costmap::Costmap2D& local);
+    /// True while goal mode holds (ROS latch_xy_goal_tolerance); reads and writes xy_latched_, latched_goal_.
     bool latch_goal(const core::Vec2& robot, const core::Pose2& goal);
+    /// Goal mode: the clearance around the robot, then an in-place turn to the goal heading (or a brake
+    /// when the turn would collide) into `out`.
+    bool goal_mode(const DwaState& state, const core::Pose2& goal, const costmap::Cell& robot_cell,
+                   const costmap::Costmap2D& local, DwaResult& out);
+    /// The dynamic window's samples into samples_ (through vx_values_, vy_values_, wz_values_) and
+    /// out.samples; returns the fastest planar speed sampled.
     double sample_window(const DwaState& state, double goal_dist, DwaResult& out);
+    /// Clearance, escape mode and the path, goal, front (and escape) fields; writes the window, the closest
+    /// path index, the carrot and the local goal of `out`. False when no free path cell is in the window.
     bool prepare_fields(const DwaState& state, const costmap::Cell& robot_cell, double fastest,
                         const Path& global_path, const costmap::Costmap2D& local, DwaResult& out);
+    /// The zones that can come within reach this cycle, into zones_.
     void select_zones(const DwaState& state, const std::vector<MovingZone>& zones, double fastest);
+    /// The end-point critics and partial score of every sample (reads the fields and lock_); counts the
+    /// unreachable ends in out.rejected.
     void score_end_points(const DwaState& state, double goal_dist, const costmap::Costmap2D& local, DwaResult& out);
-    std::int64_t select_by_rollout(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out);
-    void fill_heap();
+    /// select_by_rollout, and again with walkers' zones soft (soft_walkers_) when a walker rejected every
+    /// sample; returns the chosen sample's index, or -1.
+    std::int64_t choose_sample(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out);
+    /// Writes the chosen sample, the command, the status and the trajectory into `out`; updates the
+    /// oscillation locks.
     void finish(const DwaState& state, std::size_t best, double best_total, DwaResult& out);
 
     // Helpers of the stages.
+    /// Forward simulation of the samples in order of partial score (heap_), until none can beat the best
+    /// total; writes the counts and best_rejected of `out` and the winner's scores. The index, or -1.
+    std::int64_t select_by_rollout(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out);
+    /// heap_ from the scored samples (resetting their totals to the partial score).
+    void fill_heap();
+    /// The index of the path pose nearest `robot` (the first of equals).
     std::size_t closest_path_index(const Path& global_path, const core::Vec2& robot) const;
+    /// Seeds path_field_ with the free path cells inside `window` from `closest` on; the local goal and
+    /// what lies beyond a blocked exit (see the definition).
     PathWalk seed_path_field(const Path& global_path, std::size_t closest, const costmap::Cell& robot_cell,
                              int field_half, const costmap::CellWindow& window, const costmap::Costmap2D& local);
+    /// The point `distance` along the path from pose `closest` (its last pose when the path is shorter).
     static core::Vec2 carrot_point(const Path& global_path, std::size_t closest, double distance);
+    /// Sizes the sample, heap and trajectory buffers and steps_, dt_ for params_.
     void prepare_buffers();
+    /// Reserves the fields and the clearance grid for the largest windows on maps like `local`.
     void reserve_for(const costmap::Costmap2D& local);
+    /// Writes into `out` the braking command within the acceleration limits, with `status`.
     void brake(const DwaState& state, DwaStatus status, DwaResult& out) const;
-    bool goal_mode(const DwaState& state, const core::Pose2& goal, const costmap::Costmap2D& local, DwaResult& out);
+    /// Updates last_sign_, lock_ and lock_pose_ after command `cmd` at `pose` (oscillation suppression).
+    void update_oscillation(const core::Pose2& pose, const core::Twist2& cmd);
+    // One sample's forward simulation and checks (dwa_rollout.cpp).
+    /// The sample's poses into traj_x_, traj_y_, traj_yaw_, then the grid and people checks.
     Rollout rollout(const core::Pose2& start, const core::Twist2& twist, const costmap::Costmap2D& local);
+    /// Admissibility and highest cost of the trajectory, checked from its end.
     void check_grid(const costmap::Costmap2D& local, Rollout& r) const;
+    /// Escape mode: the trajectory must leave the high-cost zone and stay out; writes the escape time.
     void check_grid_escaping(const costmap::Costmap2D& local, Rollout& r) const;
+    /// The trajectory against zones_ in time: rejection, people cost and intrusion.
     void check_people(Rollout& r) const;
+    /// The cell, cost, clearance and collision of one pose (reads clearance_).
     PoseCheck check_pose(const costmap::Costmap2D& local, double x, double y, double yaw) const;
+    /// One pose through the map's world_to_map: writes the flags, its clearance and centre cost; true when
+    /// off the map, colliding or inscribed.
     bool pose_bad(const costmap::Costmap2D& local, const core::Pose2& pose, bool& off_map, bool& collision,
                   float& clearance_d2, std::uint8_t& centre_cost) const;
+    /// True when the footprint at `pose` covers an obstacle cell (`d2`: the clearance there, squared cells).
     bool footprint_collides(const costmap::Costmap2D& local, const core::Pose2& pose, float d2) const;
-    void update_oscillation(const core::Pose2& pose, const core::Twist2& cmd);
+    /// The chosen twist's poses over the horizon into `out`.
     void fill_trajectory(const core::Pose2& start, const core::Twist2& twist, DwaTrajectory& out) const;
 
     DwaParams params_;
