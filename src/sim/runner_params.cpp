@@ -81,7 +81,8 @@ void RunnerParams::apply_overrides(const std::map<std::string, std::string>& ove
         const std::string shown = "overrides." + key;
         const auto number = [&]() {
             double v = 0.0;
-            if (!core::detail::parse_whole_double(text, v)) throw field_error(source, shown, text, "must be a number");
+            if (core::detail::parse_number(text, v) != core::detail::NumberParse::ok)
+                throw field_error(source, shown, text, "must be a number");
             return v;
         };
         // The runner's own fields, and the navigator's top-level fields under "runner.".

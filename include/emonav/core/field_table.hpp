@@ -6,12 +6,12 @@
 /// parameters are listed (docs), so that names, units and descriptions have one home.
 
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
 
+#include "emonav/core/detail/parse_number.hpp"
 #include "emonav/core/error.hpp"
 
 namespace emonav::core {
@@ -46,19 +46,8 @@ const FieldSpec<Params>* find_field(const std::vector<FieldSpec<Params>>& table,
     return nullptr;
 }
 
-namespace detail {
-
-/// `text` as a whole number of type double, or false.
-inline bool parse_whole_double(const std::string& text, double& out) {
-    if (text.empty()) return false;
-    char* end = nullptr;
-    out = std::strtod(text.c_str(), &end);
-    return end == text.c_str() + text.size();
-}
-
-}  // namespace detail
-
-/// Sets the field of `spec` in `params` from scalar text: a number ("0.4", "1e-2"), an integer ("8"),
+/// Sets the field of `spec` in `params` from scalar text (core::detail::parse_number's rules: the C locale,
+/// surrounding blanks ignored): a number ("0.4", "1e-2"), an integer ("8"),
 /// "true" / "false", a word of a choice ("dwa"), or any text for a string field. Throws emonav::Error
 /// "<where>: <shown_name> = '<text>': must be ..." when it does not parse, or the choice's own error when
 /// it rejects the word; `params` is unchanged then. `shown_name` is the name the user wrote (a file's key,
@@ -75,15 +64,13 @@ void set_field_from_text(const FieldSpec<Params>& spec, Params& params, const st
         const decltype(fail)& error;
         void operator()(double& (*f)(Params&)) const {
             double v = 0.0;
-            if (!detail::parse_whole_double(text, v)) throw error("a number");
+            if (detail::parse_number(text, v) != detail::NumberParse::ok) throw error("a number");
             f(p) = v;
         }
         void operator()(int& (*f)(Params&)) const {
-            char* end = nullptr;
-            const long v = text.empty() ? 0 : std::strtol(text.c_str(), &end, 10);
-            if (text.empty() || end != text.c_str() + text.size() || v < -2147483647L || v > 2147483647L)
-                throw error("an integer");
-            f(p) = static_cast<int>(v);
+            int v = 0;
+            if (detail::parse_number(text, v) != detail::NumberParse::ok) throw error("an integer");
+            f(p) = v;
         }
         void operator()(bool& (*f)(Params&)) const {
             if (text == "true") f(p) = true;
@@ -93,7 +80,7 @@ void set_field_from_text(const FieldSpec<Params>& spec, Params& params, const st
         void operator()(std::string& (*f)(Params&)) const { f(p) = text; }
         void operator()(const ChoiceField<Params>& c) const {
             double v = 0.0;
-            if (c.numeric && !detail::parse_whole_double(text, v)) throw error("a number");
+            if (c.numeric && detail::parse_number(text, v) != detail::NumberParse::ok) throw error("a number");
             Params copy = p;
             c.set(copy, v, text);
             p = copy;
