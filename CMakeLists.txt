@@ -44,32 +44,52 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # header-only; used privately (JSON output), never in public headers
 
 # ---------------------------------------------------------------------------------------------- library
-# Core through metrics. Headers live in include/emonav/<module>/, compiled parts in src/<module>/.
+# Split by dependency. emonav::core is header-only (Eigen alone): core, proxemics, the costmap grid, its
+# layers and inflation, and planning; a public header carries its inline definitions in <module>/impl/.
+# What pulls a third-party library or does file I/O is compiled: emonav::io (map_server maps, YAML
+# configs; yaml-cpp), emonav::safety (the FCL distance checks). emonav::emonav is the umbrella: it links
+# all of them and holds, still compiled, perception, metrics, the navigator and the report writers.
+add_library(emonav_core INTERFACE)
+add_library(emonav::core ALIAS emonav_core)
+target_compile_features(emonav_core INTERFACE cxx_std_17)
+target_include_directories(emonav_core INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(emonav_core INTERFACE Eigen3::Eigen)
+set_target_properties(emonav_core PROPERTIES EXPORT_NAME core)
+
+# emonav_compiled_library(NAME EXPORT_NAME SOURCES...): a compiled part with the project's options.
+function(emonav_compiled_library name export_name)
+  add_library(${name} ${ARGN})
+  add_library(emonav::${export_name} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${export_name} POSITION_INDEPENDENT_CODE ON
+                        VERSION ${PROJECT_VERSION} SOVERSION ${EMONAV_SOVERSION})
+  emonav_set_target_options(${name})
+endfunction()
+
+emonav_compiled_library(emonav_io io
+  src/costmap/map_io.cpp src/costmap/pgm.cpp src/costmap/static_layer_file.cpp src/costmap/social_layer_yaml.cpp
+  src/proxemics/config.cpp)
+target_link_libraries(emonav_io PUBLIC emonav_core PRIVATE yaml-cpp)
+
+emonav_compiled_library(emonav_safety safety src/metrics/physical_safety.cpp)
+target_link_libraries(emonav_safety PUBLIC emonav_core PRIVATE fcl)
+
 file(GLOB _emonav_sources CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/src/core/*.cpp
      ${PROJECT_SOURCE_DIR}/src/perception/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/proxemics/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/costmap/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/planning/*.cpp
      ${PROJECT_SOURCE_DIR}/src/metrics/*.cpp
      ${PROJECT_SOURCE_DIR}/src/nav/*.cpp
      ${PROJECT_SOURCE_DIR}/src/report/*.cpp)
+list(REMOVE_ITEM _emonav_sources ${PROJECT_SOURCE_DIR}/src/metrics/physical_safety.cpp)
 # The replay page's skeleton, style and script (src/report/replay/) become string constants of the library.
 include(EmonavEmbedAssets)
 emonav_embed_assets(OUTPUT ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp NAMESPACE emonav::report::detail
   ASSETS kReplayPage ${PROJECT_SOURCE_DIR}/src/report/replay/page.html
          kReplayStyle ${PROJECT_SOURCE_DIR}/src/report/replay/replay.css
          kReplayScript ${PROJECT_SOURCE_DIR}/src/report/replay/replay.js)
-add_library(emonav ${_emonav_sources} ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp)
-add_library(emonav::emonav ALIAS emonav)
-target_compile_features(emonav PUBLIC cxx_std_17)
-target_include_directories(emonav PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(emonav PUBLIC Eigen3::Eigen PRIVATE fcl yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-set_target_properties(emonav PROPERTIES EXPORT_NAME emonav POSITION_INDEPENDENT_CODE ON
-                      VERSION ${PROJECT_VERSION} SOVERSION ${EMONAV_SOVERSION})
-emonav_set_target_options(emonav)
+emonav_compiled_library(emonav emonav ${_emonav_sources} ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp)
+target_link_libraries(emonav PUBLIC emonav_core emonav_io emonav_safety
+                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # Where perception::default_leg_model_path() looks for the shipped model (installed copy first).
 target_compile_definitions(emonav PRIVATE
   EMONAV_MODEL_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/emonav/models"
@@ -78,13 +98,9 @@ target_compile_definitions(emonav PRIVATE
 file(GLOB _emonav_sim_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
 if(EMONAV_WITH_SIM)
   find_package(box2d 2.4 REQUIRED)
-  add_library(emonav_sim ${_emonav_sim_sources})
-  add_library(emonav::sim ALIAS emonav_sim)
+  emonav_compiled_library(emonav_sim sim ${_emonav_sim_sources})
   target_link_libraries(emonav_sim PUBLIC emonav PRIVATE box2d::box2d yaml-cpp)
-  set_target_properties(emonav_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON
-                        VERSION ${PROJECT_VERSION} SOVERSION ${EMONAV_SOVERSION})
   target_compile_definitions(emonav_sim PUBLIC EMONAV_WITH_SIM=1)
-  emonav_set_target_options(emonav_sim)
 endif()
 
 # ---------------------------------------------------------------------------------------------- harness
@@ -140,7 +156,7 @@ endif()
 # ---------------------------------------------------------------------------------------------- install
 include(CMakePackageConfigHelpers)
 set(_emonav_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/emonav)
-set(_emonav_targets emonav)
+set(_emonav_targets emonav_core emonav_io emonav_safety emonav)
 if(EMONAV_WITH_SIM)
   list(APPEND _emonav_targets emonav_sim)
 endif()
@@ -189,7 +205,9 @@ else()
   set(EMONAV_SIM_PC_REQUIRES_PRIVATE "box2d yaml-cpp")
 endif()
 configure_file(cmake/emonav.pc.in ${PROJECT_BINARY_DIR}/emonav.pc @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/emonav.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+configure_file(cmake/emonav-core.pc.in ${PROJECT_BINARY_DIR}/emonav-core.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/emonav.pc ${PROJECT_BINARY_DIR}/emonav-core.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 if(EMONAV_WITH_SIM)
   configure_file(cmake/emonav-sim.pc.in ${PROJECT_BINARY_DIR}/emonav-sim.pc @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/emonav-sim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

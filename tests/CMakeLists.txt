@@ -56,11 +56,13 @@ endforeach()
 
 # Downstream use: configure and build tests/consumer against a staged install of this build, then run it.
 if(NOT EMONAV_SANITIZE)
+  get_target_property(_eigen_include_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
   add_test(NAME consumer_find_package
            COMMAND ${CMAKE_COMMAND}
              -DEMONAV_BINARY_DIR=${PROJECT_BINARY_DIR}
              -DEMONAV_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
              -DEMONAV_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+             "-DEMONAV_EIGEN_INCLUDE_DIRS=${_eigen_include_dirs}"
              -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
              -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
              -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)

@@ -1,4 +1,4 @@
-# A tiny downstream project: finds the installed emonav package and uses both targets.
+# A tiny downstream project: finds the installed emonav package and uses its targets.
 cmake_minimum_required(VERSION 3.22)
 project(emonav_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -7,6 +7,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(emonav 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE emonav::emonav)
+# The header-only core: Eigen is all it brings along, no emonav library is linked.
+get_target_property(_core_links emonav::core INTERFACE_LINK_LIBRARIES)
+if(NOT _core_links STREQUAL "Eigen3::Eigen")
+  message(FATAL_ERROR "emonav::core should link Eigen3::Eigen alone, it links: ${_core_links}")
+endif()
+add_executable(consumer_core core_main.cpp)
+target_link_libraries(consumer_core PRIVATE emonav::core)
 if(TARGET emonav::sim)
   add_executable(consumer_sim sim_main.cpp)
   target_link_libraries(consumer_sim PRIVATE emonav::sim)

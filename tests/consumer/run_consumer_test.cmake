@@ -1,6 +1,6 @@
 # Stages an install of the emonav build, then configures, builds and runs tests/consumer against it.
 # Called by ctest (test consumer_find_package) with EMONAV_BINARY_DIR, EMONAV_CONSUMER_SOURCE,
-# EMONAV_WORK_DIR, CMAKE_BUILD_TYPE and CMAKE_CXX_COMPILER.
+# EMONAV_WORK_DIR, EMONAV_EIGEN_INCLUDE_DIRS, CMAKE_BUILD_TYPE and CMAKE_CXX_COMPILER.
 set(prefix "${EMONAV_WORK_DIR}/prefix")
 set(build "${EMONAV_WORK_DIR}/build")
 file(REMOVE_RECURSE "${EMONAV_WORK_DIR}")
@@ -32,6 +32,15 @@ run_step(${CMAKE_COMMAND} -S "${EMONAV_CONSUMER_SOURCE}" -B "${build}"
          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
 run_step(${CMAKE_COMMAND} --build "${build}" -j 2)
 run_step("${build}/consumer")
+run_step("${build}/consumer_core")
+# The header-only core with nothing but include folders: the installed headers and Eigen's, no library.
+set(eigen_flags "")
+foreach(dir ${EMONAV_EIGEN_INCLUDE_DIRS})
+  list(APPEND eigen_flags "-I${dir}")
+endforeach()
+run_step(${CMAKE_CXX_COMPILER} -std=c++17 "${EMONAV_CONSUMER_SOURCE}/core_main.cpp" -o "${build}/consumer_core_bare"
+         "-I${prefix}/include" ${eigen_flags})
+run_step("${build}/consumer_core_bare")
 if(EXISTS "${build}/consumer_sim")
   # The default loop runs the leg detector on the shipped model: take the staged install's copy.
   set(model "${prefix}/share/emonav/models/legs_default.forest")
@@ -65,6 +74,15 @@ if(PKG_CONFIG_EXECUTABLE)
     separate_arguments(flags UNIX_COMMAND "${flags}")
     set(${out} ${flags} PARENT_SCOPE)
   endfunction()
+  execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --libs emonav-core OUTPUT_VARIABLE core_libs
+                  OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR core_libs MATCHES "-l")
+    message(FATAL_ERROR "emonav-core.pc should link nothing (${rc}): ${core_libs}")
+  endif()
+  pc_flags_of(emonav-core pc_core_flags)
+  run_step(${CMAKE_CXX_COMPILER} -std=c++17 "${EMONAV_CONSUMER_SOURCE}/core_main.cpp" -o "${build}/consumer_core_pc"
+           ${pc_core_flags})
+  run_step("${build}/consumer_core_pc")
   pc_flags_of(emonav pc_flags)
   run_step(${CMAKE_CXX_COMPILER} -std=c++17 "${EMONAV_CONSUMER_SOURCE}/main.cpp" -o "${build}/consumer_pc" ${pc_flags})
   run_step("${build}/consumer_pc")

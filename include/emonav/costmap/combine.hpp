@@ -48,3 +48,6 @@ void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& window
 const char* to_string(CombinationMethod method);
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/combine.hpp"

@@ -121,3 +121,6 @@ private:
 };
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/costmap2d.hpp"

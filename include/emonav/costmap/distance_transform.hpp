@@ -48,3 +48,6 @@ void squared_distance_transform(const Costmap2D& map, std::vector<std::uint32_t>
 void distance_transform(const Costmap2D& map, std::vector<float>& out, const ObstacleCells& obstacles = {});
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/distance_transform.hpp"

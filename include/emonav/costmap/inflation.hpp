@@ -73,3 +73,6 @@ private:
 void inflate(Costmap2D& map, const InflationParams& params, double inscribed_radius);
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/inflation.hpp"

@@ -42,3 +42,6 @@ private:
 };
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/inflation_layer.hpp"

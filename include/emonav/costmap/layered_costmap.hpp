@@ -68,3 +68,6 @@ private:
 WorldBounds extent_of(const Costmap2D& map);
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/layered_costmap.hpp"

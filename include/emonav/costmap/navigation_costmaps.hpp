@@ -102,3 +102,6 @@ NavigationCostmap make_global_costmap(const Costmap2D& static_map, const GlobalC
 NavigationCostmap make_local_costmap(const Costmap2D& static_map, const LocalCostmapParams& params = {});
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/navigation_costmaps.hpp"

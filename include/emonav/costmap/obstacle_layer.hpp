@@ -146,3 +146,6 @@ void bresenham(long x0, long y0, long x1, long y1, Visit&& visit) {
 }
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/obstacle_layer.hpp"

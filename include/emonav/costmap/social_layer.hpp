@@ -63,7 +63,8 @@ struct SocialLayerParams {
 ///     {amplitude: 77, cutoff: 10, covariance: 0.25, factor: 5, keep_time: 0.75, still_speed: 0,
 ///      use_personal_zone: true, zone_cost: 253, overwrite_unknown: false}
 /// Missing keys keep their defaults; the result is validated. Throws emonav::Error naming `where` and the key
-/// on malformed YAML, an unknown key, a value of the wrong type, or a value validate() rejects.
+/// on malformed YAML, an unknown key, a value of the wrong type, or a value validate() rejects. Compiled:
+/// link emonav::io.
 SocialLayerParams social_layer_params_from_yaml(std::string_view yaml_text, std::string_view where = "social_layer");
 
 /// A Layer that writes people into the master grid with max combination (costmap_2d updateWithMax; cells
@@ -201,3 +202,6 @@ private:
 };
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/social_layer.hpp"

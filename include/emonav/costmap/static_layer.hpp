@@ -32,7 +32,7 @@ public:
     /// Takes a copy of `map` (costs already interpreted, e.g. by load_map). Throws emonav::Error when the
     /// map is empty.
     explicit StaticLayer(Costmap2D map, const StaticLayerParams& params = {});
-    /// Loads a map_server map (load_map). Throws emonav::Error as load_map does.
+    /// Loads a map_server map (load_map). Throws emonav::Error as load_map does. Compiled: link emonav::io.
     static StaticLayer from_file(const std::string& yaml_path, const MapInterpretation& interpretation = {},
                                  const StaticLayerParams& params = {});
 
@@ -61,3 +61,6 @@ private:
 };
 
 }  // namespace emonav::costmap
+
+// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+#include "emonav/costmap/impl/static_layer.hpp"

@@ -206,3 +206,7 @@ private:
 };
 
 }  // namespace emonav::planning
+
+// The inline definitions (emonav::core is header-only): include/emonav/planning/impl/.
+#include "emonav/planning/impl/dijkstra_path.hpp"
+#include "emonav/planning/impl/dijkstra_planner.hpp"

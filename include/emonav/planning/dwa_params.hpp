@@ -171,3 +171,6 @@ struct DwaParams {
 };
 
 }  // namespace emonav::planning
+
+// The inline definitions (emonav::core is header-only): include/emonav/planning/impl/.
+#include "emonav/planning/impl/dwa_params.hpp"

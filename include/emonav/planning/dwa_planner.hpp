@@ -120,7 +120,7 @@ private:
         core::Vec2 beyond = core::Vec2::Zero();
     };
 
-    // The stages of compute(), in order (dwa_planner.cpp, dwa_sampling.cpp, dwa_fields.cpp).
+    // The stages of compute(), in order (impl/dwa_planner.hpp, impl/dwa_sampling.hpp, impl/dwa_fields.hpp).
     /// Throws on invalid input (see compute()); reads only its arguments.
     void validate_inputs(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
                          const std::vector<MovingZone>& zones) const;
@@ -176,7 +176,7 @@ private:
     void brake(const DwaState& state, DwaStatus status, DwaResult& out) const;
     /// Updates last_sign_, lock_ and lock_pose_ after command `cmd` at `pose` (oscillation suppression).
     void update_oscillation(const core::Pose2& pose, const core::Twist2& cmd);
-    // One sample's forward simulation and checks (dwa_rollout.cpp).
+    // One sample's forward simulation and checks (impl/dwa_rollout.hpp).
     /// The sample's poses into traj_x_, traj_y_, traj_yaw_, then the grid and people checks.
     Rollout rollout(const core::Pose2& start, const core::Twist2& twist, const costmap::Costmap2D& local);
     /// Admissibility and highest cost of the trajectory, checked from its end.
@@ -231,3 +231,9 @@ private:
 };
 
 }  // namespace emonav::planning
+
+// The inline definitions (emonav::core is header-only): include/emonav/planning/impl/.
+#include "emonav/planning/impl/dwa_fields.hpp"
+#include "emonav/planning/impl/dwa_planner.hpp"
+#include "emonav/planning/impl/dwa_rollout.hpp"
+#include "emonav/planning/impl/dwa_sampling.hpp"

@@ -119,3 +119,6 @@ private:
 };
 
 }  // namespace emonav::proxemics
+
+// The inline definitions (emonav::core is header-only): include/emonav/proxemics/impl/.
+#include "emonav/proxemics/impl/emotion_source.hpp"

@@ -93,3 +93,6 @@ private:
 };
 
 }  // namespace emonav::planning::detail
+
+// The inline definitions (emonav::core is header-only): include/emonav/planning/impl/.
+#include "emonav/planning/impl/dwa_grids.hpp"

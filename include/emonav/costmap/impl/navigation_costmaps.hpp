@@ -1,3 +1,5 @@
+// Inline definitions of emonav/costmap/navigation_costmaps.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/costmap/navigation_costmaps.hpp"
 
 #include <cmath>
@@ -6,13 +8,13 @@
 
 namespace emonav::costmap {
 
-void GlobalCostmapParams::validate() const {
+inline void GlobalCostmapParams::validate() const {
     static_layer.validate();
     obstacle_layer.validate();
     inflation.validate();
 }
 
-void LocalCostmapParams::validate() const {
+inline void LocalCostmapParams::validate() const {
     require(std::isfinite(size_m) && size_m > 0.0, "LocalCostmapParams", "size_m", size_m, "must be finite and > 0");
     for (std::size_t i = 0; i < extra_layers.size(); ++i)
         require(extra_layers[i] != nullptr, "LocalCostmapParams", "extra_layers index", i, "must not be null");
@@ -21,7 +23,7 @@ void LocalCostmapParams::validate() const {
     inflation.validate();
 }
 
-NavigationCostmap make_global_costmap(const Costmap2D& static_map, const GlobalCostmapParams& params) {
+inline NavigationCostmap make_global_costmap(const Costmap2D& static_map, const GlobalCostmapParams& params) {
     params.validate();
     require(static_map.cell_count() > 0, "make_global_costmap", "static_map", "0 cells", "the static map is empty");
     LayeredCostmap layered(static_map.size_x(), static_map.size_y(), static_map.resolution(), static_map.origin(), false,
@@ -35,7 +37,7 @@ NavigationCostmap make_global_costmap(const Costmap2D& static_map, const GlobalC
     return NavigationCostmap(std::move(layered), std::move(s), std::move(o), std::move(i));
 }
 
-NavigationCostmap make_local_costmap(const Costmap2D& static_map, const LocalCostmapParams& params) {
+inline NavigationCostmap make_local_costmap(const Costmap2D& static_map, const LocalCostmapParams& params) {
     params.validate();
     require(static_map.cell_count() > 0, "make_local_costmap", "static_map", "0 cells", "the static map is empty");
     const double res = static_map.resolution();

@@ -1,19 +1,18 @@
+// Inline definitions of emonav/planning/dwa_planner.hpp, which includes this file at its end: not for direct use.
 // DwaPlanner's forward simulation of one sample: the poses over the horizon, their grid checks (normal
 // and escape mode), the people checks in time, and the pose checks under the footprint.
+#pragma once
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "dwa_common.hpp"
+#include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/planning/dwa_planner.hpp"
 
 namespace emonav::planning {
-namespace {
-using dwa::field_metres;
-}  // namespace
 
-bool DwaPlanner::footprint_collides(const costmap::Costmap2D& local, const core::Pose2& pose, float d2) const {
+inline bool DwaPlanner::footprint_collides(const costmap::Costmap2D& local, const core::Pose2& pose, float d2) const {
     if (d2 <= inscribed_d2_) return true;
     const core::Footprint& fp = params_.footprint;
     if (fp.shape() == core::Footprint::Shape::circle || d2 > circumscribed_d2_) return false;
@@ -32,8 +31,8 @@ bool DwaPlanner::footprint_collides(const costmap::Costmap2D& local, const core:
     return false;
 }
 
-bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Pose2& pose, bool& off_map, bool& collision,
-                          float& clearance_d2, std::uint8_t& centre_cost) const {
+inline bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Pose2& pose, bool& off_map, bool& collision,
+                                 float& clearance_d2, std::uint8_t& centre_cost) const {
     costmap::Cell cell;
     off_map = !local.world_to_map(pose.position, cell);
     collision = false;
@@ -44,7 +43,7 @@ bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Pose2& po
     return collision || centre_cost >= costmap::cost::inscribed;
 }
 
-DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costmap2D& local, double x, double y, double yaw) const {
+inline DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costmap2D& local, double x, double y, double yaw) const {
     PoseCheck c;
     // world_to_map, inlined: the same floor((w - origin) / resolution) cell.
     const double fx = std::floor((x - local.origin().x()) / local.resolution());
@@ -62,8 +61,8 @@ DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costmap2D& local, do
     return c;
 }
 
-DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Twist2& twist,
-                                        const costmap::Costmap2D& local) {
+inline DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Twist2& twist,
+                                               const costmap::Costmap2D& local) {
     // One step of the constant twist in the body frame (core::integrate, exact arc), composed steps_
     // times; the heading turns by a precomputed rotation instead of a sin/cos per step.
     const core::Pose2 delta = core::integrate(core::Pose2(), twist, dt_);
@@ -89,7 +88,7 @@ DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Tw
     return r;
 }
 
-void DwaPlanner::check_grid(const costmap::Costmap2D& local, Rollout& r) const {
+inline void DwaPlanner::check_grid(const costmap::Costmap2D& local, Rollout& r) const {
     // Admissibility and the highest cost do not depend on the order: check from the end, where an
     // obstacle ahead is met first, so that rejected samples cost a few poses only.
     for (int k = steps_; k >= 0; --k) {
@@ -104,7 +103,7 @@ void DwaPlanner::check_grid(const costmap::Costmap2D& local, Rollout& r) const {
     }
 }
 
-void DwaPlanner::check_grid_escaping(const costmap::Costmap2D& local, Rollout& r) const {
+inline void DwaPlanner::check_grid_escaping(const costmap::Costmap2D& local, Rollout& r) const {
     // Escape mode, in time order: leave the zone and stay out, never heading deeper in.
     bool exited = false;
     float previous_d2 = 0.0f;
@@ -152,11 +151,11 @@ void DwaPlanner::check_grid_escaping(const costmap::Costmap2D& local, Rollout& r
             r.rejection = DwaRejection::escape_failed;
             return;
         }
-        r.escape_time = params_.sim_time + field_metres(previous_depth, local.resolution()) / params_.max_vel_trans;
+        r.escape_time = params_.sim_time + dwa::field_metres(previous_depth, local.resolution()) / params_.max_vel_trans;
     }
 }
 
-void DwaPlanner::check_people(Rollout& r) const {
+inline void DwaPlanner::check_people(Rollout& r) const {
     // In time order, every zone at the time of each pose.
     const double inv2s2 = 1.0 / (2.0 * params_.people_cost_distance * params_.people_cost_distance);
     double least_gap = std::numeric_limits<double>::infinity();
@@ -201,7 +200,7 @@ void DwaPlanner::check_people(Rollout& r) const {
     }
 }
 
-void DwaPlanner::fill_trajectory(const core::Pose2& start, const core::Twist2& twist, DwaTrajectory& out) const {
+inline void DwaPlanner::fill_trajectory(const core::Pose2& start, const core::Twist2& twist, DwaTrajectory& out) const {
     out.twist = twist;
     out.dt = dt_;
     out.poses.clear();

@@ -1,3 +1,5 @@
+// Inline definitions of emonav/planning/dijkstra_planner.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/planning/dijkstra_planner.hpp"
 
 #include <algorithm>
@@ -11,10 +13,10 @@
 #include "emonav/planning/detail/grid_segment.hpp"
 
 namespace emonav::planning {
-namespace {
+namespace detail {
 
-constexpr double kSqrt2 = 1.41421356237309504880;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr double kSqrt2 = 1.41421356237309504880;
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// A 32-bit fold of a potential's bits: the queue's staleness key.
 inline std::uint32_t fingerprint(double value) {
@@ -23,15 +25,15 @@ inline std::uint32_t fingerprint(double value) {
     return static_cast<std::uint32_t>(bits ^ (bits >> 32));
 }
 
-std::size_t next_pow2(std::size_t v) {
+inline std::size_t next_pow2(std::size_t v) {
     std::size_t p = 1;
     while (p < v) p <<= 1;
     return p;
 }
 
-}  // namespace
+}  // namespace detail
 
-std::string_view to_string(PlanStatus status) {
+inline std::string_view to_string(PlanStatus status) {
     switch (status) {
         case PlanStatus::ok: return "ok";
         case PlanStatus::start_off_map: return "start_off_map";
@@ -44,7 +46,7 @@ std::string_view to_string(PlanStatus status) {
     return "unknown";
 }
 
-void DijkstraParams::validate() const {
+inline void DijkstraParams::validate() const {
     constexpr std::string_view where = "DijkstraParams";
     require(std::isfinite(neutral_cost) && neutral_cost > 0.0, where, "neutral_cost", neutral_cost,
             "must be finite and > 0");
@@ -60,20 +62,20 @@ void DijkstraParams::validate() const {
             pose_spacing_cells, "must be finite and >= 0");
 }
 
-DijkstraPlanner::DijkstraPlanner(const DijkstraParams& params) {
+inline DijkstraPlanner::DijkstraPlanner(const DijkstraParams& params) {
     params.validate();
     params_ = params;
     rebuild_lut();
 }
 
-void DijkstraPlanner::set_params(const DijkstraParams& params) {
+inline void DijkstraPlanner::set_params(const DijkstraParams& params) {
     params.validate();
     params_ = params;
     rebuild_lut();
 }
 
-void DijkstraPlanner::rebuild_lut() {
-    min_cell_cost_ = kInf;
+inline void DijkstraPlanner::rebuild_lut() {
+    min_cell_cost_ = detail::kInf;
     max_cell_cost_ = 0.0;
     for (int v = 0; v < 256; ++v) {
         double c = -1.0;
@@ -93,13 +95,13 @@ void DijkstraPlanner::rebuild_lut() {
     // Bucket width = min edge cost = min_cell_cost_. A Dijkstra edge spans at most sqrt(2) max / min buckets;
     // an A* edge changes f = g + h by at most sqrt(2) (max + min).
     const auto span =
-        static_cast<std::size_t>(std::ceil(kSqrt2 * (max_cell_cost_ + min_cell_cost_) / min_cell_cost_)) + 2;
-    const std::size_t count = next_pow2(span);
+        static_cast<std::size_t>(std::ceil(detail::kSqrt2 * (max_cell_cost_ + min_cell_cost_) / min_cell_cost_)) + 2;
+    const std::size_t count = detail::next_pow2(span);
     if (buckets_.size() != count) buckets_.assign(count, {});
     if (dial_buckets_.size() != count) dial_buckets_.assign(count, {});
 }
 
-void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
+inline void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     nx_ = costmap.size_x();
     ny_ = costmap.size_y();
     stride_ = static_cast<std::size_t>(nx_) + 2;
@@ -108,9 +110,9 @@ void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     // The potentials start at +infinity. assign() writes a new block once; resize() would zero it first.
     const std::size_t words = total + (total + sizeof(Potential) - 1) / sizeof(Potential);
     if (scratch_.size() != words) {
-        scratch_.assign(words, kInf);
+        scratch_.assign(words, detail::kInf);
     } else {
-        std::fill_n(potential_data(), total, kInf);
+        std::fill_n(potential_data(), total, detail::kInf);
     }
     // A bucket holds one band of the search front (plus stale entries): reserve a few map perimeters, so
     // that replanning on a map whose costs change (people moving) rarely has to grow a bucket.
@@ -133,8 +135,8 @@ void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     have_potentials_ = true;
 }
 
-double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
-    if (!have_potentials_ || mx >= nx_ || my >= ny_) return kInf;
+inline double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
+    if (!have_potentials_ || mx >= nx_ || my >= ny_) return detail::kInf;
     return static_cast<double>(potential_data()[(static_cast<std::size_t>(my) + 1) * stride_ + mx + 1]);
 }
 
@@ -147,7 +149,7 @@ double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
 // same bucket needs no entry, since the one there reads the potential when it is taken. An entry whose
 // cell has since moved to an earlier bucket was expanded there and is skipped. So every reachable cell is
 // expanded exactly once and an entry is 4 bytes.
-bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, bool stop_at_target) {
+inline bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, bool stop_at_target) {
     for (auto& b : dial_buckets_) b.clear();
     const std::size_t mask = dial_buckets_.size() - 1;
     const double inv_width = 1.0 / min_cell_cost_;
@@ -204,10 +206,10 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
             const double hnw = half[grid[u + s - 1]];
             const double hse = half[grid[u - s + 1]];
             const double hsw = half[grid[u - s - 1]];
-            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(u + s + 1, du + kSqrt2 * (hu + hne));
-            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(u + s - 1, du + kSqrt2 * (hu + hnw));
-            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(u - s + 1, du + kSqrt2 * (hu + hse));
-            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(u - s - 1, du + kSqrt2 * (hu + hsw));
+            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(u + s + 1, du + detail::kSqrt2 * (hu + hne));
+            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(u + s - 1, du + detail::kSqrt2 * (hu + hnw));
+            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(u - s + 1, du + detail::kSqrt2 * (hu + hse));
+            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(u - s - 1, du + detail::kSqrt2 * (hu + hsw));
         }
         if (!found) {
             pending -= bucket.size();
@@ -224,7 +226,7 @@ bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, boo
 // before its potential is final; it is then improved, pushed and expanded again (label correcting). The
 // search stops once the target's potential is at most the lower f bound of the current bucket: every
 // remaining path through an unexpanded cell costs at least that, so the target's potential is optimal.
-bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
+inline bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
     for (auto& b : buckets_) b.clear();
     const std::size_t mask = buckets_.size() - 1;
     const bool cut = params_.allow_corner_cutting;
@@ -242,13 +244,13 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
     auto heuristic = [&](long x, long y) {
         const double ddx = static_cast<double>(std::labs(x - tx));
         const double ddy = static_cast<double>(std::labs(y - ty));
-        return hscale * (std::max(ddx, ddy) + (kSqrt2 - 1.0) * std::min(ddx, ddy));
+        return hscale * (std::max(ddx, ddy) + (detail::kSqrt2 - 1.0) * std::min(ddx, ddy));
     };
 
     pot[start] = 0.0;
     const double h0 = heuristic(static_cast<long>(start % stride_), static_cast<long>(start / stride_));
     std::size_t k = static_cast<std::size_t>(h0 * inv_width);
-    buckets_[k & mask].push_back({fingerprint(0.0), static_cast<std::uint32_t>(start)});
+    buckets_[k & mask].push_back({detail::fingerprint(0.0), static_cast<std::uint32_t>(start)});
     std::size_t pending = 1;
     std::size_t expanded = 0;
     for (; pending > 0; ++k) {
@@ -260,7 +262,7 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
             --pending;
             const std::size_t u = e.cell;
             const double du = pot[u];
-            if (fingerprint(du) != e.key) continue;  // stale
+            if (detail::fingerprint(du) != e.key) continue;  // stale
             ++expanded;
             const auto u32 = static_cast<std::uint32_t>(u);
             const long ux = static_cast<long>(u32 % stride32);
@@ -274,7 +276,7 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
                     const double f = nd + heuristic(ux + ox, uy + oy);
                     // Rounding may place f a hair below the current bucket: keep it in the current one.
                     const std::size_t kb = std::max(k, static_cast<std::size_t>(f * inv_width));
-                    buckets_[kb & mask].push_back({fingerprint(nd), static_cast<std::uint32_t>(v)});
+                    buckets_[kb & mask].push_back({detail::fingerprint(nd), static_cast<std::uint32_t>(v)});
                     ++pending;
                 }
             };
@@ -290,19 +292,19 @@ bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
             const double hnw = half[grid[u + s - 1]];
             const double hse = half[grid[u - s + 1]];
             const double hsw = half[grid[u - s - 1]];
-            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(s + 1, 1, 1, kSqrt2 * (hu + hne));
-            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(s - 1, -1, 1, kSqrt2 * (hu + hnw));
-            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(-s + 1, 1, -1, kSqrt2 * (hu + hse));
-            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(-s - 1, -1, -1, kSqrt2 * (hu + hsw));
+            if (hne > 0.0 && (cut || (hn > 0.0 && he > 0.0))) relax(s + 1, 1, 1, detail::kSqrt2 * (hu + hne));
+            if (hnw > 0.0 && (cut || (hn > 0.0 && hw > 0.0))) relax(s - 1, -1, 1, detail::kSqrt2 * (hu + hnw));
+            if (hse > 0.0 && (cut || (hs > 0.0 && he > 0.0))) relax(-s + 1, 1, -1, detail::kSqrt2 * (hu + hse));
+            if (hsw > 0.0 && (cut || (hs > 0.0 && hw > 0.0))) relax(-s - 1, -1, -1, detail::kSqrt2 * (hu + hsw));
         }
     }
     expanded_ = expanded;
-    return pot[target] < kInf;
+    return pot[target] < detail::kInf;
 }
 
 // Walks from `end` down the potential to the start: each step goes to the neighbour u (over an edge of the
 // graph) minimising pot[u] + w(u, v), which for an expanded cell is its optimal predecessor.
-void DijkstraPlanner::extract_cell_path(std::size_t end) {
+inline void DijkstraPlanner::extract_cell_path(std::size_t end) {
     cell_path_.clear();
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
@@ -333,10 +335,10 @@ void DijkstraPlanner::extract_cell_path(std::size_t end) {
         consider(-1, hw, 1.0);
         consider(s, hn, 1.0);
         consider(-s, hs, 1.0);
-        if (cut || (hn > 0.0 && he > 0.0)) consider(s + 1, half[grid[v + s + 1]], kSqrt2);
-        if (cut || (hn > 0.0 && hw > 0.0)) consider(s - 1, half[grid[v + s - 1]], kSqrt2);
-        if (cut || (hs > 0.0 && he > 0.0)) consider(-s + 1, half[grid[v - s + 1]], kSqrt2);
-        if (cut || (hs > 0.0 && hw > 0.0)) consider(-s - 1, half[grid[v - s - 1]], kSqrt2);
+        if (cut || (hn > 0.0 && he > 0.0)) consider(s + 1, half[grid[v + s + 1]], detail::kSqrt2);
+        if (cut || (hn > 0.0 && hw > 0.0)) consider(s - 1, half[grid[v + s - 1]], detail::kSqrt2);
+        if (cut || (hs > 0.0 && he > 0.0)) consider(-s + 1, half[grid[v - s + 1]], detail::kSqrt2);
+        if (cut || (hs > 0.0 && hw > 0.0)) consider(-s - 1, half[grid[v - s - 1]], detail::kSqrt2);
         if (best == v || !(pot[best] < pot[v])) break;  // cannot happen for an expanded cell; guards a loop
         v = best;
         cell_path_.push_back(static_cast<std::uint32_t>(v));
@@ -344,15 +346,15 @@ void DijkstraPlanner::extract_cell_path(std::size_t end) {
     std::reverse(cell_path_.begin(), cell_path_.end());
 }
 
-PlanResult DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start,
-                                 const core::Pose2& goal) {
+inline PlanResult DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start,
+                                        const core::Pose2& goal) {
     PlanResult result;
     plan(costmap, start, goal, result);
     return result;
 }
 
-void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start, const core::Pose2& goal,
-                           PlanResult& result) {
+inline void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start, const core::Pose2& goal,
+                                  PlanResult& result) {
     start.validate("DijkstraPlanner::plan start");
     goal.validate("DijkstraPlanner::plan goal");
     const auto t0 = std::chrono::steady_clock::now();
@@ -422,7 +424,7 @@ void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2&
         // The search exhausted the start's component: every finite potential is final.
         end = cells_;
         for (std::uint32_t c : candidates_) {
-            if (potential_data()[c] < kInf) {
+            if (potential_data()[c] < detail::kInf) {
                 end = c;
                 break;
             }
@@ -438,8 +440,8 @@ void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2&
     finish(PlanStatus::ok);
 }
 
-double DijkstraPlanner::path_cost(const costmap::Costmap2D& costmap, const core::Vec2& from, const Path& path,
-                                  std::size_t first) const {
+inline double DijkstraPlanner::path_cost(const costmap::Costmap2D& costmap, const core::Vec2& from, const Path& path,
+                                         std::size_t first) const {
     constexpr double kBlocked = std::numeric_limits<double>::infinity();
     if (first >= path.poses.size() || !from.allFinite()) return kBlocked;
     const bool corners = !params_.allow_corner_cutting;

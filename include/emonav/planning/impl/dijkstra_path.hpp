@@ -1,5 +1,7 @@
+// Inline definitions of emonav/planning/dijkstra_planner.hpp, which includes this file at its end: not for direct use.
 // DijkstraPlanner: from the optimal cell path to a smooth world-frame path (cost-bounded line-of-sight
 // shortcuts), then to poses.
+#pragma once
 #include <algorithm>
 #include <cmath>
 
@@ -7,14 +9,14 @@
 #include "emonav/planning/dijkstra_planner.hpp"
 
 namespace emonav::planning {
-namespace {
+namespace detail {
 
 /// Greedy string pulling over `pts` with prefix costs `prefix`: from each anchor, the farthest later vertex
 /// (found by doubling, then bisection) whose straight segment is traversable and costs at most the
 /// replaced part of the polyline times (1 + tol). Writes the kept vertices and their prefix costs.
-void pull_string(const costmap::Costmap2D& map, const double* lut, bool check_corners, double tol,
-                 const std::vector<core::Vec2>& pts, const std::vector<double>& prefix, std::vector<core::Vec2>& out,
-                 std::vector<double>& out_prefix) {
+inline void pull_string(const costmap::Costmap2D& map, const double* lut, bool check_corners, double tol,
+                        const std::vector<core::Vec2>& pts, const std::vector<double>& prefix, std::vector<core::Vec2>& out,
+                        std::vector<double>& out_prefix) {
     out.clear();
     out_prefix.clear();
     const std::size_t n = pts.size();
@@ -68,8 +70,8 @@ void pull_string(const costmap::Costmap2D& map, const double* lut, bool check_co
 /// lowers the cost integral of its two segments, both staying traversable; so the corners of the pulled
 /// string move from cell centres towards the obstacle corners they wrap. Every accepted move lowers the
 /// cost, so the polyline's cost never increases. Rewrites `prefix` to the new prefix costs.
-void refine_vertices(const costmap::Costmap2D& map, const double* lut, bool check_corners,
-                     std::vector<core::Vec2>& pts, std::vector<double>& prefix, std::vector<double>& seg) {
+inline void refine_vertices(const costmap::Costmap2D& map, const double* lut, bool check_corners,
+                            std::vector<core::Vec2>& pts, std::vector<double>& prefix, std::vector<double>& seg) {
     const std::size_t n = pts.size();
     if (n < 3) return;
     seg.resize(n - 1);
@@ -104,10 +106,10 @@ void refine_vertices(const costmap::Costmap2D& map, const double* lut, bool chec
     for (std::size_t i = 0; i + 1 < n; ++i) prefix[i + 1] = prefix[i] + seg[i];
 }
 
-}  // namespace
+}  // namespace detail
 
-void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::Pose2& start,
-                                 const core::Pose2& goal, const core::Vec2& end_point, PlanResult& result) {
+inline void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::Pose2& start,
+                                        const core::Pose2& goal, const core::Vec2& end_point, PlanResult& result) {
     const bool corners = !params_.allow_corner_cutting;
     // The staircase polyline: start point, the cell centres, the end point, with its exact cost integral.
     points_.clear();
@@ -152,11 +154,11 @@ void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::
     const std::vector<double>* vprefix = &prefix_cost_;
     if (params_.smooth_path && points_.size() > 2) {
         const double tol = params_.smoothing_cost_tolerance;
-        pull_string(costmap, cost_lut_, corners, tol, points_, prefix_cost_, smooth_, smooth_prefix_);
+        detail::pull_string(costmap, cost_lut_, corners, tol, points_, prefix_cost_, smooth_, smooth_prefix_);
         // A second pass over the kept vertices removes kinks the first, greedy pass left.
-        pull_string(costmap, cost_lut_, corners, tol, smooth_, smooth_prefix_, points_, prefix_cost_);
-        refine_vertices(costmap, cost_lut_, corners, points_, prefix_cost_, smooth_prefix_);
-        pull_string(costmap, cost_lut_, corners, tol, points_, prefix_cost_, smooth_, smooth_prefix_);
+        detail::pull_string(costmap, cost_lut_, corners, tol, smooth_, smooth_prefix_, points_, prefix_cost_);
+        detail::refine_vertices(costmap, cost_lut_, corners, points_, prefix_cost_, smooth_prefix_);
+        detail::pull_string(costmap, cost_lut_, corners, tol, points_, prefix_cost_, smooth_, smooth_prefix_);
         points_.swap(smooth_);
         prefix_cost_.swap(smooth_prefix_);
     }

@@ -1,30 +1,30 @@
+// Inline definitions of emonav/planning/dwa_planner.hpp, which includes this file at its end: not for direct use.
 // DwaPlanner: parameters, buffers, and compute() as a sequence of stages; the stages themselves are in
-// dwa_sampling.cpp (the velocity window and the samples' scores), dwa_fields.cpp (the critics' fields)
-// and dwa_rollout.cpp (the forward simulation of one sample and its checks).
+// impl/dwa_sampling.hpp (the velocity window and the samples' scores), impl/dwa_fields.hpp (the critics'
+// fields) and impl/dwa_rollout.hpp (the forward simulation of one sample and its checks).
+#pragma once
 #include "emonav/planning/dwa_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "dwa_common.hpp"
+#include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/core/error.hpp"
 #include "emonav/costmap/cost_values.hpp"
 
 namespace emonav::planning {
-namespace {
+namespace detail {
 
-using dwa::sign_of;
-using dwa::square_window;
 
-double move_toward(double value, double target, double step) {
+inline double move_toward(double value, double target, double step) {
     if (std::abs(target - value) <= step) return target;
     return value + (target > value ? step : -step);
 }
 
-}  // namespace
+}  // namespace detail
 
-std::string_view to_string(DwaStatus status) {
+inline std::string_view to_string(DwaStatus status) {
     switch (status) {
         case DwaStatus::ok: return "ok";
         case DwaStatus::escaping: return "escaping";
@@ -39,7 +39,7 @@ std::string_view to_string(DwaStatus status) {
     return "unknown";
 }
 
-std::string_view to_string(DwaRejection rejection) {
+inline std::string_view to_string(DwaRejection rejection) {
     switch (rejection) {
         case DwaRejection::none: return "none";
         case DwaRejection::off_map: return "off_map";
@@ -52,7 +52,7 @@ std::string_view to_string(DwaRejection rejection) {
     return "unknown";
 }
 
-std::size_t dwa_velocity_samples(double lo, double hi, int n, double* out) {
+inline std::size_t dwa_velocity_samples(double lo, double hi, int n, double* out) {
     if (lo >= hi) {
         out[0] = lo;
         return 1;
@@ -72,14 +72,14 @@ std::size_t dwa_velocity_samples(double lo, double hi, int n, double* out) {
     return k;
 }
 
-DwaPlanner::DwaPlanner() : DwaPlanner(DwaParams{}) {}
+inline DwaPlanner::DwaPlanner() : DwaPlanner(DwaParams{}) {}
 
-DwaPlanner::DwaPlanner(const DwaParams& params) : params_(params) {
+inline DwaPlanner::DwaPlanner(const DwaParams& params) : params_(params) {
     params_.validate();
     prepare_buffers();
 }
 
-void DwaPlanner::set_params(const DwaParams& params) {
+inline void DwaPlanner::set_params(const DwaParams& params) {
     params.validate();
     params_ = params;
     prepare_buffers();
@@ -87,12 +87,12 @@ void DwaPlanner::set_params(const DwaParams& params) {
     reset();
 }
 
-void DwaPlanner::reset() {
+inline void DwaPlanner::reset() {
     for (int a = 0; a < 3; ++a) last_sign_[a] = lock_[a] = 0;
     xy_latched_ = false;
 }
 
-void DwaPlanner::prepare_buffers() {
+inline void DwaPlanner::prepare_buffers() {
     vx_values_.assign(static_cast<std::size_t>(params_.vx_samples) + 2, 0.0);
     vy_values_.assign(static_cast<std::size_t>(params_.vy_samples) + 2, 0.0);
     wz_values_.assign(static_cast<std::size_t>(params_.vth_samples) + 2, 0.0);
@@ -110,7 +110,7 @@ void DwaPlanner::prepare_buffers() {
     traj_yaw_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
 }
 
-void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
+inline void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
     // Upper bounds of the windows for this resolution, so that the grids never grow mid-run.
     const double res = local.resolution();
     const double top_speed =
@@ -133,7 +133,7 @@ void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
     reserved_cells_ = local.cell_count();
 }
 
-void DwaPlanner::prepare_grids(const costmap::Costmap2D& local) {
+inline void DwaPlanner::prepare_grids(const costmap::Costmap2D& local) {
     const double res = local.resolution();
     const core::Footprint& fp = params_.footprint;
     if (res != reserved_resolution_ || local.cell_count() != reserved_cells_) reserve_for(local);
@@ -141,18 +141,18 @@ void DwaPlanner::prepare_grids(const costmap::Costmap2D& local) {
     circumscribed_d2_ = static_cast<float>(std::pow(fp.circumscribed_radius() / res + 1e-9, 2));
 }
 
-const DwaResult& DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local) {
+inline const DwaResult& DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local) {
     compute(state, global_path, local, own_result_);
     return own_result_;
 }
 
-void DwaPlanner::brake(const DwaState& state, DwaStatus status, DwaResult& out) const {
+inline void DwaPlanner::brake(const DwaState& state, DwaStatus status, DwaResult& out) const {
     const double T = params_.control_period;
     const core::Twist2& v = state.velocity;
     out.status = status;
-    out.cmd.vx = std::clamp(move_toward(v.vx, 0.0, params_.acc_lim_x * T), params_.min_vel_x, params_.max_vel_x);
-    out.cmd.vy = std::clamp(move_toward(v.vy, 0.0, params_.acc_lim_y * T), params_.min_vel_y, params_.max_vel_y);
-    out.cmd.wz = std::clamp(move_toward(v.wz, 0.0, params_.acc_lim_theta * T), -params_.max_vel_theta,
+    out.cmd.vx = std::clamp(detail::move_toward(v.vx, 0.0, params_.acc_lim_x * T), params_.min_vel_x, params_.max_vel_x);
+    out.cmd.vy = std::clamp(detail::move_toward(v.vy, 0.0, params_.acc_lim_y * T), params_.min_vel_y, params_.max_vel_y);
+    out.cmd.wz = std::clamp(detail::move_toward(v.wz, 0.0, params_.acc_lim_theta * T), -params_.max_vel_theta,
                             params_.max_vel_theta);
     // Keep the planar speed cap (the braked vector only shrinks, so this is a no-op unless the robot
     // was already above the cap).
@@ -163,7 +163,7 @@ void DwaPlanner::brake(const DwaState& state, DwaStatus status, DwaResult& out) 
     }
 }
 
-void DwaPlanner::update_oscillation(const core::Pose2& pose, const core::Twist2& cmd) {
+inline void DwaPlanner::update_oscillation(const core::Pose2& pose, const core::Twist2& cmd) {
     if (lock_[0] != 0 || lock_[1] != 0 || lock_[2] != 0) {
         if ((pose.position - lock_pose_.position).norm() > params_.oscillation_reset_dist ||
             std::abs(core::angle_diff(pose.yaw, lock_pose_.yaw)) > params_.oscillation_reset_angle) {
@@ -173,7 +173,7 @@ void DwaPlanner::update_oscillation(const core::Pose2& pose, const core::Twist2&
     const double values[3] = {cmd.vx, cmd.vy, cmd.wz};
     const bool slow_x = std::abs(cmd.vx) <= params_.oscillation_x_only_threshold;
     for (int a = 0; a < 3; ++a) {
-        const int s = sign_of(values[a]);
+        const int s = dwa::sign_of(values[a]);
         if (s == 0) continue;
         if (last_sign_[a] != 0 && s != last_sign_[a] && (a == 0 || slow_x)) {
             lock_[a] = s;
@@ -183,20 +183,20 @@ void DwaPlanner::update_oscillation(const core::Pose2& pose, const core::Twist2&
     }
 }
 
-bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal, const costmap::Cell& robot_cell,
-                           const costmap::Costmap2D& local, DwaResult& out) {
+inline bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal, const costmap::Cell& robot_cell,
+                                  const costmap::Costmap2D& local, DwaResult& out) {
     out.local_goal = out.carrot = goal.position;
     // Clearance around the robot for the in-place turn (one period of braking motion at most).
     const int half = static_cast<int>(std::ceil((params_.footprint.circumscribed_radius() +
                                                  state.velocity.speed() * params_.control_period) /
                                                 local.resolution())) + 2;
-    clearance_.compute(local, square_window(local, robot_cell, half), params_.unknown_is_obstacle);
+    clearance_.compute(local, dwa::square_window(local, robot_cell, half), params_.unknown_is_obstacle);
     const double T = params_.control_period;
     const core::Twist2& v = state.velocity;
     const double err = core::angle_diff(goal.yaw, state.pose.yaw);
     core::Twist2 cmd;
-    cmd.vx = std::clamp(move_toward(v.vx, 0.0, params_.acc_lim_x * T), params_.min_vel_x, params_.max_vel_x);
-    cmd.vy = std::clamp(move_toward(v.vy, 0.0, params_.acc_lim_y * T), params_.min_vel_y, params_.max_vel_y);
+    cmd.vx = std::clamp(detail::move_toward(v.vx, 0.0, params_.acc_lim_x * T), params_.min_vel_x, params_.max_vel_x);
+    cmd.vy = std::clamp(detail::move_toward(v.vy, 0.0, params_.acc_lim_y * T), params_.min_vel_y, params_.max_vel_y);
     double target = 0.0;
     if (std::abs(err) > params_.yaw_goal_tolerance) {
         // The fastest turn that can still stop on the goal heading, and no overshoot within one period.
@@ -204,7 +204,7 @@ bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal, const
                                      std::abs(err) / T});
         target = err > 0.0 ? mag : -mag;
     }
-    cmd.wz = std::clamp(move_toward(v.wz, target, params_.acc_lim_theta * T), -params_.max_vel_theta,
+    cmd.wz = std::clamp(detail::move_toward(v.wz, target, params_.acc_lim_theta * T), -params_.max_vel_theta,
                         params_.max_vel_theta);
     const double speed = cmd.speed();
     if (speed > params_.max_vel_trans) {
@@ -240,13 +240,13 @@ bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal, const
     return true;
 }
 
-void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
-                         DwaResult& out) {
+inline void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
+                                DwaResult& out) {
     compute(state, global_path, local, no_zones_, out);
 }
 
-void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
-                         const std::vector<MovingZone>& zones, DwaResult& out) {
+inline void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
+                                const std::vector<MovingZone>& zones, DwaResult& out) {
     validate_inputs(state, global_path, local, zones);  // nothing is changed before this
     begin_result(state, out);
     if (global_path.empty()) {
@@ -285,8 +285,8 @@ void DwaPlanner::compute(const DwaState& state, const Path& global_path, const c
     finish(state, static_cast<std::size_t>(best), samples_[static_cast<std::size_t>(best)].scores.total, out);
 }
 
-void DwaPlanner::validate_inputs(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
-                                 const std::vector<MovingZone>& zones) const {
+inline void DwaPlanner::validate_inputs(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
+                                        const std::vector<MovingZone>& zones) const {
     state.pose.validate("DwaState.pose");
     state.velocity.validate("DwaState.velocity");
     require(!(state.speed_limit <= 0.0) && !std::isnan(state.speed_limit), "DwaState", "speed_limit",
@@ -303,7 +303,7 @@ void DwaPlanner::validate_inputs(const DwaState& state, const Path& global_path,
             "the local costmap is empty");
 }
 
-void DwaPlanner::begin_result(const DwaState& state, DwaResult& out) {
+inline void DwaPlanner::begin_result(const DwaState& state, DwaResult& out) {
     out.trajectory.poses.clear();
     out.chosen = DwaCandidate{};
     out.best_rejected = DwaCandidate{};
@@ -314,7 +314,7 @@ void DwaPlanner::begin_result(const DwaState& state, DwaResult& out) {
     out.local_goal = out.carrot = state.pose.position;
 }
 
-bool DwaPlanner::latch_goal(const core::Vec2& robot, const core::Pose2& goal) {
+inline bool DwaPlanner::latch_goal(const core::Vec2& robot, const core::Pose2& goal) {
     // ROS latch_xy_goal_tolerance: once inside the xy tolerance, stay in goal mode (until the goal moves).
     if (xy_latched_ && (goal.position - latched_goal_).norm() > params_.xy_goal_tolerance) xy_latched_ = false;
     if ((goal.position - robot).norm() <= params_.xy_goal_tolerance) {
@@ -324,7 +324,7 @@ bool DwaPlanner::latch_goal(const core::Vec2& robot, const core::Pose2& goal) {
     return xy_latched_;
 }
 
-void DwaPlanner::finish(const DwaState& state, std::size_t best, double best_total, DwaResult& out) {
+inline void DwaPlanner::finish(const DwaState& state, std::size_t best, double best_total, DwaResult& out) {
     Sample& chosen = samples_[best];
     chosen.scores.total = best_total;
     out.chosen.present = true;

@@ -1,3 +1,5 @@
+// Inline definitions of emonav/costmap/inflation.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/costmap/inflation.hpp"
 
 #include <cmath>
@@ -5,28 +7,28 @@
 #include "emonav/core/error.hpp"
 
 namespace emonav::costmap {
-namespace {
-constexpr double kRadiusSlack = 1e-9;  // [m] so that a distance of exactly k cells counts despite rounding
-constexpr unsigned kMaxCellRadius = 4096;
-}  // namespace
+namespace detail {
+inline constexpr double kRadiusSlack = 1e-9;  // [m] so that a distance of exactly k cells counts despite rounding
+inline constexpr unsigned kMaxCellRadius = 4096;
+}  // namespace detail
 
-void InflationParams::validate() const {
+inline void InflationParams::validate() const {
     require(std::isfinite(inflation_radius) && inflation_radius >= 0.0, "InflationParams", "inflation_radius",
             inflation_radius, "must be finite and >= 0");
     require(std::isfinite(cost_scaling_factor) && cost_scaling_factor >= 0.0, "InflationParams",
             "cost_scaling_factor", cost_scaling_factor, "must be finite and >= 0");
 }
 
-std::uint8_t inflation_cost(double distance, double inscribed_radius, double cost_scaling_factor) {
+inline std::uint8_t inflation_cost(double distance, double inscribed_radius, double cost_scaling_factor) {
     if (distance == 0.0) return cost::lethal;
     if (distance <= inscribed_radius) return cost::inscribed;
     const double factor = std::exp(-cost_scaling_factor * (distance - inscribed_radius));
     return static_cast<std::uint8_t>((cost::inscribed - 1) * factor);
 }
 
-Inflator::Inflator(const InflationParams& params, double inscribed_radius) { set_parameters(params, inscribed_radius); }
+inline Inflator::Inflator(const InflationParams& params, double inscribed_radius) { set_parameters(params, inscribed_radius); }
 
-void Inflator::set_parameters(const InflationParams& params, double inscribed_radius) {
+inline void Inflator::set_parameters(const InflationParams& params, double inscribed_radius) {
     params.validate();
     require(std::isfinite(inscribed_radius) && inscribed_radius >= 0.0, "Inflator", "inscribed_radius",
             inscribed_radius, "must be finite and >= 0");
@@ -36,14 +38,14 @@ void Inflator::set_parameters(const InflationParams& params, double inscribed_ra
     sites_ = detail::SiteRule{cost::lethal, params.inflate_around_unknown};
 }
 
-int Inflator::cell_radius(double resolution) const {
-    return static_cast<int>(std::floor((params_.inflation_radius + kRadiusSlack) / resolution));
+inline int Inflator::cell_radius(double resolution) const {
+    return static_cast<int>(std::floor((params_.inflation_radius + detail::kRadiusSlack) / resolution));
 }
 
-void Inflator::rebuild_table(double resolution) {
-    const double limit = params_.inflation_radius + kRadiusSlack;
+inline void Inflator::rebuild_table(double resolution) {
+    const double limit = params_.inflation_radius + detail::kRadiusSlack;
     const double cells = limit / resolution;
-    require(cells <= kMaxCellRadius, "InflationParams", "inflation_radius", params_.inflation_radius,
+    require(cells <= detail::kMaxCellRadius, "InflationParams", "inflation_radius", params_.inflation_radius,
             "spans more than 4096 cells at resolution " + emonav::detail::to_text(resolution));
     // Largest integer d2 with sqrt(d2) * resolution <= limit.
     auto max_d2 = static_cast<std::uint32_t>(std::floor(cells * cells));
@@ -59,7 +61,7 @@ void Inflator::rebuild_table(double resolution) {
     table_resolution_ = resolution;
 }
 
-void Inflator::inflate(Costmap2D& map, const CellWindow& window) {
+inline void Inflator::inflate(Costmap2D& map, const CellWindow& window) {
     const CellWindow target = map.clip(window);
     if (target.empty()) return;
     if (table_resolution_ != map.resolution()) rebuild_table(map.resolution());
@@ -90,7 +92,7 @@ void Inflator::inflate(Costmap2D& map, const CellWindow& window) {
         });
 }
 
-void inflate(Costmap2D& map, const InflationParams& params, double inscribed_radius) {
+inline void inflate(Costmap2D& map, const InflationParams& params, double inscribed_radius) {
     Inflator(params, inscribed_radius).inflate(map);
 }
 

@@ -1,5 +1,5 @@
-// Small helpers shared by the DWA planner's source files (dwa_planner, dwa_sampling, dwa_fields,
-// dwa_rollout); not installed.
+// Small helpers shared by the DWA planner's definitions (impl/dwa_planner, dwa_sampling, dwa_fields,
+// dwa_rollout): installed with them, not API.
 #pragma once
 
 #include <cmath>

@@ -1,20 +1,19 @@
+// Inline definitions of emonav/planning/dwa_planner.hpp, which includes this file at its end: not for direct use.
 // DwaPlanner's critics' fields: the clearance around the robot, escape mode, and the path, goal, front
 // and escape distance fields seeded from a walk along the global path.
+#pragma once
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "dwa_common.hpp"
+#include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/planning/dwa_planner.hpp"
 
 namespace emonav::planning {
-namespace {
-using dwa::square_window;
-}  // namespace
 
-bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cell& robot_cell, double fastest,
-                                const Path& global_path, const costmap::Costmap2D& local, DwaResult& out) {
+inline bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cell& robot_cell, double fastest,
+                                       const Path& global_path, const costmap::Costmap2D& local, DwaResult& out) {
     // Clearance around everything the samples can reach, and escape mode when the robot starts in a
     // high-cost cell.
     const double res = local.resolution();
@@ -22,8 +21,8 @@ bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cell& robo
     const int clearance_half = static_cast<int>(std::ceil((reach + params_.footprint.circumscribed_radius()) / res)) + 2;
     const int field_half = std::max(static_cast<int>(std::ceil(params_.field_radius / res)),
                                     static_cast<int>(std::ceil((reach + params_.forward_point_distance) / res)) + 2);
-    clearance_.compute(local, square_window(local, robot_cell, clearance_half), params_.unknown_is_obstacle);
-    const costmap::CellWindow base_window = square_window(local, robot_cell, field_half);
+    clearance_.compute(local, dwa::square_window(local, robot_cell, clearance_half), params_.unknown_is_obstacle);
+    const costmap::CellWindow base_window = dwa::square_window(local, robot_cell, field_half);
     {
         bool off = false, collision = false;
         float d2 = 0.0f;
@@ -44,7 +43,7 @@ bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cell& robo
     if (walk.blocked_exit && walk.have_beyond) {
         costmap::Cell far_cell;
         local.world_to_map(walk.beyond, far_cell);
-        const costmap::CellWindow far = square_window(local, far_cell, field_half / 2);
+        const costmap::CellWindow far = dwa::square_window(local, far_cell, field_half / 2);
         field_window = local.clip({std::min(base_window.min_x, far.min_x), std::min(base_window.min_y, far.min_y),
                                    std::max(base_window.max_x, far.max_x), std::max(base_window.max_y, far.max_y)});
         path_field_.reset(local, field_window, block_from);
@@ -90,7 +89,7 @@ bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cell& robo
     return true;
 }
 
-std::size_t DwaPlanner::closest_path_index(const Path& global_path, const core::Vec2& robot) const {
+inline std::size_t DwaPlanner::closest_path_index(const Path& global_path, const core::Vec2& robot) const {
     std::size_t closest = 0;
     double best_d2 = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < global_path.poses.size(); ++i) {
@@ -103,9 +102,9 @@ std::size_t DwaPlanner::closest_path_index(const Path& global_path, const core::
     return closest;
 }
 
-DwaPlanner::PathWalk DwaPlanner::seed_path_field(const Path& global_path, std::size_t closest,
-                                                 const costmap::Cell& robot_cell, int field_half,
-                                                 const costmap::CellWindow& window, const costmap::Costmap2D& local) {
+inline DwaPlanner::PathWalk DwaPlanner::seed_path_field(const Path& global_path, std::size_t closest,
+                                                        const costmap::Cell& robot_cell, int field_half,
+                                                        const costmap::CellWindow& window, const costmap::Costmap2D& local) {
     // Walks the path from the closest pose in steps of half a cell until it first leaves `window`, seeding
     // the path field with its free cells; the local goal is the last free one. When the path leaves the
     // window inside a blocked stretch (e.g. through a person's zone that extends past the window), the walk
@@ -153,7 +152,7 @@ DwaPlanner::PathWalk DwaPlanner::seed_path_field(const Path& global_path, std::s
     return walk;
 }
 
-core::Vec2 DwaPlanner::carrot_point(const Path& global_path, std::size_t closest, double distance) {
+inline core::Vec2 DwaPlanner::carrot_point(const Path& global_path, std::size_t closest, double distance) {
     const auto& poses = global_path.poses;
     core::Vec2 carrot = poses[closest].position;
     double remaining = distance;

@@ -1,3 +1,5 @@
+// Inline definitions of emonav/costmap/social_layer.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/costmap/social_layer.hpp"
 
 #include <algorithm>
@@ -11,7 +13,7 @@ namespace emonav::costmap {
 
 // ------------------------------------------------------------------------------------------ parameters
 
-void SocialLayerParams::validate() const {
+inline void SocialLayerParams::validate() const {
     constexpr std::string_view self = "SocialLayerParams";
     require(std::isfinite(amplitude) && amplitude > 0.0 && amplitude <= 252.0, self, "amplitude", amplitude,
             "must lie in (0, 252]: people are never inscribed or lethal through the Gaussian");
@@ -26,15 +28,15 @@ void SocialLayerParams::validate() const {
             "must lie in [253, 254]");
 }
 
-double SocialLayerParams::standing_reach() const { return front_reach(0.0); }
+inline double SocialLayerParams::standing_reach() const { return front_reach(0.0); }
 
-double SocialLayerParams::front_reach(double speed) const {
+inline double SocialLayerParams::front_reach(double speed) const {
     return std::sqrt(-2.0 * covariance * (1.0 + std::abs(speed) * factor) * std::log(cutoff / amplitude));
 }
 
 // ------------------------------------------------------------------------------------------ layer
 
-SocialLayer::SocialLayer(const SocialLayerParams& params) : params_(params) {
+inline SocialLayer::SocialLayer(const SocialLayerParams& params) : params_(params) {
     params_.validate();
     inv2var_ = 1.0 / (2.0 * params_.covariance);
     q_max_ = std::log(params_.amplitude / params_.cutoff);
@@ -68,14 +70,14 @@ SocialLayer::SocialLayer(const SocialLayerParams& params) : params_(params) {
     }
 }
 
-int SocialLayer::level_of(double q) const {
+inline int SocialLayer::level_of(double q) const {
     const int bin = std::min(kLutBins, static_cast<int>(q * (kLutBins / q_max_)));
     int j = lut_[static_cast<std::size_t>(bin)];
     while (j < level_count_ - 1 && q > level_q_[static_cast<std::size_t>(j)]) ++j;
     return j;
 }
 
-void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double radius, double time) const {
+inline void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double radius, double time) const {
     e.id = p.id;
     e.position = p.position;
     const double speed = p.velocity.norm();
@@ -128,8 +130,8 @@ void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double radius, d
     e.box.expand(e.position.x() - min_x, e.position.y() - min_y);
 }
 
-void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const proxemics::ProxemicsPolicy& policy,
-                             double time) {
+inline void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const proxemics::ProxemicsPolicy& policy,
+                                    double time) {
     require(std::isfinite(time), "SocialLayer::set_people", "time", time, "must be finite");
     // Validate everything and compute every radius before touching the entries.
     scratch_radii_.resize(people.size());
@@ -140,8 +142,8 @@ void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const
     apply_people(people, time);
 }
 
-void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const std::vector<double>& radii,
-                             double time) {
+inline void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const std::vector<double>& radii,
+                                    double time) {
     require(std::isfinite(time), "SocialLayer::set_people", "time", time, "must be finite");
     if (radii.size() != people.size())
         throw field_error("SocialLayer::set_people", "radii.size()", radii.size(),
@@ -155,7 +157,7 @@ void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const
     apply_people(people, time);
 }
 
-void SocialLayer::apply_people(const std::vector<proxemics::Person>& people, double time) {
+inline void SocialLayer::apply_people(const std::vector<proxemics::Person>& people, double time) {
     // Anonymous entries are replaced wholesale.
     entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [](const Entry& e) { return e.id < 0; }),
                    entries_.end());
@@ -176,7 +178,7 @@ void SocialLayer::apply_people(const std::vector<proxemics::Person>& people, dou
     }
 }
 
-void SocialLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
+inline void SocialLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
     if (std::isfinite(context.time)) {
         const double keep = params_.keep_time;
         entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
@@ -190,20 +192,20 @@ void SocialLayer::update_bounds(const UpdateContext& context, WorldBounds& bound
     previous_ = current;
 }
 
-void SocialLayer::reset() {
+inline void SocialLayer::reset() {
     entries_.clear();
     for (TableSlot& t : tables_) t = TableSlot{};
     for (Miss& m : misses_) m = Miss{};
     previous_ = WorldBounds{};
 }
 
-double SocialLayer::radius_of(int id) const {
+inline double SocialLayer::radius_of(int id) const {
     for (const Entry& e : entries_)
         if (e.id == id) return e.radius;
     return -1.0;
 }
 
-std::uint8_t SocialLayer::entry_cost(const Entry& e, double dx, double dy) const {
+inline std::uint8_t SocialLayer::entry_cost(const Entry& e, double dx, double dy) const {
     const double d2 = dx * dx + dy * dy;
     const double r = e.radius;
     if (r > 0.0 && d2 <= r * r) return static_cast<std::uint8_t>(params_.zone_cost);
@@ -219,7 +221,7 @@ std::uint8_t SocialLayer::entry_cost(const Entry& e, double dx, double dy) const
     return level_value_[static_cast<std::size_t>(level_of(q))];
 }
 
-std::uint8_t SocialLayer::cost_at(const core::Vec2& point) const {
+inline std::uint8_t SocialLayer::cost_at(const core::Vec2& point) const {
     std::uint8_t best = 0;
     if (!point.allFinite()) return best;
     for (const Entry& e : entries_)
@@ -227,7 +229,7 @@ std::uint8_t SocialLayer::cost_at(const core::Vec2& point) const {
     return best;
 }
 
-void SocialLayer::draw_zone(const Entry& e, Costmap2D& master, const CellWindow& w) const {
+inline void SocialLayer::draw_zone(const Entry& e, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double inv_res = 1.0 / res;
     const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
@@ -263,7 +265,7 @@ void SocialLayer::draw_zone(const Entry& e, Costmap2D& master, const CellWindow&
     }
 }
 
-void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const CellWindow& w) const {
+inline void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
     const double oy = master.origin().y() + 0.5 * res - e.position.y();  // dy of row 0
@@ -318,7 +320,7 @@ void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const CellWindo
     }
 }
 
-void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
+inline void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double ox = master.origin().x() + 0.5 * res - e.position.x();
     const double oy = master.origin().y() + 0.5 * res - e.position.y();
@@ -383,7 +385,7 @@ void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, cons
     }
 }
 
-int SocialLayer::table_for(double radius) {
+inline int SocialLayer::table_for(double radius) {
     int victim = -1;
     for (int i = 0; i < kTableSlots; ++i) {
         TableSlot& t = tables_[static_cast<std::size_t>(i)];
@@ -411,7 +413,7 @@ int SocialLayer::table_for(double radius) {
     return tables_[static_cast<std::size_t>(victim)].exact ? victim : -1;
 }
 
-void SocialLayer::build_table(int slot, double radius) {
+inline void SocialLayer::build_table(int slot, double radius) {
     TableSlot& t = tables_[static_cast<std::size_t>(slot)];
     t.radius = radius;
     t.used = cycle_;
@@ -459,7 +461,7 @@ void SocialLayer::build_table(int slot, double radius) {
     }
 }
 
-void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
+inline void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
     const TableSlot& t = tables_[static_cast<std::size_t>(slot)];
     const std::size_t base = static_cast<std::size_t>(slot) * (kTableBins + 1);
     const double* thr = table_thr_.data() + base;
@@ -510,7 +512,7 @@ void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const 
     }
 }
 
-void SocialLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+inline void SocialLayer::update_costs(Costmap2D& master, const CellWindow& window) {
     ++cycle_;
     const CellWindow clipped = master.clip(window);
     if (clipped.empty()) return;

@@ -1,3 +1,5 @@
+// Inline definitions of emonav/costmap/static_layer.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/costmap/static_layer.hpp"
 
 #include <algorithm>
@@ -10,23 +12,18 @@
 
 namespace emonav::costmap {
 
-StaticLayer::StaticLayer(Costmap2D map, const StaticLayerParams& params) : map_(std::move(map)), params_(params) {
+inline StaticLayer::StaticLayer(Costmap2D map, const StaticLayerParams& params) : map_(std::move(map)), params_(params) {
     params_.validate();
     require(map_.cell_count() > 0, "StaticLayer", "map", "0 cells", "the static map is empty");
 }
 
-StaticLayer StaticLayer::from_file(const std::string& yaml_path, const MapInterpretation& interpretation,
-                                   const StaticLayerParams& params) {
-    return StaticLayer(load_map(yaml_path, interpretation), params);
-}
-
-void StaticLayer::set_map(Costmap2D map) {
+inline void StaticLayer::set_map(Costmap2D map) {
     require(map.cell_count() > 0, "StaticLayer", "map", "0 cells", "the static map is empty");
     map_ = std::move(map);
     need_bounds_ = true;
 }
 
-void StaticLayer::match_size(const Costmap2D& master) {
+inline void StaticLayer::match_size(const Costmap2D& master) {
     // match_size runs on every roll of a local costmap: build the message only on failure.
     if (!(std::abs(master.resolution() - map_.resolution()) <= 1e-9 * map_.resolution()))
         throw field_error("StaticLayer", "master resolution", master.resolution(),
@@ -41,14 +38,14 @@ void StaticLayer::match_size(const Costmap2D& master) {
     need_bounds_ = true;
 }
 
-void StaticLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
+inline void StaticLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
     (void)context;
     if (!need_bounds_) return;
     bounds.expand(master_extent_);
     need_bounds_ = false;
 }
 
-void StaticLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+inline void StaticLayer::update_costs(Costmap2D& master, const CellWindow& window) {
     const CellWindow w = master.clip(window);
     if (w.empty()) return;
     const CombinationMethod method = params_.combination();

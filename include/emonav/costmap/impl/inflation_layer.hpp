@@ -1,18 +1,20 @@
+// Inline definitions of emonav/costmap/inflation_layer.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/costmap/inflation_layer.hpp"
 
 namespace emonav::costmap {
 
-InflationLayer::InflationLayer(const InflationParams& params, const core::Footprint& footprint)
+inline InflationLayer::InflationLayer(const InflationParams& params, const core::Footprint& footprint)
     : inflator_(params, footprint.inscribed_radius()) {}
 
-void InflationLayer::match_size(const Costmap2D& master) {
+inline void InflationLayer::match_size(const Costmap2D& master) {
     master_extent_ = WorldBounds{};
     master_extent_.expand(master.origin().x(), master.origin().y());
     master_extent_.expand(master.origin().x() + master.size_x_m(), master.origin().y() + master.size_y_m());
     need_full_ = true;
 }
 
-void InflationLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
+inline void InflationLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
     (void)context;
     if (need_full_) {
         bounds.expand(master_extent_);
@@ -25,9 +27,9 @@ void InflationLayer::update_bounds(const UpdateContext& context, WorldBounds& bo
     bounds.expand(bounds.max_x + r, bounds.max_y + r);
 }
 
-void InflationLayer::update_costs(Costmap2D& master, const CellWindow& window) { inflator_.inflate(master, window); }
+inline void InflationLayer::update_costs(Costmap2D& master, const CellWindow& window) { inflator_.inflate(master, window); }
 
-void InflationLayer::set_parameters(const InflationParams& params, const core::Footprint& footprint) {
+inline void InflationLayer::set_parameters(const InflationParams& params, const core::Footprint& footprint) {
     inflator_.set_parameters(params, footprint.inscribed_radius());
     need_full_ = true;
 }

@@ -1,3 +1,5 @@
+// Inline definitions of emonav/costmap/distance_transform.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/costmap/distance_transform.hpp"
 
 #include <algorithm>
@@ -6,7 +8,7 @@
 
 namespace emonav::costmap {
 
-void DistanceTransform::squared(const Costmap2D& map, std::vector<std::uint32_t>& out, const ObstacleCells& obstacles) {
+inline void DistanceTransform::squared(const Costmap2D& map, std::vector<std::uint32_t>& out, const ObstacleCells& obstacles) {
     out.resize(map.cell_count());
     if (out.empty()) return;
     // A cap above the grid's diagonal keeps every existing distance exact (see detail::squared_edt_rows).
@@ -25,7 +27,7 @@ void DistanceTransform::squared(const Costmap2D& map, std::vector<std::uint32_t>
                              });
 }
 
-void DistanceTransform::metres(const Costmap2D& map, std::vector<float>& out, const ObstacleCells& obstacles) {
+inline void DistanceTransform::metres(const Costmap2D& map, std::vector<float>& out, const ObstacleCells& obstacles) {
     out.resize(map.cell_count());
     if (out.empty()) return;
     const unsigned long long span = static_cast<unsigned long long>(map.size_x()) + map.size_y();
@@ -46,11 +48,11 @@ void DistanceTransform::metres(const Costmap2D& map, std::vector<float>& out, co
                              });
 }
 
-void squared_distance_transform(const Costmap2D& map, std::vector<std::uint32_t>& out, const ObstacleCells& obstacles) {
+inline void squared_distance_transform(const Costmap2D& map, std::vector<std::uint32_t>& out, const ObstacleCells& obstacles) {
     DistanceTransform().squared(map, out, obstacles);
 }
 
-void distance_transform(const Costmap2D& map, std::vector<float>& out, const ObstacleCells& obstacles) {
+inline void distance_transform(const Costmap2D& map, std::vector<float>& out, const ObstacleCells& obstacles) {
     DistanceTransform().metres(map, out, obstacles);
 }
 

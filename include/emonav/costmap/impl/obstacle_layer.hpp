@@ -1,3 +1,5 @@
+// Inline definitions of emonav/costmap/obstacle_layer.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/costmap/obstacle_layer.hpp"
 
 #include <algorithm>
@@ -8,7 +10,7 @@
 
 namespace emonav::costmap {
 
-void ObservationSource::validate() const {
+inline void ObservationSource::validate() const {
     const std::string where = "ObservationSource '" + name + "'";
     require(std::isfinite(obstacle_range) && obstacle_range >= 0.0, where, "obstacle_range", obstacle_range,
             "must be finite and >= 0");
@@ -16,17 +18,17 @@ void ObservationSource::validate() const {
             "must be finite and >= 0");
 }
 
-void ObstacleLayerParams::validate() const {
+inline void ObstacleLayerParams::validate() const {
     require(!sources.empty(), "ObstacleLayerParams", "sources.size()", sources.size(), "needs at least one source");
     for (const ObservationSource& s : sources) s.validate();
 }
 
-ObstacleLayer::ObstacleLayer(const ObstacleLayerParams& params, const core::Footprint& footprint)
+inline ObstacleLayer::ObstacleLayer(const ObstacleLayerParams& params, const core::Footprint& footprint)
     : params_(params), footprint_(footprint) {
     params_.validate();
 }
 
-void ObstacleLayer::match_size(const Costmap2D& master) {
+inline void ObstacleLayer::match_size(const Costmap2D& master) {
     if (grid_.size_x() == master.size_x() && grid_.size_y() == master.size_y() && grid_.cell_count() > 0 &&
         grid_.resolution() == master.resolution()) {
         const double fx = (master.origin().x() - grid_.origin().x()) / grid_.resolution();
@@ -39,17 +41,17 @@ void ObstacleLayer::match_size(const Costmap2D& master) {
     grid_.resize(master.size_x(), master.size_y(), master.resolution(), master.origin(), unobserved());
 }
 
-void ObstacleLayer::reset() {
+inline void ObstacleLayer::reset() {
     grid_.fill(unobserved());
     pending_ = 0;
 }
 
-void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source) {
+inline void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source) {
     add_scan(scan, sensor_pose, source, no_skip_);
 }
 
-void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source,
-                             const std::vector<std::uint8_t>& skip_marking) {
+inline void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source,
+                                    const std::vector<std::uint8_t>& skip_marking) {
     if (!skip_marking.empty() && skip_marking.size() != scan.ranges.size())
         throw field_error("ObstacleLayer::add_scan", "skip_marking.size()", skip_marking.size(),
                           "must be 0 or the number of beams " + std::to_string(scan.ranges.size()));
@@ -67,10 +69,10 @@ void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sen
     ++pending_;
 }
 
-namespace {
+namespace detail {
 
 /// Shortens the segment origin -> end so that it stays inside [lo, hi] (origin must be inside).
-core::Vec2 clip_to_box(const core::Vec2& origin, const core::Vec2& end, const core::Vec2& lo, const core::Vec2& hi) {
+inline core::Vec2 clip_to_box(const core::Vec2& origin, const core::Vec2& end, const core::Vec2& lo, const core::Vec2& hi) {
     double t = 1.0;
     const core::Vec2 d = end - origin;
     for (int axis = 0; axis < 2; ++axis) {
@@ -80,9 +82,9 @@ core::Vec2 clip_to_box(const core::Vec2& origin, const core::Vec2& end, const co
     return origin + std::max(t, 0.0) * d;
 }
 
-}  // namespace
+}  // namespace detail
 
-void ObstacleLayer::raytrace(const Observation& o, WorldBounds& bounds) {
+inline void ObstacleLayer::raytrace(const Observation& o, WorldBounds& bounds) {
     const ObservationSource& source = params_.sources[o.source];
     const core::Vec2 origin = o.pose.position;
     Cell origin_cell;
@@ -105,7 +107,7 @@ void ObstacleLayer::raytrace(const Observation& o, WorldBounds& bounds) {
             continue;  // negative, -inf or below range_min: not a usable beam
         }
         const double a = first + scan.angle_increment * static_cast<double>(i);
-        const core::Vec2 end = clip_to_box(origin, origin + length * core::Vec2(std::cos(a), std::sin(a)), lo, hi);
+        const core::Vec2 end = detail::clip_to_box(origin, origin + length * core::Vec2(std::cos(a), std::sin(a)), lo, hi);
         long x1, y1;
         grid_.world_to_map_unbounded(end, x1, y1);
         // The end is clipped to the grid; clamping its cell too (against rounding) puts both ends on the
@@ -119,7 +121,7 @@ void ObstacleLayer::raytrace(const Observation& o, WorldBounds& bounds) {
     }
 }
 
-void ObstacleLayer::mark(const Observation& o, WorldBounds& bounds) {
+inline void ObstacleLayer::mark(const Observation& o, WorldBounds& bounds) {
     const ObservationSource& source = params_.sources[o.source];
     const core::LaserScan& scan = o.scan;
     const double first = o.pose.yaw + scan.angle_min;
@@ -138,7 +140,7 @@ void ObstacleLayer::mark(const Observation& o, WorldBounds& bounds) {
     }
 }
 
-void ObstacleLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
+inline void ObstacleLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
     for (std::size_t k = 0; k < pending_; ++k)
         if (params_.sources[observations_[k].source].clearing) raytrace(observations_[k], bounds);
     for (std::size_t k = 0; k < pending_; ++k)
@@ -151,7 +153,7 @@ void ObstacleLayer::update_bounds(const UpdateContext& context, WorldBounds& bou
     }
 }
 
-void ObstacleLayer::clear_footprint(const core::Pose2& robot) {
+inline void ObstacleLayer::clear_footprint(const core::Pose2& robot) {
     const double r = footprint_.circumscribed_radius();
     const CellWindow w = grid_.window_of(robot.position - core::Vec2(r, r), robot.position + core::Vec2(r, r));
     for (int y = w.min_y; y < w.max_y; ++y)
@@ -160,7 +162,7 @@ void ObstacleLayer::clear_footprint(const core::Pose2& robot) {
                 grid_.set_cost(static_cast<unsigned>(x), static_cast<unsigned>(y), cost::free_space);
 }
 
-void ObstacleLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+inline void ObstacleLayer::update_costs(Costmap2D& master, const CellWindow& window) {
     if (footprint_pending_) {
         clear_footprint(footprint_pose_);
         footprint_pending_ = false;

@@ -1,3 +1,5 @@
+// Inline definitions of emonav/proxemics/emotion_source.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/proxemics/emotion_source.hpp"
 
 #include <cmath>
@@ -7,18 +9,18 @@
 #include "emonav/core/error.hpp"
 
 namespace emonav::proxemics {
-namespace {
+namespace detail {
 
-void check_time(double time, std::string_view source) {
+inline void check_time(double time, std::string_view source) {
     require(std::isfinite(time), source, "time", time, "must be finite");
 }
 
 /// Index of a labelled emotion in the matrix; only called for happy, neutral, angry.
-std::size_t label_index(Emotion e) { return static_cast<std::size_t>(e); }
+inline std::size_t label_index(Emotion e) { return static_cast<std::size_t>(e); }
 
-}  // namespace
+}  // namespace detail
 
-EmotionLookup lookup_by_id(std::unordered_map<int, Emotion> table) {
+inline EmotionLookup lookup_by_id(std::unordered_map<int, Emotion> table) {
     return [table = std::move(table)](const Person& p) -> std::optional<Emotion> {
         const auto it = table.find(p.id);
         if (it == table.end()) return std::nullopt;
@@ -28,12 +30,12 @@ EmotionLookup lookup_by_id(std::unordered_map<int, Emotion> table) {
 
 // ------------------------------------------------------------------------------------------ known / unknown
 
-KnownEmotionSource::KnownEmotionSource(EmotionLookup truth) : truth_(std::move(truth)) {
+inline KnownEmotionSource::KnownEmotionSource(EmotionLookup truth) : truth_(std::move(truth)) {
     if (!truth_) throw Error("KnownEmotionSource: truth lookup is empty");
 }
 
-void KnownEmotionSource::annotate(std::vector<Person>& people, double time) {
-    check_time(time, "KnownEmotionSource");
+inline void KnownEmotionSource::annotate(std::vector<Person>& people, double time) {
+    detail::check_time(time, "KnownEmotionSource");
     for (Person& p : people) {
         const std::optional<Emotion> e = truth_(p);
         p.emotion = e.value_or(Emotion::unknown);
@@ -41,8 +43,8 @@ void KnownEmotionSource::annotate(std::vector<Person>& people, double time) {
     }
 }
 
-void UnknownEmotionSource::annotate(std::vector<Person>& people, double time) {
-    check_time(time, "UnknownEmotionSource");
+inline void UnknownEmotionSource::annotate(std::vector<Person>& people, double time) {
+    detail::check_time(time, "UnknownEmotionSource");
     for (Person& p : people) {
         p.emotion = Emotion::unknown;
         p.emotion_confidence = 0.0;
@@ -51,7 +53,7 @@ void UnknownEmotionSource::annotate(std::vector<Person>& people, double time) {
 
 // ------------------------------------------------------------------------------------------ confusion matrix
 
-ConfusionMatrix ConfusionMatrix::with_accuracy(double accuracy) {
+inline ConfusionMatrix ConfusionMatrix::with_accuracy(double accuracy) {
     require(std::isfinite(accuracy) && accuracy >= 0.0 && accuracy <= 1.0, "ConfusionMatrix", "accuracy", accuracy,
             "must lie in [0, 1]");
     ConfusionMatrix m;
@@ -61,7 +63,7 @@ ConfusionMatrix ConfusionMatrix::with_accuracy(double accuracy) {
     return m;
 }
 
-void ConfusionMatrix::validate() const {
+inline void ConfusionMatrix::validate() const {
     static constexpr const char* rows[3] = {"happy", "neutral", "angry"};
     for (std::size_t t = 0; t < 3; ++t) {
         double sum = 0.0;
@@ -76,34 +78,34 @@ void ConfusionMatrix::validate() const {
     }
 }
 
-double ConfusionMatrix::posterior(Emotion reported) const {
+inline double ConfusionMatrix::posterior(Emotion reported) const {
     if (reported == Emotion::unknown) return 0.0;
-    const std::size_t r = label_index(reported);
+    const std::size_t r = detail::label_index(reported);
     const double column = p[0][r] + p[1][r] + p[2][r];
     return column > 0.0 ? p[r][r] / column : 0.0;
 }
 
 // ------------------------------------------------------------------------------------------ noisy
 
-std::string_view to_string(NoiseMode mode) { return mode == NoiseMode::sticky ? "sticky" : "per_tick"; }
+inline std::string_view to_string(NoiseMode mode) { return mode == NoiseMode::sticky ? "sticky" : "per_tick"; }
 
-NoiseMode parse_noise_mode(std::string_view text, std::string_view where) {
+inline NoiseMode parse_noise_mode(std::string_view text, std::string_view where) {
     if (text == "per_tick") return NoiseMode::per_tick;
     if (text == "sticky") return NoiseMode::sticky;
     throw field_error(where, "mode", text, "expected per_tick or sticky");
 }
 
-NoisyEmotionSource::NoisyEmotionSource(EmotionLookup truth, const ConfusionMatrix& matrix, std::uint32_t seed,
-                                       NoiseMode mode)
+inline NoisyEmotionSource::NoisyEmotionSource(EmotionLookup truth, const ConfusionMatrix& matrix, std::uint32_t seed,
+                                              NoiseMode mode)
     : truth_(std::move(truth)), matrix_(matrix), mode_(mode), rng_(seed) {
     if (!truth_) throw Error("NoisyEmotionSource: truth lookup is empty");
     matrix_.validate();
 }
 
-Emotion NoisyEmotionSource::draw(Emotion truth) {
+inline Emotion NoisyEmotionSource::draw(Emotion truth) {
     // One 32-bit draw mapped to [0, 1) by hand, so the sequence is the same with every standard library.
     const double u = static_cast<double>(rng_()) * (1.0 / 4294967296.0);
-    const auto& row = matrix_.p[label_index(truth)];
+    const auto& row = matrix_.p[detail::label_index(truth)];
     double acc = 0.0;
     for (std::size_t r = 0; r < 3; ++r) {
         acc += row[r];
@@ -115,8 +117,8 @@ Emotion NoisyEmotionSource::draw(Emotion truth) {
     return truth;
 }
 
-void NoisyEmotionSource::annotate(std::vector<Person>& people, double time) {
-    check_time(time, "NoisyEmotionSource");
+inline void NoisyEmotionSource::annotate(std::vector<Person>& people, double time) {
+    detail::check_time(time, "NoisyEmotionSource");
     ++call_;
     for (Person& p : people) {
         const Emotion truth = truth_(p).value_or(Emotion::unknown);

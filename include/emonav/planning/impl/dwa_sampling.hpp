@@ -1,50 +1,50 @@
+// Inline definitions of emonav/planning/dwa_planner.hpp, which includes this file at its end: not for direct use.
 // DwaPlanner's sampling stages: the dynamic window and its samples, the zones that can matter, the
 // end-point critics, and the choice of a sample by forward simulation in order of partial score.
+#pragma once
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "dwa_common.hpp"
+#include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/planning/dwa_planner.hpp"
 
 namespace emonav::planning {
-namespace {
+namespace detail {
 
-using dwa::field_metres;
-using dwa::sign_of;
 
-constexpr double kEps = 1e-9;
+inline constexpr double kEps = 1e-9;
 
 // The distance from zero to the closest value of [lo, hi].
-double closest_to_zero(double lo, double hi) {
+inline double closest_to_zero(double lo, double hi) {
     if (lo <= 0.0 && hi >= 0.0) return 0.0;
     return std::min(std::abs(lo), std::abs(hi));
 }
 
 // The window [lo, hi] of one axis: current +- acc * period, clipped to [vmin, vmax]. When the current
 // velocity lies outside the limits the velocity limits win: the window collapses onto the nearest limit.
-void axis_window(double current, double acc, double period, double vmin, double vmax, double& lo, double& hi) {
+inline void axis_window(double current, double acc, double period, double vmin, double vmax, double& lo, double& hi) {
     lo = std::max(vmin, current - acc * period);
     hi = std::min(vmax, current + acc * period);
     if (lo > hi) lo = hi = std::clamp(current, vmin, vmax);
 }
 
-}  // namespace
+}  // namespace detail
 
-double DwaPlanner::sample_window(const DwaState& state, double goal_dist, DwaResult& out) {
+inline double DwaPlanner::sample_window(const DwaState& state, double goal_dist, DwaResult& out) {
     const double T = params_.control_period;
     const core::Twist2& v = state.velocity;
     double lo_x, hi_x, lo_y, hi_y, lo_w, hi_w;
-    axis_window(v.vx, params_.acc_lim_x, T, params_.min_vel_x, params_.max_vel_x, lo_x, hi_x);
-    axis_window(v.vy, params_.acc_lim_y, T, params_.min_vel_y, params_.max_vel_y, lo_y, hi_y);
-    axis_window(v.wz, params_.acc_lim_theta, T, -params_.max_vel_theta, params_.max_vel_theta, lo_w, hi_w);
-    const double slowest = std::hypot(closest_to_zero(lo_x, hi_x), closest_to_zero(lo_y, hi_y));
+    detail::axis_window(v.vx, params_.acc_lim_x, T, params_.min_vel_x, params_.max_vel_x, lo_x, hi_x);
+    detail::axis_window(v.vy, params_.acc_lim_y, T, params_.min_vel_y, params_.max_vel_y, lo_y, hi_y);
+    detail::axis_window(v.wz, params_.acc_lim_theta, T, -params_.max_vel_theta, params_.max_vel_theta, lo_w, hi_w);
+    const double slowest = std::hypot(detail::closest_to_zero(lo_x, hi_x), detail::closest_to_zero(lo_y, hi_y));
     const bool along_axis = state.speed_limit_axis.squaredNorm() > 0.0;
     double cap = along_axis ? params_.max_vel_trans : std::min(params_.max_vel_trans, state.speed_limit);
     if (params_.slow_down_near_goal)
         cap = std::min(cap, std::sqrt(2.0 * std::min(params_.acc_lim_x, params_.acc_lim_y) * goal_dist));
     // Never cap below the slowest planar speed the window can reach (the window would be empty).
-    cap = std::max(cap, slowest) + kEps;
+    cap = std::max(cap, slowest) + detail::kEps;
     // The cap along an axis, in the body frame: |v . axis| <= axis_cap.
     const core::Vec2 axis = along_axis ? core::Vec2(state.pose.rotation().inverse() * state.speed_limit_axis.normalized())
                                        : core::Vec2::Zero();
@@ -56,7 +56,7 @@ double DwaPlanner::sample_window(const DwaState& state, double goal_dist, DwaRes
                                    hi_x * axis.x() + lo_y * axis.y(), hi_x * axis.x() + hi_y * axis.y()};
         const double lo = *std::min_element(corners, corners + 4), hi = *std::max_element(corners, corners + 4);
         const double least = (lo <= 0.0 && hi >= 0.0) ? 0.0 : std::min(std::abs(lo), std::abs(hi));
-        axis_cap = std::max(state.speed_limit, least) + kEps;
+        axis_cap = std::max(state.speed_limit, least) + detail::kEps;
     }
 
     const std::size_t nx = dwa_velocity_samples(lo_x, hi_x, params_.vx_samples, vx_values_.data());
@@ -70,7 +70,7 @@ double DwaPlanner::sample_window(const DwaState& state, double goal_dist, DwaRes
             if (speed > cap) continue;
             if (along_axis && std::abs(vx_values_[ix] * axis.x() + vy_values_[iy] * axis.y()) > axis_cap) continue;
             for (std::size_t iw = 0; iw < nw; ++iw) {
-                if (speed + kEps < params_.min_vel_trans && std::abs(wz_values_[iw]) + kEps < params_.min_vel_theta)
+                if (speed + detail::kEps < params_.min_vel_trans && std::abs(wz_values_[iw]) + detail::kEps < params_.min_vel_theta)
                     continue;
                 Sample s;
                 s.twist = {vx_values_[ix], vy_values_[iy], wz_values_[iw]};
@@ -83,7 +83,7 @@ double DwaPlanner::sample_window(const DwaState& state, double goal_dist, DwaRes
     return fastest;
 }
 
-void DwaPlanner::select_zones(const DwaState& state, const std::vector<MovingZone>& zones, double fastest) {
+inline void DwaPlanner::select_zones(const DwaState& state, const std::vector<MovingZone>& zones, double fastest) {
     // A zone matters when the robot (within fastest * sim_time) and the zone's spine over the horizon can
     // come within the zone's largest radius of each other.
     zones_.clear();
@@ -100,8 +100,8 @@ void DwaPlanner::select_zones(const DwaState& state, const std::vector<MovingZon
     }
 }
 
-void DwaPlanner::score_end_points(const DwaState& state, double goal_dist, const costmap::Costmap2D& local,
-                                  DwaResult& out) {
+inline void DwaPlanner::score_end_points(const DwaState& state, double goal_dist, const costmap::Costmap2D& local,
+                                         DwaResult& out) {
     const double res = local.resolution();
     const DwaCriticWeights& w = params_.weights;
     const double align_scale = goal_dist <= params_.forward_point_distance ? 0.0 : 1.0;
@@ -127,17 +127,17 @@ void DwaPlanner::score_end_points(const DwaState& state, double goal_dist, const
         const std::int32_t pf = field_at(path_field_, forward);
         const std::int32_t gf = field_at(front_field_, forward);
         DwaCriticScores& c = s.scores;
-        c.path_distance = field_metres(pd, res);
-        c.goal_distance = field_metres(gd, res);
+        c.path_distance = dwa::field_metres(pd, res);
+        c.goal_distance = dwa::field_metres(gd, res);
         c.path_alignment = pf == detail::ChamferField::kUnreachable ? c.path_distance + params_.forward_point_distance
-                                                                    : field_metres(pf, res);
+                                                                    : dwa::field_metres(pf, res);
         c.goal_heading = gf == detail::ChamferField::kUnreachable ? c.goal_distance + params_.forward_point_distance
-                                                                  : field_metres(gf, res);
+                                                                  : dwa::field_metres(gf, res);
         c.progress = (end.position - out.carrot).norm();
         const double values[3] = {s.twist.vx, s.twist.vy, s.twist.wz};
         c.oscillation = 0.0;
         for (int a = 0; a < 3; ++a)
-            if (lock_[a] != 0 && sign_of(values[a]) == -lock_[a]) c.oscillation += 1.0;
+            if (lock_[a] != 0 && dwa::sign_of(values[a]) == -lock_[a]) c.oscillation += 1.0;
         c.twirling = std::abs(s.twist.wz);
         c.obstacle = c.escape = c.people = c.people_intrusion = 0.0;
         c.total = w.path_distance * c.path_distance + align_scale * w.path_alignment * c.path_alignment +
@@ -149,7 +149,7 @@ void DwaPlanner::score_end_points(const DwaState& state, double goal_dist, const
     }
 }
 
-void DwaPlanner::fill_heap() {
+inline void DwaPlanner::fill_heap() {
     heap_.clear();
     for (std::size_t i = 0; i < samples_.size(); ++i) {
         Sample& s = samples_[i];
@@ -159,7 +159,7 @@ void DwaPlanner::fill_heap() {
     }
 }
 
-std::int64_t DwaPlanner::choose_sample(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out) {
+inline std::int64_t DwaPlanner::choose_sample(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out) {
     soft_walkers_ = false;
     fill_heap();
     std::int64_t best = select_by_rollout(state, local, out);
@@ -175,7 +175,7 @@ std::int64_t DwaPlanner::choose_sample(const DwaState& state, const costmap::Cos
     return best;
 }
 
-std::int64_t DwaPlanner::select_by_rollout(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out) {
+inline std::int64_t DwaPlanner::select_by_rollout(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out) {
     // Forward simulation in order of partial score. The obstacle, escape and people terms are >= 0, so a
     // sample whose partial score is not below the best total cannot win: the loop stops there (ROS's early
     // exit, made tight by visiting the best partials first).

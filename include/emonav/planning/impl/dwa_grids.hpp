@@ -1,3 +1,5 @@
+// Inline definitions of emonav/planning/detail/dwa_grids.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/planning/detail/dwa_grids.hpp"
 
 #include <algorithm>
@@ -6,7 +8,7 @@
 
 namespace emonav::planning::detail {
 
-void ChamferField::reserve(std::size_t cells) {
+inline void ChamferField::reserve(std::size_t cells) {
     // The grid carries a one-cell blocked border: room for (side + 2)^2 cells.
     std::size_t side = 1;
     while (side * side < cells) ++side;
@@ -15,7 +17,7 @@ void ChamferField::reserve(std::size_t cells) {
     for (auto& b : buckets_) b.reserve(cells / 4 + 64);
 }
 
-void ChamferField::reset(const costmap::Costmap2D& map, const costmap::CellWindow& window, std::uint8_t block_from) {
+inline void ChamferField::reset(const costmap::Costmap2D& map, const costmap::CellWindow& window, std::uint8_t block_from) {
     window_ = window;
     seeds_ = 0;
     queued_ = 0;
@@ -31,7 +33,7 @@ void ChamferField::reset(const costmap::Costmap2D& map, const costmap::CellWindo
     }
 }
 
-bool ChamferField::add_seed(int mx, int my) {
+inline bool ChamferField::add_seed(int mx, int my) {
     if (!window_.contains(mx, my)) return false;
     const std::size_t i = local(mx, my);
     if (dist_[i] == kBlocked) return false;
@@ -44,7 +46,7 @@ bool ChamferField::add_seed(int mx, int my) {
     return true;
 }
 
-void ChamferField::propagate() {
+inline void ChamferField::propagate() {
     // Dial's algorithm with lazy deletion: a cell may sit in several buckets; only the entry whose
     // distance still matches is expanded. Edge weights 5 and 7 are below the 8 buckets, so relaxations
     // from bucket `current` never land in it, and the one-cell blocked border removes bounds checks.
@@ -80,11 +82,10 @@ void ChamferField::propagate() {
     }
 }
 
-namespace {
 
 // One-dimensional squared distance transform of f[0..n) into d[0..n) (Felzenszwalb & Huttenlocher 2012,
 // "Distance Transforms of Sampled Functions", algorithm DT(f)). v and z are scratch of size n and n + 1.
-void transform_1d(const float* f, float* d, int n, int* v, float* z, std::size_t stride) {
+inline void transform_1d(const float* f, float* d, int n, int* v, float* z, std::size_t stride) {
     // Only finite samples carry a parabola; kFar samples are "no obstacle".
     int k = -1;
     for (int q = 0; q < n; ++q) {
@@ -123,16 +124,15 @@ void transform_1d(const float* f, float* d, int n, int* v, float* z, std::size_t
     }
 }
 
-}  // namespace
 
-void ClearanceField::reserve(std::size_t cells, std::size_t side) {
+inline void ClearanceField::reserve(std::size_t cells, std::size_t side) {
     d2_.reserve(cells);
     f_.reserve(cells);
     v_.reserve(side);
     z_.reserve(side + 1);
 }
 
-void ClearanceField::compute(const costmap::Costmap2D& map, const costmap::CellWindow& window, bool unknown_is_obstacle) {
+inline void ClearanceField::compute(const costmap::Costmap2D& map, const costmap::CellWindow& window, bool unknown_is_obstacle) {
     window_ = window;
     const int w = window.width();
     const int h = window.height();
