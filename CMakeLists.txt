@@ -44,11 +44,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # header-only; used privately (JSON output), never in public headers
 
 # ---------------------------------------------------------------------------------------------- library
-# Split by dependency. emonav::core is header-only (Eigen alone): core, proxemics, the costmap grid, its
-# layers and inflation, and planning; a public header carries its inline definitions in <module>/impl/.
-# What pulls a third-party library or does file I/O is compiled: emonav::io (map_server maps, YAML
-# configs; yaml-cpp), emonav::safety (the FCL distance checks). emonav::emonav is the umbrella: it links
-# all of them and holds, still compiled, perception, metrics, the navigator and the report writers.
+# Split by dependency. emonav::core is header-only (Eigen alone): core, proxemics, the costmap grid with its
+# layers and inflation, planning, perception inference (segmentation, features, forest evaluation, the
+# detector, the tracker), the metric maths and the navigator; a public header carries its inline
+# definitions in <module>/impl/. What pulls a third-party library or does file I/O is compiled:
+# emonav::io (map_server maps, YAML configs, model files, scan/track/trajectory CSV, metrics JSON;
+# yaml-cpp), emonav::safety (the FCL distance checks). emonav::emonav is the umbrella: it links all of
+# them and holds, compiled, forest training, the leg-detector evaluation tools, the episode recorder and
+# the report writers.
 add_library(emonav_core INTERFACE)
 add_library(emonav::core ALIAS emonav_core)
 target_compile_features(emonav_core INTERFACE cxx_std_17)
@@ -67,10 +70,18 @@ function(emonav_compiled_library name export_name)
   emonav_set_target_options(${name})
 endfunction()
 
-emonav_compiled_library(emonav_io io
-  src/costmap/map_io.cpp src/costmap/pgm.cpp src/costmap/static_layer_file.cpp src/costmap/social_layer_yaml.cpp
-  src/proxemics/config.cpp)
-target_link_libraries(emonav_io PUBLIC emonav_core PRIVATE yaml-cpp)
+set(_emonav_io_sources
+    src/costmap/map_io.cpp src/costmap/pgm.cpp src/costmap/static_layer_file.cpp src/costmap/social_layer_yaml.cpp
+    src/proxemics/config.cpp
+    src/perception/forest_file.cpp src/perception/default_model.cpp src/perception/scan_csv.cpp
+    src/perception/tracking_csv.cpp
+    src/metrics/trajectory_csv.cpp src/metrics/metrics_json.cpp)
+emonav_compiled_library(emonav_io io ${_emonav_io_sources})
+target_link_libraries(emonav_io PUBLIC emonav_core PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# Where perception::default_leg_model_path() looks for the shipped model (installed copy first).
+target_compile_definitions(emonav_io PRIVATE
+  EMONAV_MODEL_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/emonav/models"
+  EMONAV_MODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/models")
 
 emonav_compiled_library(emonav_safety safety src/metrics/physical_safety.cpp)
 target_link_libraries(emonav_safety PUBLIC emonav_core PRIVATE fcl)
@@ -78,9 +89,9 @@ target_link_libraries(emonav_safety PUBLIC emonav_core PRIVATE fcl)
 file(GLOB _emonav_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/perception/*.cpp
      ${PROJECT_SOURCE_DIR}/src/metrics/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/nav/*.cpp
      ${PROJECT_SOURCE_DIR}/src/report/*.cpp)
-list(REMOVE_ITEM _emonav_sources ${PROJECT_SOURCE_DIR}/src/metrics/physical_safety.cpp)
+list(TRANSFORM _emonav_io_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+list(REMOVE_ITEM _emonav_sources ${_emonav_io_sources} ${PROJECT_SOURCE_DIR}/src/metrics/physical_safety.cpp)
 # The replay page's skeleton, style and script (src/report/replay/) become string constants of the library.
 include(EmonavEmbedAssets)
 emonav_embed_assets(OUTPUT ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp NAMESPACE emonav::report::detail
@@ -90,10 +101,6 @@ emonav_embed_assets(OUTPUT ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp NAM
 emonav_compiled_library(emonav emonav ${_emonav_sources} ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp)
 target_link_libraries(emonav PUBLIC emonav_core emonav_io emonav_safety
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-# Where perception::default_leg_model_path() looks for the shipped model (installed copy first).
-target_compile_definitions(emonav PRIVATE
-  EMONAV_MODEL_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/emonav/models"
-  EMONAV_MODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/models")
 
 file(GLOB _emonav_sim_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
 if(EMONAV_WITH_SIM)

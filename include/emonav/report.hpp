@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Umbrella header of emonav::report.
+/// Umbrella header of emonav::report (SVG figures, tables, the replay and index pages). Compiled: link
+/// emonav::emonav.
 #include "emonav/report/episode_index.hpp"
 #include "emonav/report/figures.hpp"
 #include "emonav/report/palette.hpp"

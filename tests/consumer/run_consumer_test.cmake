@@ -41,6 +41,14 @@ endforeach()
 run_step(${CMAKE_CXX_COMPILER} -std=c++17 "${EMONAV_CONSUMER_SOURCE}/core_main.cpp" -o "${build}/consumer_core_bare"
          "-I${prefix}/include" ${eigen_flags})
 run_step("${build}/consumer_core_bare")
+# The whole navigator is header-only too: the example that runs it without the simulator (a room, an
+# angry person, the robot's motion integrated from the commands) builds and reaches its goal the same way.
+set(navigator_example "${EMONAV_CONSUMER_SOURCE}/../../examples/social_navigator.cpp")
+if(EXISTS "${navigator_example}")
+  run_step(${CMAKE_CXX_COMPILER} -std=c++17 -O2 "${navigator_example}" -o "${build}/navigator_bare"
+           "-I${prefix}/include" ${eigen_flags})
+  run_step("${build}/navigator_bare")
+endif()
 if(EXISTS "${build}/consumer_sim")
   # The default loop runs the leg detector on the shipped model: take the staged install's copy.
   set(model "${prefix}/share/emonav/models/legs_default.forest")

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// map_server maps (a YAML file plus a PGM image) to and from Costmap2D, following ROS 1's map_server
-/// (image_loader.cpp, map_saver.cpp) and costmap_2d's StaticLayer::interpretValue.
+/// (image_loader.cpp, map_saver.cpp) and costmap_2d's StaticLayer::interpretValue. Compiled: link
+/// emonav::io.
 
 #include <cstdint>
 #include <string>

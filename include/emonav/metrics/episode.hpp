@@ -3,6 +3,7 @@
 /// Episode metrics: an accumulator fed one step at a time with ground truth (time, robot pose, people with
 /// their TRUE personal distance, body radius and velocity), and the summary it produces. Every metric is
 /// defined with its formula and source in docs/metrics.md.
+/// Compiled (it measures physical safety with FCL): link emonav::emonav.
 
 #include <cstddef>
 #include <limits>

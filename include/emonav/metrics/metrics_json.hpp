@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// JSON output of episode metrics (the simulator's and `emonav metrics --json`'s format).
+/// JSON output of episode metrics (the simulator's and `emonav metrics --json`'s format). Compiled: link
+/// emonav::io.
 
 #include <string>
 #include <vector>

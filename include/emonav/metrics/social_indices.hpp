@@ -120,3 +120,6 @@ inline double rmi(const core::Vec2& robot, const core::Vec2& robot_velocity, con
 }
 
 }  // namespace emonav::metrics
+
+// The inline definitions (emonav::core is header-only): include/emonav/metrics/impl/.
+#include "emonav/metrics/impl/social_indices.hpp"

@@ -40,3 +40,6 @@ double wilcoxon_signed_rank_p(const std::vector<double>& diffs);
 double normal_cdf(double z);
 
 }  // namespace emonav::metrics
+
+// The inline definitions (emonav::core is header-only): include/emonav/metrics/impl/.
+#include "emonav/metrics/impl/statistics.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The trajectory log format read by `emonav metrics` and written by the simulator, and the offline
-/// evaluation of such a log.
+/// evaluation of such a log. Compiled: link emonav::io (evaluate_trajectory: emonav::emonav).
 ///
 /// Format (UTF-8 text, comma-separated, '\n' or "\r\n" line ends, docs/metrics.md has the full spec):
 ///
@@ -86,7 +86,8 @@ void write_trajectory_csv(const std::string& path, const Trajectory& trajectory)
 
 /// Runs an EpisodeRecorder over every step (people's d_c from params.personal_distances, body radius
 /// params.body_radii by age). When `series` is non-null it receives the SII series. Throws like
-/// EpisodeRecorder::record (with the step index in the message).
+/// EpisodeRecorder::record (with the step index in the message). Compiled into emonav::emonav (the rest of
+/// this file: emonav::io).
 EpisodeMetrics evaluate_trajectory(const Trajectory& trajectory, const EpisodeParams& params,
                                    std::vector<SiiSample>* series = nullptr);
 

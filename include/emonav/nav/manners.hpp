@@ -30,3 +30,6 @@ double speed_limit_near_people(const core::Vec2& robot, const std::vector<planni
                                const core::Vec2& heading = core::Vec2::Zero());
 
 }  // namespace emonav::nav
+
+// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+#include "emonav/nav/impl/manners.hpp"

@@ -273,3 +273,6 @@ costmap::GlobalCostmapParams global_costmap_params(const NavigatorParams& params
 costmap::LocalCostmapParams local_costmap_params(const NavigatorParams& params);
 
 }  // namespace emonav::nav
+
+// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+#include "emonav/nav/impl/navigator_params.hpp"

@@ -73,3 +73,6 @@ private:
 };
 
 }  // namespace emonav::nav
+
+// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+#include "emonav/nav/impl/recovery_ladder.hpp"

@@ -135,3 +135,6 @@ private:
 };
 
 }  // namespace emonav::nav
+
+// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+#include "emonav/nav/impl/safety_check.hpp"

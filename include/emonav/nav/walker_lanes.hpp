@@ -42,3 +42,6 @@ bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLane& walker, con
                     double robot_speed, const PredictionParams& prediction);
 
 }  // namespace emonav::nav
+
+// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+#include "emonav/nav/impl/walker_lanes.hpp"

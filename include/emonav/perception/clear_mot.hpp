@@ -3,6 +3,7 @@
 /// CLEAR MOT scores of people tracks against annotated people (Bernardin and Stiefelhagen, "Evaluating
 /// Multiple Object Tracking Performance: The CLEAR MOT Metrics", EURASIP JIVP 2008), with the frame
 /// procedure of py-motmetrics and its fragmentation count. Formulas in docs/perception.md.
+/// Compiled: link emonav::emonav.
 
 #include <cstddef>
 #include <optional>

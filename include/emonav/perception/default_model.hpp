@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Where the shipped leg-detector model (models/legs_default.forest) is found at run time.
+/// Where the shipped leg-detector model (models/legs_default.forest) is found at run time. Compiled: link
+/// emonav::io.
 
 #include <string>
 #include <vector>

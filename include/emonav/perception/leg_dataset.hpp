@@ -2,6 +2,7 @@
 /// \file
 /// From labelled scans to labelled cluster samples, grouped cross-validation folds, and the metrics of a
 /// binary classifier (precision, recall, F1, ROC AUC, average precision).
+/// Compiled: link emonav::emonav.
 
 #include <cstdint>
 #include <string>

@@ -92,3 +92,6 @@ private:
 };
 
 }  // namespace emonav::perception
+
+// The inline definitions (emonav::core is header-only): include/emonav/perception/impl/.
+#include "emonav/perception/impl/leg_features.hpp"

@@ -4,6 +4,7 @@
 /// scans with the threshold calibrated on held-out recordings, and cross-validation that holds out whole
 /// recordings. One recipe for `emonav legs train|cv`, the simulator's in-process forest and the shipped
 /// model; its defaults were chosen by held-out recordings (docs/perception.md, "Model selection").
+/// Compiled: link emonav::emonav.
 
 #include <cstdint>
 #include <optional>

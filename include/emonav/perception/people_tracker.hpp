@@ -145,3 +145,6 @@ private:
 };
 
 }  // namespace emonav::perception
+
+// The inline definitions (emonav::core is header-only): include/emonav/perception/impl/.
+#include "emonav/perception/impl/people_tracker.hpp"

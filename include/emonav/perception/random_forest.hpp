@@ -80,7 +80,7 @@ public:
 
     /// Trains on `data` (at most 255 features). Throws emonav::Error on invalid params, an empty set, rows without both classes,
     /// labels other than 0/1, non-finite features, or an active feature index out of range.
-    /// Deterministic for a given (data, params without threads).
+    /// Deterministic for a given (data, params without threads). Compiled: link emonav::emonav.
     static RandomForest train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob = nullptr);
     /// As train(data, params, oob), calling `on_tree(trees_done, trees_total)` after each tree (from the
     /// training threads, never concurrently) so that a caller can show progress. The forest is the same;
@@ -116,6 +116,7 @@ public:
     void set_decision_threshold(double threshold);
 
     /// Writes the forest in the emonav_forest version 2 text format. Throws emonav::Error when empty.
+    /// save and load are compiled: link emonav::io.
     void save(std::ostream& out) const;
     /// Saves to a file; throws emonav::Error when it cannot be written.
     void save(const std::string& path) const;
@@ -155,3 +156,6 @@ private:
 };
 
 }  // namespace emonav::perception
+
+// The inline definitions (emonav::core is header-only): include/emonav/perception/impl/.
+#include "emonav/perception/impl/random_forest.hpp"

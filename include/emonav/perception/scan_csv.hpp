@@ -2,6 +2,7 @@
 /// \file
 /// Labelled laser scans in the project's scans CSV format (one row per scan, per-beam labels), the format
 /// of the leg_tracker training scans and of the simulator's recorded scans. See docs/perception.md.
+/// Compiled: link emonav::io.
 ///
 /// Header (exactly):
 ///   dataset,file,topic,scan_id,stamp,angle_min,angle_increment,range_min,range_max,n_beams,ranges,labels

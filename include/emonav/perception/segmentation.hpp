@@ -89,3 +89,6 @@ private:
 };
 
 }  // namespace emonav::perception
+
+// The inline definitions (emonav::core is header-only): include/emonav/perception/impl/.
+#include "emonav/perception/impl/segmentation.hpp"

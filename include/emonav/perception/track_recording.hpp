@@ -5,6 +5,7 @@
 /// the same interface), the detector and the tracker, and one TrackRow per confirmed track per scan, in
 /// that scan's own frame. With odometry the legs are tracked in the odometry frame, so the robot's own
 /// motion does not enter the people's velocities.
+/// Compiled: link emonav::emonav.
 
 #include <functional>
 #include <optional>

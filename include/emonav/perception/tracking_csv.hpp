@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The three small CSV files of people tracking on recordings (docs/perception.md, "Tracking recordings"):
+/// The three small CSV files of people tracking on recordings (docs/perception.md, "Tracking recordings").
+/// Compiled: link emonav::io. The files:
 ///
 ///   odometry  `stamp,x,y,yaw`                          pose of the scan's frame in the odometry frame
 ///   tracks    `stamp,track_id,x,y,vx,vy,confidence`    one row per confirmed track per scan (`legs track`)

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
 /// Reading the proxemics policy and the emotion source from YAML text (format: docs/proxemics.md).
+/// Compiled: link emonav::io.
 /// Loading is all-or-nothing: on any error nothing is returned and emonav::Error names the source
 /// (`where`, e.g. a file path), the key and the offending value.
 

@@ -1,4 +1,6 @@
+// Inline definitions of emonav/perception/leg_detector.hpp, which includes this file at its end: not for direct use.
 // LegDetector: segmentation, features and forest per scan.
+#pragma once
 #include "emonav/perception/leg_detector.hpp"
 
 #include <cmath>
@@ -6,7 +8,7 @@
 
 namespace emonav::perception {
 
-void LegDetectorParams::validate() const {
+inline void LegDetectorParams::validate() const {
     segmentation.validate();
     require(min_probability >= 0.0 && min_probability <= 1.0, "LegDetectorParams", "min_probability",
             min_probability, "must lie in [0, 1]");
@@ -15,22 +17,22 @@ void LegDetectorParams::validate() const {
                 "must lie in [0, 1]");
 }
 
-namespace {
-const LegDetectorParams& checked(const LegDetectorParams& p) {
+namespace detail {
+inline const LegDetectorParams& checked(const LegDetectorParams& p) {
     p.validate();
     return p;
 }
-}  // namespace
+}  // namespace detail
 
-LegDetector::LegDetector(RandomForest forest, const LegDetectorParams& params)
-    : forest_(std::move(forest)), params_(checked(params)), segmenter_(params.segmentation) {
+inline LegDetector::LegDetector(RandomForest forest, const LegDetectorParams& params)
+    : forest_(std::move(forest)), params_(detail::checked(params)), segmenter_(params.segmentation) {
     require(!forest_.empty(), "LegDetector", "forest", "empty", "needs a trained or loaded forest");
     require(forest_.input_count() == static_cast<std::size_t>(kLegFeatureCount), "LegDetector",
             "forest.input_count()", forest_.input_count(),
             "does not match the leg feature count " + std::to_string(kLegFeatureCount));
 }
 
-const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan) {
+inline const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan) {
     segmenter_.segment(scan, seg_);
     const std::size_t n = seg_.clusters.size();
     features_.resize(n * kLegFeatureCount);
@@ -47,7 +49,7 @@ const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan
     return candidates_;
 }
 
-const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan, const core::Pose2& sensor_pose) {
+inline const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan, const core::Pose2& sensor_pose) {
     sensor_pose.validate("LegDetector::detect: sensor_pose");
     detect(scan);
     for (auto& c : candidates_) c.position = sensor_pose.to_parent(c.position);

@@ -1,42 +1,42 @@
+// Inline definitions of emonav/nav/detail/people_stage.hpp, which includes this file at its end: not for direct use.
 // The navigator's people stage.
-#include "people_stage.hpp"
+#pragma once
+#include "emonav/nav/detail/people_stage.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace emonav::nav::detail {
-namespace {
 
 // A walker stays a walker until slower than this fraction of walker_speed (hysteresis against flicker
 // between the grid's zones and the predicted ones).
-constexpr double kWalkerHysteresis = 0.7;
-constexpr std::size_t kReservePeople = 64;
+inline constexpr double kWalkerHysteresis = 0.7;
+inline constexpr std::size_t kReservePeople = 64;
 // [s] a shrink outlives a person's absence from view this long (a short occlusion or tracking gap).
-constexpr double kShrinkMemory = 2.0;
+inline constexpr double kShrinkMemory = 2.0;
 // [m] a return this much beyond a person's body radius from their centre is still theirs (a walking leg
 // reaches about 0.35 m from the body centre, and the estimate lags a walker by about 0.1 m).
-constexpr double kLegReach = 0.25;
+inline constexpr double kLegReach = 0.25;
 // [m] a tracked person this near a remembered one is the same person, seen again.
-constexpr double kSamePerson = 0.6;
+inline constexpr double kSamePerson = 0.6;
 
-proxemics::ProxemicsParams with_robot_radius(proxemics::ProxemicsParams p, const core::Footprint& footprint) {
+inline proxemics::ProxemicsParams with_robot_radius(proxemics::ProxemicsParams p, const core::Footprint& footprint) {
     p.robot_radius = footprint.circumscribed_radius();
     return p;
 }
 
 /// The tracker's parameters; with a detector, its legs count from the detector's decision threshold (the
 /// model's calibrated one unless the detector's parameters set another).
-perception::PeopleTrackerParams tracker_params(const NavigatorParams& params,
-                                               const std::optional<perception::RandomForest>& forest) {
+inline perception::PeopleTrackerParams tracker_params(const NavigatorParams& params,
+                                                      const std::optional<perception::RandomForest>& forest) {
     perception::PeopleTrackerParams p = params.tracker;
     if (forest)
         p.min_leg_probability = params.detector.leg_threshold ? *params.detector.leg_threshold : forest->decision_threshold();
     return p;
 }
 
-}  // namespace
 
-PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception::RandomForest> forest)
+inline PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception::RandomForest> forest)
     : params_(params),
       policy_(with_robot_radius(params.proxemics, params.footprint)),
       tracker_(tracker_params(params, forest)) {
@@ -53,8 +53,8 @@ PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception
     remembered_.reserve(kReservePeople);
 }
 
-void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose2& sensor,
-                         const std::vector<proxemics::Person>* external) {
+inline void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose2& sensor,
+                                const std::vector<proxemics::Person>* external) {
     if (external) {
         people_.assign(external->begin(), external->end());
     } else if (detector_ && scan) {
@@ -70,7 +70,7 @@ void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose
     if (scan) mark_person_beams(*scan, sensor);
 }
 
-void PeopleStage::recall_remembered(double t, const core::LaserScan& scan, const core::Pose2& sensor) {
+inline void PeopleStage::recall_remembered(double t, const core::LaserScan& scan, const core::Pose2& sensor) {
     const double standing_memory = params_.people_memory, walker_memory = params_.walker_memory;
     if (!(standing_memory > 0.0) && !(walker_memory > 0.0)) return;
     const auto tracked_now = [&](int id) {
@@ -104,7 +104,7 @@ void PeopleStage::recall_remembered(double t, const core::LaserScan& scan, const
     for (const Remembered& r : remembered_) people_.push_back(r.person);
 }
 
-bool PeopleStage::seen_through(const core::Vec2& p, const core::LaserScan& scan, const core::Pose2& sensor) const {
+inline bool PeopleStage::seen_through(const core::Vec2& p, const core::LaserScan& scan, const core::Pose2& sensor) const {
     if (scan.size() < 2) return false;
     const core::Vec2 local = sensor.to_local(p);
     const double distance = local.norm();
@@ -121,7 +121,7 @@ bool PeopleStage::seen_through(const core::Vec2& p, const core::LaserScan& scan,
     return no_return || (scan.is_valid(i) && r > distance + params_.proxemics.body_radius);
 }
 
-void PeopleStage::mark_person_beams(const core::LaserScan& scan, const core::Pose2& sensor) {
+inline void PeopleStage::mark_person_beams(const core::LaserScan& scan, const core::Pose2& sensor) {
     person_beams_.assign(scan.size(), 0);
     if (people_.empty()) return;
     const double reach = params_.proxemics.body_radius + kLegReach;
@@ -136,11 +136,11 @@ void PeopleStage::mark_person_beams(const core::LaserScan& scan, const core::Pos
     }
 }
 
-bool PeopleStage::was_walker(int id) const {
+inline bool PeopleStage::was_walker(int id) const {
     return id >= 0 && std::find(walkers_.begin(), walkers_.end(), id) != walkers_.end();
 }
 
-void PeopleStage::annotate_and_predict(double t) {
+inline void PeopleStage::annotate_and_predict(double t) {
     planned_.clear();
     zones_.clear();
     standing_.clear();
@@ -183,30 +183,30 @@ void PeopleStage::annotate_and_predict(double t) {
                    shrinks_.end());
 }
 
-PeopleStage::Shrink* PeopleStage::find_shrink(int id) {
+inline PeopleStage::Shrink* PeopleStage::find_shrink(int id) {
     for (Shrink& s : shrinks_)
         if (s.id == id) return &s;
     return nullptr;
 }
 
-const PlannedPerson* PeopleStage::find(int id) const {
+inline const PlannedPerson* PeopleStage::find(int id) const {
     for (const PlannedPerson& p : planned_)
         if (p.person.id == id) return &p;
     return nullptr;
 }
 
-double PeopleStage::shrink_of(int id) const {
+inline double PeopleStage::shrink_of(int id) const {
     for (const Shrink& s : shrinks_)
         if (s.id == id) return s.metres;
     return 0.0;
 }
 
-bool PeopleStage::can_shrink(int id) const {
+inline bool PeopleStage::can_shrink(int id) const {
     const PlannedPerson* p = find(id);
     return p && p->effective_radius > floor_ + 1e-9;
 }
 
-bool PeopleStage::shrink(int id) {
+inline bool PeopleStage::shrink(int id) {
     if (id < 0 || !can_shrink(id)) return false;
     const PlannedPerson* p = find(id);
     const double most = p->planned_radius - floor_;
@@ -221,7 +221,7 @@ bool PeopleStage::shrink(int id) {
     return true;
 }
 
-void PeopleStage::restore(int id) {
+inline void PeopleStage::restore(int id) {
     shrinks_.erase(std::remove_if(shrinks_.begin(), shrinks_.end(), [&](const Shrink& s) { return s.id == id; }),
                    shrinks_.end());
 }

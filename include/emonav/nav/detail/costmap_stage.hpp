@@ -10,7 +10,7 @@
 #include "emonav/costmap/navigation_costmaps.hpp"
 #include "emonav/costmap/social_layer.hpp"
 #include "emonav/nav/navigator_params.hpp"
-#include "emonav/nav/social_navigator.hpp"
+#include "emonav/nav/navigator_types.hpp"
 
 namespace emonav::nav::detail {
 
@@ -58,3 +58,6 @@ private:
 };
 
 }  // namespace emonav::nav::detail
+
+// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+#include "emonav/nav/impl/costmap_stage.hpp"

@@ -1,37 +1,37 @@
+// Inline definitions of emonav/nav/detail/path_tracker.hpp, which includes this file at its end: not for direct use.
 // The navigator's hold on the global path, and the carrot follower.
-#include "path_tracker.hpp"
+#pragma once
+#include "emonav/nav/detail/path_tracker.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace emonav::nav::detail {
-namespace {
 
-constexpr std::size_t kPathReserve = 8192;  // poses; a 400 m path at 0.05 m cells
-constexpr std::size_t kIndexSearch = 40;    // path poses searched ahead of the tracked index per tick
-constexpr double kNearRobot = 0.4;          // [m] path poses this close to the robot are not checked for blocks
+inline constexpr std::size_t kPathReserve = 8192;  // poses; a 400 m path at 0.05 m cells
+inline constexpr std::size_t kIndexSearch = 40;    // path poses searched ahead of the tracked index per tick
+inline constexpr double kNearRobot = 0.4;          // [m] path poses this close to the robot are not checked for blocks
 
-}  // namespace
 
-PathTracker::PathTracker() {
+inline PathTracker::PathTracker() {
     path_.poses.reserve(kPathReserve);
     remaining_.poses.reserve(kPathReserve);
 }
 
-void PathTracker::set_path(const planning::Path& path, const core::Pose2& goal) {
+inline void PathTracker::set_path(const planning::Path& path, const core::Pose2& goal) {
     path_.poses.assign(path.poses.begin(), path.poses.end());
     index_ = 0;
     goal_yaw_ = goal.yaw;
 }
 
-void PathTracker::clear() {
+inline void PathTracker::clear() {
     path_.poses.clear();
     remaining_.poses.clear();
     index_ = 0;
 }
 
-void PathTracker::advance(const core::Pose2& robot) {
+inline void PathTracker::advance(const core::Pose2& robot) {
     if (path_.poses.empty()) {
         remaining_.poses.clear();
         return;
@@ -46,13 +46,13 @@ void PathTracker::advance(const core::Pose2& robot) {
     remaining_.poses.back().yaw = goal_yaw_;
 }
 
-double PathTracker::remaining_length(const core::Vec2& robot) const {
+inline double PathTracker::remaining_length(const core::Vec2& robot) const {
     if (remaining_.poses.empty()) return std::numeric_limits<double>::infinity();
     return (remaining_.poses.front().position - robot).norm() + remaining_.length();
 }
 
-bool PathTracker::ahead_blocked(const core::Pose2& robot, double distance,
-                                const std::function<bool(const core::Vec2&)>& blocked) const {
+inline bool PathTracker::ahead_blocked(const core::Pose2& robot, double distance,
+                                       const std::function<bool(const core::Vec2&)>& blocked) const {
     const auto& poses = path_.poses;
     double along = 0.0;
     for (std::size_t i = index_; i + 1 < poses.size() && along < distance; ++i) {
@@ -64,7 +64,7 @@ bool PathTracker::ahead_blocked(const core::Pose2& robot, double distance,
     return false;
 }
 
-core::Vec2 PathTracker::direction_ahead(const core::Vec2& robot, double distance) const {
+inline core::Vec2 PathTracker::direction_ahead(const core::Vec2& robot, double distance) const {
     const auto& poses = path_.poses;
     if (poses.empty()) return core::Vec2::Zero();
     std::size_t c = index_;
@@ -77,13 +77,13 @@ core::Vec2 PathTracker::direction_ahead(const core::Vec2& robot, double distance
     return d.norm() > 1e-6 ? core::Vec2(d / d.norm()) : core::Vec2::Zero();
 }
 
-bool PathTracker::passes_within(const core::Vec2& centre, double radius) const {
+inline bool PathTracker::passes_within(const core::Vec2& centre, double radius) const {
     for (std::size_t i = index_; i < path_.poses.size(); ++i)
         if ((path_.poses[i].position - centre).squaredNorm() < radius * radius) return true;
     return false;
 }
 
-core::Twist2 PathTracker::follow(const core::Pose2& robot, const core::Vec2& goal, const FollowerParams& f) const {
+inline core::Twist2 PathTracker::follow(const core::Pose2& robot, const core::Vec2& goal, const FollowerParams& f) const {
     const auto& poses = path_.poses;
     core::Twist2 cmd;
     if (poses.empty()) return cmd;

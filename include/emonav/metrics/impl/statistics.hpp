@@ -1,3 +1,5 @@
+// Inline definitions of emonav/metrics/statistics.hpp, which includes this file at its end: not for direct use.
+#pragma once
 #include "emonav/metrics/statistics.hpp"
 
 #include <algorithm>
@@ -9,20 +11,20 @@
 #include "emonav/core/error.hpp"
 
 namespace emonav::metrics {
-namespace {
+namespace detail {
 
-double mean_of(const std::vector<double>& v) {
+inline double mean_of(const std::vector<double>& v) {
     return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
 /// log of the binomial probability mass C(n, k) / 2^n.
-double log_binomial_half(long n, long k) {
+inline double log_binomial_half(long n, long k) {
     return std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(k) + 1.0) -
            std::lgamma(static_cast<double>(n - k) + 1.0) - static_cast<double>(n) * std::log(2.0);
 }
 
 /// Average ranks (1-based) of |d| for the non-zero differences, in the order given.
-std::vector<double> signed_rank_ranks(const std::vector<double>& nonzero) {
+inline std::vector<double> signed_rank_ranks(const std::vector<double>& nonzero) {
     const std::size_t n = nonzero.size();
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), 0);
@@ -39,17 +41,17 @@ std::vector<double> signed_rank_ranks(const std::vector<double>& nonzero) {
     return ranks;
 }
 
-}  // namespace
+}  // namespace detail
 
-double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+inline double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
-ConfidenceInterval bootstrap_mean_ci(const std::vector<double>& values, int resamples, double level,
-                                     std::uint64_t seed) {
+inline ConfidenceInterval bootstrap_mean_ci(const std::vector<double>& values, int resamples, double level,
+                                            std::uint64_t seed) {
     require(resamples >= 1, "bootstrap_mean_ci", "resamples", resamples, "must be >= 1");
     require(level > 0.0 && level < 1.0, "bootstrap_mean_ci", "level", level, "must lie in (0, 1)");
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (values.empty()) return {nan, nan, nan};
-    const double estimate = mean_of(values);
+    const double estimate = detail::mean_of(values);
     if (values.size() == 1) return {estimate, estimate, estimate};
     std::mt19937_64 rng(seed);
     std::uniform_int_distribution<std::size_t> pick(0, values.size() - 1);
@@ -71,18 +73,18 @@ ConfidenceInterval bootstrap_mean_ci(const std::vector<double>& values, int resa
     return {estimate, quantile(tail), quantile(1.0 - tail)};
 }
 
-double mcnemar_exact_p(long only_first, long only_second) {
+inline double mcnemar_exact_p(long only_first, long only_second) {
     require(only_first >= 0, "mcnemar_exact_p", "only_first", only_first, "must be >= 0");
     require(only_second >= 0, "mcnemar_exact_p", "only_second", only_second, "must be >= 0");
     const long n = only_first + only_second;
     if (n == 0) return 1.0;
     const long k = std::min(only_first, only_second);
     double tail = 0.0;
-    for (long i = 0; i <= k; ++i) tail += std::exp(log_binomial_half(n, i));
+    for (long i = 0; i <= k; ++i) tail += std::exp(detail::log_binomial_half(n, i));
     return std::min(1.0, 2.0 * tail);
 }
 
-double wilcoxon_signed_rank_p(const std::vector<double>& diffs) {
+inline double wilcoxon_signed_rank_p(const std::vector<double>& diffs) {
     std::vector<double> nonzero;
     nonzero.reserve(diffs.size());
     for (double d : diffs) {
@@ -91,7 +93,7 @@ double wilcoxon_signed_rank_p(const std::vector<double>& diffs) {
     }
     const std::size_t n = nonzero.size();
     if (n == 0) return 1.0;
-    const std::vector<double> ranks = signed_rank_ranks(nonzero);
+    const std::vector<double> ranks = detail::signed_rank_ranks(nonzero);
     double w_plus = 0.0;
     for (std::size_t i = 0; i < n; ++i)
         if (nonzero[i] > 0.0) w_plus += ranks[i];

@@ -1,4 +1,6 @@
+// Inline definitions of emonav/nav/manners.hpp, which includes this file at its end: not for direct use.
 // The speed cap near people.
+#pragma once
 #include "emonav/nav/manners.hpp"
 
 #include <algorithm>
@@ -6,8 +8,8 @@
 
 namespace emonav::nav {
 
-double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon,
-                      const core::Vec2& heading) {
+inline double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon,
+                             const core::Vec2& heading) {
     constexpr double kStep = 0.25;  // [s]
     double least = std::numeric_limits<double>::infinity();
     for (const planning::MovingZone& z : zones) {
@@ -20,9 +22,9 @@ double least_zone_gap(const core::Vec2& robot, const std::vector<planning::Movin
     return least;
 }
 
-double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
-                               double horizon, double max_speed, const MannersParams& manners,
-                               const core::Vec2& heading) {
+inline double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
+                                      double horizon, double max_speed, const MannersParams& manners,
+                                      const core::Vec2& heading) {
     if (!manners.slow_down || zones.empty()) return std::numeric_limits<double>::infinity();
     const double gap = least_zone_gap(robot, zones, horizon, heading);
     if (!(gap < manners.slow_distance)) return std::numeric_limits<double>::infinity();

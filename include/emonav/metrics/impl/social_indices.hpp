@@ -1,4 +1,6 @@
+// Inline definitions of emonav/metrics/social_indices.hpp, which includes this file at its end: not for direct use.
 // SII, SGI and RMI (Truong and Ngo); Taubin circle fit for group centres.
+#pragma once
 #include "emonav/metrics/social_indices.hpp"
 
 #include <algorithm>
@@ -7,7 +9,7 @@
 
 namespace emonav::metrics {
 
-void SiiParams::validate() const {
+inline void SiiParams::validate() const {
     const char* w = "SiiParams";
     require(std::isfinite(comfort_threshold) && comfort_threshold > 0.0 && comfort_threshold < 1.0, w,
             "comfort_threshold", comfort_threshold, "must lie in (0, 1)");
@@ -19,21 +21,21 @@ void SiiParams::validate() const {
             fixed_personal_distance, "must be finite and > 0");
 }
 
-void SgiParams::validate() const {
+inline void SgiParams::validate() const {
     require(std::isfinite(sigma_scale) && sigma_scale > 0.0, "SgiParams", "sigma_scale", sigma_scale,
             "must be finite and > 0");
     require(std::isfinite(min_radius) && min_radius > 0.0, "SgiParams", "min_radius", min_radius,
             "must be finite and > 0");
 }
 
-void RmiParams::validate() const {
+inline void RmiParams::validate() const {
     require(std::isfinite(min_distance) && min_distance > 0.0, "RmiParams", "min_distance", min_distance,
             "must be finite and > 0");
     require(std::isfinite(threshold) && threshold > 0.0, "RmiParams", "threshold", threshold,
             "must be finite and > 0");
 }
 
-double sii_gaussian(double distance, double personal_distance) {
+inline double sii_gaussian(double distance, double personal_distance) {
     require(std::isfinite(distance) && distance >= 0.0, "sii", "distance", distance, "must be finite and >= 0");
     require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii", "personal_distance",
             personal_distance, "must be finite and > 0");
@@ -41,7 +43,7 @@ double sii_gaussian(double distance, double personal_distance) {
     return std::exp(-2.0 * q * q);
 }
 
-double sii_threshold_distance(double threshold, double personal_distance) {
+inline double sii_threshold_distance(double threshold, double personal_distance) {
     require(std::isfinite(threshold) && threshold > 0.0 && threshold < 1.0, "sii_threshold_distance", "threshold",
             threshold, "must lie in (0, 1)");
     require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii_threshold_distance",
@@ -49,11 +51,11 @@ double sii_threshold_distance(double threshold, double personal_distance) {
     return 0.5 * personal_distance * std::sqrt(-2.0 * std::log(threshold));
 }
 
-namespace {
-void check_robot(const core::Vec2& robot, const char* where) {
+namespace detail {
+inline void check_robot(const core::Vec2& robot, const char* where) {
     require(robot.allFinite(), where, "robot position", robot.transpose(), "must be finite");
 }
-void check_people(const HumanState* people, std::size_t count, const char* where) {
+inline void check_people(const HumanState* people, std::size_t count, const char* where) {
     require(count == 0 || people != nullptr, where, "people", "null", "null pointer with count > 0");
     for (std::size_t i = 0; i < count; ++i) {
         const HumanState& h = people[i];
@@ -62,20 +64,20 @@ void check_people(const HumanState* people, std::size_t count, const char* where
         if (!ok) h.validate(std::string(where) + " person[" + std::to_string(i) + "]");  // throws, naming the field
     }
 }
-}  // namespace
+}  // namespace detail
 
-double sii_true(const core::Vec2& robot, const HumanState* people, std::size_t count) {
-    check_robot(robot, "sii_true");
-    check_people(people, count, "sii_true");
+inline double sii_true(const core::Vec2& robot, const HumanState* people, std::size_t count) {
+    detail::check_robot(robot, "sii_true");
+    detail::check_people(people, count, "sii_true");
     double best = 0.0;
     for (std::size_t i = 0; i < count; ++i)
         best = std::max(best, sii_gaussian((people[i].position - robot).norm(), people[i].personal_distance));
     return best;
 }
 
-double sii_fixed(const core::Vec2& robot, const HumanState* people, std::size_t count, double personal_distance) {
-    check_robot(robot, "sii_fixed");
-    check_people(people, count, "sii_fixed");
+inline double sii_fixed(const core::Vec2& robot, const HumanState* people, std::size_t count, double personal_distance) {
+    detail::check_robot(robot, "sii_fixed");
+    detail::check_people(people, count, "sii_fixed");
     require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii_fixed", "personal_distance",
             personal_distance, "must be finite and > 0");
     double best = 0.0;
@@ -84,7 +86,7 @@ double sii_fixed(const core::Vec2& robot, const HumanState* people, std::size_t 
     return best;
 }
 
-CircleFit fit_circle_taubin(const core::Vec2* points, std::size_t count) {
+inline CircleFit fit_circle_taubin(const core::Vec2* points, std::size_t count) {
     require(count > 0 && points != nullptr, "fit_circle_taubin", "count", count, "needs at least one point");
     core::Vec2 mean = core::Vec2::Zero();
     for (std::size_t i = 0; i < count; ++i) {
@@ -151,9 +153,9 @@ CircleFit fit_circle_taubin(const core::Vec2* points, std::size_t count) {
     return fit;
 }
 
-double sgi_group(const core::Vec2& robot, const core::Vec2* members, std::size_t count, const SgiParams& params) {
+inline double sgi_group(const core::Vec2& robot, const core::Vec2* members, std::size_t count, const SgiParams& params) {
     params.validate();
-    check_robot(robot, "sgi");
+    detail::check_robot(robot, "sgi");
     require(count >= 2, "sgi", "group size", count, "a group needs at least 2 members");
     const CircleFit fit = fit_circle_taubin(members, count);
     const double sigma = params.sigma_scale * std::max(fit.radius, params.min_radius);
@@ -161,18 +163,18 @@ double sgi_group(const core::Vec2& robot, const core::Vec2* members, std::size_t
     return std::exp(-h2 / (2.0 * sigma * sigma));
 }
 
-double sgi(const core::Vec2& robot, const std::vector<std::vector<core::Vec2>>& groups, const SgiParams& params) {
+inline double sgi(const core::Vec2& robot, const std::vector<std::vector<core::Vec2>>& groups, const SgiParams& params) {
     double best = 0.0;
     for (const auto& g : groups) best = std::max(best, sgi_group(robot, g.data(), g.size(), params));
     return best;
 }
 
-double rmi(const core::Vec2& robot, const core::Vec2& robot_velocity, const HumanState* people, std::size_t count,
-           const RmiParams& params) {
+inline double rmi(const core::Vec2& robot, const core::Vec2& robot_velocity, const HumanState* people, std::size_t count,
+                  const RmiParams& params) {
     params.validate();
-    check_robot(robot, "rmi");
+    detail::check_robot(robot, "rmi");
     require(robot_velocity.allFinite(), "rmi", "robot velocity", robot_velocity.transpose(), "must be finite");
-    check_people(people, count, "rmi");
+    detail::check_people(people, count, "rmi");
     double best = 0.0;
     for (std::size_t i = 0; i < count; ++i) {
         const core::Vec2 rh = people[i].position - robot;

@@ -1,4 +1,6 @@
+// Inline definitions of emonav/perception/leg_features.hpp, which includes this file at its end: not for direct use.
 // Leg features of a scan cluster (formulas in docs/perception.md).
+#pragma once
 #include "emonav/perception/leg_features.hpp"
 
 #include <algorithm>
@@ -7,9 +9,9 @@
 #include "emonav/perception/detail/fast_atan2.hpp"
 
 namespace emonav::perception {
-namespace {
+namespace detail {
 
-constexpr std::array<std::string_view, kLegFeatureCount> kNames = {
+inline constexpr std::array<std::string_view, kLegFeatureCount> kNames = {
     "num_points",     "std",           "avg_median_dev",  "width",          "linearity",
     "circularity",    "radius",        "boundary_length", "boundary_regularity", "mean_curvature",
     "mean_ang_diff",  "iav",           "std_iav",         "distance",       "distance_per_point",
@@ -17,12 +19,12 @@ constexpr std::array<std::string_view, kLegFeatureCount> kNames = {
     "linearity_rms",  "aspect",        "angular_width",   "beam_fill",      "density_ratio",
     "depth_extent",   "bulge",         "occlusion_depth_prev", "occlusion_depth_next"};
 
-constexpr double kTwoPi = 2.0 * core::kPi;
+inline constexpr double kTwoPi = 2.0 * core::kPi;
 
-double cross(const core::Vec2& a, const core::Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross(const core::Vec2& a, const core::Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// The angle from a to b, mapped to [0, 2 pi).
-double angle_from_to(const core::Vec2& a, const core::Vec2& b) {
+inline double angle_from_to(const core::Vec2& a, const core::Vec2& b) {
     double t = detail::fast_atan2(cross(a, b), a.dot(b));
     if (t < 0.0) t += kTwoPi;
     if (t >= kTwoPi) t -= kTwoPi;
@@ -30,13 +32,13 @@ double angle_from_to(const core::Vec2& a, const core::Vec2& b) {
 }
 
 /// Sample standard deviation from count, sum and sum of squares (0 when count < 2).
-double sample_std(double count, double sum, double sum_sq) {
+inline double sample_std(double count, double sum, double sum_sq) {
     if (count < 2.0) return 0.0;
     const double var = (sum_sq - sum * sum / count) / (count - 1.0);
     return var > 0.0 ? std::sqrt(var) : 0.0;
 }
 
-double median_of(std::vector<double>& v, std::size_t n) {
+inline double median_of(std::vector<double>& v, std::size_t n) {
     const auto mid = static_cast<std::ptrdiff_t>(n / 2);
     std::nth_element(v.begin(), v.begin() + mid, v.begin() + static_cast<std::ptrdiff_t>(n));
     const double hi = v[static_cast<std::size_t>(mid)];
@@ -45,20 +47,20 @@ double median_of(std::vector<double>& v, std::size_t n) {
     return 0.5 * (lo + hi);
 }
 
-}  // namespace
+}  // namespace detail
 
-std::string_view leg_feature_name(int index) {
+inline std::string_view leg_feature_name(int index) {
     require(index >= 0 && index < kLegFeatureCount, "leg_feature_name", "index", index, "out of range");
-    return kNames[static_cast<std::size_t>(index)];
+    return detail::kNames[static_cast<std::size_t>(index)];
 }
 
-int leg_feature_index(std::string_view name) {
+inline int leg_feature_index(std::string_view name) {
     for (int i = 0; i < kLegFeatureCount; ++i)
-        if (kNames[static_cast<std::size_t>(i)] == name) return i;
+        if (detail::kNames[static_cast<std::size_t>(i)] == name) return i;
     throw field_error("leg features", "name", name, "not a leg feature (see docs/perception.md)");
 }
 
-std::vector<int> leg_feature_indices(LegFeatureSet set) {
+inline std::vector<int> leg_feature_indices(LegFeatureSet set) {
     if (set == LegFeatureSet::portable)
         return {kStd,          kAvgMedianDev, kWidth,        kRadius,          kIav,        kStdIav,
                 kOccludedPrev, kOccludedNext, kPrevJump,     kNextJump,        kCircleRms,  kLinearityRms,
@@ -74,13 +76,13 @@ std::vector<int> leg_feature_indices(LegFeatureSet set) {
     return out;
 }
 
-LegFeatureSet parse_leg_feature_set(std::string_view text) {
+inline LegFeatureSet parse_leg_feature_set(std::string_view text) {
     for (auto s : {LegFeatureSet::lt17, LegFeatureSet::all, LegFeatureSet::robust, LegFeatureSet::portable})
         if (text == to_string(s)) return s;
     throw field_error("feature set", "name", text, "expected lt17, all, robust or portable");
 }
 
-std::string_view to_string(LegFeatureSet set) {
+inline std::string_view to_string(LegFeatureSet set) {
     switch (set) {
         case LegFeatureSet::lt17: return "lt17";
         case LegFeatureSet::all: return "all";
@@ -90,7 +92,7 @@ std::string_view to_string(LegFeatureSet set) {
     return "robust";
 }
 
-namespace {
+namespace detail {
 
 /// Mean and scatter matrix of the points, and the scatter matrix's eigenvalues.
 struct Moments {
@@ -99,7 +101,7 @@ struct Moments {
     double lambda_min = 0.0, lambda_max = 0.0;  // the smallest is the total-least-squares residual
 };
 
-Moments moments_of(const std::vector<core::Vec2>& p) {
+inline Moments moments_of(const std::vector<core::Vec2>& p) {
     Moments m;
     for (const auto& q : p) m.mean += q;
     m.mean /= static_cast<double>(p.size());
@@ -124,7 +126,7 @@ struct CircleFit {
     double circularity = 0.0;  // sum of squared radial residuals
 };
 
-CircleFit circle_fit(const std::vector<core::Vec2>& p, const Moments& m) {
+inline CircleFit circle_fit(const std::vector<core::Vec2>& p, const Moments& m) {
     double bx = 0.0, by = 0.0, zsum = 0.0;
     for (const auto& q : p) {
         const core::Vec2 u = q - m.mean;
@@ -159,7 +161,7 @@ struct Boundary {
     double mean_iav = 0.0, std_iav = 0.0;
 };
 
-Boundary boundary_of(const std::vector<core::Vec2>& p) {
+inline Boundary boundary_of(const std::vector<core::Vec2>& p) {
     const std::size_t n = p.size();
     const double nd = static_cast<double>(n);
     Boundary b;
@@ -198,8 +200,8 @@ struct Neighbours {
     double depth_prev = 1.0, depth_next = 1.0;
 };
 
-Neighbours neighbours_of(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
-                         const std::vector<core::Vec2>& p) {
+inline Neighbours neighbours_of(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
+                                const std::vector<core::Vec2>& p) {
     Neighbours nb;
     const double r_first = scan.ranges[c.first_beam];
     const double r_last = scan.ranges[c.last_beam];
@@ -220,7 +222,7 @@ Neighbours neighbours_of(const core::LaserScan& scan, const Segmentation& seg, c
 
 /// Mean signed distance of the points from the chord p_1 p_n, positive on the sensor's side, over the
 /// width squared (0 for a cluster without width).
-double bulge_of(const std::vector<core::Vec2>& p, double width) {
+inline double bulge_of(const std::vector<core::Vec2>& p, double width) {
     if (!(width > 1e-9)) return 0.0;
     const core::Vec2 chord = p.back() - p.front();
     const double sign = cross(chord, -p.front()) < 0.0 ? -1.0 : 1.0;
@@ -231,8 +233,8 @@ double bulge_of(const std::vector<core::Vec2>& p, double width) {
 
 /// Copies the points of cluster `c` into `pts` (reserving `pts` and `scratch` once per scan size: no
 /// cluster is larger than the scan).
-void gather_points(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
-                   std::vector<core::Vec2>& pts, std::vector<double>& scratch) {
+inline void gather_points(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
+                          std::vector<core::Vec2>& pts, std::vector<double>& scratch) {
     if (pts.capacity() < scan.ranges.size()) {
         pts.reserve(scan.ranges.size());
         scratch.reserve(scan.ranges.size());
@@ -242,14 +244,14 @@ void gather_points(const core::LaserScan& scan, const Segmentation& seg, const C
 }
 
 /// Mean distance of the points from `centre`.
-double mean_distance(const std::vector<core::Vec2>& p, const core::Vec2& centre) {
+inline double mean_distance(const std::vector<core::Vec2>& p, const core::Vec2& centre) {
     double sum = 0.0;
     for (const auto& q : p) sum += (q - centre).norm();
     return sum / static_cast<double>(p.size());
 }
 
 /// The spread of the cluster's ranges, max - min.
-double depth_extent(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c) {
+inline double depth_extent(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c) {
     double rmin = scan.ranges[c.first_beam], rmax = rmin;
     for (std::size_t i = 0; i < c.count; ++i) {
         const double r = scan.ranges[seg.beams[c.begin + i]];
@@ -276,7 +278,7 @@ struct ClusterMeasures {
 };
 
 /// The feature table, in double precision, from the cluster's measures.
-void fill_features(const ClusterMeasures& s, double* f) {
+inline void fill_features(const ClusterMeasures& s, double* f) {
     const double nd = static_cast<double>(s.n);
     const Moments& m = s.moments;
     f[kNumPoints] = nd;
@@ -311,40 +313,40 @@ void fill_features(const ClusterMeasures& s, double* f) {
     f[kOcclusionDepthNext] = s.neighbours.depth_next;
 }
 
-}  // namespace
+}  // namespace detail
 
-double LegFeatureExtractor::median(std::size_t axis) {
+inline double LegFeatureExtractor::median(std::size_t axis) {
     const std::size_t n = pts_.size();
     scratch_.resize(n);
     for (std::size_t i = 0; i < n; ++i) scratch_[i] = pts_[i][static_cast<Eigen::Index>(axis)];
-    return median_of(scratch_, n);
+    return detail::median_of(scratch_, n);
 }
 
-void LegFeatureExtractor::compute(const core::LaserScan& scan, const Segmentation& seg, std::size_t k,
-                                  float* out) {
+inline void LegFeatureExtractor::compute(const core::LaserScan& scan, const Segmentation& seg, std::size_t k,
+                                         float* out) {
     require(k < seg.clusters.size(), "LegFeatureExtractor::compute", "cluster", k, "out of range");
     require(seg.points.size() == scan.ranges.size() && seg.valid.size() == scan.ranges.size(),
             "LegFeatureExtractor::compute", "segmentation size", seg.points.size(), "does not match the scan");
     const Cluster& c = seg.clusters[k];
-    gather_points(scan, seg, c, pts_, scratch_);
+    detail::gather_points(scan, seg, c, pts_, scratch_);
     const auto& p = pts_;
-    ClusterMeasures s;
+    detail::ClusterMeasures s;
     s.n = c.count;
-    s.moments = moments_of(p);
+    s.moments = detail::moments_of(p);
     const core::Vec2 median_point(median(0), median(1));
-    s.median_deviation = mean_distance(p, median_point);
+    s.median_deviation = detail::mean_distance(p, median_point);
     s.width = (p.front() - p.back()).norm();
-    s.circle = circle_fit(p, s.moments);
-    s.boundary = boundary_of(p);
-    s.neighbours = neighbours_of(scan, seg, c, p);
+    s.circle = detail::circle_fit(p, s.moments);
+    s.boundary = detail::boundary_of(p);
+    s.neighbours = detail::neighbours_of(scan, seg, c, p);
     s.distance = median_point.norm();
-    s.depth_extent = depth_extent(scan, seg, c);
+    s.depth_extent = detail::depth_extent(scan, seg, c);
     s.angle_increment = std::abs(scan.angle_increment);
     s.span = static_cast<double>(c.last_beam - c.first_beam);
-    s.bulge = bulge_of(p, s.width);
+    s.bulge = detail::bulge_of(p, s.width);
 
     double f[kLegFeatureCount];
-    fill_features(s, f);
+    detail::fill_features(s, f);
     for (int i = 0; i < kLegFeatureCount; ++i) out[i] = static_cast<float>(f[i]);
 }
 

@@ -51,3 +51,6 @@ private:
 };
 
 }  // namespace emonav::nav::detail
+
+// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+#include "emonav/nav/impl/path_tracker.hpp"

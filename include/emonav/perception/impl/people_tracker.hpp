@@ -1,4 +1,6 @@
+// Inline definitions of emonav/perception/people_tracker.hpp, which includes this file at its end: not for direct use.
 // PeopleTracker: constant-velocity Kalman filter, gated GNN association of legs to people, life cycle.
+#pragma once
 #include "emonav/perception/people_tracker.hpp"
 
 #include <Eigen/Dense>
@@ -6,32 +8,32 @@
 #include <cmath>
 
 namespace emonav::perception {
-namespace {
-constexpr double kForbidden = 1e9;  // cost of a gated-out pair
+namespace detail {
+inline constexpr double kForbidden = 1e9;  // cost of a gated-out pair
 
-bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
-}  // namespace
+inline bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+}  // namespace detail
 
-void PeopleTrackerParams::validate() const {
+inline void PeopleTrackerParams::validate() const {
     constexpr std::string_view s = "PeopleTrackerParams";
     require(min_leg_probability >= 0.0 && min_leg_probability <= 1.0, s, "min_leg_probability", min_leg_probability,
             "must lie in [0, 1]");
     require(max_legs >= 2, s, "max_legs", max_legs, "must be >= 2");
-    require(positive_finite(max_leg_pairing_distance), s, "max_leg_pairing_distance", max_leg_pairing_distance,
+    require(detail::positive_finite(max_leg_pairing_distance), s, "max_leg_pairing_distance", max_leg_pairing_distance,
             "must be finite and > 0 [m]");
-    require(positive_finite(measurement_std), s, "measurement_std", measurement_std, "must be finite and > 0 [m]");
+    require(detail::positive_finite(measurement_std), s, "measurement_std", measurement_std, "must be finite and > 0 [m]");
     require(std::isfinite(single_leg_std) && single_leg_std >= 0.0, s, "single_leg_std", single_leg_std,
             "must be finite and >= 0 [m]");
     require(std::isfinite(association_std) && association_std >= 0.0, s, "association_std", association_std,
             "must be finite and >= 0 [m]");
-    require(positive_finite(gate), s, "gate", gate, "must be finite and > 0");
+    require(detail::positive_finite(gate), s, "gate", gate, "must be finite and > 0");
     require(std::isfinite(acceleration_std) && acceleration_std >= 0.0, s, "acceleration_std", acceleration_std,
             "must be finite and >= 0 [m/s^2]");
-    require(positive_finite(initial_velocity_std), s, "initial_velocity_std", initial_velocity_std,
+    require(detail::positive_finite(initial_velocity_std), s, "initial_velocity_std", initial_velocity_std,
             "must be finite and > 0 [m/s]");
     require(confirm_hits >= 1, s, "confirm_hits", confirm_hits, "must be >= 1");
-    require(positive_finite(max_missed_time), s, "max_missed_time", max_missed_time, "must be finite and > 0 [s]");
-    require(positive_finite(max_position_std), s, "max_position_std", max_position_std, "must be finite and > 0 [m]");
+    require(detail::positive_finite(max_missed_time), s, "max_missed_time", max_missed_time, "must be finite and > 0 [s]");
+    require(detail::positive_finite(max_position_std), s, "max_position_std", max_position_std, "must be finite and > 0 [m]");
     require(std::isfinite(birth_exclusion_radius) && birth_exclusion_radius >= 0.0, s, "birth_exclusion_radius",
             birth_exclusion_radius, "must be finite and >= 0 [m]");
     require(single_leg_birth_probability >= 0.0 && single_leg_birth_probability <= 1.0, s,
@@ -40,7 +42,7 @@ void PeopleTrackerParams::validate() const {
             "must lie in [0, 1]");
 }
 
-PeopleTracker::PeopleTracker(const PeopleTrackerParams& params) : params_(params) {
+inline PeopleTracker::PeopleTracker(const PeopleTrackerParams& params) : params_(params) {
     params_.validate();
     // Working sizes for a busy scene (64 legs, 32 tracks), so that the first crowd does not allocate;
     // larger scenes grow the buffers once.
@@ -56,13 +58,13 @@ PeopleTracker::PeopleTracker(const PeopleTrackerParams& params) : params_(params
     hungarian_.reserve(2 * kTracks, kLegs);
 }
 
-void PeopleTracker::reset() {
+inline void PeopleTracker::reset() {
     tracks_.clear();
     people_.clear();
     started_ = false;
 }
 
-void PeopleTracker::predict(PersonTrack& tr, double dt) const {
+inline void PeopleTracker::predict(PersonTrack& tr, double dt) const {
     if (dt <= 0.0) return;
     Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
     F(0, 2) = dt;
@@ -78,7 +80,7 @@ void PeopleTracker::predict(PersonTrack& tr, double dt) const {
     tr.covariance = F * tr.covariance * F.transpose() + Q;
 }
 
-void PeopleTracker::correct(PersonTrack& tr, const core::Vec2& z, double std) const {
+inline void PeopleTracker::correct(PersonTrack& tr, const core::Vec2& z, double std) const {
     // H = [I 0]: S = P_pp + R, K = P H^T S^-1.
     const Eigen::Matrix2d S = tr.covariance.topLeftCorner<2, 2>() + std * std * Eigen::Matrix2d::Identity();
     const Eigen::Matrix<double, 4, 2> K = tr.covariance.leftCols<2>() * S.inverse();
@@ -90,7 +92,7 @@ void PeopleTracker::correct(PersonTrack& tr, const core::Vec2& z, double std) co
     tr.covariance = IKH * tr.covariance * IKH.transpose() + std * std * K * K.transpose();
 }
 
-const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<LegCandidate>& legs, double t) {
+inline const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<LegCandidate>& legs, double t) {
     validate_update(legs, t);  // nothing is changed before this
     const double dt = started_ ? t - last_time_ : 0.0;
     started_ = true;
@@ -106,7 +108,7 @@ const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<Le
     return people_;
 }
 
-void PeopleTracker::validate_update(const std::vector<LegCandidate>& legs, double t) const {
+inline void PeopleTracker::validate_update(const std::vector<LegCandidate>& legs, double t) const {
     require(std::isfinite(t), "PeopleTracker::update", "t", t, "must be finite [s]");
     if (started_) require(t >= last_time_, "PeopleTracker::update", "t", t, "earlier than the previous update");
     for (const auto& l : legs) {
@@ -117,7 +119,7 @@ void PeopleTracker::validate_update(const std::vector<LegCandidate>& legs, doubl
     }
 }
 
-void PeopleTracker::select_legs(const std::vector<LegCandidate>& legs) {
+inline void PeopleTracker::select_legs(const std::vector<LegCandidate>& legs) {
     legs_.clear();
     dropped_legs_ = 0;
     const auto max_legs = static_cast<std::size_t>(params_.max_legs);
@@ -128,7 +130,7 @@ void PeopleTracker::select_legs(const std::vector<LegCandidate>& legs) {
     }
 }
 
-void PeopleTracker::associate(const std::vector<LegCandidate>& legs) {
+inline void PeopleTracker::associate(const std::vector<LegCandidate>& legs) {
     const std::size_t L = legs_.size();
     const std::size_t T = tracks_.size();
     // Gated cost matrix: two slots per person (a person has two legs), one column per usable leg.
@@ -141,7 +143,7 @@ void PeopleTracker::associate(const std::vector<LegCandidate>& legs) {
         for (std::size_t j = 0; j < L; ++j) {
             const Eigen::Vector2d d = legs[static_cast<std::size_t>(legs_[j])].position - tracks_[i].state.head<2>();
             const double m = std::sqrt(std::max(0.0, d.dot(Sinv * d)));
-            const double c = m <= params_.gate ? m : kForbidden;
+            const double c = m <= params_.gate ? m : detail::kForbidden;
             cost_[(2 * i) * L + j] = c;
             cost_[(2 * i + 1) * L + j] = c;
         }
@@ -152,14 +154,14 @@ void PeopleTracker::associate(const std::vector<LegCandidate>& legs) {
     track_leg_b_.assign(T, -1);
     for (std::size_t r = 0; r < 2 * T; ++r) {
         const int j = assignment_[r];
-        if (j < 0 || cost_[r * L + static_cast<std::size_t>(j)] >= kForbidden) continue;
+        if (j < 0 || cost_[r * L + static_cast<std::size_t>(j)] >= detail::kForbidden) continue;
         const std::size_t i = r / 2;
         leg_track_[static_cast<std::size_t>(j)] = static_cast<int>(i);
         (track_leg_a_[i] < 0 ? track_leg_a_[i] : track_leg_b_[i]) = j;
     }
 }
 
-void PeopleTracker::correct_assigned(const std::vector<LegCandidate>& legs, double t) {
+inline void PeopleTracker::correct_assigned(const std::vector<LegCandidate>& legs, double t) {
     const std::size_t T = tracks_.size();
     for (std::size_t i = 0; i < T; ++i) {
         PersonTrack& tr = tracks_[i];
@@ -194,7 +196,7 @@ void PeopleTracker::correct_assigned(const std::vector<LegCandidate>& legs, doub
     }
 }
 
-void PeopleTracker::drop_lost(double t) {
+inline void PeopleTracker::drop_lost(double t) {
     const double max_var = params_.max_position_std * params_.max_position_std;
     tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                  [&](const PersonTrack& tr) {
@@ -204,13 +206,13 @@ void PeopleTracker::drop_lost(double t) {
                   tracks_.end());
 }
 
-bool PeopleTracker::far_from_tracks(const core::Vec2& p) const {
+inline bool PeopleTracker::far_from_tracks(const core::Vec2& p) const {
     for (const auto& tr : tracks_)
         if ((tr.state.head<2>() - p).norm() < params_.birth_exclusion_radius) return false;
     return true;
 }
 
-void PeopleTracker::birth(const core::Vec2& p, double probability, double t) {
+inline void PeopleTracker::birth(const core::Vec2& p, double probability, double t) {
     PersonTrack tr;
     tr.id = next_id_++;
     tr.state << p.x(), p.y(), 0.0, 0.0;
@@ -225,7 +227,7 @@ void PeopleTracker::birth(const core::Vec2& p, double probability, double t) {
     tracks_.push_back(tr);
 }
 
-void PeopleTracker::birth_from_pairs(const std::vector<LegCandidate>& legs, double t) {
+inline void PeopleTracker::birth_from_pairs(const std::vector<LegCandidate>& legs, double t) {
     // Greedy: the closest pair of unassigned legs first, until no pair is within the pairing distance.
     const std::size_t L = legs_.size();
     for (;;) {
@@ -254,7 +256,7 @@ void PeopleTracker::birth_from_pairs(const std::vector<LegCandidate>& legs, doub
     }
 }
 
-void PeopleTracker::birth_from_single_legs(const std::vector<LegCandidate>& legs, double t) {
+inline void PeopleTracker::birth_from_single_legs(const std::vector<LegCandidate>& legs, double t) {
     const std::size_t L = legs_.size();
     for (std::size_t a = 0; a < L; ++a) {
         const auto& la = legs[static_cast<std::size_t>(legs_[a])];
@@ -264,7 +266,7 @@ void PeopleTracker::birth_from_single_legs(const std::vector<LegCandidate>& legs
     }
 }
 
-void PeopleTracker::publish_people() {
+inline void PeopleTracker::publish_people() {
     people_.clear();
     for (const auto& tr : tracks_) {
         if (!tr.confirmed) continue;

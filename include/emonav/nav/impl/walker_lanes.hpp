@@ -1,4 +1,6 @@
+// Inline definitions of emonav/nav/walker_lanes.hpp, which includes this file at its end: not for direct use.
 // Walkers' predicted lanes in the global plan's grid.
+#pragma once
 #include "emonav/nav/walker_lanes.hpp"
 
 #include <algorithm>
@@ -8,14 +10,8 @@
 #include "emonav/costmap/cost_values.hpp"
 
 namespace emonav::nav {
-namespace {
-
-double deg_to_rad(double d) { return d * core::kPi / 180.0; }
-
-}  // namespace
-
-bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLane& walker, const core::Vec2& robot,
-                    double robot_speed, const PredictionParams& prediction) {
+inline bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLane& walker, const core::Vec2& robot,
+                           double robot_speed, const PredictionParams& prediction) {
     if (!(robot_speed > 0.0)) return false;
     const double horizon = prediction.plan_horizon;
     const double arrival = (cell_centre - robot).norm() / robot_speed;
@@ -36,9 +32,9 @@ bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLane& walker, con
     return t2 >= t_lo && t1 <= horizon;
 }
 
-void draw_walker_lane(costmap::Costmap2D& map, const WalkerLane& walker, const core::Vec2& robot,
-                      const core::Vec2& travel, double robot_speed, const PredictionParams& prediction,
-                      const MannersParams& manners) {
+inline void draw_walker_lane(costmap::Costmap2D& map, const WalkerLane& walker, const core::Vec2& robot,
+                             const core::Vec2& travel, double robot_speed, const PredictionParams& prediction,
+                             const MannersParams& manners) {
     if (!(robot_speed > 0.0) || map.cell_count() == 0) return;
     const double horizon = prediction.plan_horizon;
     const double speed = walker.velocity.norm();
@@ -51,7 +47,7 @@ void draw_walker_lane(costmap::Costmap2D& map, const WalkerLane& walker, const c
     const double travel_norm = travel.norm();
     if (manners.keep_side != Side::none && manners.side_cost > 0.0 && speed > 1e-9 && travel_norm > 1e-9) {
         const core::Vec2 dir = travel / travel_norm;
-        const bool oncoming = heading.dot(dir) < std::cos(deg_to_rad(manners.oncoming_angle_deg));
+        const bool oncoming = heading.dot(dir) < std::cos(core::deg_to_rad(manners.oncoming_angle_deg));
         const bool ahead = (walker.position - robot).dot(dir) > 0.0;
         // Keeping right, the robot passes with the walker on its left: on the walker's left too (both pass
         // left shoulder to left shoulder), so the walker's right side (y < 0) is the wrong one.

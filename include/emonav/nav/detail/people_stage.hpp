@@ -9,7 +9,7 @@
 
 #include "emonav/core/laser_scan.hpp"
 #include "emonav/nav/navigator_params.hpp"
-#include "emonav/nav/social_navigator.hpp"
+#include "emonav/nav/navigator_types.hpp"
 #include "emonav/perception/leg_detector.hpp"
 #include "emonav/perception/people_tracker.hpp"
 #include "emonav/planning/moving_zone.hpp"
@@ -105,3 +105,6 @@ private:
 };
 
 }  // namespace emonav::nav::detail
+
+// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+#include "emonav/nav/impl/people_stage.hpp"

@@ -1,4 +1,6 @@
+// Inline definitions of emonav/perception/segmentation.hpp, which includes this file at its end: not for direct use.
 // Scan segmentation: Euclidean connected components of the valid points (see segmentation.hpp).
+#pragma once
 #include "emonav/perception/segmentation.hpp"
 
 #include <algorithm>
@@ -9,11 +11,11 @@
 
 namespace emonav::perception {
 
-namespace {
-constexpr double kNoPoint = std::numeric_limits<double>::infinity();  // coordinates of an invalid beam's point
-}  // namespace
+namespace detail {
+inline constexpr double kNoPoint = std::numeric_limits<double>::infinity();  // coordinates of an invalid beam's point
+}  // namespace detail
 
-void SegmentationParams::validate() const {
+inline void SegmentationParams::validate() const {
     constexpr std::string_view s = "SegmentationParams";
     require(std::isfinite(cluster_distance) && cluster_distance > 0.0, s, "cluster_distance", cluster_distance,
             "must be finite and > 0 [m]");
@@ -21,9 +23,9 @@ void SegmentationParams::validate() const {
     require(std::isfinite(max_range) && max_range > 0.0, s, "max_range", max_range, "must be finite and > 0 [m]");
 }
 
-Segmenter::Segmenter(const SegmentationParams& params) : params_(params) { params_.validate(); }
+inline Segmenter::Segmenter(const SegmentationParams& params) : params_(params) { params_.validate(); }
 
-std::uint32_t Segmenter::find(std::uint32_t i) {
+inline std::uint32_t Segmenter::find(std::uint32_t i) {
     while (parent_[i] != i) {
         parent_[i] = parent_[parent_[i]];
         i = parent_[i];
@@ -31,7 +33,7 @@ std::uint32_t Segmenter::find(std::uint32_t i) {
     return i;
 }
 
-std::uint32_t Segmenter::unite(std::uint32_t a, std::uint32_t b) {
+inline std::uint32_t Segmenter::unite(std::uint32_t a, std::uint32_t b) {
     // a and b are roots; the root of a component is its lowest beam.
     if (a == b) return a;
     if (b < a) std::swap(a, b);
@@ -39,7 +41,7 @@ std::uint32_t Segmenter::unite(std::uint32_t a, std::uint32_t b) {
     return a;
 }
 
-void Segmenter::link_by_grid(const Segmentation& out, double d2, double cell) {
+inline void Segmenter::link_by_grid(const Segmentation& out, double d2, double cell) {
     // Valid points sorted by square cell of side `cell` (< d / sqrt(2): all points of one cell are
     // linked at once); pairs closer than d lie in cells at most 2 apart per axis, so each pair of cells
     // within that range is checked until one linking pair is found (or none exists).
@@ -104,7 +106,7 @@ void Segmenter::link_by_grid(const Segmentation& out, double d2, double cell) {
     }
 }
 
-void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
+inline void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     scan.validate("Segmenter::segment: scan");
     const std::size_t n = scan.ranges.size();
     out.clusters.clear();
@@ -141,7 +143,7 @@ void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
         out.valid[i] = ok ? 1 : 0;
         // An invalid beam's point lies at infinity: no distance test links it, so the window loop below
         // needs no validity check.
-        out.points[i] = ok ? core::Vec2(r * cos_[i], r * sin_[i]) : core::Vec2::Constant(kNoPoint);
+        out.points[i] = ok ? core::Vec2(r * cos_[i], r * sin_[i]) : core::Vec2::Constant(detail::kNoPoint);
         parent_[i] = static_cast<std::uint32_t>(i);
         count_[i] = 0;
         cluster_of_root_[i] = -1;

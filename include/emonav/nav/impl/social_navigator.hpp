@@ -1,4 +1,6 @@
+// Inline definitions of emonav/nav/social_navigator.hpp, which includes this file at its end: not for direct use.
 // emonav::nav::SocialNavigator: one control tick as a pipeline of named stages.
+#pragma once
 #include "emonav/nav/social_navigator.hpp"
 
 #include <algorithm>
@@ -7,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "costmap_stage.hpp"
+#include "emonav/nav/detail/costmap_stage.hpp"
 #include "emonav/core/error.hpp"
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/nav/manners.hpp"
@@ -15,12 +17,12 @@
 #include "emonav/nav/safety_check.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"
 #include "emonav/planning/dwa_planner.hpp"
-#include "path_tracker.hpp"
-#include "people_stage.hpp"
+#include "emonav/nav/detail/path_tracker.hpp"
+#include "emonav/nav/detail/people_stage.hpp"
 
 namespace emonav::nav {
 
-std::string_view to_string(NavStatus s) {
+inline std::string_view to_string(NavStatus s) {
     switch (s) {
         case NavStatus::idle: return "idle";
         case NavStatus::navigating: return "navigating";
@@ -35,19 +37,19 @@ std::string_view to_string(NavStatus s) {
     return "idle";
 }
 
-namespace {
+namespace detail {
 
-constexpr double kTurnInPlace = 0.5;  // [rad/s] the back-off rung's turn when nothing in particular blocks
-constexpr double kBackoffInfluence = 2.5;  // [m] people within this push the back-off
-constexpr double kBackoffLookahead = 1.0;  // [s] ... from where they will be this much later
-constexpr double kNearBlocker = 0.5;  // [m] a person blocking the plan stops the robot within this of their zone
-constexpr double kSpeedLimitLookahead = 0.5;  // [m] the slow-down applies along the path this far ahead
-constexpr double kMinReplanInterval = 0.2;  // [s] between early replans (a blocked path, no local trajectory)
-constexpr double kEscapeRadius = 0.5;  // [m] a plan may start this far from a robot standing on a blocked cell
+inline constexpr double kTurnInPlace = 0.5;  // [rad/s] the back-off rung's turn when nothing in particular blocks
+inline constexpr double kBackoffInfluence = 2.5;  // [m] people within this push the back-off
+inline constexpr double kBackoffLookahead = 1.0;  // [s] ... from where they will be this much later
+inline constexpr double kNearBlocker = 0.5;  // [m] a person blocking the plan stops the robot within this of their zone
+inline constexpr double kSpeedLimitLookahead = 0.5;  // [m] the slow-down applies along the path this far ahead
+inline constexpr double kMinReplanInterval = 0.2;  // [s] between early replans (a blocked path, no local trajectory)
+inline constexpr double kEscapeRadius = 0.5;  // [m] a plan may start this far from a robot standing on a blocked cell
 
 // The params as the navigator uses them: the footprint copied into the nested structs, the DWA's goal
 // tolerance inside the navigator's.
-NavigatorParams normalised(NavigatorParams p) {
+inline NavigatorParams normalised(NavigatorParams p) {
     p.validate();
     p.dwa.footprint = p.footprint.padded(p.footprint_padding);
     p.proxemics.robot_radius = p.footprint.circumscribed_radius();
@@ -55,7 +57,7 @@ NavigatorParams normalised(NavigatorParams p) {
     return p;
 }
 
-SafetyLimits safety_limits(const NavigatorParams& p) {
+inline SafetyLimits safety_limits(const NavigatorParams& p) {
     SafetyLimits l;
     l.acc_x = p.dwa.acc_lim_x;
     l.acc_y = p.dwa.acc_lim_y;
@@ -67,12 +69,7 @@ SafetyLimits safety_limits(const NavigatorParams& p) {
     return l;
 }
 
-double toward(double value, double target, double step) {
-    if (std::abs(target - value) <= step) return target;
-    return value + (target > value ? step : -step);
-}
-
-}  // namespace
+}  // namespace detail
 
 struct SocialNavigator::Impl {
     NavigatorParams params;
@@ -105,13 +102,13 @@ struct SocialNavigator::Impl {
     std::vector<int> blockers;  // ids of the people who block the way this tick
 
     Impl(const costmap::Costmap2D& static_map, const NavigatorParams& p, std::optional<perception::RandomForest> forest)
-        : params(normalised(p)),
+        : params(detail::normalised(p)),
           people(params, std::move(forest)),
           maps(params, static_map),
           planner(params.dijkstra),
           dwa(params.dwa),
           ladder(params.recovery),
-          safety(params.safety, safety_limits(params)) {
+          safety(params.safety, detail::safety_limits(params)) {
         safety.set_static_map(&maps.static_map());
         blockers.reserve(64);
         no_trajectory.poses.clear();
@@ -203,7 +200,7 @@ struct SocialNavigator::Impl {
         // Early replans (something blocks the path ahead, or the local planner found no way) wait at least
         // kMinReplanInterval; a path known to cross people's zones (plan_blocked_by_people) is not news.
         const bool resting = out.status == NavStatus::blocked || out.status == NavStatus::no_path;
-        const bool early = !resting && in.time + 1e-9 >= last_plan + kMinReplanInterval &&
+        const bool early = !resting && in.time + 1e-9 >= last_plan + detail::kMinReplanInterval &&
                            ((ahead_blocked && !plan_blocked_by_people) || replan_requested);
         if (!(in.time + 1e-9 >= next_replan || early)) return;
         const bool forced = early || ahead_blocked || plan_blocked_by_people;
@@ -242,9 +239,9 @@ struct SocialNavigator::Impl {
     void plan_from(const costmap::Costmap2D& map, const core::Pose2& robot, planning::PlanResult& result) {
         planner.plan(map, robot, *goal, result);
         if (result.status != planning::PlanStatus::start_in_obstacle) return;
-        const core::Vec2 span(kEscapeRadius, kEscapeRadius);
+        const core::Vec2 span(detail::kEscapeRadius, detail::kEscapeRadius);
         const costmap::CellWindow w = map.window_of(robot.position - span, robot.position + span);
-        double best = kEscapeRadius;
+        double best = detail::kEscapeRadius;
         std::optional<core::Vec2> exit;
         for (int my = w.min_y; my < w.max_y; ++my)
             for (int mx = w.min_x; mx < w.max_x; ++mx) {
@@ -298,7 +295,7 @@ struct SocialNavigator::Impl {
         if (params.local_controller == LocalController::follower)
             return tracker.follow(in.robot_pose, goal->position, params.follower);
         planning::DwaState state{in.robot_pose, in.velocity};
-        state.speed_limit_axis = tracker.direction_ahead(in.robot_pose.position, kSpeedLimitLookahead);
+        state.speed_limit_axis = tracker.direction_ahead(in.robot_pose.position, detail::kSpeedLimitLookahead);
         state.speed_limit = speed_limit_near_people(in.robot_pose.position, people.zones(), params.dwa.sim_time,
                                                     params.dwa.max_vel_trans, params.manners,
                                                     state.speed_limit_axis);
@@ -358,7 +355,7 @@ struct SocialNavigator::Impl {
         if (plan_blocked_by_people)
             for (int id : blockers)
                 if (const PlannedPerson* p = people.find(id);
-                    p && (p->person.position - in.robot_pose.position).norm() - p->effective_radius < kNearBlocker)
+                    p && (p->person.position - in.robot_pose.position).norm() - p->effective_radius < detail::kNearBlocker)
                     people_block = true;
         const bool stuck = dwa_stuck || people_block || stall;
         bool can_shrink = false, walkers_block = false;
@@ -415,9 +412,9 @@ struct SocialNavigator::Impl {
         const core::Vec2 robot = in.robot_pose.position;
         core::Vec2 push = core::Vec2::Zero();
         for (const planning::MovingZone& z : people.zones()) {
-            const core::Vec2 d = robot - z.centre_at(kBackoffLookahead);
+            const core::Vec2 d = robot - z.centre_at(detail::kBackoffLookahead);
             const double n = d.norm();
-            if (n < 1e-6 || n > kBackoffInfluence) continue;
+            if (n < 1e-6 || n > detail::kBackoffInfluence) continue;
             const bool blocker = std::find(blockers.begin(), blockers.end(), z.id) != blockers.end();
             push += (blocker ? 2.0 : 1.0) * d / (n * n * n);
         }
@@ -429,7 +426,7 @@ struct SocialNavigator::Impl {
             target.vx = std::clamp(body.x(), params.dwa.min_vel_x, params.dwa.max_vel_x);
             target.vy = std::clamp(body.y(), params.dwa.min_vel_y, params.dwa.max_vel_y);
         } else {
-            target.wz = kTurnInPlace;
+            target.wz = detail::kTurnInPlace;
         }
         return accelerate(in.velocity, target);
     }
@@ -462,9 +459,9 @@ struct SocialNavigator::Impl {
     core::Twist2 accelerate(const core::Twist2& v, const core::Twist2& target) const {
         const double T = params.dwa.control_period;
         core::Twist2 c;
-        c.vx = toward(v.vx, target.vx, params.dwa.acc_lim_x * T);
-        c.vy = toward(v.vy, target.vy, params.dwa.acc_lim_y * T);
-        c.wz = toward(v.wz, target.wz, params.dwa.acc_lim_theta * T);
+        c.vx = detail::toward(v.vx, target.vx, params.dwa.acc_lim_x * T);
+        c.vy = detail::toward(v.vy, target.vy, params.dwa.acc_lim_y * T);
+        c.wz = detail::toward(v.wz, target.wz, params.dwa.acc_lim_theta * T);
         return c;
     }
 
@@ -482,30 +479,30 @@ struct SocialNavigator::Impl {
     }
 };
 
-SocialNavigator::SocialNavigator(const costmap::Costmap2D& static_map, const NavigatorParams& params,
-                                 std::optional<perception::RandomForest> forest)
+inline SocialNavigator::SocialNavigator(const costmap::Costmap2D& static_map, const NavigatorParams& params,
+                                        std::optional<perception::RandomForest> forest)
     : impl_(std::make_unique<Impl>(static_map, params, std::move(forest))) {}
-SocialNavigator::~SocialNavigator() = default;
-SocialNavigator::SocialNavigator(SocialNavigator&&) noexcept = default;
-SocialNavigator& SocialNavigator::operator=(SocialNavigator&&) noexcept = default;
+inline SocialNavigator::~SocialNavigator() = default;
+inline SocialNavigator::SocialNavigator(SocialNavigator&&) noexcept = default;
+inline SocialNavigator& SocialNavigator::operator=(SocialNavigator&&) noexcept = default;
 
-void SocialNavigator::set_emotion_source(std::unique_ptr<proxemics::EmotionSource> source) {
+inline void SocialNavigator::set_emotion_source(std::unique_ptr<proxemics::EmotionSource> source) {
     impl_->people.set_emotion_source(std::move(source));
 }
-void SocialNavigator::set_goal(const core::Pose2& goal) { impl_->set_goal(goal); }
-void SocialNavigator::cancel_goal() {
+inline void SocialNavigator::set_goal(const core::Pose2& goal) { impl_->set_goal(goal); }
+inline void SocialNavigator::cancel_goal() {
     impl_->goal.reset();
     impl_->tracker.clear();
     impl_->out.status = NavStatus::idle;
 }
-std::optional<core::Pose2> SocialNavigator::goal() const { return impl_->goal; }
-const NavigatorOutput& SocialNavigator::tick(const NavigatorInput& input) { return impl_->tick(input); }
-const NavigatorOutput& SocialNavigator::output() const { return impl_->out; }
-const NavigatorStats& SocialNavigator::stats() const { return impl_->stats; }
-const NavigatorParams& SocialNavigator::params() const { return impl_->params; }
-const costmap::Costmap2D& SocialNavigator::global_costmap() const { return impl_->maps.global(); }
-const costmap::Costmap2D& SocialNavigator::plan_map() const { return impl_->maps.plan_map(); }
-const costmap::Costmap2D& SocialNavigator::local_costmap() const { return impl_->maps.local(); }
-const planning::DwaResult& SocialNavigator::local_result() const { return impl_->dwa_result; }
+inline std::optional<core::Pose2> SocialNavigator::goal() const { return impl_->goal; }
+inline const NavigatorOutput& SocialNavigator::tick(const NavigatorInput& input) { return impl_->tick(input); }
+inline const NavigatorOutput& SocialNavigator::output() const { return impl_->out; }
+inline const NavigatorStats& SocialNavigator::stats() const { return impl_->stats; }
+inline const NavigatorParams& SocialNavigator::params() const { return impl_->params; }
+inline const costmap::Costmap2D& SocialNavigator::global_costmap() const { return impl_->maps.global(); }
+inline const costmap::Costmap2D& SocialNavigator::plan_map() const { return impl_->maps.plan_map(); }
+inline const costmap::Costmap2D& SocialNavigator::local_costmap() const { return impl_->maps.local(); }
+inline const planning::DwaResult& SocialNavigator::local_result() const { return impl_->dwa_result; }
 
 }  // namespace emonav::nav

@@ -1,9 +1,11 @@
+// Inline definitions of emonav/nav/recovery_ladder.hpp, which includes this file at its end: not for direct use.
 // The recovery ladder's timing.
+#pragma once
 #include "emonav/nav/recovery_ladder.hpp"
 
 namespace emonav::nav {
 
-std::string_view to_string(Rung r) {
+inline std::string_view to_string(Rung r) {
     switch (r) {
         case Rung::none: return "none";
         case Rung::wait: return "wait";
@@ -14,15 +16,15 @@ std::string_view to_string(Rung r) {
     return "none";
 }
 
-RecoveryLadder::RecoveryLadder(const RecoveryParams& params) : params_(params) { params_.validate(); }
+inline RecoveryLadder::RecoveryLadder(const RecoveryParams& params) : params_(params) { params_.validate(); }
 
-void RecoveryLadder::reset() {
+inline void RecoveryLadder::reset() {
     rung_ = Rung::none;
     on_rung_ = 0.0;
     next_shrink_ = last_t_;
 }
 
-void RecoveryLadder::enter(Rung r) {
+inline void RecoveryLadder::enter(Rung r) {
     rung_ = r;
     on_rung_ = 0.0;
     if (r == Rung::shrink) {
@@ -31,7 +33,7 @@ void RecoveryLadder::enter(Rung r) {
     }
 }
 
-Rung RecoveryLadder::update(double t, bool stuck, bool can_shrink, bool people_move) {
+inline Rung RecoveryLadder::update(double t, bool stuck, bool can_shrink, bool people_move) {
     const double dt = started_ && t > last_t_ ? t - last_t_ : 0.0;
     started_ = true;
     last_t_ = t;

@@ -1,5 +1,7 @@
+// Inline definitions of emonav/nav/detail/costmap_stage.hpp, which includes this file at its end: not for direct use.
 // The navigator's global and local costmaps and the plan map.
-#include "costmap_stage.hpp"
+#pragma once
+#include "emonav/nav/detail/costmap_stage.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,18 +10,16 @@
 #include "emonav/nav/walker_lanes.hpp"
 
 namespace emonav::nav::detail {
-namespace {
 
-costmap::NavigationCostmap local_costmap(const NavigatorParams& params, const costmap::Costmap2D& map,
-                                         const std::shared_ptr<costmap::SocialLayer>& social) {
+inline costmap::NavigationCostmap local_costmap(const NavigatorParams& params, const costmap::Costmap2D& map,
+                                                const std::shared_ptr<costmap::SocialLayer>& social) {
     costmap::LocalCostmapParams p = local_costmap_params(params);
     p.extra_layers = {social};
     return costmap::make_local_costmap(map, p);
 }
 
-}  // namespace
 
-CostmapStage::CostmapStage(const NavigatorParams& params, const costmap::Costmap2D& static_map)
+inline CostmapStage::CostmapStage(const NavigatorParams& params, const costmap::Costmap2D& static_map)
     : params_(params),
       social_in_plan_(params.social_in_global_plan),
       static_map_(static_map),
@@ -33,21 +33,21 @@ CostmapStage::CostmapStage(const NavigatorParams& params, const costmap::Costmap
     plan_radii_.reserve(64);
 }
 
-void CostmapStage::set_people(const std::vector<proxemics::Person>& standing, const std::vector<double>& radii,
-                              double t) {
+inline void CostmapStage::set_people(const std::vector<proxemics::Person>& standing, const std::vector<double>& radii,
+                                     double t) {
     social_local_->set_people(standing, radii, t);
 }
 
-void CostmapStage::update_local(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
-                                const core::Pose2& sensor, const core::Pose2& robot, double t) {
+inline void CostmapStage::update_local(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
+                                       const core::Pose2& sensor, const core::Pose2& robot, double t) {
     if (scan) local_.add_scan(*scan, sensor, 0, person_beams);
     local_.update(robot, t);
 }
 
-void CostmapStage::update_global(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
-                                 const core::Pose2& sensor, const core::Pose2& robot, double t,
-                                 const std::vector<PlannedPerson>& people, double robot_speed,
-                                 const core::Vec2& travel) {
+inline void CostmapStage::update_global(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
+                                        const core::Pose2& sensor, const core::Pose2& robot, double t,
+                                        const std::vector<PlannedPerson>& people, double robot_speed,
+                                        const core::Vec2& travel) {
     if (scan) global_.add_scan(*scan, sensor, 0, person_beams);
     global_.update(robot, t);
     if (!social_in_plan_) return;
@@ -87,7 +87,7 @@ void CostmapStage::update_global(const core::LaserScan* scan, const std::vector<
     }
 }
 
-bool CostmapStage::blocked(const core::Vec2& p) const {
+inline bool CostmapStage::blocked(const core::Vec2& p) const {
     // This tick's people first (the local grid may be one update old), then the grids' obstacles.
     if (social_local_->cost_at(p) >= costmap::cost::inscribed) return true;
     costmap::Cell c;
