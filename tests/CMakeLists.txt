@@ -139,10 +139,13 @@ else()
 endif()
 
 # Every public header compiles on its own with -std=c++17 (one generated translation unit per header): on
-# with EMONAV_CHECK_HEADERS, which ./scripts/test sets; a developer's build skips these TUs.
+# with EMONAV_CHECK_HEADERS, which ./scripts/test sets; a developer's build skips these TUs. The inline
+# definitions in <module>/impl/ are checked through the public header that includes them (the only way
+# they are ever included; each includes that header too, so a TU of its own would compile the same code).
 if(EMONAV_CHECK_HEADERS AND NOT EMONAV_SANITIZE)
   file(GLOB_RECURSE _public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
        ${PROJECT_SOURCE_DIR}/include/emonav/*.hpp)
+  list(FILTER _public_headers EXCLUDE REGEX "/impl/")
   set(_header_tus "")
   set(_sim_header_tus "")
   foreach(_header ${_public_headers})

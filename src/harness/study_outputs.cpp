@@ -1,6 +1,9 @@
 // What a study leaves behind: episodes.csv, summary.json, summary.md and the two figures.
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -22,81 +25,79 @@ std::string fixed(double v, int decimals) {
     return s;
 }
 
-// A JSON number; null when not finite.
-std::string jnum(double v, int decimals = 6) {
-    if (!std::isfinite(v)) return "null";
+// A JSON number to 6 significant digits (what the summary reports); null when not finite.
+nlohmann::ordered_json number(double v) {
+    if (!std::isfinite(v)) return nullptr;
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*g", decimals, v);
-    std::string s = buf;
-    if (s == "-0") s = "0";
-    return s;
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    const double rounded = std::strtod(buf, nullptr);
+    return rounded == 0.0 ? 0.0 : rounded;  // no "-0"
 }
 
-std::string jstr(std::string_view s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
+nlohmann::ordered_json interval(double lo, double hi) { return nlohmann::ordered_json::array({number(lo), number(hi)}); }
+
+void add_condition(nlohmann::ordered_json& j, const StudyCondition& c) {
+    j["condition"] = std::string(to_string(c.kind));
+    j["accuracy"] = number(c.accuracy);
+    j["label"] = c.label();
 }
 
-std::string condition_json(const StudyCondition& c) {
-    return "\"condition\": " + jstr(to_string(c.kind)) + ", \"accuracy\": " + jnum(c.accuracy) + ", \"label\": " +
-           jstr(c.label());
+nlohmann::ordered_json cell_json(const StudyCell& c) {
+    nlohmann::ordered_json j;
+    add_condition(j, c.condition);
+    j["episodes"] = c.episodes;
+    j["violation_rate"] = number(c.violation_rate);
+    j["phys_violation_rate"] = number(c.phys_violation_rate);
+    j["collision_rate"] = number(c.collision_rate);
+    j["mean_collisions"] = number(c.mean_collisions);
+    j["goal_rate"] = number(c.goal_rate);
+    j["path_length_m"] = number(c.path_length_m);
+    j["time_s"] = number(c.time_s);
+    j["mean_max_sii"] = number(c.max_sii);
+    return j;
 }
 
-std::string cell_json(const StudyCell& c) {
-    std::ostringstream os;
-    os << "{" << condition_json(c.condition) << ", \"episodes\": " << c.episodes
-       << ", \"violation_rate\": " << jnum(c.violation_rate) << ", \"phys_violation_rate\": " << jnum(c.phys_violation_rate)
-       << ", \"collision_rate\": " << jnum(c.collision_rate) << ", \"mean_collisions\": " << jnum(c.mean_collisions)
-       << ", \"goal_rate\": " << jnum(c.goal_rate) << ", \"path_length_m\": " << jnum(c.path_length_m)
-       << ", \"time_s\": " << jnum(c.time_s) << ", \"mean_max_sii\": " << jnum(c.max_sii) << "}";
-    return os.str();
+nlohmann::ordered_json comparison_json(const StudyComparison& c) {
+    nlohmann::ordered_json j;
+    add_condition(j, c.condition);
+    j["minus"] = "blind";
+    j["pairs"] = c.pairs;
+    j["violation_diff"] = number(c.violation_diff);
+    j["violation_diff_ci95"] = interval(c.violation_lo, c.violation_hi);
+    j["only_condition_violated"] = c.only_condition;
+    j["only_blind_violated"] = c.only_blind;
+    j["violation_p_mcnemar"] = number(c.violation_p);
+    j["path_pairs"] = c.path_pairs;
+    j["path_diff_m"] = number(c.path_diff_m);
+    j["path_diff_ci95"] = interval(c.path_lo, c.path_hi);
+    j["path_p_wilcoxon"] = number(c.path_p);
+    return j;
 }
 
-std::string comparison_json(const StudyComparison& c) {
-    std::ostringstream os;
-    os << "{" << condition_json(c.condition) << ", \"minus\": \"blind\", \"pairs\": " << c.pairs
-       << ", \"violation_diff\": " << jnum(c.violation_diff) << ", \"violation_diff_ci95\": [" << jnum(c.violation_lo)
-       << ", " << jnum(c.violation_hi) << "], \"only_condition_violated\": " << c.only_condition
-       << ", \"only_blind_violated\": " << c.only_blind << ", \"violation_p_mcnemar\": " << jnum(c.violation_p)
-       << ", \"path_pairs\": " << c.path_pairs << ", \"path_diff_m\": " << jnum(c.path_diff_m) << ", \"path_diff_ci95\": ["
-       << jnum(c.path_lo) << ", " << jnum(c.path_hi) << "], \"path_p_wilcoxon\": " << jnum(c.path_p) << "}";
-    return os.str();
-}
-
-std::string group_json(const StudyGroup& g, const std::string& indent) {
+nlohmann::ordered_json group_json(const StudyGroup& g) {
     const StudyCell* aware = g.cell(StudyConditionKind::aware);
     const StudyCell* blind = g.cell(StudyConditionKind::blind);
     const StudyComparison* cmp = g.comparison(StudyConditionKind::aware);
     const double nan = std::nan("");
-    std::ostringstream os;
-    const std::string name = g.emotion == proxemics::Emotion::unknown ? "all" : std::string(to_string(g.emotion));
-    os << "{\n";
-    if (g.has_family) os << indent << "  \"family\": " << jstr(to_string(g.family)) << ",\n";
-    os << indent << "  \"emotion\": " << jstr(name) << ",\n"
-       << indent << "  \"episodes\": " << g.episodes << ",\n"
-       << indent << "  \"violation_rate_aware\": " << jnum(aware ? aware->violation_rate : nan) << ",\n"
-       << indent << "  \"violation_rate_blind\": " << jnum(blind ? blind->violation_rate : nan) << ",\n"
-       << indent << "  \"path_length_aware_m\": " << jnum(aware ? aware->path_length_m : nan) << ",\n"
-       << indent << "  \"path_length_blind_m\": " << jnum(blind ? blind->path_length_m : nan) << ",\n"
-       << indent << "  \"violation_diff_ci95\": [" << jnum(cmp ? cmp->violation_lo : nan) << ", "
-       << jnum(cmp ? cmp->violation_hi : nan) << "],\n"
-       << indent << "  \"path_diff_ci95\": [" << jnum(cmp ? cmp->path_lo : nan) << ", " << jnum(cmp ? cmp->path_hi : nan)
-       << "],\n"
-       << indent << "  \"violation_diff\": " << jnum(cmp ? cmp->violation_diff : nan) << ",\n"
-       << indent << "  \"violation_p_mcnemar\": " << jnum(cmp ? cmp->violation_p : nan) << ",\n"
-       << indent << "  \"path_diff_m\": " << jnum(cmp ? cmp->path_diff_m : nan) << ",\n"
-       << indent << "  \"path_p_wilcoxon\": " << jnum(cmp ? cmp->path_p : nan) << ",\n"
-       << indent << "  \"cells\": [";
-    for (std::size_t i = 0; i < g.cells.size(); ++i) os << (i ? "," : "") << "\n" << indent << "    " << cell_json(g.cells[i]);
-    os << "\n" << indent << "  ],\n" << indent << "  \"comparisons\": [";
-    for (std::size_t i = 0; i < g.comparisons.size(); ++i)
-        os << (i ? "," : "") << "\n" << indent << "    " << comparison_json(g.comparisons[i]);
-    os << "\n" << indent << "  ]\n" << indent << "}";
-    return os.str();
+    nlohmann::ordered_json j;
+    if (g.has_family) j["family"] = std::string(to_string(g.family));
+    j["emotion"] = g.emotion == proxemics::Emotion::unknown ? "all" : std::string(to_string(g.emotion));
+    j["episodes"] = g.episodes;
+    j["violation_rate_aware"] = number(aware ? aware->violation_rate : nan);
+    j["violation_rate_blind"] = number(blind ? blind->violation_rate : nan);
+    j["path_length_aware_m"] = number(aware ? aware->path_length_m : nan);
+    j["path_length_blind_m"] = number(blind ? blind->path_length_m : nan);
+    j["violation_diff_ci95"] = interval(cmp ? cmp->violation_lo : nan, cmp ? cmp->violation_hi : nan);
+    j["path_diff_ci95"] = interval(cmp ? cmp->path_lo : nan, cmp ? cmp->path_hi : nan);
+    j["violation_diff"] = number(cmp ? cmp->violation_diff : nan);
+    j["violation_p_mcnemar"] = number(cmp ? cmp->violation_p : nan);
+    j["path_diff_m"] = number(cmp ? cmp->path_diff_m : nan);
+    j["path_p_wilcoxon"] = number(cmp ? cmp->path_p : nan);
+    j["cells"] = nlohmann::ordered_json::array();
+    for (const StudyCell& c : g.cells) j["cells"].push_back(cell_json(c));
+    j["comparisons"] = nlohmann::ordered_json::array();
+    for (const StudyComparison& c : g.comparisons) j["comparisons"].push_back(comparison_json(c));
+    return j;
 }
 
 std::string pct(double v) { return std::isfinite(v) ? fixed(100.0 * v, 1) + " %" : "-"; }
@@ -127,27 +128,29 @@ std::string study_csv(const std::vector<StudyRow>& rows) {
 }
 
 std::string study_summary_json(const StudySummary& summary, const StudyConfig& config) {
-    std::ostringstream os;
-    os << "{\n  \"study\": {\"episodes\": " << summary.episodes << ", \"seed\": " << config.seed
-       << ", \"people_source\": " << jstr(to_string(config.people_source))
-       << ", \"local_planner\": " << jstr(to_string(config.local_planner)) << ", \"duration_s\": " << jnum(config.duration)
-       << ", \"sii_threshold\": 0.14, \"bootstrap_resamples\": " << config.bootstrap_resamples << ", \"conditions\": [";
-    for (std::size_t i = 0; i < summary.conditions.size(); ++i) os << (i ? ", " : "") << jstr(summary.conditions[i].label());
-    os << "], \"families\": [";
-    bool first = true;
+    nlohmann::ordered_json study;
+    study["episodes"] = summary.episodes;
+    study["seed"] = config.seed;
+    study["people_source"] = std::string(to_string(config.people_source));
+    study["local_planner"] = std::string(to_string(config.local_planner));
+    study["duration_s"] = number(config.duration);
+    study["sii_threshold"] = 0.14;
+    study["bootstrap_resamples"] = config.bootstrap_resamples;
+    study["conditions"] = nlohmann::ordered_json::array();
+    for (const StudyCondition& c : summary.conditions) study["conditions"].push_back(c.label());
+    study["families"] = nlohmann::ordered_json::array();
     for (const auto& f : config.families) {
         if (f.weight <= 0.0) continue;
-        os << (first ? "" : ", ") << "{\"family\": " << jstr(to_string(f.family)) << ", \"weight\": " << jnum(f.weight) << "}";
-        first = false;
+        study["families"].push_back({{"family", std::string(to_string(f.family))}, {"weight", number(f.weight)}});
     }
-    os << "]},\n  \"emotions\": [";
-    for (std::size_t i = 0; i < summary.emotions.size(); ++i)
-        os << (i ? ", " : "") << group_json(summary.emotions[i], "    ");
-    os << "],\n  \"overall\": " << group_json(summary.overall, "  ") << ",\n  \"families\": [";
-    for (std::size_t i = 0; i < summary.families.size(); ++i)
-        os << (i ? ", " : "") << group_json(summary.families[i], "    ");
-    os << "]\n}\n";
-    return os.str();
+    nlohmann::ordered_json j;
+    j["study"] = std::move(study);
+    j["emotions"] = nlohmann::ordered_json::array();
+    for (const StudyGroup& g : summary.emotions) j["emotions"].push_back(group_json(g));
+    j["overall"] = group_json(summary.overall);
+    j["families"] = nlohmann::ordered_json::array();
+    for (const StudyGroup& g : summary.families) j["families"].push_back(group_json(g));
+    return j.dump(2) + "\n";
 }
 
 std::string study_summary_markdown(const StudySummary& summary, const StudyConfig& config) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "emonav/costmap/costmap2d.hpp"
+#include "emonav/costmap/detail/edt.hpp"
 
 namespace emonav::planning::detail {
 
@@ -65,13 +66,16 @@ private:
 };
 
 /// Squared Euclidean distance, in cells^2 between cell centres, from every cell of a window to the
-/// nearest obstacle cell of the window (Felzenszwalb-Huttenlocher lower envelope, exact). Obstacle cells
-/// are those with cost == lethal, and unknown (255) when `unknown_is_obstacle`. Callers make the window
-/// large enough that obstacles outside it cannot matter. Not thread-safe.
+/// nearest obstacle cell of the window: the costmap's exact transform (costmap/detail/edt.hpp, Meijster's
+/// algorithm in integers), exact for windows below 65535 cells a side. Obstacle cells are those with cost
+/// == lethal, and unknown (255) when `unknown_is_obstacle`. Callers make the window large enough that
+/// obstacles outside it cannot matter. Not thread-safe.
 class ClearanceField {
 public:
     /// Squared distance of a cell with no obstacle in the window.
     static constexpr float kFar = 1e18f;
+    /// The transform's column cap: its largest, so that no distance inside a window is capped.
+    static constexpr unsigned kColumnCap = 65535;
 
     /// Reserves room for windows of up to `cells` cells (and sides of up to `side` cells).
     void reserve(std::size_t cells, std::size_t side);
@@ -88,8 +92,7 @@ public:
 private:
     costmap::CellWindow window_;
     std::vector<float> d2_;
-    std::vector<float> f_, z_;
-    std::vector<int> v_;
+    costmap::detail::EdtScratch scratch_;
 };
 
 }  // namespace emonav::planning::detail

@@ -83,87 +83,33 @@ inline void ChamferField::propagate() {
 }
 
 
-// One-dimensional squared distance transform of f[0..n) into d[0..n) (Felzenszwalb & Huttenlocher 2012,
-// "Distance Transforms of Sampled Functions", algorithm DT(f)). v and z are scratch of size n and n + 1.
-inline void transform_1d(const float* f, float* d, int n, int* v, float* z, std::size_t stride) {
-    // Only finite samples carry a parabola; kFar samples are "no obstacle".
-    int k = -1;
-    for (int q = 0; q < n; ++q) {
-        const float fq = f[static_cast<std::size_t>(q) * stride];
-        if (fq >= ClearanceField::kFar) continue;
-        float s = 0.0f;
-        while (k >= 0) {
-            const int p = v[k];
-            const float fp = f[static_cast<std::size_t>(p) * stride];
-            s = ((fq + static_cast<float>(q) * static_cast<float>(q)) -
-                 (fp + static_cast<float>(p) * static_cast<float>(p))) /
-                (2.0f * static_cast<float>(q - p));
-            if (s > z[k]) break;
-            --k;
-        }
-        if (k < 0) {
-            k = 0;
-            v[0] = q;
-            z[0] = -ClearanceField::kFar;
-        } else {
-            ++k;
-            v[k] = q;
-            z[k] = s;
-        }
-        z[k + 1] = ClearanceField::kFar;
-    }
-    if (k < 0) {
-        for (int q = 0; q < n; ++q) d[static_cast<std::size_t>(q) * stride] = ClearanceField::kFar;
-        return;
-    }
-    k = 0;
-    for (int q = 0; q < n; ++q) {
-        while (z[k + 1] < static_cast<float>(q)) ++k;
-        const float dq = static_cast<float>(q - v[k]);
-        d[static_cast<std::size_t>(q) * stride] = dq * dq + f[static_cast<std::size_t>(v[k]) * stride];
-    }
-}
-
-
 inline void ClearanceField::reserve(std::size_t cells, std::size_t side) {
     d2_.reserve(cells);
-    f_.reserve(cells);
-    v_.reserve(side);
-    z_.reserve(side + 1);
+    scratch_.g.reserve(cells);
+    scratch_.row_near.reserve(side);
+    scratch_.row.reserve(side);
+    scratch_.s.reserve(side);
+    scratch_.t.reserve(side);
 }
 
-inline void ClearanceField::compute(const costmap::Costmap2D& map, const costmap::CellWindow& window, bool unknown_is_obstacle) {
+inline void ClearanceField::compute(const costmap::Costmap2D& map, const costmap::CellWindow& window,
+                                    bool unknown_is_obstacle) {
     window_ = window;
-    const int w = window.width();
-    const int h = window.height();
-    const std::size_t n = window.cell_count();
-    d2_.resize(n);
-    f_.resize(n);
-    const std::size_t longest = static_cast<std::size_t>(std::max(w, h));
-    v_.resize(longest);
-    z_.resize(longest + 1);
-    if (n == 0) return;
-    bool any = false;
-    for (int my = window.min_y; my < window.max_y; ++my) {
-        const std::uint8_t* row = map.data() + map.index(static_cast<unsigned>(window.min_x), static_cast<unsigned>(my));
-        float* out = f_.data() + static_cast<std::size_t>(my - window.min_y) * static_cast<std::size_t>(w);
-        for (int i = 0; i < w; ++i) {
-            const bool obstacle = row[i] == costmap::cost::lethal || (unknown_is_obstacle && row[i] == costmap::cost::unknown);
-            out[i] = obstacle ? 0.0f : kFar;
-            any = any || obstacle;
-        }
-    }
-    if (!any) {
-        std::fill(d2_.begin(), d2_.end(), kFar);
-        return;
-    }
-    // Columns (stride w) from f_ into d2_, then rows (stride 1) from d2_ back into f_, then swap.
-    for (int x = 0; x < w; ++x) transform_1d(f_.data() + x, d2_.data() + x, h, v_.data(), z_.data(), static_cast<std::size_t>(w));
-    for (int y = 0; y < h; ++y) {
-        const std::size_t o = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-        transform_1d(d2_.data() + o, f_.data() + o, w, v_.data(), z_.data(), 1);
-    }
-    d2_.swap(f_);
+    const std::size_t w = static_cast<std::size_t>(window.width());
+    d2_.resize(window.cell_count());
+    if (d2_.empty()) return;
+    const costmap::detail::SiteRule obstacle{costmap::cost::lethal, unknown_is_obstacle};
+    // With the largest cap, a window with any obstacle has every row near one (its column distance is below
+    // the window's height): rows come back exact, or all without an obstacle (kFar).
+    costmap::detail::squared_edt_rows(map, obstacle, window, window, kColumnCap, scratch_,
+                                      [&](int y, const std::uint32_t* d2) {
+                                          float* out = d2_.data() + static_cast<std::size_t>(y - window.min_y) * w;
+                                          if (!d2) {
+                                              std::fill(out, out + w, kFar);
+                                              return;
+                                          }
+                                          for (std::size_t i = 0; i < w; ++i) out[i] = static_cast<float>(d2[i]);
+                                      });
 }
 
 }  // namespace emonav::planning::detail
