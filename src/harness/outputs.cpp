@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_number.hpp"
+
 #include "emonav/report/episode_index.hpp"
 #include "emonav/report/figures.hpp"
 #include "emonav/report/palette.hpp"
@@ -20,12 +22,7 @@ namespace emonav::sim {
 
 namespace {
 
-/// A number, or null when it is not finite (no people: no distance; goal not reached: no time), as in
-/// `emonav metrics --json`.
-nlohmann::ordered_json number_or_null(double v) {
-    if (!std::isfinite(v)) return nullptr;
-    return v;
-}
+using detail::number_or_null;
 
 std::ofstream open_out(const std::filesystem::path& p) {
     std::ofstream f(p);

@@ -1,6 +1,8 @@
 // What a study leaves behind: episodes.csv, summary.json, summary.md and the two figures.
 #include <nlohmann/json.hpp>
 
+#include "json_number.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,14 +27,8 @@ std::string fixed(double v, int decimals) {
     return s;
 }
 
-// A JSON number to 6 significant digits (what the summary reports); null when not finite.
-nlohmann::ordered_json number(double v) {
-    if (!std::isfinite(v)) return nullptr;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    const double rounded = std::strtod(buf, nullptr);
-    return rounded == 0.0 ? 0.0 : rounded;  // no "-0"
-}
+// The summary's numbers: 6 significant digits, null when not finite.
+nlohmann::ordered_json number(double v) { return detail::rounded_number_or_null(v); }
 
 nlohmann::ordered_json interval(double lo, double hi) { return nlohmann::ordered_json::array({number(lo), number(hi)}); }
 

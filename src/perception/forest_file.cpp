@@ -6,7 +6,6 @@
 #include "emonav/core/detail/parse_number.hpp"
 
 #include <cerrno>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
