@@ -47,7 +47,8 @@ find_package(nlohmann_json 3 REQUIRED)  # header-only; used privately (JSON outp
 # Split by dependency. emonav::core is header-only (Eigen alone): core, proxemics, the costmap grid with its
 # layers and inflation, planning, perception inference (segmentation, features, forest evaluation, the
 # detector, the tracker), the metric maths and the navigator; a public header carries its inline
-# definitions in <module>/impl/. What pulls a third-party library or does file I/O is compiled:
+# definitions in <module>/impl/ (emonav::core_compiled below is the same, compiled once). What pulls a
+# third-party library or does file I/O is compiled:
 # emonav::io (map_server maps, YAML configs, model files, scan/track/trajectory CSV, metrics JSON;
 # yaml-cpp), emonav::safety (the FCL distance checks). emonav::emonav is the umbrella: it links all of
 # them and holds, compiled, forest training, the leg-detector evaluation tools, the episode recorder and
@@ -67,8 +68,25 @@ function(emonav_compiled_library name export_name)
   add_library(emonav::${export_name} ALIAS ${name})
   set_target_properties(${name} PROPERTIES EXPORT_NAME ${export_name} POSITION_INDEPENDENT_CODE ON
                         VERSION ${PROJECT_VERSION} SOVERSION ${EMONAV_SOVERSION})
+  # Position-independent code lets a shared library's functions be replaced at load time, and GCC then
+  # keeps from inlining one into another; emonav promises no such replacement, so its calls inline as in
+  # the header-only build (without this the compiled core's leg segmentation ran at half speed).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${name} PRIVATE -fno-semantic-interposition)
+  endif()
   emonav_set_target_options(${name})
 endfunction()
+
+# emonav::core_compiled: the same core compiled once, with EMONAV_COMPILED (emonav/core/inline.hpp), so that
+# its headers declare and do not define. The compiled parts below link it and pass EMONAV_COMPILED on: they,
+# the CLI, the tests and every user of emonav::emonav compile each definition once instead of in every
+# translation unit that includes a header (a build in one mode only; emonav::core alone stays header-only).
+set(_emonav_core_compiled_sources
+    src/costmap/definitions.cpp src/metrics/definitions.cpp src/nav/definitions.cpp
+    src/perception/definitions.cpp src/planning/definitions.cpp src/proxemics/definitions.cpp)
+emonav_compiled_library(emonav_core_compiled core_compiled ${_emonav_core_compiled_sources})
+target_link_libraries(emonav_core_compiled PUBLIC emonav_core)
+target_compile_definitions(emonav_core_compiled PUBLIC EMONAV_COMPILED)
 
 set(_emonav_io_sources
     src/costmap/map_io.cpp src/costmap/pgm.cpp src/costmap/static_layer_file.cpp src/costmap/social_layer_yaml.cpp
@@ -77,21 +95,24 @@ set(_emonav_io_sources
     src/perception/tracking_csv.cpp
     src/metrics/trajectory_csv.cpp src/metrics/metrics_json.cpp)
 emonav_compiled_library(emonav_io io ${_emonav_io_sources})
-target_link_libraries(emonav_io PUBLIC emonav_core PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+target_link_libraries(emonav_io PUBLIC emonav_core_compiled
+                      PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # Where perception::default_leg_model_path() looks for the shipped model (installed copy first).
 target_compile_definitions(emonav_io PRIVATE
   EMONAV_MODEL_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/emonav/models"
   EMONAV_MODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/models")
 
 emonav_compiled_library(emonav_safety safety src/metrics/physical_safety.cpp)
-target_link_libraries(emonav_safety PUBLIC emonav_core PRIVATE fcl)
+target_link_libraries(emonav_safety PUBLIC emonav_core_compiled PRIVATE fcl)
 
 file(GLOB _emonav_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/perception/*.cpp
      ${PROJECT_SOURCE_DIR}/src/metrics/*.cpp
      ${PROJECT_SOURCE_DIR}/src/report/*.cpp)
 list(TRANSFORM _emonav_io_sources PREPEND ${PROJECT_SOURCE_DIR}/)
-list(REMOVE_ITEM _emonav_sources ${_emonav_io_sources} ${PROJECT_SOURCE_DIR}/src/metrics/physical_safety.cpp)
+list(TRANSFORM _emonav_core_compiled_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+list(REMOVE_ITEM _emonav_sources ${_emonav_io_sources} ${_emonav_core_compiled_sources}
+     ${PROJECT_SOURCE_DIR}/src/metrics/physical_safety.cpp)
 # The replay page's skeleton, style and script (src/report/replay/) become string constants of the library.
 include(EmonavEmbedAssets)
 emonav_embed_assets(OUTPUT ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp NAMESPACE emonav::report::detail
@@ -99,7 +120,7 @@ emonav_embed_assets(OUTPUT ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp NAM
          kReplayStyle ${PROJECT_SOURCE_DIR}/src/report/replay/replay.css
          kReplayScript ${PROJECT_SOURCE_DIR}/src/report/replay/replay.js)
 emonav_compiled_library(emonav emonav ${_emonav_sources} ${PROJECT_BINARY_DIR}/generated/replay_assets.cpp)
-target_link_libraries(emonav PUBLIC emonav_core emonav_io emonav_safety
+target_link_libraries(emonav PUBLIC emonav_core_compiled emonav_io emonav_safety
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 file(GLOB _emonav_sim_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
@@ -163,7 +184,7 @@ endif()
 # ---------------------------------------------------------------------------------------------- install
 include(CMakePackageConfigHelpers)
 set(_emonav_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/emonav)
-set(_emonav_targets emonav_core emonav_io emonav_safety emonav)
+set(_emonav_targets emonav_core emonav_core_compiled emonav_io emonav_safety emonav)
 if(EMONAV_WITH_SIM)
   list(APPEND _emonav_targets emonav_sim)
 endif()

@@ -30,7 +30,7 @@ catkin_package(
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs diagnostic_msgs
                  rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs message_runtime)
 
-# Warnings, and -ffp-contract=off as emonav's own targets: the header-only core compiles into these TUs too.
+# Warnings, and -ffp-contract=off as emonav's own targets: inline code of its headers compiles into these TUs too.
 function(emonav_ros_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                          -ffp-contract=off)

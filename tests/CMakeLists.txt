@@ -139,9 +139,11 @@ else()
 endif()
 
 # Every public header compiles on its own with -std=c++17 (one generated translation unit per header): on
-# with EMONAV_CHECK_HEADERS, which ./scripts/test sets; a developer's build skips these TUs. The inline
-# definitions in <module>/impl/ are checked through the public header that includes them (the only way
-# they are ever included; each includes that header too, so a TU of its own would compile the same code).
+# with EMONAV_CHECK_HEADERS, which ./scripts/test sets; a developer's build skips these TUs. They compile
+# header-only, as a user of emonav::core does (the simulator's with emonav::sim), so the inline definitions
+# in <module>/impl/ are checked through the public header that includes them (the only way they are ever
+# included; each includes that header too, so a TU of its own would compile the same code). The compiled
+# mode (EMONAV_COMPILED) is what the rest of the build uses.
 if(EMONAV_CHECK_HEADERS AND NOT EMONAV_SANITIZE)
   file(GLOB_RECURSE _public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
        ${PROJECT_SOURCE_DIR}/include/emonav/*.hpp)
@@ -161,7 +163,7 @@ if(EMONAV_CHECK_HEADERS AND NOT EMONAV_SANITIZE)
     endif()
   endforeach()
   add_library(emonav_header_check OBJECT ${_header_tus})
-  target_link_libraries(emonav_header_check PRIVATE emonav)
+  target_link_libraries(emonav_header_check PRIVATE emonav_core)
   set_target_properties(emonav_header_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
   emonav_set_target_options(emonav_header_check)
   if(EMONAV_WITH_SIM AND _sim_header_tus)

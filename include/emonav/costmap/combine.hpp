@@ -49,5 +49,7 @@ const char* to_string(CombinationMethod method);
 
 }  // namespace emonav::costmap
 
-// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/costmap/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/costmap/impl/combine.hpp"
+#endif

@@ -49,5 +49,7 @@ void distance_transform(const Costmap2D& map, std::vector<float>& out, const Obs
 
 }  // namespace emonav::costmap
 
-// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/costmap/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/costmap/impl/distance_transform.hpp"
+#endif

@@ -74,5 +74,7 @@ void inflate(Costmap2D& map, const InflationParams& params, double inscribed_rad
 
 }  // namespace emonav::costmap
 
-// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/costmap/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/costmap/impl/inflation.hpp"
+#endif

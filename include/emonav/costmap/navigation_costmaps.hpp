@@ -103,5 +103,7 @@ NavigationCostmap make_local_costmap(const Costmap2D& static_map, const LocalCos
 
 }  // namespace emonav::costmap
 
-// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/costmap/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/costmap/impl/navigation_costmaps.hpp"
+#endif

@@ -147,5 +147,7 @@ void bresenham(long x0, long y0, long x1, long y1, Visit&& visit) {
 
 }  // namespace emonav::costmap
 
-// The inline definitions (emonav::core is header-only): include/emonav/costmap/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/costmap/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/costmap/impl/obstacle_layer.hpp"
+#endif

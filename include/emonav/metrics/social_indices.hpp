@@ -121,5 +121,7 @@ inline double rmi(const core::Vec2& robot, const core::Vec2& robot_velocity, con
 
 }  // namespace emonav::metrics
 
-// The inline definitions (emonav::core is header-only): include/emonav/metrics/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/metrics/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/metrics/impl/social_indices.hpp"
+#endif

@@ -41,5 +41,7 @@ double normal_cdf(double z);
 
 }  // namespace emonav::metrics
 
-// The inline definitions (emonav::core is header-only): include/emonav/metrics/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/metrics/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/metrics/impl/statistics.hpp"
+#endif

@@ -31,5 +31,7 @@ double speed_limit_near_people(const core::Vec2& robot, const std::vector<planni
 
 }  // namespace emonav::nav
 
-// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/nav/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/nav/impl/manners.hpp"
+#endif

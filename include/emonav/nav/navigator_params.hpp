@@ -274,5 +274,7 @@ costmap::LocalCostmapParams local_costmap_params(const NavigatorParams& params);
 
 }  // namespace emonav::nav
 
-// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/nav/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/nav/impl/navigator_params.hpp"
+#endif

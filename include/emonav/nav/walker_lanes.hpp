@@ -43,5 +43,7 @@ bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLane& walker, con
 
 }  // namespace emonav::nav
 
-// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/nav/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/nav/impl/walker_lanes.hpp"
+#endif

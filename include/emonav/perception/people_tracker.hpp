@@ -146,5 +146,7 @@ private:
 
 }  // namespace emonav::perception
 
-// The inline definitions (emonav::core is header-only): include/emonav/perception/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/perception/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/perception/impl/people_tracker.hpp"
+#endif

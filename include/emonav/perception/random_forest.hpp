@@ -155,7 +155,32 @@ private:
     double decision_threshold_ = 0.5;
 };
 
+// Inline in either build mode (emonav/core/inline.hpp): a caller's loop over samples inlines it.
+inline float RandomForest::predict(const float* x) const {
+    float sum = 0.0f;
+    const WalkNode* w = walk_.data();
+    for (std::size_t t = 0; t < roots_.size(); ++t) {
+        std::uint32_t i = roots_[t];
+        while (w[i].link >> 8) i = step(w, i, x);
+        sum += w[i].threshold;  // a leaf keeps its value there
+    }
+    return sum / static_cast<float>(roots_.size());
+}
+
+namespace detail {
+
+/// The value of the leaf that `x` reaches from node `i` of a tree stored as `nodes`: inline in either build
+/// mode, as it is the inner loop of prediction and of training's out-of-bag votes.
+inline float walk(const RandomForest::Node* nodes, std::uint32_t i, const float* x) {
+    while (nodes[i].feature >= 0) i = nodes[i].left + (x[nodes[i].feature] > nodes[i].value ? 1u : 0u);
+    return nodes[i].value;
+}
+
+}  // namespace detail
+
 }  // namespace emonav::perception
 
-// The inline definitions (emonav::core is header-only): include/emonav/perception/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/perception/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/perception/impl/random_forest.hpp"
+#endif

@@ -207,6 +207,8 @@ private:
 
 }  // namespace emonav::planning
 
-// The inline definitions (emonav::core is header-only): include/emonav/planning/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/planning/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/planning/impl/dijkstra_path.hpp"
 #include "emonav/planning/impl/dijkstra_planner.hpp"
+#endif

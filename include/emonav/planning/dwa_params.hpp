@@ -172,5 +172,7 @@ struct DwaParams {
 
 }  // namespace emonav::planning
 
-// The inline definitions (emonav::core is header-only): include/emonav/planning/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/planning/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/planning/impl/dwa_params.hpp"
+#endif

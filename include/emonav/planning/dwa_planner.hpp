@@ -232,8 +232,10 @@ private:
 
 }  // namespace emonav::planning
 
-// The inline definitions (emonav::core is header-only): include/emonav/planning/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/planning/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/planning/impl/dwa_fields.hpp"
 #include "emonav/planning/impl/dwa_planner.hpp"
 #include "emonav/planning/impl/dwa_rollout.hpp"
 #include "emonav/planning/impl/dwa_sampling.hpp"
+#endif

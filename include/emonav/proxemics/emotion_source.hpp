@@ -120,5 +120,7 @@ private:
 
 }  // namespace emonav::proxemics
 
-// The inline definitions (emonav::core is header-only): include/emonav/proxemics/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/proxemics/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/proxemics/impl/emotion_source.hpp"
+#endif

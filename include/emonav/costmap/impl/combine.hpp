@@ -1,5 +1,6 @@
 // Inline definitions of emonav/costmap/combine.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/costmap/combine.hpp"
 
 #include <algorithm>
@@ -9,7 +10,8 @@
 
 namespace emonav::costmap {
 
-inline void combine_span(std::uint8_t* master, const std::uint8_t* layer, std::size_t count, CombinationMethod method) {
+EMONAV_INLINE void combine_span(std::uint8_t* master, const std::uint8_t* layer, std::size_t count,
+                                CombinationMethod method) {
     switch (method) {
         case CombinationMethod::true_overwrite:
             std::memcpy(master, layer, count);
@@ -26,7 +28,8 @@ inline void combine_span(std::uint8_t* master, const std::uint8_t* layer, std::s
     }
 }
 
-inline void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& window, CombinationMethod method) {
+EMONAV_INLINE void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& window,
+                           CombinationMethod method) {
     if (master.size_x() != layer.size_x() || master.size_y() != layer.size_y())  // per update: no eager message
         throw field_error("combine", "layer size", std::to_string(layer.size_x()) + "x" + std::to_string(layer.size_y()),
                           "must equal the master's " + std::to_string(master.size_x()) + "x" +
@@ -38,7 +41,7 @@ inline void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow&
     }
 }
 
-inline const char* to_string(CombinationMethod method) {
+EMONAV_INLINE const char* to_string(CombinationMethod method) {
     switch (method) {
         case CombinationMethod::true_overwrite: return "true_overwrite";
         case CombinationMethod::overwrite: return "overwrite";

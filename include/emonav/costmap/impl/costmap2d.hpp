@@ -1,5 +1,6 @@
 // Inline definitions of emonav/costmap/costmap2d.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/costmap/costmap2d.hpp"
 
 #include <algorithm>
@@ -12,7 +13,7 @@
 namespace emonav::costmap {
 namespace detail {
 
-inline void check_geometry(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin) {
+EMONAV_INLINE void check_geometry(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin) {
     require(std::isfinite(resolution) && resolution > 0.0, "Costmap2D", "resolution", resolution,
             "must be finite and > 0");
     require(std::isfinite(origin.x()), "Costmap2D", "origin.x", origin.x(), "must be finite");
@@ -24,12 +25,12 @@ inline void check_geometry(unsigned size_x, unsigned size_y, double resolution, 
 
 }  // namespace detail
 
-inline Costmap2D::Costmap2D(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin,
+EMONAV_INLINE Costmap2D::Costmap2D(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin,
                             std::uint8_t fill) {
     resize(size_x, size_y, resolution, origin, fill);
 }
 
-inline void Costmap2D::resize(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin,
+EMONAV_INLINE void Costmap2D::resize(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin,
                               std::uint8_t fill) {
     detail::check_geometry(size_x, size_y, resolution, origin);
     size_x_ = size_x;
@@ -39,7 +40,7 @@ inline void Costmap2D::resize(unsigned size_x, unsigned size_y, double resolutio
     data_.assign(static_cast<std::size_t>(size_x) * size_y, fill);
 }
 
-inline bool Costmap2D::world_to_map(const core::Vec2& w, Cell& out) const {
+EMONAV_INLINE bool Costmap2D::world_to_map(const core::Vec2& w, Cell& out) const {
     if (!w.allFinite()) return false;
     const double fx = std::floor((w.x() - origin_.x()) / resolution_);
     const double fy = std::floor((w.y() - origin_.y()) / resolution_);
@@ -50,20 +51,20 @@ inline bool Costmap2D::world_to_map(const core::Vec2& w, Cell& out) const {
     return true;
 }
 
-inline void Costmap2D::world_to_map_unbounded(const core::Vec2& w, long& mx, long& my) const {
+EMONAV_INLINE void Costmap2D::world_to_map_unbounded(const core::Vec2& w, long& mx, long& my) const {
     constexpr double limit = 1e15;  // keeps the conversion defined for absurd inputs
     mx = static_cast<long>(std::clamp(std::floor((w.x() - origin_.x()) / resolution_), -limit, limit));
     my = static_cast<long>(std::clamp(std::floor((w.y() - origin_.y()) / resolution_), -limit, limit));
 }
 
-inline CellWindow Costmap2D::clip(const CellWindow& w) const {
+EMONAV_INLINE CellWindow Costmap2D::clip(const CellWindow& w) const {
     CellWindow c{std::max(w.min_x, 0), std::max(w.min_y, 0), std::min(w.max_x, static_cast<int>(size_x_)),
                  std::min(w.max_y, static_cast<int>(size_y_))};
     if (c.empty()) return {};
     return c;
 }
 
-inline CellWindow Costmap2D::window_of(const core::Vec2& min, const core::Vec2& max) const {
+EMONAV_INLINE CellWindow Costmap2D::window_of(const core::Vec2& min, const core::Vec2& max) const {
     if (!min.allFinite() || !max.allFinite() || min.x() > max.x() || min.y() > max.y()) return {};
     long x0, y0, x1, y1;
     world_to_map_unbounded(min, x0, y0);
@@ -74,16 +75,16 @@ inline CellWindow Costmap2D::window_of(const core::Vec2& min, const core::Vec2& 
     return clip({to_int(x0), to_int(y0), to_int(x1) + 1, to_int(y1) + 1});
 }
 
-inline void Costmap2D::fill(std::uint8_t value) { std::fill(data_.begin(), data_.end(), value); }
+EMONAV_INLINE void Costmap2D::fill(std::uint8_t value) { std::fill(data_.begin(), data_.end(), value); }
 
-inline void Costmap2D::fill(const CellWindow& window, std::uint8_t value) {
+EMONAV_INLINE void Costmap2D::fill(const CellWindow& window, std::uint8_t value) {
     const CellWindow w = clip(window);
     for (int y = w.min_y; y < w.max_y; ++y)
         std::memset(data_.data() + index(static_cast<unsigned>(w.min_x), static_cast<unsigned>(y)), value,
                     static_cast<std::size_t>(w.width()));
 }
 
-inline Costmap2D Costmap2D::copy_window(const CellWindow& window) const {
+EMONAV_INLINE Costmap2D Costmap2D::copy_window(const CellWindow& window) const {
     const CellWindow w = clip(window);
     Costmap2D out(static_cast<unsigned>(w.width()), static_cast<unsigned>(w.height()), resolution_,
                   origin_ + core::Vec2(w.min_x * resolution_, w.min_y * resolution_));
@@ -94,7 +95,7 @@ inline Costmap2D Costmap2D::copy_window(const CellWindow& window) const {
     return out;
 }
 
-inline std::pair<long, long> Costmap2D::shift_origin(const core::Vec2& new_origin, std::uint8_t fill_value) {
+EMONAV_INLINE std::pair<long, long> Costmap2D::shift_origin(const core::Vec2& new_origin, std::uint8_t fill_value) {
     require(new_origin.allFinite(), "Costmap2D::shift_origin", "new_origin", new_origin.transpose(),
             "must be finite");
     const long dx = std::lround(std::floor((new_origin.x() - origin_.x()) / resolution_ + 0.5));

@@ -1,5 +1,6 @@
 // Inline definitions of emonav/costmap/distance_transform.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/costmap/distance_transform.hpp"
 
 #include <algorithm>
@@ -8,7 +9,8 @@
 
 namespace emonav::costmap {
 
-inline void DistanceTransform::squared(const Costmap2D& map, std::vector<std::uint32_t>& out, const ObstacleCells& obstacles) {
+EMONAV_INLINE void DistanceTransform::squared(const Costmap2D& map, std::vector<std::uint32_t>& out,
+                                              const ObstacleCells& obstacles) {
     out.resize(map.cell_count());
     if (out.empty()) return;
     // A cap above the grid's diagonal keeps every existing distance exact (see detail::squared_edt_rows).
@@ -27,7 +29,8 @@ inline void DistanceTransform::squared(const Costmap2D& map, std::vector<std::ui
                              });
 }
 
-inline void DistanceTransform::metres(const Costmap2D& map, std::vector<float>& out, const ObstacleCells& obstacles) {
+EMONAV_INLINE void DistanceTransform::metres(const Costmap2D& map, std::vector<float>& out,
+                                             const ObstacleCells& obstacles) {
     out.resize(map.cell_count());
     if (out.empty()) return;
     const unsigned long long span = static_cast<unsigned long long>(map.size_x()) + map.size_y();
@@ -48,11 +51,12 @@ inline void DistanceTransform::metres(const Costmap2D& map, std::vector<float>& 
                              });
 }
 
-inline void squared_distance_transform(const Costmap2D& map, std::vector<std::uint32_t>& out, const ObstacleCells& obstacles) {
+EMONAV_INLINE void squared_distance_transform(const Costmap2D& map, std::vector<std::uint32_t>& out,
+                                              const ObstacleCells& obstacles) {
     DistanceTransform().squared(map, out, obstacles);
 }
 
-inline void distance_transform(const Costmap2D& map, std::vector<float>& out, const ObstacleCells& obstacles) {
+EMONAV_INLINE void distance_transform(const Costmap2D& map, std::vector<float>& out, const ObstacleCells& obstacles) {
     DistanceTransform().metres(map, out, obstacles);
 }
 

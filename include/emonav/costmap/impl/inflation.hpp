@@ -1,5 +1,6 @@
 // Inline definitions of emonav/costmap/inflation.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/costmap/inflation.hpp"
 
 #include <cmath>
@@ -12,23 +13,24 @@ inline constexpr double kRadiusSlack = 1e-9;  // [m] so that a distance of exact
 inline constexpr unsigned kMaxCellRadius = 4096;
 }  // namespace detail
 
-inline void InflationParams::validate() const {
+EMONAV_INLINE void InflationParams::validate() const {
     require(std::isfinite(inflation_radius) && inflation_radius >= 0.0, "InflationParams", "inflation_radius",
             inflation_radius, "must be finite and >= 0");
     require(std::isfinite(cost_scaling_factor) && cost_scaling_factor >= 0.0, "InflationParams",
             "cost_scaling_factor", cost_scaling_factor, "must be finite and >= 0");
 }
 
-inline std::uint8_t inflation_cost(double distance, double inscribed_radius, double cost_scaling_factor) {
+EMONAV_INLINE std::uint8_t inflation_cost(double distance, double inscribed_radius, double cost_scaling_factor) {
     if (distance == 0.0) return cost::lethal;
     if (distance <= inscribed_radius) return cost::inscribed;
     const double factor = std::exp(-cost_scaling_factor * (distance - inscribed_radius));
     return static_cast<std::uint8_t>((cost::inscribed - 1) * factor);
 }
 
-inline Inflator::Inflator(const InflationParams& params, double inscribed_radius) { set_parameters(params, inscribed_radius); }
+EMONAV_INLINE Inflator::Inflator(const InflationParams& params, double inscribed_radius) { set_parameters(params,
+                                 inscribed_radius); }
 
-inline void Inflator::set_parameters(const InflationParams& params, double inscribed_radius) {
+EMONAV_INLINE void Inflator::set_parameters(const InflationParams& params, double inscribed_radius) {
     params.validate();
     require(std::isfinite(inscribed_radius) && inscribed_radius >= 0.0, "Inflator", "inscribed_radius",
             inscribed_radius, "must be finite and >= 0");
@@ -38,11 +40,11 @@ inline void Inflator::set_parameters(const InflationParams& params, double inscr
     sites_ = detail::SiteRule{cost::lethal, params.inflate_around_unknown};
 }
 
-inline int Inflator::cell_radius(double resolution) const {
+EMONAV_INLINE int Inflator::cell_radius(double resolution) const {
     return static_cast<int>(std::floor((params_.inflation_radius + detail::kRadiusSlack) / resolution));
 }
 
-inline void Inflator::rebuild_table(double resolution) {
+EMONAV_INLINE void Inflator::rebuild_table(double resolution) {
     const double limit = params_.inflation_radius + detail::kRadiusSlack;
     const double cells = limit / resolution;
     require(cells <= detail::kMaxCellRadius, "InflationParams", "inflation_radius", params_.inflation_radius,
@@ -61,7 +63,7 @@ inline void Inflator::rebuild_table(double resolution) {
     table_resolution_ = resolution;
 }
 
-inline void Inflator::inflate(Costmap2D& map, const CellWindow& window) {
+EMONAV_INLINE void Inflator::inflate(Costmap2D& map, const CellWindow& window) {
     const CellWindow target = map.clip(window);
     if (target.empty()) return;
     if (table_resolution_ != map.resolution()) rebuild_table(map.resolution());
@@ -92,7 +94,7 @@ inline void Inflator::inflate(Costmap2D& map, const CellWindow& window) {
         });
 }
 
-inline void inflate(Costmap2D& map, const InflationParams& params, double inscribed_radius) {
+EMONAV_INLINE void inflate(Costmap2D& map, const InflationParams& params, double inscribed_radius) {
     Inflator(params, inscribed_radius).inflate(map);
 }
 

@@ -1,12 +1,13 @@
 // Inline definitions of emonav/costmap/layered_costmap.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/costmap/layered_costmap.hpp"
 
 #include "emonav/core/error.hpp"
 
 namespace emonav::costmap {
 
-inline WorldBounds extent_of(const Costmap2D& map) {
+EMONAV_INLINE WorldBounds extent_of(const Costmap2D& map) {
     WorldBounds b;
     if (map.cell_count() == 0) return b;
     b.expand(map.origin().x(), map.origin().y());
@@ -14,30 +15,32 @@ inline WorldBounds extent_of(const Costmap2D& map) {
     return b;
 }
 
-inline LayeredCostmap::LayeredCostmap(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin,
+EMONAV_INLINE LayeredCostmap::LayeredCostmap(unsigned size_x, unsigned size_y, double resolution,
+                                             const core::Vec2& origin,
                                       bool rolling_window, std::uint8_t default_value)
     : master_(size_x, size_y, resolution, origin, default_value), rolling_(rolling_window), default_value_(default_value) {}
 
-inline void LayeredCostmap::add_layer(std::shared_ptr<Layer> layer) {
+EMONAV_INLINE void LayeredCostmap::add_layer(std::shared_ptr<Layer> layer) {
     require(layer != nullptr, "LayeredCostmap", "layer", "null", "must not be null");
     layer->match_size(master_);
     layers_.push_back(std::move(layer));
     first_update_ = true;
 }
 
-inline std::shared_ptr<Layer> LayeredCostmap::find_layer(const std::string& name) const {
+EMONAV_INLINE std::shared_ptr<Layer> LayeredCostmap::find_layer(const std::string& name) const {
     for (const auto& layer : layers_)
         if (layer->name() == name) return layer;
     return nullptr;
 }
 
-inline void LayeredCostmap::resize(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin) {
+EMONAV_INLINE void LayeredCostmap::resize(unsigned size_x, unsigned size_y, double resolution,
+                                          const core::Vec2& origin) {
     master_.resize(size_x, size_y, resolution, origin, default_value_);
     for (const auto& layer : layers_) layer->match_size(master_);
     first_update_ = true;
 }
 
-inline void LayeredCostmap::update(const UpdateContext& context) {
+EMONAV_INLINE void LayeredCostmap::update(const UpdateContext& context) {
     context.robot.validate("LayeredCostmap::update robot pose");
     WorldBounds bounds;
     if (rolling_) {

@@ -1,5 +1,6 @@
 // Inline definitions of emonav/costmap/navigation_costmaps.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/costmap/navigation_costmaps.hpp"
 
 #include <cmath>
@@ -8,13 +9,13 @@
 
 namespace emonav::costmap {
 
-inline void GlobalCostmapParams::validate() const {
+EMONAV_INLINE void GlobalCostmapParams::validate() const {
     static_layer.validate();
     obstacle_layer.validate();
     inflation.validate();
 }
 
-inline void LocalCostmapParams::validate() const {
+EMONAV_INLINE void LocalCostmapParams::validate() const {
     require(std::isfinite(size_m) && size_m > 0.0, "LocalCostmapParams", "size_m", size_m, "must be finite and > 0");
     for (std::size_t i = 0; i < extra_layers.size(); ++i)
         require(extra_layers[i] != nullptr, "LocalCostmapParams", "extra_layers index", i, "must not be null");
@@ -23,7 +24,7 @@ inline void LocalCostmapParams::validate() const {
     inflation.validate();
 }
 
-inline NavigationCostmap make_global_costmap(const Costmap2D& static_map, const GlobalCostmapParams& params) {
+EMONAV_INLINE NavigationCostmap make_global_costmap(const Costmap2D& static_map, const GlobalCostmapParams& params) {
     params.validate();
     require(static_map.cell_count() > 0, "make_global_costmap", "static_map", "0 cells", "the static map is empty");
     LayeredCostmap layered(static_map.size_x(), static_map.size_y(), static_map.resolution(), static_map.origin(), false,
@@ -37,7 +38,7 @@ inline NavigationCostmap make_global_costmap(const Costmap2D& static_map, const 
     return NavigationCostmap(std::move(layered), std::move(s), std::move(o), std::move(i));
 }
 
-inline NavigationCostmap make_local_costmap(const Costmap2D& static_map, const LocalCostmapParams& params) {
+EMONAV_INLINE NavigationCostmap make_local_costmap(const Costmap2D& static_map, const LocalCostmapParams& params) {
     params.validate();
     require(static_map.cell_count() > 0, "make_local_costmap", "static_map", "0 cells", "the static map is empty");
     const double res = static_map.resolution();

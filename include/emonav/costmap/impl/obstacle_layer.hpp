@@ -1,5 +1,6 @@
 // Inline definitions of emonav/costmap/obstacle_layer.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/costmap/obstacle_layer.hpp"
 
 #include <algorithm>
@@ -10,7 +11,7 @@
 
 namespace emonav::costmap {
 
-inline void ObservationSource::validate() const {
+EMONAV_INLINE void ObservationSource::validate() const {
     const std::string where = "ObservationSource '" + name + "'";
     require(std::isfinite(obstacle_range) && obstacle_range >= 0.0, where, "obstacle_range", obstacle_range,
             "must be finite and >= 0");
@@ -18,17 +19,17 @@ inline void ObservationSource::validate() const {
             "must be finite and >= 0");
 }
 
-inline void ObstacleLayerParams::validate() const {
+EMONAV_INLINE void ObstacleLayerParams::validate() const {
     require(!sources.empty(), "ObstacleLayerParams", "sources.size()", sources.size(), "needs at least one source");
     for (const ObservationSource& s : sources) s.validate();
 }
 
-inline ObstacleLayer::ObstacleLayer(const ObstacleLayerParams& params, const core::Footprint& footprint)
+EMONAV_INLINE ObstacleLayer::ObstacleLayer(const ObstacleLayerParams& params, const core::Footprint& footprint)
     : params_(params), footprint_(footprint) {
     params_.validate();
 }
 
-inline void ObstacleLayer::match_size(const Costmap2D& master) {
+EMONAV_INLINE void ObstacleLayer::match_size(const Costmap2D& master) {
     if (grid_.size_x() == master.size_x() && grid_.size_y() == master.size_y() && grid_.cell_count() > 0 &&
         grid_.resolution() == master.resolution()) {
         const double fx = (master.origin().x() - grid_.origin().x()) / grid_.resolution();
@@ -41,16 +42,18 @@ inline void ObstacleLayer::match_size(const Costmap2D& master) {
     grid_.resize(master.size_x(), master.size_y(), master.resolution(), master.origin(), unobserved());
 }
 
-inline void ObstacleLayer::reset() {
+EMONAV_INLINE void ObstacleLayer::reset() {
     grid_.fill(unobserved());
     pending_ = 0;
 }
 
-inline void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source) {
+EMONAV_INLINE void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose,
+                                           std::size_t source) {
     add_scan(scan, sensor_pose, source, no_skip_);
 }
 
-inline void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose, std::size_t source,
+EMONAV_INLINE void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose,
+                                           std::size_t source,
                                     const std::vector<std::uint8_t>& skip_marking) {
     if (!skip_marking.empty() && skip_marking.size() != scan.ranges.size())
         throw field_error("ObstacleLayer::add_scan", "skip_marking.size()", skip_marking.size(),
@@ -72,7 +75,8 @@ inline void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pos
 namespace detail {
 
 /// Shortens the segment origin -> end so that it stays inside [lo, hi] (origin must be inside).
-inline core::Vec2 clip_to_box(const core::Vec2& origin, const core::Vec2& end, const core::Vec2& lo, const core::Vec2& hi) {
+EMONAV_INLINE core::Vec2 clip_to_box(const core::Vec2& origin, const core::Vec2& end, const core::Vec2& lo,
+                                     const core::Vec2& hi) {
     double t = 1.0;
     const core::Vec2 d = end - origin;
     for (int axis = 0; axis < 2; ++axis) {
@@ -84,7 +88,7 @@ inline core::Vec2 clip_to_box(const core::Vec2& origin, const core::Vec2& end, c
 
 }  // namespace detail
 
-inline void ObstacleLayer::raytrace(const Observation& o, WorldBounds& bounds) {
+EMONAV_INLINE void ObstacleLayer::raytrace(const Observation& o, WorldBounds& bounds) {
     const ObservationSource& source = params_.sources[o.source];
     const core::Vec2 origin = o.pose.position;
     Cell origin_cell;
@@ -121,7 +125,7 @@ inline void ObstacleLayer::raytrace(const Observation& o, WorldBounds& bounds) {
     }
 }
 
-inline void ObstacleLayer::mark(const Observation& o, WorldBounds& bounds) {
+EMONAV_INLINE void ObstacleLayer::mark(const Observation& o, WorldBounds& bounds) {
     const ObservationSource& source = params_.sources[o.source];
     const core::LaserScan& scan = o.scan;
     const double first = o.pose.yaw + scan.angle_min;
@@ -140,7 +144,7 @@ inline void ObstacleLayer::mark(const Observation& o, WorldBounds& bounds) {
     }
 }
 
-inline void ObstacleLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
+EMONAV_INLINE void ObstacleLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
     for (std::size_t k = 0; k < pending_; ++k)
         if (params_.sources[observations_[k].source].clearing) raytrace(observations_[k], bounds);
     for (std::size_t k = 0; k < pending_; ++k)
@@ -153,7 +157,7 @@ inline void ObstacleLayer::update_bounds(const UpdateContext& context, WorldBoun
     }
 }
 
-inline void ObstacleLayer::clear_footprint(const core::Pose2& robot) {
+EMONAV_INLINE void ObstacleLayer::clear_footprint(const core::Pose2& robot) {
     const double r = footprint_.circumscribed_radius();
     const CellWindow w = grid_.window_of(robot.position - core::Vec2(r, r), robot.position + core::Vec2(r, r));
     for (int y = w.min_y; y < w.max_y; ++y)
@@ -162,7 +166,7 @@ inline void ObstacleLayer::clear_footprint(const core::Pose2& robot) {
                 grid_.set_cost(static_cast<unsigned>(x), static_cast<unsigned>(y), cost::free_space);
 }
 
-inline void ObstacleLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+EMONAV_INLINE void ObstacleLayer::update_costs(Costmap2D& master, const CellWindow& window) {
     if (footprint_pending_) {
         clear_footprint(footprint_pose_);
         footprint_pending_ = false;

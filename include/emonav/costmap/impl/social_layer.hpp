@@ -1,5 +1,6 @@
 // Inline definitions of emonav/costmap/social_layer.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/costmap/social_layer.hpp"
 
 #include <algorithm>
@@ -13,7 +14,7 @@ namespace emonav::costmap {
 
 // ------------------------------------------------------------------------------------------ parameters
 
-inline void SocialLayerParams::validate() const {
+EMONAV_INLINE void SocialLayerParams::validate() const {
     constexpr std::string_view self = "SocialLayerParams";
     require(std::isfinite(amplitude) && amplitude > 0.0 && amplitude <= 252.0, self, "amplitude", amplitude,
             "must lie in (0, 252]: people are never inscribed or lethal through the Gaussian");
@@ -28,15 +29,15 @@ inline void SocialLayerParams::validate() const {
             "must lie in [253, 254]");
 }
 
-inline double SocialLayerParams::standing_reach() const { return front_reach(0.0); }
+EMONAV_INLINE double SocialLayerParams::standing_reach() const { return front_reach(0.0); }
 
-inline double SocialLayerParams::front_reach(double speed) const {
+EMONAV_INLINE double SocialLayerParams::front_reach(double speed) const {
     return std::sqrt(-2.0 * covariance * (1.0 + std::abs(speed) * factor) * std::log(cutoff / amplitude));
 }
 
 // ------------------------------------------------------------------------------------------ layer
 
-inline SocialLayer::SocialLayer(const SocialLayerParams& params) : params_(params) {
+EMONAV_INLINE SocialLayer::SocialLayer(const SocialLayerParams& params) : params_(params) {
     params_.validate();
     inv2var_ = 1.0 / (2.0 * params_.covariance);
     q_max_ = std::log(params_.amplitude / params_.cutoff);
@@ -70,14 +71,14 @@ inline SocialLayer::SocialLayer(const SocialLayerParams& params) : params_(param
     }
 }
 
-inline int SocialLayer::level_of(double q) const {
+EMONAV_INLINE int SocialLayer::level_of(double q) const {
     const int bin = std::min(kLutBins, static_cast<int>(q * (kLutBins / q_max_)));
     int j = lut_[static_cast<std::size_t>(bin)];
     while (j < level_count_ - 1 && q > level_q_[static_cast<std::size_t>(j)]) ++j;
     return j;
 }
 
-inline void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double radius, double time) const {
+EMONAV_INLINE void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double radius, double time) const {
     e.id = p.id;
     e.position = p.position;
     const double speed = p.velocity.norm();
@@ -130,7 +131,8 @@ inline void SocialLayer::prepare(Entry& e, const proxemics::Person& p, double ra
     e.box.expand(e.position.x() - min_x, e.position.y() - min_y);
 }
 
-inline void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const proxemics::ProxemicsPolicy& policy,
+EMONAV_INLINE void SocialLayer::set_people(const std::vector<proxemics::Person>& people,
+                                           const proxemics::ProxemicsPolicy& policy,
                                     double time) {
     require(std::isfinite(time), "SocialLayer::set_people", "time", time, "must be finite");
     // Validate everything and compute every radius before touching the entries.
@@ -142,7 +144,8 @@ inline void SocialLayer::set_people(const std::vector<proxemics::Person>& people
     apply_people(people, time);
 }
 
-inline void SocialLayer::set_people(const std::vector<proxemics::Person>& people, const std::vector<double>& radii,
+EMONAV_INLINE void SocialLayer::set_people(const std::vector<proxemics::Person>& people,
+                                           const std::vector<double>& radii,
                                     double time) {
     require(std::isfinite(time), "SocialLayer::set_people", "time", time, "must be finite");
     if (radii.size() != people.size())
@@ -157,7 +160,7 @@ inline void SocialLayer::set_people(const std::vector<proxemics::Person>& people
     apply_people(people, time);
 }
 
-inline void SocialLayer::apply_people(const std::vector<proxemics::Person>& people, double time) {
+EMONAV_INLINE void SocialLayer::apply_people(const std::vector<proxemics::Person>& people, double time) {
     // Anonymous entries are replaced wholesale.
     entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [](const Entry& e) { return e.id < 0; }),
                    entries_.end());
@@ -178,7 +181,7 @@ inline void SocialLayer::apply_people(const std::vector<proxemics::Person>& peop
     }
 }
 
-inline void SocialLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
+EMONAV_INLINE void SocialLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
     if (std::isfinite(context.time)) {
         const double keep = params_.keep_time;
         entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
@@ -192,20 +195,20 @@ inline void SocialLayer::update_bounds(const UpdateContext& context, WorldBounds
     previous_ = current;
 }
 
-inline void SocialLayer::reset() {
+EMONAV_INLINE void SocialLayer::reset() {
     entries_.clear();
     for (TableSlot& t : tables_) t = TableSlot{};
     for (Miss& m : misses_) m = Miss{};
     previous_ = WorldBounds{};
 }
 
-inline double SocialLayer::radius_of(int id) const {
+EMONAV_INLINE double SocialLayer::radius_of(int id) const {
     for (const Entry& e : entries_)
         if (e.id == id) return e.radius;
     return -1.0;
 }
 
-inline std::uint8_t SocialLayer::entry_cost(const Entry& e, double dx, double dy) const {
+EMONAV_INLINE std::uint8_t SocialLayer::entry_cost(const Entry& e, double dx, double dy) const {
     const double d2 = dx * dx + dy * dy;
     const double r = e.radius;
     if (r > 0.0 && d2 <= r * r) return static_cast<std::uint8_t>(params_.zone_cost);
@@ -221,7 +224,7 @@ inline std::uint8_t SocialLayer::entry_cost(const Entry& e, double dx, double dy
     return level_value_[static_cast<std::size_t>(level_of(q))];
 }
 
-inline std::uint8_t SocialLayer::cost_at(const core::Vec2& point) const {
+EMONAV_INLINE std::uint8_t SocialLayer::cost_at(const core::Vec2& point) const {
     std::uint8_t best = 0;
     if (!point.allFinite()) return best;
     for (const Entry& e : entries_)
@@ -229,7 +232,7 @@ inline std::uint8_t SocialLayer::cost_at(const core::Vec2& point) const {
     return best;
 }
 
-inline void SocialLayer::draw_zone(const Entry& e, Costmap2D& master, const CellWindow& w) const {
+EMONAV_INLINE void SocialLayer::draw_zone(const Entry& e, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double inv_res = 1.0 / res;
     const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
@@ -265,7 +268,7 @@ inline void SocialLayer::draw_zone(const Entry& e, Costmap2D& master, const Cell
     }
 }
 
-inline void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const CellWindow& w) const {
+EMONAV_INLINE void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double ox = master.origin().x() + 0.5 * res - e.position.x();  // dx of column 0
     const double oy = master.origin().y() + 0.5 * res - e.position.y();  // dy of row 0
@@ -320,7 +323,7 @@ inline void SocialLayer::draw_radial(const Entry& e, Costmap2D& master, const Ce
     }
 }
 
-inline void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
+EMONAV_INLINE void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
     const double res = master.resolution();
     const double ox = master.origin().x() + 0.5 * res - e.position.x();
     const double oy = master.origin().y() + 0.5 * res - e.position.y();
@@ -385,7 +388,7 @@ inline void SocialLayer::draw_general(const Entry& e, int slot, Costmap2D& maste
     }
 }
 
-inline int SocialLayer::table_for(double radius) {
+EMONAV_INLINE int SocialLayer::table_for(double radius) {
     int victim = -1;
     for (int i = 0; i < kTableSlots; ++i) {
         TableSlot& t = tables_[static_cast<std::size_t>(i)];
@@ -413,7 +416,7 @@ inline int SocialLayer::table_for(double radius) {
     return tables_[static_cast<std::size_t>(victim)].exact ? victim : -1;
 }
 
-inline void SocialLayer::build_table(int slot, double radius) {
+EMONAV_INLINE void SocialLayer::build_table(int slot, double radius) {
     TableSlot& t = tables_[static_cast<std::size_t>(slot)];
     t.radius = radius;
     t.used = cycle_;
@@ -461,7 +464,7 @@ inline void SocialLayer::build_table(int slot, double radius) {
     }
 }
 
-inline void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
+EMONAV_INLINE void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master, const CellWindow& w) const {
     const TableSlot& t = tables_[static_cast<std::size_t>(slot)];
     const std::size_t base = static_cast<std::size_t>(slot) * (kTableBins + 1);
     const double* thr = table_thr_.data() + base;
@@ -512,7 +515,7 @@ inline void SocialLayer::draw_table(const Entry& e, int slot, Costmap2D& master,
     }
 }
 
-inline void SocialLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+EMONAV_INLINE void SocialLayer::update_costs(Costmap2D& master, const CellWindow& window) {
     ++cycle_;
     const CellWindow clipped = master.clip(window);
     if (clipped.empty()) return;

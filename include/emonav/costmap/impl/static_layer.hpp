@@ -1,5 +1,6 @@
 // Inline definitions of emonav/costmap/static_layer.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/costmap/static_layer.hpp"
 
 #include <algorithm>
@@ -12,18 +13,19 @@
 
 namespace emonav::costmap {
 
-inline StaticLayer::StaticLayer(Costmap2D map, const StaticLayerParams& params) : map_(std::move(map)), params_(params) {
+EMONAV_INLINE StaticLayer::StaticLayer(Costmap2D map, const StaticLayerParams& params) : map_(std::move(map)),
+                                       params_(params) {
     params_.validate();
     require(map_.cell_count() > 0, "StaticLayer", "map", "0 cells", "the static map is empty");
 }
 
-inline void StaticLayer::set_map(Costmap2D map) {
+EMONAV_INLINE void StaticLayer::set_map(Costmap2D map) {
     require(map.cell_count() > 0, "StaticLayer", "map", "0 cells", "the static map is empty");
     map_ = std::move(map);
     need_bounds_ = true;
 }
 
-inline void StaticLayer::match_size(const Costmap2D& master) {
+EMONAV_INLINE void StaticLayer::match_size(const Costmap2D& master) {
     // match_size runs on every roll of a local costmap: build the message only on failure.
     if (!(std::abs(master.resolution() - map_.resolution()) <= 1e-9 * map_.resolution()))
         throw field_error("StaticLayer", "master resolution", master.resolution(),
@@ -38,14 +40,14 @@ inline void StaticLayer::match_size(const Costmap2D& master) {
     need_bounds_ = true;
 }
 
-inline void StaticLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
+EMONAV_INLINE void StaticLayer::update_bounds(const UpdateContext& context, WorldBounds& bounds) {
     (void)context;
     if (!need_bounds_) return;
     bounds.expand(master_extent_);
     need_bounds_ = false;
 }
 
-inline void StaticLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+EMONAV_INLINE void StaticLayer::update_costs(Costmap2D& master, const CellWindow& window) {
     const CellWindow w = master.clip(window);
     if (w.empty()) return;
     const CombinationMethod method = params_.combination();

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/metrics/social_indices.hpp, which includes this file at its end: not for direct use.
 // SII, SGI and RMI (Truong and Ngo); Taubin circle fit for group centres.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/metrics/social_indices.hpp"
 
 #include <algorithm>
@@ -9,7 +10,7 @@
 
 namespace emonav::metrics {
 
-inline void SiiParams::validate() const {
+EMONAV_INLINE void SiiParams::validate() const {
     const char* w = "SiiParams";
     require(std::isfinite(comfort_threshold) && comfort_threshold > 0.0 && comfort_threshold < 1.0, w,
             "comfort_threshold", comfort_threshold, "must lie in (0, 1)");
@@ -21,21 +22,21 @@ inline void SiiParams::validate() const {
             fixed_personal_distance, "must be finite and > 0");
 }
 
-inline void SgiParams::validate() const {
+EMONAV_INLINE void SgiParams::validate() const {
     require(std::isfinite(sigma_scale) && sigma_scale > 0.0, "SgiParams", "sigma_scale", sigma_scale,
             "must be finite and > 0");
     require(std::isfinite(min_radius) && min_radius > 0.0, "SgiParams", "min_radius", min_radius,
             "must be finite and > 0");
 }
 
-inline void RmiParams::validate() const {
+EMONAV_INLINE void RmiParams::validate() const {
     require(std::isfinite(min_distance) && min_distance > 0.0, "RmiParams", "min_distance", min_distance,
             "must be finite and > 0");
     require(std::isfinite(threshold) && threshold > 0.0, "RmiParams", "threshold", threshold,
             "must be finite and > 0");
 }
 
-inline double sii_gaussian(double distance, double personal_distance) {
+EMONAV_INLINE double sii_gaussian(double distance, double personal_distance) {
     require(std::isfinite(distance) && distance >= 0.0, "sii", "distance", distance, "must be finite and >= 0");
     require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii", "personal_distance",
             personal_distance, "must be finite and > 0");
@@ -43,7 +44,7 @@ inline double sii_gaussian(double distance, double personal_distance) {
     return std::exp(-2.0 * q * q);
 }
 
-inline double sii_threshold_distance(double threshold, double personal_distance) {
+EMONAV_INLINE double sii_threshold_distance(double threshold, double personal_distance) {
     require(std::isfinite(threshold) && threshold > 0.0 && threshold < 1.0, "sii_threshold_distance", "threshold",
             threshold, "must lie in (0, 1)");
     require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii_threshold_distance",
@@ -52,10 +53,10 @@ inline double sii_threshold_distance(double threshold, double personal_distance)
 }
 
 namespace detail {
-inline void check_robot(const core::Vec2& robot, const char* where) {
+EMONAV_INLINE void check_robot(const core::Vec2& robot, const char* where) {
     require(robot.allFinite(), where, "robot position", robot.transpose(), "must be finite");
 }
-inline void check_people(const HumanState* people, std::size_t count, const char* where) {
+EMONAV_INLINE void check_people(const HumanState* people, std::size_t count, const char* where) {
     require(count == 0 || people != nullptr, where, "people", "null", "null pointer with count > 0");
     for (std::size_t i = 0; i < count; ++i) {
         const HumanState& h = people[i];
@@ -66,7 +67,7 @@ inline void check_people(const HumanState* people, std::size_t count, const char
 }
 }  // namespace detail
 
-inline double sii_true(const core::Vec2& robot, const HumanState* people, std::size_t count) {
+EMONAV_INLINE double sii_true(const core::Vec2& robot, const HumanState* people, std::size_t count) {
     detail::check_robot(robot, "sii_true");
     detail::check_people(people, count, "sii_true");
     double best = 0.0;
@@ -75,7 +76,8 @@ inline double sii_true(const core::Vec2& robot, const HumanState* people, std::s
     return best;
 }
 
-inline double sii_fixed(const core::Vec2& robot, const HumanState* people, std::size_t count, double personal_distance) {
+EMONAV_INLINE double sii_fixed(const core::Vec2& robot, const HumanState* people, std::size_t count,
+                               double personal_distance) {
     detail::check_robot(robot, "sii_fixed");
     detail::check_people(people, count, "sii_fixed");
     require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii_fixed", "personal_distance",
@@ -86,7 +88,7 @@ inline double sii_fixed(const core::Vec2& robot, const HumanState* people, std::
     return best;
 }
 
-inline CircleFit fit_circle_taubin(const core::Vec2* points, std::size_t count) {
+EMONAV_INLINE CircleFit fit_circle_taubin(const core::Vec2* points, std::size_t count) {
     require(count > 0 && points != nullptr, "fit_circle_taubin", "count", count, "needs at least one point");
     core::Vec2 mean = core::Vec2::Zero();
     for (std::size_t i = 0; i < count; ++i) {
@@ -153,7 +155,8 @@ inline CircleFit fit_circle_taubin(const core::Vec2* points, std::size_t count) 
     return fit;
 }
 
-inline double sgi_group(const core::Vec2& robot, const core::Vec2* members, std::size_t count, const SgiParams& params) {
+EMONAV_INLINE double sgi_group(const core::Vec2& robot, const core::Vec2* members, std::size_t count,
+                               const SgiParams& params) {
     params.validate();
     detail::check_robot(robot, "sgi");
     require(count >= 2, "sgi", "group size", count, "a group needs at least 2 members");
@@ -163,13 +166,15 @@ inline double sgi_group(const core::Vec2& robot, const core::Vec2* members, std:
     return std::exp(-h2 / (2.0 * sigma * sigma));
 }
 
-inline double sgi(const core::Vec2& robot, const std::vector<std::vector<core::Vec2>>& groups, const SgiParams& params) {
+EMONAV_INLINE double sgi(const core::Vec2& robot, const std::vector<std::vector<core::Vec2>>& groups,
+                         const SgiParams& params) {
     double best = 0.0;
     for (const auto& g : groups) best = std::max(best, sgi_group(robot, g.data(), g.size(), params));
     return best;
 }
 
-inline double rmi(const core::Vec2& robot, const core::Vec2& robot_velocity, const HumanState* people, std::size_t count,
+EMONAV_INLINE double rmi(const core::Vec2& robot, const core::Vec2& robot_velocity, const HumanState* people,
+                         std::size_t count,
                   const RmiParams& params) {
     params.validate();
     detail::check_robot(robot, "rmi");

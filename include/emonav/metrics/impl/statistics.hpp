@@ -1,5 +1,6 @@
 // Inline definitions of emonav/metrics/statistics.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/metrics/statistics.hpp"
 
 #include <algorithm>
@@ -13,18 +14,18 @@
 namespace emonav::metrics {
 namespace detail {
 
-inline double mean_of(const std::vector<double>& v) {
+EMONAV_INLINE double mean_of(const std::vector<double>& v) {
     return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
 /// log of the binomial probability mass C(n, k) / 2^n.
-inline double log_binomial_half(long n, long k) {
+EMONAV_INLINE double log_binomial_half(long n, long k) {
     return std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(k) + 1.0) -
            std::lgamma(static_cast<double>(n - k) + 1.0) - static_cast<double>(n) * std::log(2.0);
 }
 
 /// Average ranks (1-based) of |d| for the non-zero differences, in the order given.
-inline std::vector<double> signed_rank_ranks(const std::vector<double>& nonzero) {
+EMONAV_INLINE std::vector<double> signed_rank_ranks(const std::vector<double>& nonzero) {
     const std::size_t n = nonzero.size();
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), 0);
@@ -43,9 +44,9 @@ inline std::vector<double> signed_rank_ranks(const std::vector<double>& nonzero)
 
 }  // namespace detail
 
-inline double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+EMONAV_INLINE double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
-inline ConfidenceInterval bootstrap_mean_ci(const std::vector<double>& values, int resamples, double level,
+EMONAV_INLINE ConfidenceInterval bootstrap_mean_ci(const std::vector<double>& values, int resamples, double level,
                                             std::uint64_t seed) {
     require(resamples >= 1, "bootstrap_mean_ci", "resamples", resamples, "must be >= 1");
     require(level > 0.0 && level < 1.0, "bootstrap_mean_ci", "level", level, "must lie in (0, 1)");
@@ -73,7 +74,7 @@ inline ConfidenceInterval bootstrap_mean_ci(const std::vector<double>& values, i
     return {estimate, quantile(tail), quantile(1.0 - tail)};
 }
 
-inline double mcnemar_exact_p(long only_first, long only_second) {
+EMONAV_INLINE double mcnemar_exact_p(long only_first, long only_second) {
     require(only_first >= 0, "mcnemar_exact_p", "only_first", only_first, "must be >= 0");
     require(only_second >= 0, "mcnemar_exact_p", "only_second", only_second, "must be >= 0");
     const long n = only_first + only_second;
@@ -84,7 +85,7 @@ inline double mcnemar_exact_p(long only_first, long only_second) {
     return std::min(1.0, 2.0 * tail);
 }
 
-inline double wilcoxon_signed_rank_p(const std::vector<double>& diffs) {
+EMONAV_INLINE double wilcoxon_signed_rank_p(const std::vector<double>& diffs) {
     std::vector<double> nonzero;
     nonzero.reserve(diffs.size());
     for (double d : diffs) {

@@ -59,5 +59,7 @@ private:
 
 }  // namespace emonav::nav::detail
 
-// The inline definitions (emonav::core is header-only): include/emonav/nav/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/nav/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/nav/impl/costmap_stage.hpp"
+#endif

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/nav/detail/costmap_stage.hpp, which includes this file at its end: not for direct use.
 // The navigator's global and local costmaps and the plan map.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/nav/detail/costmap_stage.hpp"
 
 #include <algorithm>
@@ -11,7 +12,7 @@
 
 namespace emonav::nav::detail {
 
-inline costmap::NavigationCostmap local_costmap(const NavigatorParams& params, const costmap::Costmap2D& map,
+EMONAV_INLINE costmap::NavigationCostmap local_costmap(const NavigatorParams& params, const costmap::Costmap2D& map,
                                                 const std::shared_ptr<costmap::SocialLayer>& social) {
     costmap::LocalCostmapParams p = local_costmap_params(params);
     p.extra_layers = {social};
@@ -19,7 +20,7 @@ inline costmap::NavigationCostmap local_costmap(const NavigatorParams& params, c
 }
 
 
-inline CostmapStage::CostmapStage(const NavigatorParams& params, const costmap::Costmap2D& static_map)
+EMONAV_INLINE CostmapStage::CostmapStage(const NavigatorParams& params, const costmap::Costmap2D& static_map)
     : params_(params),
       social_in_plan_(params.social_in_global_plan),
       static_map_(static_map),
@@ -33,18 +34,21 @@ inline CostmapStage::CostmapStage(const NavigatorParams& params, const costmap::
     plan_radii_.reserve(64);
 }
 
-inline void CostmapStage::set_people(const std::vector<proxemics::Person>& standing, const std::vector<double>& radii,
+EMONAV_INLINE void CostmapStage::set_people(const std::vector<proxemics::Person>& standing,
+                                            const std::vector<double>& radii,
                                      double t) {
     social_local_->set_people(standing, radii, t);
 }
 
-inline void CostmapStage::update_local(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
+EMONAV_INLINE void CostmapStage::update_local(const core::LaserScan* scan,
+                                              const std::vector<std::uint8_t>& person_beams,
                                        const core::Pose2& sensor, const core::Pose2& robot, double t) {
     if (scan) local_.add_scan(*scan, sensor, 0, person_beams);
     local_.update(robot, t);
 }
 
-inline void CostmapStage::update_global(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
+EMONAV_INLINE void CostmapStage::update_global(const core::LaserScan* scan,
+                                               const std::vector<std::uint8_t>& person_beams,
                                         const core::Pose2& sensor, const core::Pose2& robot, double t,
                                         const std::vector<PlannedPerson>& people, double robot_speed,
                                         const core::Vec2& travel) {
@@ -87,7 +91,7 @@ inline void CostmapStage::update_global(const core::LaserScan* scan, const std::
     }
 }
 
-inline bool CostmapStage::blocked(const core::Vec2& p) const {
+EMONAV_INLINE bool CostmapStage::blocked(const core::Vec2& p) const {
     // This tick's people first (the local grid may be one update old), then the grids' obstacles.
     if (social_local_->cost_at(p) >= costmap::cost::inscribed) return true;
     costmap::Cell c;

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/nav/manners.hpp, which includes this file at its end: not for direct use.
 // The speed cap near people.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/nav/manners.hpp"
 
 #include <algorithm>
@@ -8,7 +9,8 @@
 
 namespace emonav::nav {
 
-inline double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon,
+EMONAV_INLINE double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
+                                    double horizon,
                              const core::Vec2& heading) {
     constexpr double kStep = 0.25;  // [s]
     double least = std::numeric_limits<double>::infinity();
@@ -22,7 +24,7 @@ inline double least_zone_gap(const core::Vec2& robot, const std::vector<planning
     return least;
 }
 
-inline double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
+EMONAV_INLINE double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
                                       double horizon, double max_speed, const MannersParams& manners,
                                       const core::Vec2& heading) {
     if (!manners.slow_down || zones.empty()) return std::numeric_limits<double>::infinity();

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/nav/navigator_params.hpp, which includes this file at its end: not for direct use.
 // NavigatorParams and its parts: names and validation.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/nav/navigator_params.hpp"
 
 #include <algorithm>
@@ -11,24 +12,24 @@
 namespace emonav::nav {
 namespace detail {
 
-inline void positive(double v, std::string_view self, std::string_view field) {
+EMONAV_INLINE void positive(double v, std::string_view self, std::string_view field) {
     require(std::isfinite(v) && v > 0.0, self, field, v, "must be finite and > 0");
 }
-inline void non_negative(double v, std::string_view self, std::string_view field) {
+EMONAV_INLINE void non_negative(double v, std::string_view self, std::string_view field) {
     require(std::isfinite(v) && v >= 0.0, self, field, v, "must be finite and >= 0");
 }
 
 }  // namespace detail
 
-inline std::string_view to_string(LocalController c) { return c == LocalController::dwa ? "dwa" : "follower"; }
+EMONAV_INLINE std::string_view to_string(LocalController c) { return c == LocalController::dwa ? "dwa" : "follower"; }
 
-inline LocalController parse_local_controller(std::string_view text, std::string_view where) {
+EMONAV_INLINE LocalController parse_local_controller(std::string_view text, std::string_view where) {
     if (text == "dwa") return LocalController::dwa;
     if (text == "follower") return LocalController::follower;
     throw field_error(where, "local_controller", text, "expected dwa or follower");
 }
 
-inline std::string_view to_string(Side s) {
+EMONAV_INLINE std::string_view to_string(Side s) {
     switch (s) {
         case Side::right: return "right";
         case Side::left: return "left";
@@ -37,13 +38,13 @@ inline std::string_view to_string(Side s) {
     return "none";
 }
 
-inline Side parse_side(std::string_view text, std::string_view where) {
+EMONAV_INLINE Side parse_side(std::string_view text, std::string_view where) {
     for (Side s : {Side::right, Side::left, Side::none})
         if (text == to_string(s)) return s;
     throw field_error(where, "keep_side", text, "expected right, left or none");
 }
 
-inline void PredictionParams::validate() const {
+EMONAV_INLINE void PredictionParams::validate() const {
     constexpr std::string_view self = "PredictionParams";
     detail::non_negative(walker_speed, self, "walker_speed");
     detail::non_negative(growth, self, "growth");
@@ -57,7 +58,7 @@ inline void PredictionParams::validate() const {
     detail::non_negative(arrival_slack, self, "arrival_slack");
 }
 
-inline void MannersParams::validate() const {
+EMONAV_INLINE void MannersParams::validate() const {
     constexpr std::string_view self = "MannersParams";
     detail::positive(near_speed, self, "near_speed");
     detail::positive(slow_distance, self, "slow_distance");
@@ -68,7 +69,7 @@ inline void MannersParams::validate() const {
             "oncoming_angle_deg", oncoming_angle_deg, "must lie in [0, 180]");
 }
 
-inline void RecoveryParams::validate() const {
+EMONAV_INLINE void RecoveryParams::validate() const {
     constexpr std::string_view self = "RecoveryParams";
     detail::non_negative(wait_time, self, "wait_time");
     detail::non_negative(backoff_time, self, "backoff_time");
@@ -82,7 +83,7 @@ inline void RecoveryParams::validate() const {
     detail::positive(stall_progress, self, "stall_progress");
 }
 
-inline void SafetyParams::validate() const {
+EMONAV_INLINE void SafetyParams::validate() const {
     constexpr std::string_view self = "SafetyParams";
     detail::non_negative(obstacle_margin, self, "obstacle_margin");
     detail::non_negative(unmapped_margin, self, "unmapped_margin");
@@ -91,7 +92,7 @@ inline void SafetyParams::validate() const {
     require(look_ahead <= 10.0, self, "look_ahead", look_ahead, "must be <= 10 s");
 }
 
-inline void FollowerParams::validate() const {
+EMONAV_INLINE void FollowerParams::validate() const {
     constexpr std::string_view self = "FollowerParams";
     detail::positive(lookahead, self, "lookahead");
     detail::positive(max_speed, self, "max_speed");
@@ -99,7 +100,7 @@ inline void FollowerParams::validate() const {
     detail::positive(slow_radius, self, "slow_radius");
 }
 
-inline void NavigatorParams::validate() const {
+EMONAV_INLINE void NavigatorParams::validate() const {
     constexpr std::string_view self = "NavigatorParams";
     detail::positive(goal_tolerance, self, "goal_tolerance");
     detail::non_negative(footprint_padding, self, "footprint_padding");
@@ -132,14 +133,14 @@ inline void NavigatorParams::validate() const {
 
 namespace detail {
 
-inline costmap::ObservationSource laser_source(const NavigatorParams& params) {
+EMONAV_INLINE costmap::ObservationSource laser_source(const NavigatorParams& params) {
     costmap::ObservationSource s = costmap::laser_source();
     s.obstacle_range = params.obstacle_range;
     s.raytrace_range = params.raytrace_range;
     return s;
 }
 
-inline costmap::InflationParams inflation(const NavigatorParams& params) {
+EMONAV_INLINE costmap::InflationParams inflation(const NavigatorParams& params) {
     costmap::InflationParams p;
     p.inflation_radius = std::max(params.inflation_radius,
                                   params.footprint.circumscribed_radius() + params.footprint_padding);
@@ -149,7 +150,7 @@ inline costmap::InflationParams inflation(const NavigatorParams& params) {
 
 }  // namespace detail
 
-inline costmap::GlobalCostmapParams global_costmap_params(const NavigatorParams& params) {
+EMONAV_INLINE costmap::GlobalCostmapParams global_costmap_params(const NavigatorParams& params) {
     costmap::GlobalCostmapParams p;
     p.footprint = params.footprint.padded(params.footprint_padding);
     p.obstacle_layer.sources = {detail::laser_source(params)};
@@ -159,7 +160,7 @@ inline costmap::GlobalCostmapParams global_costmap_params(const NavigatorParams&
     return p;
 }
 
-inline costmap::LocalCostmapParams local_costmap_params(const NavigatorParams& params) {
+EMONAV_INLINE costmap::LocalCostmapParams local_costmap_params(const NavigatorParams& params) {
     costmap::LocalCostmapParams p;
     p.size_m = params.local_size;
     p.footprint = params.footprint.padded(params.footprint_padding);

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/nav/detail/path_tracker.hpp, which includes this file at its end: not for direct use.
 // The navigator's hold on the global path, and the carrot follower.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/nav/detail/path_tracker.hpp"
 
 #include <algorithm>
@@ -14,24 +15,24 @@ inline constexpr std::size_t kIndexSearch = 40;    // path poses searched ahead 
 inline constexpr double kNearRobot = 0.4;          // [m] path poses this close to the robot are not checked for blocks
 
 
-inline PathTracker::PathTracker() {
+EMONAV_INLINE PathTracker::PathTracker() {
     path_.poses.reserve(kPathReserve);
     remaining_.poses.reserve(kPathReserve);
 }
 
-inline void PathTracker::set_path(const planning::Path& path, const core::Pose2& goal) {
+EMONAV_INLINE void PathTracker::set_path(const planning::Path& path, const core::Pose2& goal) {
     path_.poses.assign(path.poses.begin(), path.poses.end());
     index_ = 0;
     goal_yaw_ = goal.yaw;
 }
 
-inline void PathTracker::clear() {
+EMONAV_INLINE void PathTracker::clear() {
     path_.poses.clear();
     remaining_.poses.clear();
     index_ = 0;
 }
 
-inline void PathTracker::advance(const core::Pose2& robot) {
+EMONAV_INLINE void PathTracker::advance(const core::Pose2& robot) {
     if (path_.poses.empty()) {
         remaining_.poses.clear();
         return;
@@ -46,12 +47,12 @@ inline void PathTracker::advance(const core::Pose2& robot) {
     remaining_.poses.back().yaw = goal_yaw_;
 }
 
-inline double PathTracker::remaining_length(const core::Vec2& robot) const {
+EMONAV_INLINE double PathTracker::remaining_length(const core::Vec2& robot) const {
     if (remaining_.poses.empty()) return std::numeric_limits<double>::infinity();
     return (remaining_.poses.front().position - robot).norm() + remaining_.length();
 }
 
-inline bool PathTracker::ahead_blocked(const core::Pose2& robot, double distance,
+EMONAV_INLINE bool PathTracker::ahead_blocked(const core::Pose2& robot, double distance,
                                        const std::function<bool(const core::Vec2&)>& blocked) const {
     const auto& poses = path_.poses;
     double along = 0.0;
@@ -64,7 +65,7 @@ inline bool PathTracker::ahead_blocked(const core::Pose2& robot, double distance
     return false;
 }
 
-inline core::Vec2 PathTracker::direction_ahead(const core::Vec2& robot, double distance) const {
+EMONAV_INLINE core::Vec2 PathTracker::direction_ahead(const core::Vec2& robot, double distance) const {
     const auto& poses = path_.poses;
     if (poses.empty()) return core::Vec2::Zero();
     std::size_t c = index_;
@@ -77,13 +78,14 @@ inline core::Vec2 PathTracker::direction_ahead(const core::Vec2& robot, double d
     return d.norm() > 1e-6 ? core::Vec2(d / d.norm()) : core::Vec2::Zero();
 }
 
-inline bool PathTracker::passes_within(const core::Vec2& centre, double radius) const {
+EMONAV_INLINE bool PathTracker::passes_within(const core::Vec2& centre, double radius) const {
     for (std::size_t i = index_; i < path_.poses.size(); ++i)
         if ((path_.poses[i].position - centre).squaredNorm() < radius * radius) return true;
     return false;
 }
 
-inline core::Twist2 PathTracker::follow(const core::Pose2& robot, const core::Vec2& goal, const FollowerParams& f) const {
+EMONAV_INLINE core::Twist2 PathTracker::follow(const core::Pose2& robot, const core::Vec2& goal,
+                                               const FollowerParams& f) const {
     const auto& poses = path_.poses;
     core::Twist2 cmd;
     if (poses.empty()) return cmd;

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/nav/detail/people_stage.hpp, which includes this file at its end: not for direct use.
 // The navigator's people stage.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/nav/detail/people_stage.hpp"
 
 #include <algorithm>
@@ -20,14 +21,15 @@ inline constexpr double kLegReach = 0.25;
 // [m] a tracked person this near a remembered one is the same person, seen again.
 inline constexpr double kSamePerson = 0.6;
 
-inline proxemics::ProxemicsParams with_robot_radius(proxemics::ProxemicsParams p, const core::Footprint& footprint) {
+EMONAV_INLINE proxemics::ProxemicsParams with_robot_radius(proxemics::ProxemicsParams p,
+                                                           const core::Footprint& footprint) {
     p.robot_radius = footprint.circumscribed_radius();
     return p;
 }
 
 /// The tracker's parameters; with a detector, its legs count from the detector's decision threshold (the
 /// model's calibrated one unless the detector's parameters set another).
-inline perception::PeopleTrackerParams tracker_params(const NavigatorParams& params,
+EMONAV_INLINE perception::PeopleTrackerParams tracker_params(const NavigatorParams& params,
                                                       const std::optional<perception::RandomForest>& forest) {
     perception::PeopleTrackerParams p = params.tracker;
     if (forest)
@@ -36,7 +38,7 @@ inline perception::PeopleTrackerParams tracker_params(const NavigatorParams& par
 }
 
 
-inline PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception::RandomForest> forest)
+EMONAV_INLINE PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception::RandomForest> forest)
     : params_(params),
       policy_(with_robot_radius(params.proxemics, params.footprint)),
       tracker_(tracker_params(params, forest)) {
@@ -53,7 +55,7 @@ inline PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<per
     remembered_.reserve(kReservePeople);
 }
 
-inline void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose2& sensor,
+EMONAV_INLINE void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose2& sensor,
                                 const std::vector<proxemics::Person>* external) {
     if (external) {
         people_.assign(external->begin(), external->end());
@@ -70,7 +72,7 @@ inline void PeopleStage::update(double t, const core::LaserScan* scan, const cor
     if (scan) mark_person_beams(*scan, sensor);
 }
 
-inline void PeopleStage::recall_remembered(double t, const core::LaserScan& scan, const core::Pose2& sensor) {
+EMONAV_INLINE void PeopleStage::recall_remembered(double t, const core::LaserScan& scan, const core::Pose2& sensor) {
     const double standing_memory = params_.people_memory, walker_memory = params_.walker_memory;
     if (!(standing_memory > 0.0) && !(walker_memory > 0.0)) return;
     const auto tracked_now = [&](int id) {
@@ -104,7 +106,8 @@ inline void PeopleStage::recall_remembered(double t, const core::LaserScan& scan
     for (const Remembered& r : remembered_) people_.push_back(r.person);
 }
 
-inline bool PeopleStage::seen_through(const core::Vec2& p, const core::LaserScan& scan, const core::Pose2& sensor) const {
+EMONAV_INLINE bool PeopleStage::seen_through(const core::Vec2& p, const core::LaserScan& scan,
+                                             const core::Pose2& sensor) const {
     if (scan.size() < 2) return false;
     const core::Vec2 local = sensor.to_local(p);
     const double distance = local.norm();
@@ -121,7 +124,7 @@ inline bool PeopleStage::seen_through(const core::Vec2& p, const core::LaserScan
     return no_return || (scan.is_valid(i) && r > distance + params_.proxemics.body_radius);
 }
 
-inline void PeopleStage::mark_person_beams(const core::LaserScan& scan, const core::Pose2& sensor) {
+EMONAV_INLINE void PeopleStage::mark_person_beams(const core::LaserScan& scan, const core::Pose2& sensor) {
     person_beams_.assign(scan.size(), 0);
     if (people_.empty()) return;
     const double reach = params_.proxemics.body_radius + kLegReach;
@@ -136,11 +139,11 @@ inline void PeopleStage::mark_person_beams(const core::LaserScan& scan, const co
     }
 }
 
-inline bool PeopleStage::was_walker(int id) const {
+EMONAV_INLINE bool PeopleStage::was_walker(int id) const {
     return id >= 0 && std::find(walkers_.begin(), walkers_.end(), id) != walkers_.end();
 }
 
-inline void PeopleStage::annotate_and_predict(double t) {
+EMONAV_INLINE void PeopleStage::annotate_and_predict(double t) {
     planned_.clear();
     zones_.clear();
     standing_.clear();
@@ -183,30 +186,30 @@ inline void PeopleStage::annotate_and_predict(double t) {
                    shrinks_.end());
 }
 
-inline PeopleStage::Shrink* PeopleStage::find_shrink(int id) {
+EMONAV_INLINE PeopleStage::Shrink* PeopleStage::find_shrink(int id) {
     for (Shrink& s : shrinks_)
         if (s.id == id) return &s;
     return nullptr;
 }
 
-inline const PlannedPerson* PeopleStage::find(int id) const {
+EMONAV_INLINE const PlannedPerson* PeopleStage::find(int id) const {
     for (const PlannedPerson& p : planned_)
         if (p.person.id == id) return &p;
     return nullptr;
 }
 
-inline double PeopleStage::shrink_of(int id) const {
+EMONAV_INLINE double PeopleStage::shrink_of(int id) const {
     for (const Shrink& s : shrinks_)
         if (s.id == id) return s.metres;
     return 0.0;
 }
 
-inline bool PeopleStage::can_shrink(int id) const {
+EMONAV_INLINE bool PeopleStage::can_shrink(int id) const {
     const PlannedPerson* p = find(id);
     return p && p->effective_radius > floor_ + 1e-9;
 }
 
-inline bool PeopleStage::shrink(int id) {
+EMONAV_INLINE bool PeopleStage::shrink(int id) {
     if (id < 0 || !can_shrink(id)) return false;
     const PlannedPerson* p = find(id);
     const double most = p->planned_radius - floor_;
@@ -221,7 +224,7 @@ inline bool PeopleStage::shrink(int id) {
     return true;
 }
 
-inline void PeopleStage::restore(int id) {
+EMONAV_INLINE void PeopleStage::restore(int id) {
     shrinks_.erase(std::remove_if(shrinks_.begin(), shrinks_.end(), [&](const Shrink& s) { return s.id == id; }),
                    shrinks_.end());
 }

@@ -1,11 +1,12 @@
 // Inline definitions of emonav/nav/recovery_ladder.hpp, which includes this file at its end: not for direct use.
 // The recovery ladder's timing.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/nav/recovery_ladder.hpp"
 
 namespace emonav::nav {
 
-inline std::string_view to_string(Rung r) {
+EMONAV_INLINE std::string_view to_string(Rung r) {
     switch (r) {
         case Rung::none: return "none";
         case Rung::wait: return "wait";
@@ -16,15 +17,15 @@ inline std::string_view to_string(Rung r) {
     return "none";
 }
 
-inline RecoveryLadder::RecoveryLadder(const RecoveryParams& params) : params_(params) { params_.validate(); }
+EMONAV_INLINE RecoveryLadder::RecoveryLadder(const RecoveryParams& params) : params_(params) { params_.validate(); }
 
-inline void RecoveryLadder::reset() {
+EMONAV_INLINE void RecoveryLadder::reset() {
     rung_ = Rung::none;
     on_rung_ = 0.0;
     next_shrink_ = last_t_;
 }
 
-inline void RecoveryLadder::enter(Rung r) {
+EMONAV_INLINE void RecoveryLadder::enter(Rung r) {
     rung_ = r;
     on_rung_ = 0.0;
     if (r == Rung::shrink) {
@@ -33,7 +34,7 @@ inline void RecoveryLadder::enter(Rung r) {
     }
 }
 
-inline Rung RecoveryLadder::update(double t, bool stuck, bool can_shrink, bool people_move) {
+EMONAV_INLINE Rung RecoveryLadder::update(double t, bool stuck, bool can_shrink, bool people_move) {
     const double dt = started_ && t > last_t_ ? t - last_t_ : 0.0;
     started_ = true;
     last_t_ = t;

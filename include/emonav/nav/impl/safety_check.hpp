@@ -1,6 +1,7 @@
 // Inline definitions of emonav/nav/safety_check.hpp, which includes this file at its end: not for direct use.
 // The last-line safety check.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/nav/safety_check.hpp"
 
 #include <algorithm>
@@ -25,14 +26,15 @@ inline constexpr double kSlowStep = 0.2;
 // [rad] a step away keeps this far inside the scan's field of view (what lies beyond its edge is unseen).
 inline constexpr double kViewMargin = 20.0 * core::kPi / 180.0;
 
-inline double toward(double value, double target, double step) {
+EMONAV_INLINE double toward(double value, double target, double step) {
     if (std::abs(target - value) <= step) return target;
     return value + (target > value ? step : -step);
 }
 
 }  // namespace detail
 
-inline SafetyCheck::SafetyCheck(const SafetyParams& params, const SafetyLimits& limits) : params_(params), limits_(limits) {
+EMONAV_INLINE SafetyCheck::SafetyCheck(const SafetyParams& params, const SafetyLimits& limits) : params_(params),
+                                       limits_(limits) {
     params_.validate();
     constexpr std::string_view self = "SafetyLimits";
     for (const auto& [v, f] : {std::pair{limits.acc_x, "acc_x"}, std::pair{limits.acc_y, "acc_y"},
@@ -48,14 +50,15 @@ inline SafetyCheck::SafetyCheck(const SafetyParams& params, const SafetyLimits& 
     cell_points_.reserve(1024);
 }
 
-inline double SafetyCheck::reach() const {
+EMONAV_INLINE double SafetyCheck::reach() const {
     // The robot's own travel: one period at top speed, then braking; plus its radius and the margin.
     const double acc = std::min(limits_.acc_x, limits_.acc_y);
     const double travel = limits_.max_speed * (limits_.control_period + limits_.max_speed / acc);
     return travel + limits_.robot_radius + params_.obstacle_margin + params_.unmapped_margin + 0.1;
 }
 
-inline void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot,
+EMONAV_INLINE void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::Pose2& sensor,
+                                              const core::Pose2& robot,
                                        const costmap::Costmap2D& obstacles, const std::vector<std::uint8_t>* person_beams) {
     const double r = reach();
     if (scan) {
@@ -89,7 +92,7 @@ inline void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::
             }
 }
 
-inline bool SafetyCheck::mapped(const core::Vec2& p) const {
+EMONAV_INLINE bool SafetyCheck::mapped(const core::Vec2& p) const {
     if (!static_map_ || static_map_->cell_count() == 0) return false;
     const double res = static_map_->resolution();
     const costmap::CellWindow w =
@@ -136,7 +139,7 @@ void SafetyCheck::simulate(const core::Pose2& robot, const core::Twist2& velocit
     for (int k = 0; k < standing; ++k) advance(rest);
 }
 
-inline SafetyCheck::Clearance SafetyCheck::clearance_of(const core::Pose2& robot, const core::Twist2& velocity,
+EMONAV_INLINE SafetyCheck::Clearance SafetyCheck::clearance_of(const core::Pose2& robot, const core::Twist2& velocity,
                                                         const core::Twist2& u,
                                                         const std::vector<planning::MovingZone>& people, bool hold) const {
     const double keep = limits_.robot_radius + params_.obstacle_margin;
@@ -153,7 +156,7 @@ inline SafetyCheck::Clearance SafetyCheck::clearance_of(const core::Pose2& robot
     return c;
 }
 
-inline core::Twist2 SafetyCheck::not_towards_threats(const core::Pose2& robot, const core::Twist2& velocity,
+EMONAV_INLINE core::Twist2 SafetyCheck::not_towards_threats(const core::Pose2& robot, const core::Twist2& velocity,
                                                      const core::Twist2& cmd,
                                                      const std::vector<planning::MovingZone>& people) const {
     // A threat: a person who comes within person_distance + kThreatMargin of the robot even if it brakes
@@ -174,7 +177,8 @@ inline core::Twist2 SafetyCheck::not_towards_threats(const core::Pose2& robot, c
     return out;
 }
 
-inline SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& cmd,
+EMONAV_INLINE SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const core::Twist2& velocity,
+                                                const core::Twist2& cmd,
                                          const std::vector<planning::MovingZone>& people) {
     SafetyVerdict verdict;
     verdict.cmd = cmd;
@@ -201,7 +205,8 @@ inline SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const core::T
     return verdict;
 }
 
-inline double SafetyCheck::person_clearance(const core::Pose2& robot, const core::Twist2& velocity, const core::Twist2& u,
+EMONAV_INLINE double SafetyCheck::person_clearance(const core::Pose2& robot, const core::Twist2& velocity,
+                                                   const core::Twist2& u,
                                             const planning::MovingZone& person) const {
     double least = std::numeric_limits<double>::infinity();
     simulate(robot, velocity, u, false, [&](double t, const core::Vec2& q) {
@@ -210,14 +215,14 @@ inline double SafetyCheck::person_clearance(const core::Pose2& robot, const core
     return least;
 }
 
-inline bool SafetyCheck::visible(const core::Vec2& body_direction) const {
+EMONAV_INLINE bool SafetyCheck::visible(const core::Vec2& body_direction) const {
     if (full_view_) return true;
     const double mid = 0.5 * (view_min_ + view_max_);
     const double off = core::normalize_angle(std::atan2(body_direction.y(), body_direction.x()) - mid);
     return std::abs(off) <= 0.5 * (view_max_ - view_min_) + 1e-9;
 }
 
-inline core::Vec2 SafetyCheck::nearest_visible(const core::Vec2& body_direction) const {
+EMONAV_INLINE core::Vec2 SafetyCheck::nearest_visible(const core::Vec2& body_direction) const {
     const double angle = std::atan2(body_direction.y(), body_direction.x());
     if (visible(body_direction)) return core::Vec2(std::cos(angle), std::sin(angle));
     const double mid = 0.5 * (view_min_ + view_max_);
@@ -226,7 +231,7 @@ inline core::Vec2 SafetyCheck::nearest_visible(const core::Vec2& body_direction)
     return core::Vec2(std::cos(edge), std::sin(edge));
 }
 
-inline SafetyVerdict SafetyCheck::safest(const core::Pose2& robot, const core::Twist2& velocity,
+EMONAV_INLINE SafetyVerdict SafetyCheck::safest(const core::Pose2& robot, const core::Twist2& velocity,
                                          const std::vector<planning::MovingZone>& people) const {
     SafetyVerdict verdict;
     const core::Twist2 brake;

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/nav/social_navigator.hpp, which includes this file at its end: not for direct use.
 // emonav::nav::SocialNavigator: one control tick as a pipeline of named stages.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/nav/social_navigator.hpp"
 
 #include <algorithm>
@@ -22,7 +23,7 @@
 
 namespace emonav::nav {
 
-inline std::string_view to_string(NavStatus s) {
+EMONAV_INLINE std::string_view to_string(NavStatus s) {
     switch (s) {
         case NavStatus::idle: return "idle";
         case NavStatus::navigating: return "navigating";
@@ -49,7 +50,7 @@ inline constexpr double kEscapeRadius = 0.5;  // [m] a plan may start this far f
 
 // The params as the navigator uses them: the footprint copied into the nested structs, the DWA's goal
 // tolerance inside the navigator's.
-inline NavigatorParams normalised(NavigatorParams p) {
+EMONAV_INLINE NavigatorParams normalised(NavigatorParams p) {
     p.validate();
     p.dwa.footprint = p.footprint.padded(p.footprint_padding);
     p.proxemics.robot_radius = p.footprint.circumscribed_radius();
@@ -57,7 +58,7 @@ inline NavigatorParams normalised(NavigatorParams p) {
     return p;
 }
 
-inline SafetyLimits safety_limits(const NavigatorParams& p) {
+EMONAV_INLINE SafetyLimits safety_limits(const NavigatorParams& p) {
     SafetyLimits l;
     l.acc_x = p.dwa.acc_lim_x;
     l.acc_y = p.dwa.acc_lim_y;
@@ -479,30 +480,30 @@ struct SocialNavigator::Impl {
     }
 };
 
-inline SocialNavigator::SocialNavigator(const costmap::Costmap2D& static_map, const NavigatorParams& params,
+EMONAV_INLINE SocialNavigator::SocialNavigator(const costmap::Costmap2D& static_map, const NavigatorParams& params,
                                         std::optional<perception::RandomForest> forest)
     : impl_(std::make_unique<Impl>(static_map, params, std::move(forest))) {}
-inline SocialNavigator::~SocialNavigator() = default;
-inline SocialNavigator::SocialNavigator(SocialNavigator&&) noexcept = default;
-inline SocialNavigator& SocialNavigator::operator=(SocialNavigator&&) noexcept = default;
+EMONAV_INLINE SocialNavigator::~SocialNavigator() = default;
+EMONAV_INLINE SocialNavigator::SocialNavigator(SocialNavigator&&) noexcept = default;
+EMONAV_INLINE SocialNavigator& SocialNavigator::operator=(SocialNavigator&&) noexcept = default;
 
-inline void SocialNavigator::set_emotion_source(std::unique_ptr<proxemics::EmotionSource> source) {
+EMONAV_INLINE void SocialNavigator::set_emotion_source(std::unique_ptr<proxemics::EmotionSource> source) {
     impl_->people.set_emotion_source(std::move(source));
 }
-inline void SocialNavigator::set_goal(const core::Pose2& goal) { impl_->set_goal(goal); }
-inline void SocialNavigator::cancel_goal() {
+EMONAV_INLINE void SocialNavigator::set_goal(const core::Pose2& goal) { impl_->set_goal(goal); }
+EMONAV_INLINE void SocialNavigator::cancel_goal() {
     impl_->goal.reset();
     impl_->tracker.clear();
     impl_->out.status = NavStatus::idle;
 }
-inline std::optional<core::Pose2> SocialNavigator::goal() const { return impl_->goal; }
-inline const NavigatorOutput& SocialNavigator::tick(const NavigatorInput& input) { return impl_->tick(input); }
-inline const NavigatorOutput& SocialNavigator::output() const { return impl_->out; }
-inline const NavigatorStats& SocialNavigator::stats() const { return impl_->stats; }
-inline const NavigatorParams& SocialNavigator::params() const { return impl_->params; }
-inline const costmap::Costmap2D& SocialNavigator::global_costmap() const { return impl_->maps.global(); }
-inline const costmap::Costmap2D& SocialNavigator::plan_map() const { return impl_->maps.plan_map(); }
-inline const costmap::Costmap2D& SocialNavigator::local_costmap() const { return impl_->maps.local(); }
-inline const planning::DwaResult& SocialNavigator::local_result() const { return impl_->dwa_result; }
+EMONAV_INLINE std::optional<core::Pose2> SocialNavigator::goal() const { return impl_->goal; }
+EMONAV_INLINE const NavigatorOutput& SocialNavigator::tick(const NavigatorInput& input) { return impl_->tick(input); }
+EMONAV_INLINE const NavigatorOutput& SocialNavigator::output() const { return impl_->out; }
+EMONAV_INLINE const NavigatorStats& SocialNavigator::stats() const { return impl_->stats; }
+EMONAV_INLINE const NavigatorParams& SocialNavigator::params() const { return impl_->params; }
+EMONAV_INLINE const costmap::Costmap2D& SocialNavigator::global_costmap() const { return impl_->maps.global(); }
+EMONAV_INLINE const costmap::Costmap2D& SocialNavigator::plan_map() const { return impl_->maps.plan_map(); }
+EMONAV_INLINE const costmap::Costmap2D& SocialNavigator::local_costmap() const { return impl_->maps.local(); }
+EMONAV_INLINE const planning::DwaResult& SocialNavigator::local_result() const { return impl_->dwa_result; }
 
 }  // namespace emonav::nav

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/nav/walker_lanes.hpp, which includes this file at its end: not for direct use.
 // Walkers' predicted lanes in the global plan's grid.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/nav/walker_lanes.hpp"
 
 #include <algorithm>
@@ -10,7 +11,7 @@
 #include "emonav/costmap/cost_values.hpp"
 
 namespace emonav::nav {
-inline bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLane& walker, const core::Vec2& robot,
+EMONAV_INLINE bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLane& walker, const core::Vec2& robot,
                            double robot_speed, const PredictionParams& prediction) {
     if (!(robot_speed > 0.0)) return false;
     const double horizon = prediction.plan_horizon;
@@ -32,7 +33,7 @@ inline bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLane& walk
     return t2 >= t_lo && t1 <= horizon;
 }
 
-inline void draw_walker_lane(costmap::Costmap2D& map, const WalkerLane& walker, const core::Vec2& robot,
+EMONAV_INLINE void draw_walker_lane(costmap::Costmap2D& map, const WalkerLane& walker, const core::Vec2& robot,
                              const core::Vec2& travel, double robot_speed, const PredictionParams& prediction,
                              const MannersParams& manners) {
     if (!(robot_speed > 0.0) || map.cell_count() == 0) return;

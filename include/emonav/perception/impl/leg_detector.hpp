@@ -1,6 +1,7 @@
 // Inline definitions of emonav/perception/leg_detector.hpp, which includes this file at its end: not for direct use.
 // LegDetector: segmentation, features and forest per scan.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/perception/leg_detector.hpp"
 
 #include <cmath>
@@ -8,7 +9,7 @@
 
 namespace emonav::perception {
 
-inline void LegDetectorParams::validate() const {
+EMONAV_INLINE void LegDetectorParams::validate() const {
     segmentation.validate();
     require(min_probability >= 0.0 && min_probability <= 1.0, "LegDetectorParams", "min_probability",
             min_probability, "must lie in [0, 1]");
@@ -18,13 +19,13 @@ inline void LegDetectorParams::validate() const {
 }
 
 namespace detail {
-inline const LegDetectorParams& checked(const LegDetectorParams& p) {
+EMONAV_INLINE const LegDetectorParams& checked(const LegDetectorParams& p) {
     p.validate();
     return p;
 }
 }  // namespace detail
 
-inline LegDetector::LegDetector(RandomForest forest, const LegDetectorParams& params)
+EMONAV_INLINE LegDetector::LegDetector(RandomForest forest, const LegDetectorParams& params)
     : forest_(std::move(forest)), params_(detail::checked(params)), segmenter_(params.segmentation) {
     require(!forest_.empty(), "LegDetector", "forest", "empty", "needs a trained or loaded forest");
     require(forest_.input_count() == static_cast<std::size_t>(kLegFeatureCount), "LegDetector",
@@ -32,7 +33,7 @@ inline LegDetector::LegDetector(RandomForest forest, const LegDetectorParams& pa
             "does not match the leg feature count " + std::to_string(kLegFeatureCount));
 }
 
-inline const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan) {
+EMONAV_INLINE const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan) {
     segmenter_.segment(scan, seg_);
     const std::size_t n = seg_.clusters.size();
     features_.resize(n * kLegFeatureCount);
@@ -49,7 +50,8 @@ inline const std::vector<LegCandidate>& LegDetector::detect(const core::LaserSca
     return candidates_;
 }
 
-inline const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan, const core::Pose2& sensor_pose) {
+EMONAV_INLINE const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan,
+                                                                   const core::Pose2& sensor_pose) {
     sensor_pose.validate("LegDetector::detect: sensor_pose");
     detect(scan);
     for (auto& c : candidates_) c.position = sensor_pose.to_parent(c.position);

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/perception/leg_features.hpp, which includes this file at its end: not for direct use.
 // Leg features of a scan cluster (formulas in docs/perception.md).
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/perception/leg_features.hpp"
 
 #include <algorithm>
@@ -21,10 +22,10 @@ inline constexpr std::array<std::string_view, kLegFeatureCount> kNames = {
 
 inline constexpr double kTwoPi = 2.0 * core::kPi;
 
-inline double cross(const core::Vec2& a, const core::Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+EMONAV_INLINE double cross(const core::Vec2& a, const core::Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// The angle from a to b, mapped to [0, 2 pi).
-inline double angle_from_to(const core::Vec2& a, const core::Vec2& b) {
+EMONAV_INLINE double angle_from_to(const core::Vec2& a, const core::Vec2& b) {
     double t = detail::fast_atan2(cross(a, b), a.dot(b));
     if (t < 0.0) t += kTwoPi;
     if (t >= kTwoPi) t -= kTwoPi;
@@ -32,13 +33,13 @@ inline double angle_from_to(const core::Vec2& a, const core::Vec2& b) {
 }
 
 /// Sample standard deviation from count, sum and sum of squares (0 when count < 2).
-inline double sample_std(double count, double sum, double sum_sq) {
+EMONAV_INLINE double sample_std(double count, double sum, double sum_sq) {
     if (count < 2.0) return 0.0;
     const double var = (sum_sq - sum * sum / count) / (count - 1.0);
     return var > 0.0 ? std::sqrt(var) : 0.0;
 }
 
-inline double median_of(std::vector<double>& v, std::size_t n) {
+EMONAV_INLINE double median_of(std::vector<double>& v, std::size_t n) {
     const auto mid = static_cast<std::ptrdiff_t>(n / 2);
     std::nth_element(v.begin(), v.begin() + mid, v.begin() + static_cast<std::ptrdiff_t>(n));
     const double hi = v[static_cast<std::size_t>(mid)];
@@ -49,18 +50,18 @@ inline double median_of(std::vector<double>& v, std::size_t n) {
 
 }  // namespace detail
 
-inline std::string_view leg_feature_name(int index) {
+EMONAV_INLINE std::string_view leg_feature_name(int index) {
     require(index >= 0 && index < kLegFeatureCount, "leg_feature_name", "index", index, "out of range");
     return detail::kNames[static_cast<std::size_t>(index)];
 }
 
-inline int leg_feature_index(std::string_view name) {
+EMONAV_INLINE int leg_feature_index(std::string_view name) {
     for (int i = 0; i < kLegFeatureCount; ++i)
         if (detail::kNames[static_cast<std::size_t>(i)] == name) return i;
     throw field_error("leg features", "name", name, "not a leg feature (see docs/perception.md)");
 }
 
-inline std::vector<int> leg_feature_indices(LegFeatureSet set) {
+EMONAV_INLINE std::vector<int> leg_feature_indices(LegFeatureSet set) {
     if (set == LegFeatureSet::portable)
         return {kStd,          kAvgMedianDev, kWidth,        kRadius,          kIav,        kStdIav,
                 kOccludedPrev, kOccludedNext, kPrevJump,     kNextJump,        kCircleRms,  kLinearityRms,
@@ -76,13 +77,13 @@ inline std::vector<int> leg_feature_indices(LegFeatureSet set) {
     return out;
 }
 
-inline LegFeatureSet parse_leg_feature_set(std::string_view text) {
+EMONAV_INLINE LegFeatureSet parse_leg_feature_set(std::string_view text) {
     for (auto s : {LegFeatureSet::lt17, LegFeatureSet::all, LegFeatureSet::robust, LegFeatureSet::portable})
         if (text == to_string(s)) return s;
     throw field_error("feature set", "name", text, "expected lt17, all, robust or portable");
 }
 
-inline std::string_view to_string(LegFeatureSet set) {
+EMONAV_INLINE std::string_view to_string(LegFeatureSet set) {
     switch (set) {
         case LegFeatureSet::lt17: return "lt17";
         case LegFeatureSet::all: return "all";
@@ -101,7 +102,7 @@ struct Moments {
     double lambda_min = 0.0, lambda_max = 0.0;  // the smallest is the total-least-squares residual
 };
 
-inline Moments moments_of(const std::vector<core::Vec2>& p) {
+EMONAV_INLINE Moments moments_of(const std::vector<core::Vec2>& p) {
     Moments m;
     for (const auto& q : p) m.mean += q;
     m.mean /= static_cast<double>(p.size());
@@ -126,7 +127,7 @@ struct CircleFit {
     double circularity = 0.0;  // sum of squared radial residuals
 };
 
-inline CircleFit circle_fit(const std::vector<core::Vec2>& p, const Moments& m) {
+EMONAV_INLINE CircleFit circle_fit(const std::vector<core::Vec2>& p, const Moments& m) {
     double bx = 0.0, by = 0.0, zsum = 0.0;
     for (const auto& q : p) {
         const core::Vec2 u = q - m.mean;
@@ -161,7 +162,7 @@ struct Boundary {
     double mean_iav = 0.0, std_iav = 0.0;
 };
 
-inline Boundary boundary_of(const std::vector<core::Vec2>& p) {
+EMONAV_INLINE Boundary boundary_of(const std::vector<core::Vec2>& p) {
     const std::size_t n = p.size();
     const double nd = static_cast<double>(n);
     Boundary b;
@@ -200,7 +201,7 @@ struct Neighbours {
     double depth_prev = 1.0, depth_next = 1.0;
 };
 
-inline Neighbours neighbours_of(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
+EMONAV_INLINE Neighbours neighbours_of(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
                                 const std::vector<core::Vec2>& p) {
     Neighbours nb;
     const double r_first = scan.ranges[c.first_beam];
@@ -222,7 +223,7 @@ inline Neighbours neighbours_of(const core::LaserScan& scan, const Segmentation&
 
 /// Mean signed distance of the points from the chord p_1 p_n, positive on the sensor's side, over the
 /// width squared (0 for a cluster without width).
-inline double bulge_of(const std::vector<core::Vec2>& p, double width) {
+EMONAV_INLINE double bulge_of(const std::vector<core::Vec2>& p, double width) {
     if (!(width > 1e-9)) return 0.0;
     const core::Vec2 chord = p.back() - p.front();
     const double sign = cross(chord, -p.front()) < 0.0 ? -1.0 : 1.0;
@@ -233,7 +234,7 @@ inline double bulge_of(const std::vector<core::Vec2>& p, double width) {
 
 /// Copies the points of cluster `c` into `pts` (reserving `pts` and `scratch` once per scan size: no
 /// cluster is larger than the scan).
-inline void gather_points(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
+EMONAV_INLINE void gather_points(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
                           std::vector<core::Vec2>& pts, std::vector<double>& scratch) {
     if (pts.capacity() < scan.ranges.size()) {
         pts.reserve(scan.ranges.size());
@@ -244,14 +245,14 @@ inline void gather_points(const core::LaserScan& scan, const Segmentation& seg, 
 }
 
 /// Mean distance of the points from `centre`.
-inline double mean_distance(const std::vector<core::Vec2>& p, const core::Vec2& centre) {
+EMONAV_INLINE double mean_distance(const std::vector<core::Vec2>& p, const core::Vec2& centre) {
     double sum = 0.0;
     for (const auto& q : p) sum += (q - centre).norm();
     return sum / static_cast<double>(p.size());
 }
 
 /// The spread of the cluster's ranges, max - min.
-inline double depth_extent(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c) {
+EMONAV_INLINE double depth_extent(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c) {
     double rmin = scan.ranges[c.first_beam], rmax = rmin;
     for (std::size_t i = 0; i < c.count; ++i) {
         const double r = scan.ranges[seg.beams[c.begin + i]];
@@ -278,7 +279,7 @@ struct ClusterMeasures {
 };
 
 /// The feature table, in double precision, from the cluster's measures.
-inline void fill_features(const ClusterMeasures& s, double* f) {
+EMONAV_INLINE void fill_features(const ClusterMeasures& s, double* f) {
     const double nd = static_cast<double>(s.n);
     const Moments& m = s.moments;
     f[kNumPoints] = nd;
@@ -315,14 +316,14 @@ inline void fill_features(const ClusterMeasures& s, double* f) {
 
 }  // namespace detail
 
-inline double LegFeatureExtractor::median(std::size_t axis) {
+EMONAV_INLINE double LegFeatureExtractor::median(std::size_t axis) {
     const std::size_t n = pts_.size();
     scratch_.resize(n);
     for (std::size_t i = 0; i < n; ++i) scratch_[i] = pts_[i][static_cast<Eigen::Index>(axis)];
     return detail::median_of(scratch_, n);
 }
 
-inline void LegFeatureExtractor::compute(const core::LaserScan& scan, const Segmentation& seg, std::size_t k,
+EMONAV_INLINE void LegFeatureExtractor::compute(const core::LaserScan& scan, const Segmentation& seg, std::size_t k,
                                          float* out) {
     require(k < seg.clusters.size(), "LegFeatureExtractor::compute", "cluster", k, "out of range");
     require(seg.points.size() == scan.ranges.size() && seg.valid.size() == scan.ranges.size(),

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/perception/people_tracker.hpp, which includes this file at its end: not for direct use.
 // PeopleTracker: constant-velocity Kalman filter, gated GNN association of legs to people, life cycle.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/perception/people_tracker.hpp"
 
 #include <Eigen/Dense>
@@ -11,10 +12,10 @@ namespace emonav::perception {
 namespace detail {
 inline constexpr double kForbidden = 1e9;  // cost of a gated-out pair
 
-inline bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+EMONAV_INLINE bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 }  // namespace detail
 
-inline void PeopleTrackerParams::validate() const {
+EMONAV_INLINE void PeopleTrackerParams::validate() const {
     constexpr std::string_view s = "PeopleTrackerParams";
     require(min_leg_probability >= 0.0 && min_leg_probability <= 1.0, s, "min_leg_probability", min_leg_probability,
             "must lie in [0, 1]");
@@ -42,7 +43,7 @@ inline void PeopleTrackerParams::validate() const {
             "must lie in [0, 1]");
 }
 
-inline PeopleTracker::PeopleTracker(const PeopleTrackerParams& params) : params_(params) {
+EMONAV_INLINE PeopleTracker::PeopleTracker(const PeopleTrackerParams& params) : params_(params) {
     params_.validate();
     // Working sizes for a busy scene (64 legs, 32 tracks), so that the first crowd does not allocate;
     // larger scenes grow the buffers once.
@@ -58,13 +59,13 @@ inline PeopleTracker::PeopleTracker(const PeopleTrackerParams& params) : params_
     hungarian_.reserve(2 * kTracks, kLegs);
 }
 
-inline void PeopleTracker::reset() {
+EMONAV_INLINE void PeopleTracker::reset() {
     tracks_.clear();
     people_.clear();
     started_ = false;
 }
 
-inline void PeopleTracker::predict(PersonTrack& tr, double dt) const {
+EMONAV_INLINE void PeopleTracker::predict(PersonTrack& tr, double dt) const {
     if (dt <= 0.0) return;
     Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
     F(0, 2) = dt;
@@ -80,7 +81,7 @@ inline void PeopleTracker::predict(PersonTrack& tr, double dt) const {
     tr.covariance = F * tr.covariance * F.transpose() + Q;
 }
 
-inline void PeopleTracker::correct(PersonTrack& tr, const core::Vec2& z, double std) const {
+EMONAV_INLINE void PeopleTracker::correct(PersonTrack& tr, const core::Vec2& z, double std) const {
     // H = [I 0]: S = P_pp + R, K = P H^T S^-1.
     const Eigen::Matrix2d S = tr.covariance.topLeftCorner<2, 2>() + std * std * Eigen::Matrix2d::Identity();
     const Eigen::Matrix<double, 4, 2> K = tr.covariance.leftCols<2>() * S.inverse();
@@ -92,7 +93,8 @@ inline void PeopleTracker::correct(PersonTrack& tr, const core::Vec2& z, double 
     tr.covariance = IKH * tr.covariance * IKH.transpose() + std * std * K * K.transpose();
 }
 
-inline const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<LegCandidate>& legs, double t) {
+EMONAV_INLINE const std::vector<proxemics::Person>& PeopleTracker::update(const std::vector<LegCandidate>& legs,
+                                                                          double t) {
     validate_update(legs, t);  // nothing is changed before this
     const double dt = started_ ? t - last_time_ : 0.0;
     started_ = true;
@@ -108,7 +110,7 @@ inline const std::vector<proxemics::Person>& PeopleTracker::update(const std::ve
     return people_;
 }
 
-inline void PeopleTracker::validate_update(const std::vector<LegCandidate>& legs, double t) const {
+EMONAV_INLINE void PeopleTracker::validate_update(const std::vector<LegCandidate>& legs, double t) const {
     require(std::isfinite(t), "PeopleTracker::update", "t", t, "must be finite [s]");
     if (started_) require(t >= last_time_, "PeopleTracker::update", "t", t, "earlier than the previous update");
     for (const auto& l : legs) {
@@ -119,7 +121,7 @@ inline void PeopleTracker::validate_update(const std::vector<LegCandidate>& legs
     }
 }
 
-inline void PeopleTracker::select_legs(const std::vector<LegCandidate>& legs) {
+EMONAV_INLINE void PeopleTracker::select_legs(const std::vector<LegCandidate>& legs) {
     legs_.clear();
     dropped_legs_ = 0;
     const auto max_legs = static_cast<std::size_t>(params_.max_legs);
@@ -130,7 +132,7 @@ inline void PeopleTracker::select_legs(const std::vector<LegCandidate>& legs) {
     }
 }
 
-inline void PeopleTracker::associate(const std::vector<LegCandidate>& legs) {
+EMONAV_INLINE void PeopleTracker::associate(const std::vector<LegCandidate>& legs) {
     const std::size_t L = legs_.size();
     const std::size_t T = tracks_.size();
     // Gated cost matrix: two slots per person (a person has two legs), one column per usable leg.
@@ -161,7 +163,7 @@ inline void PeopleTracker::associate(const std::vector<LegCandidate>& legs) {
     }
 }
 
-inline void PeopleTracker::correct_assigned(const std::vector<LegCandidate>& legs, double t) {
+EMONAV_INLINE void PeopleTracker::correct_assigned(const std::vector<LegCandidate>& legs, double t) {
     const std::size_t T = tracks_.size();
     for (std::size_t i = 0; i < T; ++i) {
         PersonTrack& tr = tracks_[i];
@@ -196,7 +198,7 @@ inline void PeopleTracker::correct_assigned(const std::vector<LegCandidate>& leg
     }
 }
 
-inline void PeopleTracker::drop_lost(double t) {
+EMONAV_INLINE void PeopleTracker::drop_lost(double t) {
     const double max_var = params_.max_position_std * params_.max_position_std;
     tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                  [&](const PersonTrack& tr) {
@@ -206,13 +208,13 @@ inline void PeopleTracker::drop_lost(double t) {
                   tracks_.end());
 }
 
-inline bool PeopleTracker::far_from_tracks(const core::Vec2& p) const {
+EMONAV_INLINE bool PeopleTracker::far_from_tracks(const core::Vec2& p) const {
     for (const auto& tr : tracks_)
         if ((tr.state.head<2>() - p).norm() < params_.birth_exclusion_radius) return false;
     return true;
 }
 
-inline void PeopleTracker::birth(const core::Vec2& p, double probability, double t) {
+EMONAV_INLINE void PeopleTracker::birth(const core::Vec2& p, double probability, double t) {
     PersonTrack tr;
     tr.id = next_id_++;
     tr.state << p.x(), p.y(), 0.0, 0.0;
@@ -227,7 +229,7 @@ inline void PeopleTracker::birth(const core::Vec2& p, double probability, double
     tracks_.push_back(tr);
 }
 
-inline void PeopleTracker::birth_from_pairs(const std::vector<LegCandidate>& legs, double t) {
+EMONAV_INLINE void PeopleTracker::birth_from_pairs(const std::vector<LegCandidate>& legs, double t) {
     // Greedy: the closest pair of unassigned legs first, until no pair is within the pairing distance.
     const std::size_t L = legs_.size();
     for (;;) {
@@ -256,7 +258,7 @@ inline void PeopleTracker::birth_from_pairs(const std::vector<LegCandidate>& leg
     }
 }
 
-inline void PeopleTracker::birth_from_single_legs(const std::vector<LegCandidate>& legs, double t) {
+EMONAV_INLINE void PeopleTracker::birth_from_single_legs(const std::vector<LegCandidate>& legs, double t) {
     const std::size_t L = legs_.size();
     for (std::size_t a = 0; a < L; ++a) {
         const auto& la = legs[static_cast<std::size_t>(legs_[a])];
@@ -266,7 +268,7 @@ inline void PeopleTracker::birth_from_single_legs(const std::vector<LegCandidate
     }
 }
 
-inline void PeopleTracker::publish_people() {
+EMONAV_INLINE void PeopleTracker::publish_people() {
     people_.clear();
     for (const auto& tr : tracks_) {
         if (!tr.confirmed) continue;

@@ -2,6 +2,7 @@
 // direct use. Evaluation only: training is compiled into emonav::emonav (src/perception/forest_training.cpp),
 // the model files into emonav::io (src/perception/forest_file.cpp).
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/perception/random_forest.hpp"
 
 #include <algorithm>
@@ -12,17 +13,7 @@
 #include "emonav/core/error.hpp"
 
 namespace emonav::perception {
-namespace detail {
-
-/// The value of the leaf that `x` reaches from node `i` of a tree stored as `nodes`.
-inline float walk(const RandomForest::Node* nodes, std::uint32_t i, const float* x) {
-    while (nodes[i].feature >= 0) i = nodes[i].left + (x[nodes[i].feature] > nodes[i].value ? 1u : 0u);
-    return nodes[i].value;
-}
-
-}  // namespace detail
-
-inline void ForestParams::validate() const {
+EMONAV_INLINE void ForestParams::validate() const {
     constexpr std::string_view s = "ForestParams";
     require(trees >= 1, s, "trees", trees, "must be >= 1");
     require(max_depth >= 1 && max_depth <= 64, s, "max_depth", max_depth, "must be in [1, 64]");
@@ -33,18 +24,18 @@ inline void ForestParams::validate() const {
     for (int f : active_features) require(f >= 0, s, "active_features", f, "must be >= 0");
 }
 
-inline void RandomForest::set_decision_threshold(double threshold) {
+EMONAV_INLINE void RandomForest::set_decision_threshold(double threshold) {
     require(threshold >= 0.0 && threshold <= 1.0, "RandomForest", "decision_threshold", threshold, "must lie in [0, 1]");
     decision_threshold_ = threshold;
 }
 
-inline void RandomForest::set_description(std::string text) {
+EMONAV_INLINE void RandomForest::set_description(std::string text) {
     for (char& c : text)
         if (c == '\n' || c == '\r') c = ' ';
     description_ = std::move(text);
 }
 
-inline void RandomForest::build_walk() {
+EMONAV_INLINE void RandomForest::build_walk() {
     walk_.resize(nodes_.size() + 1);
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
         const Node& n = nodes_[i];
@@ -57,18 +48,7 @@ inline void RandomForest::build_walk() {
     walk_roots_.push_back(static_cast<std::uint32_t>(nodes_.size()));
 }
 
-inline float RandomForest::predict(const float* x) const {
-    float sum = 0.0f;
-    const WalkNode* w = walk_.data();
-    for (std::size_t t = 0; t < roots_.size(); ++t) {
-        std::uint32_t i = roots_[t];
-        while (w[i].link >> 8) i = step(w, i, x);
-        sum += w[i].threshold;  // a leaf keeps its value there
-    }
-    return sum / static_cast<float>(roots_.size());
-}
-
-inline void RandomForest::predict_batch(const float* x, std::size_t rows, std::size_t stride, float* out) const {
+EMONAV_INLINE void RandomForest::predict_batch(const float* x, std::size_t rows, std::size_t stride, float* out) const {
     // Each of kLanes lanes walks one row through every tree in order, so that its sum adds the leaves in
     // tree order as predict() does (bit-identical). A lane at a leaf adds its value and jumps to the next
     // tree's root within the same step, without a branch; a lane whose row has seen every tree parks on
@@ -123,7 +103,7 @@ inline void RandomForest::predict_batch(const float* x, std::size_t rows, std::s
     }
 }
 
-inline float RandomForest::vote_fraction(const float* x) const {
+EMONAV_INLINE float RandomForest::vote_fraction(const float* x) const {
     std::size_t votes = 0;
     for (std::uint32_t r : roots_) votes += detail::walk(nodes_.data(), r, x) > 0.5f ? 1 : 0;
     return static_cast<float>(votes) / static_cast<float>(roots_.size());

@@ -1,6 +1,7 @@
 // Inline definitions of emonav/perception/segmentation.hpp, which includes this file at its end: not for direct use.
 // Scan segmentation: Euclidean connected components of the valid points (see segmentation.hpp).
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/perception/segmentation.hpp"
 
 #include <algorithm>
@@ -15,7 +16,7 @@ namespace detail {
 inline constexpr double kNoPoint = std::numeric_limits<double>::infinity();  // coordinates of an invalid beam's point
 }  // namespace detail
 
-inline void SegmentationParams::validate() const {
+EMONAV_INLINE void SegmentationParams::validate() const {
     constexpr std::string_view s = "SegmentationParams";
     require(std::isfinite(cluster_distance) && cluster_distance > 0.0, s, "cluster_distance", cluster_distance,
             "must be finite and > 0 [m]");
@@ -23,9 +24,9 @@ inline void SegmentationParams::validate() const {
     require(std::isfinite(max_range) && max_range > 0.0, s, "max_range", max_range, "must be finite and > 0 [m]");
 }
 
-inline Segmenter::Segmenter(const SegmentationParams& params) : params_(params) { params_.validate(); }
+EMONAV_INLINE Segmenter::Segmenter(const SegmentationParams& params) : params_(params) { params_.validate(); }
 
-inline std::uint32_t Segmenter::find(std::uint32_t i) {
+EMONAV_INLINE std::uint32_t Segmenter::find(std::uint32_t i) {
     while (parent_[i] != i) {
         parent_[i] = parent_[parent_[i]];
         i = parent_[i];
@@ -33,7 +34,7 @@ inline std::uint32_t Segmenter::find(std::uint32_t i) {
     return i;
 }
 
-inline std::uint32_t Segmenter::unite(std::uint32_t a, std::uint32_t b) {
+EMONAV_INLINE std::uint32_t Segmenter::unite(std::uint32_t a, std::uint32_t b) {
     // a and b are roots; the root of a component is its lowest beam.
     if (a == b) return a;
     if (b < a) std::swap(a, b);
@@ -41,7 +42,7 @@ inline std::uint32_t Segmenter::unite(std::uint32_t a, std::uint32_t b) {
     return a;
 }
 
-inline void Segmenter::link_by_grid(const Segmentation& out, double d2, double cell) {
+EMONAV_INLINE void Segmenter::link_by_grid(const Segmentation& out, double d2, double cell) {
     // Valid points sorted by square cell of side `cell` (< d / sqrt(2): all points of one cell are
     // linked at once); pairs closer than d lie in cells at most 2 apart per axis, so each pair of cells
     // within that range is checked until one linking pair is found (or none exists).
@@ -106,7 +107,7 @@ inline void Segmenter::link_by_grid(const Segmentation& out, double d2, double c
     }
 }
 
-inline void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
+EMONAV_INLINE void Segmenter::segment(const core::LaserScan& scan, Segmentation& out) {
     scan.validate("Segmenter::segment: scan");
     const std::size_t n = scan.ranges.size();
     out.clusters.clear();

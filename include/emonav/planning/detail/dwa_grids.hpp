@@ -97,5 +97,7 @@ private:
 
 }  // namespace emonav::planning::detail
 
-// The inline definitions (emonav::core is header-only): include/emonav/planning/impl/.
+// The definitions, inline unless EMONAV_COMPILED (emonav/core/inline.hpp): include/emonav/planning/impl/.
+#if !defined(EMONAV_COMPILED)
 #include "emonav/planning/impl/dwa_grids.hpp"
+#endif

@@ -2,6 +2,7 @@
 // DijkstraPlanner: from the optimal cell path to a smooth world-frame path (cost-bounded line-of-sight
 // shortcuts), then to poses.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -14,7 +15,7 @@ namespace detail {
 /// Greedy string pulling over `pts` with prefix costs `prefix`: from each anchor, the farthest later vertex
 /// (found by doubling, then bisection) whose straight segment is traversable and costs at most the
 /// replaced part of the polyline times (1 + tol). Writes the kept vertices and their prefix costs.
-inline void pull_string(const costmap::Costmap2D& map, const double* lut, bool check_corners, double tol,
+EMONAV_INLINE void pull_string(const costmap::Costmap2D& map, const double* lut, bool check_corners, double tol,
                         const std::vector<core::Vec2>& pts, const std::vector<double>& prefix, std::vector<core::Vec2>& out,
                         std::vector<double>& out_prefix) {
     out.clear();
@@ -70,7 +71,7 @@ inline void pull_string(const costmap::Costmap2D& map, const double* lut, bool c
 /// lowers the cost integral of its two segments, both staying traversable; so the corners of the pulled
 /// string move from cell centres towards the obstacle corners they wrap. Every accepted move lowers the
 /// cost, so the polyline's cost never increases. Rewrites `prefix` to the new prefix costs.
-inline void refine_vertices(const costmap::Costmap2D& map, const double* lut, bool check_corners,
+EMONAV_INLINE void refine_vertices(const costmap::Costmap2D& map, const double* lut, bool check_corners,
                             std::vector<core::Vec2>& pts, std::vector<double>& prefix, std::vector<double>& seg) {
     const std::size_t n = pts.size();
     if (n < 3) return;
@@ -108,7 +109,7 @@ inline void refine_vertices(const costmap::Costmap2D& map, const double* lut, bo
 
 }  // namespace detail
 
-inline void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::Pose2& start,
+EMONAV_INLINE void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::Pose2& start,
                                         const core::Pose2& goal, const core::Vec2& end_point, PlanResult& result) {
     const bool corners = !params_.allow_corner_cutting;
     // The staircase polyline: start point, the cell centres, the end point, with its exact cost integral.

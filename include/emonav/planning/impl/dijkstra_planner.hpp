@@ -1,5 +1,6 @@
 // Inline definitions of emonav/planning/dijkstra_planner.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"
 
 #include <algorithm>
@@ -19,13 +20,13 @@ inline constexpr double kSqrt2 = 1.41421356237309504880;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// A 32-bit fold of a potential's bits: the queue's staleness key.
-inline std::uint32_t fingerprint(double value) {
+EMONAV_INLINE std::uint32_t fingerprint(double value) {
     std::uint64_t bits;
     std::memcpy(&bits, &value, sizeof bits);
     return static_cast<std::uint32_t>(bits ^ (bits >> 32));
 }
 
-inline std::size_t next_pow2(std::size_t v) {
+EMONAV_INLINE std::size_t next_pow2(std::size_t v) {
     std::size_t p = 1;
     while (p < v) p <<= 1;
     return p;
@@ -33,7 +34,7 @@ inline std::size_t next_pow2(std::size_t v) {
 
 }  // namespace detail
 
-inline std::string_view to_string(PlanStatus status) {
+EMONAV_INLINE std::string_view to_string(PlanStatus status) {
     switch (status) {
         case PlanStatus::ok: return "ok";
         case PlanStatus::start_off_map: return "start_off_map";
@@ -46,7 +47,7 @@ inline std::string_view to_string(PlanStatus status) {
     return "unknown";
 }
 
-inline void DijkstraParams::validate() const {
+EMONAV_INLINE void DijkstraParams::validate() const {
     constexpr std::string_view where = "DijkstraParams";
     require(std::isfinite(neutral_cost) && neutral_cost > 0.0, where, "neutral_cost", neutral_cost,
             "must be finite and > 0");
@@ -62,19 +63,19 @@ inline void DijkstraParams::validate() const {
             pose_spacing_cells, "must be finite and >= 0");
 }
 
-inline DijkstraPlanner::DijkstraPlanner(const DijkstraParams& params) {
+EMONAV_INLINE DijkstraPlanner::DijkstraPlanner(const DijkstraParams& params) {
     params.validate();
     params_ = params;
     rebuild_lut();
 }
 
-inline void DijkstraPlanner::set_params(const DijkstraParams& params) {
+EMONAV_INLINE void DijkstraPlanner::set_params(const DijkstraParams& params) {
     params.validate();
     params_ = params;
     rebuild_lut();
 }
 
-inline void DijkstraPlanner::rebuild_lut() {
+EMONAV_INLINE void DijkstraPlanner::rebuild_lut() {
     min_cell_cost_ = detail::kInf;
     max_cell_cost_ = 0.0;
     for (int v = 0; v < 256; ++v) {
@@ -101,7 +102,7 @@ inline void DijkstraPlanner::rebuild_lut() {
     if (dial_buckets_.size() != count) dial_buckets_.assign(count, {});
 }
 
-inline void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
+EMONAV_INLINE void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     nx_ = costmap.size_x();
     ny_ = costmap.size_y();
     stride_ = static_cast<std::size_t>(nx_) + 2;
@@ -135,7 +136,7 @@ inline void DijkstraPlanner::prepare_grid(const costmap::Costmap2D& costmap) {
     have_potentials_ = true;
 }
 
-inline double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
+EMONAV_INLINE double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
     if (!have_potentials_ || mx >= nx_ || my >= ny_) return detail::kInf;
     return static_cast<double>(potential_data()[(static_cast<std::size_t>(my) + 1) * stride_ + mx + 1]);
 }
@@ -149,7 +150,7 @@ inline double DijkstraPlanner::potential(unsigned mx, unsigned my) const {
 // same bucket needs no entry, since the one there reads the potential when it is taken. An entry whose
 // cell has since moved to an earlier bucket was expanded there and is skipped. So every reachable cell is
 // expanded exactly once and an entry is 4 bytes.
-inline bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, bool stop_at_target) {
+EMONAV_INLINE bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t target, bool stop_at_target) {
     for (auto& b : dial_buckets_) b.clear();
     const std::size_t mask = dial_buckets_.size() - 1;
     const double inv_width = 1.0 / min_cell_cost_;
@@ -226,7 +227,7 @@ inline bool DijkstraPlanner::search_dijkstra(std::size_t start, std::size_t targ
 // before its potential is final; it is then improved, pushed and expanded again (label correcting). The
 // search stops once the target's potential is at most the lower f bound of the current bucket: every
 // remaining path through an unexpanded cell costs at least that, so the target's potential is optimal.
-inline bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
+EMONAV_INLINE bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target) {
     for (auto& b : buckets_) b.clear();
     const std::size_t mask = buckets_.size() - 1;
     const bool cut = params_.allow_corner_cutting;
@@ -304,7 +305,7 @@ inline bool DijkstraPlanner::search_astar(std::size_t start, std::size_t target)
 
 // Walks from `end` down the potential to the start: each step goes to the neighbour u (over an edge of the
 // graph) minimising pot[u] + w(u, v), which for an expanded cell is its optimal predecessor.
-inline void DijkstraPlanner::extract_cell_path(std::size_t end) {
+EMONAV_INLINE void DijkstraPlanner::extract_cell_path(std::size_t end) {
     cell_path_.clear();
     const bool cut = params_.allow_corner_cutting;
     const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_);
@@ -346,14 +347,15 @@ inline void DijkstraPlanner::extract_cell_path(std::size_t end) {
     std::reverse(cell_path_.begin(), cell_path_.end());
 }
 
-inline PlanResult DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start,
+EMONAV_INLINE PlanResult DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start,
                                         const core::Pose2& goal) {
     PlanResult result;
     plan(costmap, start, goal, result);
     return result;
 }
 
-inline void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start, const core::Pose2& goal,
+EMONAV_INLINE void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start,
+                                         const core::Pose2& goal,
                                   PlanResult& result) {
     start.validate("DijkstraPlanner::plan start");
     goal.validate("DijkstraPlanner::plan goal");
@@ -440,7 +442,8 @@ inline void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core:
     finish(PlanStatus::ok);
 }
 
-inline double DijkstraPlanner::path_cost(const costmap::Costmap2D& costmap, const core::Vec2& from, const Path& path,
+EMONAV_INLINE double DijkstraPlanner::path_cost(const costmap::Costmap2D& costmap, const core::Vec2& from,
+                                                const Path& path,
                                          std::size_t first) const {
     constexpr double kBlocked = std::numeric_limits<double>::infinity();
     if (first >= path.poses.size() || !from.allFinite()) return kBlocked;

@@ -2,6 +2,7 @@
 // DwaPlanner's critics' fields: the clearance around the robot, escape mode, and the path, goal, front
 // and escape distance fields seeded from a walk along the global path.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +13,7 @@
 
 namespace emonav::planning {
 
-inline bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cell& robot_cell, double fastest,
+EMONAV_INLINE bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cell& robot_cell, double fastest,
                                        const Path& global_path, const costmap::Costmap2D& local, DwaResult& out) {
     // Clearance around everything the samples can reach, and escape mode when the robot starts in a
     // high-cost cell.
@@ -89,7 +90,7 @@ inline bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cel
     return true;
 }
 
-inline std::size_t DwaPlanner::closest_path_index(const Path& global_path, const core::Vec2& robot) const {
+EMONAV_INLINE std::size_t DwaPlanner::closest_path_index(const Path& global_path, const core::Vec2& robot) const {
     std::size_t closest = 0;
     double best_d2 = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < global_path.poses.size(); ++i) {
@@ -102,7 +103,7 @@ inline std::size_t DwaPlanner::closest_path_index(const Path& global_path, const
     return closest;
 }
 
-inline DwaPlanner::PathWalk DwaPlanner::seed_path_field(const Path& global_path, std::size_t closest,
+EMONAV_INLINE DwaPlanner::PathWalk DwaPlanner::seed_path_field(const Path& global_path, std::size_t closest,
                                                         const costmap::Cell& robot_cell, int field_half,
                                                         const costmap::CellWindow& window, const costmap::Costmap2D& local) {
     // Walks the path from the closest pose in steps of half a cell until it first leaves `window`, seeding
@@ -152,7 +153,7 @@ inline DwaPlanner::PathWalk DwaPlanner::seed_path_field(const Path& global_path,
     return walk;
 }
 
-inline core::Vec2 DwaPlanner::carrot_point(const Path& global_path, std::size_t closest, double distance) {
+EMONAV_INLINE core::Vec2 DwaPlanner::carrot_point(const Path& global_path, std::size_t closest, double distance) {
     const auto& poses = global_path.poses;
     core::Vec2 carrot = poses[closest].position;
     double remaining = distance;

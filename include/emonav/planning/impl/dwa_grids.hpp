@@ -1,5 +1,6 @@
 // Inline definitions of emonav/planning/detail/dwa_grids.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/planning/detail/dwa_grids.hpp"
 
 #include <algorithm>
@@ -8,7 +9,7 @@
 
 namespace emonav::planning::detail {
 
-inline void ChamferField::reserve(std::size_t cells) {
+EMONAV_INLINE void ChamferField::reserve(std::size_t cells) {
     // The grid carries a one-cell blocked border: room for (side + 2)^2 cells.
     std::size_t side = 1;
     while (side * side < cells) ++side;
@@ -17,7 +18,8 @@ inline void ChamferField::reserve(std::size_t cells) {
     for (auto& b : buckets_) b.reserve(cells / 4 + 64);
 }
 
-inline void ChamferField::reset(const costmap::Costmap2D& map, const costmap::CellWindow& window, std::uint8_t block_from) {
+EMONAV_INLINE void ChamferField::reset(const costmap::Costmap2D& map, const costmap::CellWindow& window,
+                                       std::uint8_t block_from) {
     window_ = window;
     seeds_ = 0;
     queued_ = 0;
@@ -33,7 +35,7 @@ inline void ChamferField::reset(const costmap::Costmap2D& map, const costmap::Ce
     }
 }
 
-inline bool ChamferField::add_seed(int mx, int my) {
+EMONAV_INLINE bool ChamferField::add_seed(int mx, int my) {
     if (!window_.contains(mx, my)) return false;
     const std::size_t i = local(mx, my);
     if (dist_[i] == kBlocked) return false;
@@ -46,7 +48,7 @@ inline bool ChamferField::add_seed(int mx, int my) {
     return true;
 }
 
-inline void ChamferField::propagate() {
+EMONAV_INLINE void ChamferField::propagate() {
     // Dial's algorithm with lazy deletion: a cell may sit in several buckets; only the entry whose
     // distance still matches is expanded. Edge weights 5 and 7 are below the 8 buckets, so relaxations
     // from bucket `current` never land in it, and the one-cell blocked border removes bounds checks.
@@ -83,7 +85,7 @@ inline void ChamferField::propagate() {
 }
 
 
-inline void ClearanceField::reserve(std::size_t cells, std::size_t side) {
+EMONAV_INLINE void ClearanceField::reserve(std::size_t cells, std::size_t side) {
     d2_.reserve(cells);
     scratch_.g.reserve(cells);
     scratch_.row_near.reserve(side);
@@ -92,7 +94,7 @@ inline void ClearanceField::reserve(std::size_t cells, std::size_t side) {
     scratch_.t.reserve(side);
 }
 
-inline void ClearanceField::compute(const costmap::Costmap2D& map, const costmap::CellWindow& window,
+EMONAV_INLINE void ClearanceField::compute(const costmap::Costmap2D& map, const costmap::CellWindow& window,
                                     bool unknown_is_obstacle) {
     window_ = window;
     const std::size_t w = static_cast<std::size_t>(window.width());

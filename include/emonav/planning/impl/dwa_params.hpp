@@ -1,5 +1,6 @@
 // Inline definitions of emonav/planning/dwa_params.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/planning/dwa_params.hpp"
 
 #include <algorithm>
@@ -13,22 +14,22 @@ namespace detail {
 inline constexpr const char* kParams = "DwaParams";
 inline constexpr const char* kWeights = "DwaCriticWeights";
 
-inline void require_finite(double value, const char* where, const char* field) {
+EMONAV_INLINE void require_finite(double value, const char* where, const char* field) {
     require(std::isfinite(value), where, field, value, "must be finite");
 }
-inline void require_positive(double value, const char* field) {
+EMONAV_INLINE void require_positive(double value, const char* field) {
     require(std::isfinite(value) && value > 0.0, kParams, field, value, "must be finite and > 0");
 }
-inline void require_non_negative(double value, const char* where, const char* field) {
+EMONAV_INLINE void require_non_negative(double value, const char* where, const char* field) {
     require(std::isfinite(value) && value >= 0.0, where, field, value, "must be finite and >= 0");
 }
-inline void require_samples(int value, const char* field) {
+EMONAV_INLINE void require_samples(int value, const char* field) {
     require(value >= 1 && value <= 200, kParams, field, value, "must be in [1, 200]");
 }
 
 }  // namespace detail
 
-inline void DwaCriticWeights::validate() const {
+EMONAV_INLINE void DwaCriticWeights::validate() const {
     detail::require_non_negative(obstacle, detail::kWeights, "obstacle");
     detail::require_non_negative(path_distance, detail::kWeights, "path_distance");
     detail::require_non_negative(path_alignment, detail::kWeights, "path_alignment");
@@ -42,7 +43,7 @@ inline void DwaCriticWeights::validate() const {
     detail::require_non_negative(people_intrusion, detail::kWeights, "people_intrusion");
 }
 
-inline DwaParams DwaParams::naoqi() {
+EMONAV_INLINE DwaParams DwaParams::naoqi() {
     DwaParams p;
     p.max_vel_x = 0.35;
     p.max_vel_y = 0.35;
@@ -57,7 +58,7 @@ inline DwaParams DwaParams::naoqi() {
     return p;
 }
 
-inline void DwaParams::validate() const {
+EMONAV_INLINE void DwaParams::validate() const {
     detail::require_finite(max_vel_x, detail::kParams, "max_vel_x");
     detail::require_finite(min_vel_x, detail::kParams, "min_vel_x");
     detail::require_finite(max_vel_y, detail::kParams, "max_vel_y");

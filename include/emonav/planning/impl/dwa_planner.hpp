@@ -3,6 +3,7 @@
 // impl/dwa_sampling.hpp (the velocity window and the samples' scores), impl/dwa_fields.hpp (the critics'
 // fields) and impl/dwa_rollout.hpp (the forward simulation of one sample and its checks).
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/planning/dwa_planner.hpp"
 
 #include <algorithm>
@@ -17,14 +18,14 @@ namespace emonav::planning {
 namespace detail {
 
 
-inline double move_toward(double value, double target, double step) {
+EMONAV_INLINE double move_toward(double value, double target, double step) {
     if (std::abs(target - value) <= step) return target;
     return value + (target > value ? step : -step);
 }
 
 }  // namespace detail
 
-inline std::string_view to_string(DwaStatus status) {
+EMONAV_INLINE std::string_view to_string(DwaStatus status) {
     switch (status) {
         case DwaStatus::ok: return "ok";
         case DwaStatus::escaping: return "escaping";
@@ -39,7 +40,7 @@ inline std::string_view to_string(DwaStatus status) {
     return "unknown";
 }
 
-inline std::string_view to_string(DwaRejection rejection) {
+EMONAV_INLINE std::string_view to_string(DwaRejection rejection) {
     switch (rejection) {
         case DwaRejection::none: return "none";
         case DwaRejection::off_map: return "off_map";
@@ -52,7 +53,7 @@ inline std::string_view to_string(DwaRejection rejection) {
     return "unknown";
 }
 
-inline std::size_t dwa_velocity_samples(double lo, double hi, int n, double* out) {
+EMONAV_INLINE std::size_t dwa_velocity_samples(double lo, double hi, int n, double* out) {
     if (lo >= hi) {
         out[0] = lo;
         return 1;
@@ -72,14 +73,14 @@ inline std::size_t dwa_velocity_samples(double lo, double hi, int n, double* out
     return k;
 }
 
-inline DwaPlanner::DwaPlanner() : DwaPlanner(DwaParams{}) {}
+EMONAV_INLINE DwaPlanner::DwaPlanner() : DwaPlanner(DwaParams{}) {}
 
-inline DwaPlanner::DwaPlanner(const DwaParams& params) : params_(params) {
+EMONAV_INLINE DwaPlanner::DwaPlanner(const DwaParams& params) : params_(params) {
     params_.validate();
     prepare_buffers();
 }
 
-inline void DwaPlanner::set_params(const DwaParams& params) {
+EMONAV_INLINE void DwaPlanner::set_params(const DwaParams& params) {
     params.validate();
     params_ = params;
     prepare_buffers();
@@ -87,12 +88,12 @@ inline void DwaPlanner::set_params(const DwaParams& params) {
     reset();
 }
 
-inline void DwaPlanner::reset() {
+EMONAV_INLINE void DwaPlanner::reset() {
     for (int a = 0; a < 3; ++a) last_sign_[a] = lock_[a] = 0;
     xy_latched_ = false;
 }
 
-inline void DwaPlanner::prepare_buffers() {
+EMONAV_INLINE void DwaPlanner::prepare_buffers() {
     vx_values_.assign(static_cast<std::size_t>(params_.vx_samples) + 2, 0.0);
     vy_values_.assign(static_cast<std::size_t>(params_.vy_samples) + 2, 0.0);
     wz_values_.assign(static_cast<std::size_t>(params_.vth_samples) + 2, 0.0);
@@ -110,7 +111,7 @@ inline void DwaPlanner::prepare_buffers() {
     traj_yaw_.assign(static_cast<std::size_t>(steps_) + 1, 0.0);
 }
 
-inline void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
+EMONAV_INLINE void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
     // Upper bounds of the windows for this resolution, so that the grids never grow mid-run.
     const double res = local.resolution();
     const double top_speed =
@@ -133,7 +134,7 @@ inline void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
     reserved_cells_ = local.cell_count();
 }
 
-inline void DwaPlanner::prepare_grids(const costmap::Costmap2D& local) {
+EMONAV_INLINE void DwaPlanner::prepare_grids(const costmap::Costmap2D& local) {
     const double res = local.resolution();
     const core::Footprint& fp = params_.footprint;
     if (res != reserved_resolution_ || local.cell_count() != reserved_cells_) reserve_for(local);
@@ -141,12 +142,13 @@ inline void DwaPlanner::prepare_grids(const costmap::Costmap2D& local) {
     circumscribed_d2_ = static_cast<float>(std::pow(fp.circumscribed_radius() / res + 1e-9, 2));
 }
 
-inline const DwaResult& DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local) {
+EMONAV_INLINE const DwaResult& DwaPlanner::compute(const DwaState& state, const Path& global_path,
+                                                   const costmap::Costmap2D& local) {
     compute(state, global_path, local, own_result_);
     return own_result_;
 }
 
-inline void DwaPlanner::brake(const DwaState& state, DwaStatus status, DwaResult& out) const {
+EMONAV_INLINE void DwaPlanner::brake(const DwaState& state, DwaStatus status, DwaResult& out) const {
     const double T = params_.control_period;
     const core::Twist2& v = state.velocity;
     out.status = status;
@@ -163,7 +165,7 @@ inline void DwaPlanner::brake(const DwaState& state, DwaStatus status, DwaResult
     }
 }
 
-inline void DwaPlanner::update_oscillation(const core::Pose2& pose, const core::Twist2& cmd) {
+EMONAV_INLINE void DwaPlanner::update_oscillation(const core::Pose2& pose, const core::Twist2& cmd) {
     if (lock_[0] != 0 || lock_[1] != 0 || lock_[2] != 0) {
         if ((pose.position - lock_pose_.position).norm() > params_.oscillation_reset_dist ||
             std::abs(core::angle_diff(pose.yaw, lock_pose_.yaw)) > params_.oscillation_reset_angle) {
@@ -183,7 +185,8 @@ inline void DwaPlanner::update_oscillation(const core::Pose2& pose, const core::
     }
 }
 
-inline bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal, const costmap::Cell& robot_cell,
+EMONAV_INLINE bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal,
+                                         const costmap::Cell& robot_cell,
                                   const costmap::Costmap2D& local, DwaResult& out) {
     out.local_goal = out.carrot = goal.position;
     // Clearance around the robot for the in-place turn (one period of braking motion at most).
@@ -240,12 +243,12 @@ inline bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal
     return true;
 }
 
-inline void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
+EMONAV_INLINE void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
                                 DwaResult& out) {
     compute(state, global_path, local, no_zones_, out);
 }
 
-inline void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
+EMONAV_INLINE void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
                                 const std::vector<MovingZone>& zones, DwaResult& out) {
     validate_inputs(state, global_path, local, zones);  // nothing is changed before this
     begin_result(state, out);
@@ -285,7 +288,8 @@ inline void DwaPlanner::compute(const DwaState& state, const Path& global_path, 
     finish(state, static_cast<std::size_t>(best), samples_[static_cast<std::size_t>(best)].scores.total, out);
 }
 
-inline void DwaPlanner::validate_inputs(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
+EMONAV_INLINE void DwaPlanner::validate_inputs(const DwaState& state, const Path& global_path,
+                                               const costmap::Costmap2D& local,
                                         const std::vector<MovingZone>& zones) const {
     state.pose.validate("DwaState.pose");
     state.velocity.validate("DwaState.velocity");
@@ -303,7 +307,7 @@ inline void DwaPlanner::validate_inputs(const DwaState& state, const Path& globa
             "the local costmap is empty");
 }
 
-inline void DwaPlanner::begin_result(const DwaState& state, DwaResult& out) {
+EMONAV_INLINE void DwaPlanner::begin_result(const DwaState& state, DwaResult& out) {
     out.trajectory.poses.clear();
     out.chosen = DwaCandidate{};
     out.best_rejected = DwaCandidate{};
@@ -314,7 +318,7 @@ inline void DwaPlanner::begin_result(const DwaState& state, DwaResult& out) {
     out.local_goal = out.carrot = state.pose.position;
 }
 
-inline bool DwaPlanner::latch_goal(const core::Vec2& robot, const core::Pose2& goal) {
+EMONAV_INLINE bool DwaPlanner::latch_goal(const core::Vec2& robot, const core::Pose2& goal) {
     // ROS latch_xy_goal_tolerance: once inside the xy tolerance, stay in goal mode (until the goal moves).
     if (xy_latched_ && (goal.position - latched_goal_).norm() > params_.xy_goal_tolerance) xy_latched_ = false;
     if ((goal.position - robot).norm() <= params_.xy_goal_tolerance) {
@@ -324,7 +328,7 @@ inline bool DwaPlanner::latch_goal(const core::Vec2& robot, const core::Pose2& g
     return xy_latched_;
 }
 
-inline void DwaPlanner::finish(const DwaState& state, std::size_t best, double best_total, DwaResult& out) {
+EMONAV_INLINE void DwaPlanner::finish(const DwaState& state, std::size_t best, double best_total, DwaResult& out) {
     Sample& chosen = samples_[best];
     chosen.scores.total = best_total;
     out.chosen.present = true;

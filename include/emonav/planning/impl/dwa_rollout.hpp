@@ -2,6 +2,7 @@
 // DwaPlanner's forward simulation of one sample: the poses over the horizon, their grid checks (normal
 // and escape mode), the people checks in time, and the pose checks under the footprint.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +13,8 @@
 
 namespace emonav::planning {
 
-inline bool DwaPlanner::footprint_collides(const costmap::Costmap2D& local, const core::Pose2& pose, float d2) const {
+EMONAV_INLINE bool DwaPlanner::footprint_collides(const costmap::Costmap2D& local, const core::Pose2& pose,
+                                                  float d2) const {
     if (d2 <= inscribed_d2_) return true;
     const core::Footprint& fp = params_.footprint;
     if (fp.shape() == core::Footprint::Shape::circle || d2 > circumscribed_d2_) return false;
@@ -31,7 +33,8 @@ inline bool DwaPlanner::footprint_collides(const costmap::Costmap2D& local, cons
     return false;
 }
 
-inline bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Pose2& pose, bool& off_map, bool& collision,
+EMONAV_INLINE bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Pose2& pose, bool& off_map,
+                                        bool& collision,
                                  float& clearance_d2, std::uint8_t& centre_cost) const {
     costmap::Cell cell;
     off_map = !local.world_to_map(pose.position, cell);
@@ -43,7 +46,8 @@ inline bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Po
     return collision || centre_cost >= costmap::cost::inscribed;
 }
 
-inline DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costmap2D& local, double x, double y, double yaw) const {
+EMONAV_INLINE DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costmap2D& local, double x, double y,
+                                                           double yaw) const {
     PoseCheck c;
     // world_to_map, inlined: the same floor((w - origin) / resolution) cell.
     const double fx = std::floor((x - local.origin().x()) / local.resolution());
@@ -61,7 +65,7 @@ inline DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costmap2D& lo
     return c;
 }
 
-inline DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Twist2& twist,
+EMONAV_INLINE DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Twist2& twist,
                                                const costmap::Costmap2D& local) {
     // One step of the constant twist in the body frame (core::integrate, exact arc), composed steps_
     // times; the heading turns by a precomputed rotation instead of a sin/cos per step.
@@ -88,7 +92,7 @@ inline DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const c
     return r;
 }
 
-inline void DwaPlanner::check_grid(const costmap::Costmap2D& local, Rollout& r) const {
+EMONAV_INLINE void DwaPlanner::check_grid(const costmap::Costmap2D& local, Rollout& r) const {
     // Admissibility and the highest cost do not depend on the order: check from the end, where an
     // obstacle ahead is met first, so that rejected samples cost a few poses only.
     for (int k = steps_; k >= 0; --k) {
@@ -103,7 +107,7 @@ inline void DwaPlanner::check_grid(const costmap::Costmap2D& local, Rollout& r) 
     }
 }
 
-inline void DwaPlanner::check_grid_escaping(const costmap::Costmap2D& local, Rollout& r) const {
+EMONAV_INLINE void DwaPlanner::check_grid_escaping(const costmap::Costmap2D& local, Rollout& r) const {
     // Escape mode, in time order: leave the zone and stay out, never heading deeper in.
     bool exited = false;
     float previous_d2 = 0.0f;
@@ -155,7 +159,7 @@ inline void DwaPlanner::check_grid_escaping(const costmap::Costmap2D& local, Rol
     }
 }
 
-inline void DwaPlanner::check_people(Rollout& r) const {
+EMONAV_INLINE void DwaPlanner::check_people(Rollout& r) const {
     // In time order, every zone at the time of each pose.
     const double inv2s2 = 1.0 / (2.0 * params_.people_cost_distance * params_.people_cost_distance);
     double least_gap = std::numeric_limits<double>::infinity();
@@ -200,7 +204,8 @@ inline void DwaPlanner::check_people(Rollout& r) const {
     }
 }
 
-inline void DwaPlanner::fill_trajectory(const core::Pose2& start, const core::Twist2& twist, DwaTrajectory& out) const {
+EMONAV_INLINE void DwaPlanner::fill_trajectory(const core::Pose2& start, const core::Twist2& twist,
+                                               DwaTrajectory& out) const {
     out.twist = twist;
     out.dt = dt_;
     out.poses.clear();

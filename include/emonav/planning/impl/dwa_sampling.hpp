@@ -2,6 +2,7 @@
 // DwaPlanner's sampling stages: the dynamic window and its samples, the zones that can matter, the
 // end-point critics, and the choice of a sample by forward simulation in order of partial score.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,14 +17,15 @@ namespace detail {
 inline constexpr double kEps = 1e-9;
 
 // The distance from zero to the closest value of [lo, hi].
-inline double closest_to_zero(double lo, double hi) {
+EMONAV_INLINE double closest_to_zero(double lo, double hi) {
     if (lo <= 0.0 && hi >= 0.0) return 0.0;
     return std::min(std::abs(lo), std::abs(hi));
 }
 
 // The window [lo, hi] of one axis: current +- acc * period, clipped to [vmin, vmax]. When the current
 // velocity lies outside the limits the velocity limits win: the window collapses onto the nearest limit.
-inline void axis_window(double current, double acc, double period, double vmin, double vmax, double& lo, double& hi) {
+EMONAV_INLINE void axis_window(double current, double acc, double period, double vmin, double vmax, double& lo,
+                               double& hi) {
     lo = std::max(vmin, current - acc * period);
     hi = std::min(vmax, current + acc * period);
     if (lo > hi) lo = hi = std::clamp(current, vmin, vmax);
@@ -31,7 +33,7 @@ inline void axis_window(double current, double acc, double period, double vmin, 
 
 }  // namespace detail
 
-inline double DwaPlanner::sample_window(const DwaState& state, double goal_dist, DwaResult& out) {
+EMONAV_INLINE double DwaPlanner::sample_window(const DwaState& state, double goal_dist, DwaResult& out) {
     const double T = params_.control_period;
     const core::Twist2& v = state.velocity;
     double lo_x, hi_x, lo_y, hi_y, lo_w, hi_w;
@@ -83,7 +85,8 @@ inline double DwaPlanner::sample_window(const DwaState& state, double goal_dist,
     return fastest;
 }
 
-inline void DwaPlanner::select_zones(const DwaState& state, const std::vector<MovingZone>& zones, double fastest) {
+EMONAV_INLINE void DwaPlanner::select_zones(const DwaState& state, const std::vector<MovingZone>& zones,
+                                            double fastest) {
     // A zone matters when the robot (within fastest * sim_time) and the zone's spine over the horizon can
     // come within the zone's largest radius of each other.
     zones_.clear();
@@ -100,7 +103,8 @@ inline void DwaPlanner::select_zones(const DwaState& state, const std::vector<Mo
     }
 }
 
-inline void DwaPlanner::score_end_points(const DwaState& state, double goal_dist, const costmap::Costmap2D& local,
+EMONAV_INLINE void DwaPlanner::score_end_points(const DwaState& state, double goal_dist,
+                                                const costmap::Costmap2D& local,
                                          DwaResult& out) {
     const double res = local.resolution();
     const DwaCriticWeights& w = params_.weights;
@@ -149,7 +153,7 @@ inline void DwaPlanner::score_end_points(const DwaState& state, double goal_dist
     }
 }
 
-inline void DwaPlanner::fill_heap() {
+EMONAV_INLINE void DwaPlanner::fill_heap() {
     heap_.clear();
     for (std::size_t i = 0; i < samples_.size(); ++i) {
         Sample& s = samples_[i];
@@ -159,7 +163,8 @@ inline void DwaPlanner::fill_heap() {
     }
 }
 
-inline std::int64_t DwaPlanner::choose_sample(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out) {
+EMONAV_INLINE std::int64_t DwaPlanner::choose_sample(const DwaState& state, const costmap::Costmap2D& local,
+                                                     DwaResult& out) {
     soft_walkers_ = false;
     fill_heap();
     std::int64_t best = select_by_rollout(state, local, out);
@@ -175,7 +180,8 @@ inline std::int64_t DwaPlanner::choose_sample(const DwaState& state, const costm
     return best;
 }
 
-inline std::int64_t DwaPlanner::select_by_rollout(const DwaState& state, const costmap::Costmap2D& local, DwaResult& out) {
+EMONAV_INLINE std::int64_t DwaPlanner::select_by_rollout(const DwaState& state, const costmap::Costmap2D& local,
+                                                         DwaResult& out) {
     // Forward simulation in order of partial score. The obstacle, escape and people terms are >= 0, so a
     // sample whose partial score is not below the best total cannot win: the loop stops there (ROS's early
     // exit, made tight by visiting the best partials first).

@@ -1,5 +1,6 @@
 // Inline definitions of emonav/proxemics/emotion_source.hpp, which includes this file at its end: not for direct use.
 #pragma once
+#include "emonav/core/inline.hpp"
 #include "emonav/proxemics/emotion_source.hpp"
 
 #include <cmath>
@@ -11,16 +12,16 @@
 namespace emonav::proxemics {
 namespace detail {
 
-inline void check_time(double time, std::string_view source) {
+EMONAV_INLINE void check_time(double time, std::string_view source) {
     require(std::isfinite(time), source, "time", time, "must be finite");
 }
 
 /// Index of a labelled emotion in the matrix; only called for happy, neutral, angry.
-inline std::size_t label_index(Emotion e) { return static_cast<std::size_t>(e); }
+EMONAV_INLINE std::size_t label_index(Emotion e) { return static_cast<std::size_t>(e); }
 
 }  // namespace detail
 
-inline EmotionLookup lookup_by_id(std::unordered_map<int, Emotion> table) {
+EMONAV_INLINE EmotionLookup lookup_by_id(std::unordered_map<int, Emotion> table) {
     return [table = std::move(table)](const Person& p) -> std::optional<Emotion> {
         const auto it = table.find(p.id);
         if (it == table.end()) return std::nullopt;
@@ -30,11 +31,11 @@ inline EmotionLookup lookup_by_id(std::unordered_map<int, Emotion> table) {
 
 // ------------------------------------------------------------------------------------------ known / unknown
 
-inline KnownEmotionSource::KnownEmotionSource(EmotionLookup truth) : truth_(std::move(truth)) {
+EMONAV_INLINE KnownEmotionSource::KnownEmotionSource(EmotionLookup truth) : truth_(std::move(truth)) {
     if (!truth_) throw Error("KnownEmotionSource: truth lookup is empty");
 }
 
-inline void KnownEmotionSource::annotate(std::vector<Person>& people, double time) {
+EMONAV_INLINE void KnownEmotionSource::annotate(std::vector<Person>& people, double time) {
     detail::check_time(time, "KnownEmotionSource");
     for (Person& p : people) {
         const std::optional<Emotion> e = truth_(p);
@@ -43,7 +44,7 @@ inline void KnownEmotionSource::annotate(std::vector<Person>& people, double tim
     }
 }
 
-inline void UnknownEmotionSource::annotate(std::vector<Person>& people, double time) {
+EMONAV_INLINE void UnknownEmotionSource::annotate(std::vector<Person>& people, double time) {
     detail::check_time(time, "UnknownEmotionSource");
     for (Person& p : people) {
         p.emotion = Emotion::unknown;
@@ -53,7 +54,7 @@ inline void UnknownEmotionSource::annotate(std::vector<Person>& people, double t
 
 // ------------------------------------------------------------------------------------------ confusion matrix
 
-inline ConfusionMatrix ConfusionMatrix::with_accuracy(double accuracy) {
+EMONAV_INLINE ConfusionMatrix ConfusionMatrix::with_accuracy(double accuracy) {
     require(std::isfinite(accuracy) && accuracy >= 0.0 && accuracy <= 1.0, "ConfusionMatrix", "accuracy", accuracy,
             "must lie in [0, 1]");
     ConfusionMatrix m;
@@ -63,7 +64,7 @@ inline ConfusionMatrix ConfusionMatrix::with_accuracy(double accuracy) {
     return m;
 }
 
-inline void ConfusionMatrix::validate() const {
+EMONAV_INLINE void ConfusionMatrix::validate() const {
     static constexpr const char* rows[3] = {"happy", "neutral", "angry"};
     for (std::size_t t = 0; t < 3; ++t) {
         double sum = 0.0;
@@ -78,7 +79,7 @@ inline void ConfusionMatrix::validate() const {
     }
 }
 
-inline double ConfusionMatrix::posterior(Emotion reported) const {
+EMONAV_INLINE double ConfusionMatrix::posterior(Emotion reported) const {
     if (reported == Emotion::unknown) return 0.0;
     const std::size_t r = detail::label_index(reported);
     const double column = p[0][r] + p[1][r] + p[2][r];
@@ -87,22 +88,23 @@ inline double ConfusionMatrix::posterior(Emotion reported) const {
 
 // ------------------------------------------------------------------------------------------ noisy
 
-inline std::string_view to_string(NoiseMode mode) { return mode == NoiseMode::sticky ? "sticky" : "per_tick"; }
+EMONAV_INLINE std::string_view to_string(NoiseMode mode) { return mode == NoiseMode::sticky ? "sticky" : "per_tick"; }
 
-inline NoiseMode parse_noise_mode(std::string_view text, std::string_view where) {
+EMONAV_INLINE NoiseMode parse_noise_mode(std::string_view text, std::string_view where) {
     if (text == "per_tick") return NoiseMode::per_tick;
     if (text == "sticky") return NoiseMode::sticky;
     throw field_error(where, "mode", text, "expected per_tick or sticky");
 }
 
-inline NoisyEmotionSource::NoisyEmotionSource(EmotionLookup truth, const ConfusionMatrix& matrix, std::uint32_t seed,
+EMONAV_INLINE NoisyEmotionSource::NoisyEmotionSource(EmotionLookup truth, const ConfusionMatrix& matrix,
+                                                     std::uint32_t seed,
                                               NoiseMode mode)
     : truth_(std::move(truth)), matrix_(matrix), mode_(mode), rng_(seed) {
     if (!truth_) throw Error("NoisyEmotionSource: truth lookup is empty");
     matrix_.validate();
 }
 
-inline Emotion NoisyEmotionSource::draw(Emotion truth) {
+EMONAV_INLINE Emotion NoisyEmotionSource::draw(Emotion truth) {
     // One 32-bit draw mapped to [0, 1) by hand, so the sequence is the same with every standard library.
     const double u = static_cast<double>(rng_()) * (1.0 / 4294967296.0);
     const auto& row = matrix_.p[detail::label_index(truth)];
@@ -117,7 +119,7 @@ inline Emotion NoisyEmotionSource::draw(Emotion truth) {
     return truth;
 }
 
-inline void NoisyEmotionSource::annotate(std::vector<Person>& people, double time) {
+EMONAV_INLINE void NoisyEmotionSource::annotate(std::vector<Person>& people, double time) {
     detail::check_time(time, "NoisyEmotionSource");
     ++call_;
     for (Person& p : people) {

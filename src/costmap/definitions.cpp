@@ -1,0 +1,11 @@
+// emonav::core_compiled: emonav/costmap/impl/ compiled once (EMONAV_COMPILED, see emonav/core/inline.hpp).
+#include "emonav/costmap/impl/combine.hpp"
+#include "emonav/costmap/impl/costmap2d.hpp"
+#include "emonav/costmap/impl/distance_transform.hpp"
+#include "emonav/costmap/impl/inflation.hpp"
+#include "emonav/costmap/impl/inflation_layer.hpp"
+#include "emonav/costmap/impl/layered_costmap.hpp"
+#include "emonav/costmap/impl/navigation_costmaps.hpp"
+#include "emonav/costmap/impl/obstacle_layer.hpp"
+#include "emonav/costmap/impl/social_layer.hpp"
+#include "emonav/costmap/impl/static_layer.hpp"

@@ -1,0 +1,10 @@
+// emonav::core_compiled: emonav/nav/impl/ compiled once (EMONAV_COMPILED, see emonav/core/inline.hpp).
+#include "emonav/nav/impl/costmap_stage.hpp"
+#include "emonav/nav/impl/manners.hpp"
+#include "emonav/nav/impl/navigator_params.hpp"
+#include "emonav/nav/impl/path_tracker.hpp"
+#include "emonav/nav/impl/people_stage.hpp"
+#include "emonav/nav/impl/recovery_ladder.hpp"
+#include "emonav/nav/impl/safety_check.hpp"
+#include "emonav/nav/impl/social_navigator.hpp"
+#include "emonav/nav/impl/walker_lanes.hpp"
