@@ -27,8 +27,8 @@ int main(int argc, char** argv) {
         [&] {
             for (const auto& p : poses) {
                 Eigen::Isometry2d T = Eigen::Translation2d(p.position) * Eigen::Rotation2Dd(p.yaw);
-                Eigen::Isometry2d step = Eigen::Translation2d(twist.vx * 0.05, twist.vy * 0.05) *
-                                         Eigen::Rotation2Dd(twist.wz * 0.05);
+                Eigen::Isometry2d step =
+                    Eigen::Translation2d(twist.vx * 0.05, twist.vy * 0.05) * Eigen::Rotation2Dd(twist.wz * 0.05);
                 sink += Eigen::Rotation2Dd((T * step).rotation()).angle();
             }
         },

@@ -109,7 +109,8 @@ en::core::LaserScan simulate_scan(const cm::Costmap2D& map, const en::core::Pose
 
 /// A 200x200 rolling local costmap (10 m at 0.05 m) over the reference grid, one update per call with a
 /// fresh 720-beam scan; the robot moves `step` metres per tick (0.05: a one-cell roll every tick).
-void bench_local_update(const std::string& id, const cm::Costmap2D& world, double step, const en::bench::Options& options) {
+void bench_local_update(const std::string& id, const cm::Costmap2D& world, double step,
+                        const en::bench::Options& options) {
     cm::LocalCostmapParams params;
     params.size_m = 10.0;
     cm::NavigationCostmap local = cm::make_local_costmap(world, params);
@@ -138,8 +139,9 @@ void bench_local_update(const std::string& id, const cm::Costmap2D& world, doubl
                                 options.smoke ? 3 : 201);
 #endif
     const cm::CellWindow w = local.layered().last_window();
-    en::bench::report(id, ours, "opencv_distanceTransform_L2_precise_200", peer,
-                      "beams=720 step_m=" + std::to_string(step) + " last_window_cells=" + std::to_string(w.cell_count()));
+    en::bench::report(
+        id, ours, "opencv_distanceTransform_L2_precise_200", peer,
+        "beams=720 step_m=" + std::to_string(step) + " last_window_cells=" + std::to_string(w.cell_count()));
 }
 
 }  // namespace
@@ -164,7 +166,8 @@ int main(int argc, char** argv) {
     const double shift = en::bench::median_ns(
         [&] {
             direction = -direction;
-            rolling.shift_origin(rolling.origin() + en::core::Vec2(direction * 0.05, direction * 0.05), cm::cost::unknown);
+            rolling.shift_origin(rolling.origin() + en::core::Vec2(direction * 0.05, direction * 0.05),
+                                 cm::cost::unknown);
         },
         options.smoke ? 3 : 201);
     en::bench::report("costmap_shift_origin_200", shift, "", 0.0, "cells=40000");

@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
         const auto map = scene(blocked);
         en::planning::DwaPlanner planner(params);
         en::planning::DwaResult result;
-        const double ours = en::bench::median_ns([&] { planner.compute(state, path, map, result); }, options.repeats, 3);
+        const double ours =
+            en::bench::median_ns([&] { planner.compute(state, path, map, result); }, options.repeats, 3);
         en::test::NaiveDwaResult naive;
         const int peer_repeats = options.smoke ? 1 : std::max(3, options.repeats / 4);
         const double peer =
@@ -74,9 +75,9 @@ int main(int argc, char** argv) {
         const bool agree = naive.found == result.chosen.present &&
                            (!naive.found || std::abs(naive.scores.total - result.chosen.scores.total) < 1e-6);
         char extra[256];
-        std::snprintf(extra, sizeof extra, "samples=%zu rolled_out=%zu rejected=%zu status=%s agree=%d",
-                      result.samples, result.rolled_out, result.rejected,
-                      std::string(en::planning::to_string(result.status)).c_str(), agree ? 1 : 0);
+        std::snprintf(extra, sizeof extra, "samples=%zu rolled_out=%zu rejected=%zu status=%s agree=%d", result.samples,
+                      result.rolled_out, result.rejected, std::string(en::planning::to_string(result.status)).c_str(),
+                      agree ? 1 : 0);
         en::bench::report(std::string("dwa_cycle_") + (blocked ? "blocked" : "open") + (options.smoke ? "_smoke" : ""),
                           ours, "naive_dwa", peer, extra);
         if (!agree) {

@@ -11,9 +11,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstdint>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -22,7 +22,6 @@
 #include "harness.hpp"
 
 #include <sys/resource.h>
-
 
 #ifdef EMONAV_HAVE_BOOST_GRAPH
 #include <boost/graph/compressed_sparse_row_graph.hpp>
@@ -52,7 +51,8 @@ Timing time_calls(F&& f, int repeats) {
         const auto t1 = std::chrono::steady_clock::now();
         clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
         wall.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
-        cpu.push_back(static_cast<double>(c1.tv_sec - c0.tv_sec) * 1e3 + static_cast<double>(c1.tv_nsec - c0.tv_nsec) * 1e-6);
+        cpu.push_back(static_cast<double>(c1.tv_sec - c0.tv_sec) * 1e3 +
+                      static_cast<double>(c1.tv_nsec - c0.tv_nsec) * 1e-6);
     }
     auto median = [](std::vector<double>& v) {
         std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
@@ -140,8 +140,8 @@ struct Navfn {
 struct EdgeWeight {
     double w;
 };
-using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, EdgeWeight,
-                                                 boost::no_property, std::uint32_t, std::uint32_t>;
+using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, EdgeWeight, boost::no_property,
+                                                 std::uint32_t, std::uint32_t>;
 struct GoalReached {};
 struct StopAtGoal : boost::default_dijkstra_visitor {
     std::uint32_t goal;
@@ -205,8 +205,8 @@ void run(unsigned n, const std::vector<std::uint8_t>& grid, const en::bench::Opt
     char extra[512];
     std::snprintf(extra, sizeof extra,
                   "status=%s cpu_ms=%.2f blocked=%zu path_cells=%.1f cost=%.2f cost_per_50=%.2f expanded=%zu",
-                  std::string(en::planning::to_string(result.status)).c_str(), ours_t.cpu_ms, blocked,
-                  result.length_m, result.cost, result.cost / 50.0, result.expanded);
+                  std::string(en::planning::to_string(result.status)).c_str(), ours_t.cpu_ms, blocked, result.length_m,
+                  result.cost, result.cost / 50.0, result.expanded);
     double peer = 0.0;
     std::string peer_extra;
 #ifdef EMONAV_HAVE_BOOST_GRAPH
@@ -233,7 +233,8 @@ void run(unsigned n, const std::vector<std::uint8_t>& grid, const en::bench::Opt
         std::size_t cells = 1;
         for (std::uint32_t v = t; v != s && cells <= nv; v = pred[v]) ++cells;
         char buf[256];
-        std::snprintf(buf, sizeof buf, " peer_cpu_ms=%.2f cpu_ratio=%.3f peer_cost=%.2f peer_path_cell_count=%zu cost_match=%d",
+        std::snprintf(buf, sizeof buf,
+                      " peer_cpu_ms=%.2f cpu_ratio=%.3f peer_cost=%.2f peer_path_cell_count=%zu cost_match=%d",
                       peer_t.cpu_ms, ours_t.cpu_ms / peer_t.cpu_ms, dist[t], cells,
                       std::fabs(dist[t] * 50.0 - result.cost) <= 1e-9 * result.cost ? 1 : 0);
         peer_extra = buf;
@@ -271,13 +272,12 @@ void run(unsigned n, const std::vector<std::uint8_t>& grid, const en::bench::Opt
                       navfn->total_ms, navfn->path_cells, navfn->total_ms / (ours * 1e-6),
                       navfn->total_ms / ours_t.cpu_ms, cold.plan_ms > 0.0 ? navfn->total_ms / cold.plan_ms : 0.0,
                       navfn->total_ms / astar_t.cpu_ms, result.length_m / navfn->path_cells);
-        en::bench::report("global_dijkstra_" + size + "_vs_navfn", ours, "navfn_o2_reference",
-                          navfn->total_ms * 1e6, anchor);
+        en::bench::report("global_dijkstra_" + size + "_vs_navfn", ours, "navfn_o2_reference", navfn->total_ms * 1e6,
+                          anchor);
     }
     std::snprintf(extra, sizeof extra, "status=%s cpu_ms=%.2f path_cells=%.1f cost=%.2f expanded=%zu",
                   std::string(en::planning::to_string(astar_result.status)).c_str(), astar_t.cpu_ms,
-                  astar_result.length_m,
-                  astar_result.cost, astar_result.expanded);
+                  astar_result.length_m, astar_result.cost, astar_result.expanded);
     en::bench::report("global_astar_" + size, ours_astar, "emonav_dijkstra", ours, extra);
     (void)options;
 }

@@ -33,8 +33,13 @@ std::vector<ep::LabelledScan> synthetic_scans(int count, unsigned seed) {
     std::normal_distribution<double> noise(0.0, 0.01);
     std::vector<ep::LabelledScan> out;
     for (int s = 0; s < count; ++s) {
-        struct C { en::core::Vec2 c; double r; };
-        struct S { en::core::Vec2 a, b; };
+        struct C {
+            en::core::Vec2 c;
+            double r;
+        };
+        struct S {
+            en::core::Vec2 a, b;
+        };
         std::vector<C> legs;
         std::vector<S> segs;
         for (int k = 0; k < 4; ++k) {
@@ -145,12 +150,18 @@ int main(int argc, char** argv) {
 
     ep::Segmenter segmenter;
     ep::Segmentation seg;
-    const double seg_ns = en::bench::median_ns([&] { segmenter.segment(scan, seg); sink += seg.clusters.size(); }, repeats, 5);
+    const double seg_ns = en::bench::median_ns(
+        [&] {
+            segmenter.segment(scan, seg);
+            sink += seg.clusters.size();
+        },
+        repeats, 5);
     ep::LegFeatureExtractor extractor;
     std::vector<float> rows(seg.clusters.size() * ep::kLegFeatureCount);
     const double feat_ns = en::bench::median_ns(
         [&] {
-            for (std::size_t k = 0; k < seg.clusters.size(); ++k) extractor.compute(scan, seg, k, rows.data() + k * ep::kLegFeatureCount);
+            for (std::size_t k = 0; k < seg.clusters.size(); ++k)
+                extractor.compute(scan, seg, k, rows.data() + k * ep::kLegFeatureCount);
         },
         repeats, 5);
     float fsink = 0.0f;
@@ -163,8 +174,8 @@ int main(int argc, char** argv) {
         repeats, 5);
 
     char extra[256];
-    std::snprintf(extra, sizeof extra, "source=%s beams=%zu clusters=%zu trees=%zu nodes=%zu", source.c_str(), scan.size(),
-                  clusters, forest.tree_count(), forest.node_count());
+    std::snprintf(extra, sizeof extra, "source=%s beams=%zu clusters=%zu trees=%zu nodes=%zu", source.c_str(),
+                  scan.size(), clusters, forest.tree_count(), forest.node_count());
     en::bench::report("legs_detect_scan768", detect_ns, "", 0.0, extra);
     en::bench::report("legs_segment_scan768", seg_ns, "", 0.0, extra);
     en::bench::report("legs_features_scan768", feat_ns, "", 0.0, extra);
@@ -176,7 +187,8 @@ int main(int argc, char** argv) {
         ep::LegDetector shipped(ep::RandomForest::load(model.string(), ep::kLegFeatureCount));
         const double shipped_ns = en::bench::median_ns([&] { sink += shipped.detect(scan).size(); }, repeats, 200);
         std::snprintf(extra, sizeof extra, "source=%s beams=%zu clusters=%zu trees=%zu nodes=%zu model=legs_default",
-                      source.c_str(), scan.size(), clusters, shipped.forest().tree_count(), shipped.forest().node_count());
+                      source.c_str(), scan.size(), clusters, shipped.forest().tree_count(),
+                      shipped.forest().node_count());
         en::bench::report("legs_detect_scan768_default_model", shipped_ns, "", 0.0, extra);
     }
 
@@ -197,7 +209,8 @@ int main(int argc, char** argv) {
         options.smoke ? 3 : options.repeats);
 
     std::snprintf(extra, sizeof extra,
-                  "source=%s batch=%zu train_rows=%zu test_rows=%zu train_s=%.2f f1=%.4f auc=%.4f ap=%.4f precision=%.4f recall=%.4f",
+                  "source=%s batch=%zu train_rows=%zu test_rows=%zu train_s=%.2f f1=%.4f auc=%.4f ap=%.4f "
+                  "precision=%.4f recall=%.4f",
                   source.c_str(), batch, train.rows(), test.rows(), ours_train_s, ours_m.f1, ours_m.auc, ours_m.ap,
                   ours_m.precision, ours_m.recall);
 #ifdef EMONAV_HAVE_OPENCV
@@ -240,7 +253,8 @@ int main(int argc, char** argv) {
     int col1 = 1;  // the header row of getVotes holds the class labels
     if (votes.at<int>(0, 0) == 1) col1 = 0;
     for (std::size_t i = 0; i < test.rows(); ++i) {
-        const int v1 = votes.at<int>(static_cast<int>(i) + 1, col1), v0 = votes.at<int>(static_cast<int>(i) + 1, 1 - col1);
+        const int v1 = votes.at<int>(static_cast<int>(i) + 1, col1),
+                  v0 = votes.at<int>(static_cast<int>(i) + 1, 1 - col1);
         cv_p[i] = static_cast<float>(v1) / static_cast<float>(std::max(1, v0 + v1));
     }
     const auto cv_m = ep::evaluate_binary(cv_p, test.y);
@@ -254,7 +268,8 @@ int main(int argc, char** argv) {
     en::bench::report("legs_forest_predict_1000", ours_batch_ns, "opencv_rtrees_predict", cv_batch_ns, extra);
     en::bench::report("legs_forest_predict_batch_1000", ours_vec_ns, "opencv_rtrees_predict", cv_batch_ns);
     std::snprintf(extra, sizeof extra,
-                  "peer_train_s=%.2f peer_f1=%.4f peer_auc=%.4f peer_ap=%.4f peer_precision=%.4f peer_recall=%.4f train_ratio=%.3f",
+                  "peer_train_s=%.2f peer_f1=%.4f peer_auc=%.4f peer_ap=%.4f peer_precision=%.4f peer_recall=%.4f "
+                  "train_ratio=%.3f",
                   cv_train_s, cv_m.f1, cv_m.auc, cv_m.ap, cv_m.precision, cv_m.recall, ours_train_s / cv_train_s);
     en::bench::report("legs_forest_vs_opencv_accuracy", ours_batch_ns, "opencv_rtrees_predict", cv_batch_ns, extra);
 #else

@@ -69,8 +69,8 @@ int main(int argc, char** argv) {
                 max_err = std::max(max_err, e);
             }
         const double n = pairs / static_cast<double>(batches) * static_cast<double>(batches / 10 + 1);
-        const std::string name = shape == em::RobotShape::cylinder ? "metrics_fcl_distance_cylinder_pair"
-                                                                   : "metrics_fcl_distance_box_pair";
+        const std::string name =
+            shape == em::RobotShape::cylinder ? "metrics_fcl_distance_cylinder_pair" : "metrics_fcl_distance_box_pair";
         emonav::bench::report(name, fcl_ns / n, "analytic", analytic_ns / n,
                               "unit=per_pair max_abs_err_m=" + std::to_string(max_err));
     }

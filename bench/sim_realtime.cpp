@@ -12,9 +12,10 @@ int main(int argc, char** argv) {
     using namespace emonav;
     const bench::Options opt = bench::parse_options(argc, argv);
     const std::string root = std::string(EMONAV_SOURCE_DIR) + "/examples/scenarios/";
-    std::vector<std::string> names = {"paper/happy_known", "paper/happy_unknown", "paper/angry_known",
-                                      "paper/angry_unknown", "paper/neutral", "corridor_oncoming", "crossing",
-                                      "group_of_three", "child_and_elderly", "cluttered_room"};
+    std::vector<std::string> names = {
+        "paper/happy_known", "paper/happy_unknown", "paper/angry_known", "paper/angry_unknown",
+        "paper/neutral",     "corridor_oncoming",   "crossing",          "group_of_three",
+        "child_and_elderly", "cluttered_room"};
     if (opt.smoke) names.resize(2);
     const int repeats = opt.smoke ? 1 : 5;
     // Three loops: the default whole pipeline (shipped 100-tree leg model + tracker, DWA); ground-truth

@@ -47,8 +47,9 @@ int main(int argc, char** argv) {
         // otherwise idle cores; min_10k: minutes for 10,000 items at that rate.
         const double cpu_ms = 1e3 * cpu_total / runs / static_cast<double>(items);
         char extra[200];
-        std::snprintf(extra, sizeof extra, "items=%zu jobs=%d per_s=%.1f cpu_ms=%.1f per_s_2cores=%.1f min_10k=%.1f", items,
-                      jobs, static_cast<double>(items) / (ns * 1e-9), cpu_ms, 2000.0 / cpu_ms, 10000.0 / (2000.0 / cpu_ms) / 60.0);
+        std::snprintf(extra, sizeof extra, "items=%zu jobs=%d per_s=%.1f cpu_ms=%.1f per_s_2cores=%.1f min_10k=%.1f",
+                      items, jobs, static_cast<double>(items) / (ns * 1e-9), cpu_ms, 2000.0 / cpu_ms,
+                      10000.0 / (2000.0 / cpu_ms) / 60.0);
         bench::report(loop.id, ns / static_cast<double>(items), "", 0.0, extra);
     }
     return 0;

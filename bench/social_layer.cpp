@@ -135,9 +135,8 @@ int main(int argc, char** argv) {
             const std::string name = std::string("social_layer_") + (walking ? "walking_" : "standing_") +
                                      std::to_string(n) + "p_" + std::to_string(size) + "x" + std::to_string(size);
             emonav::bench::report(name, ours_ns, "naive_per_cell", peer_ns,
-                                  "cpu_ns=" + std::to_string(static_cast<long>(ours_cpu_ns)) +
-                                      " cells_written=" + std::to_string(written) +
-                                      " cells_differing=" + std::to_string(differ));
+                                  "cpu_ns=" + std::to_string(static_cast<long>(ours_cpu_ns)) + " cells_written=" +
+                                      std::to_string(written) + " cells_differing=" + std::to_string(differ));
         }
     }
     return 0;

@@ -81,7 +81,8 @@ int main() {
                 graded += c > 0 && c < cm::cost::inscribed;
                 unknown += c == cm::cost::unknown;
                 const std::size_t row = costs.size_y() - 1 - y;  // image rows run top to bottom
-                image.pixels[row * costs.size_x() + x] = c == cm::cost::unknown ? 128 : static_cast<std::uint16_t>(254 - c);
+                image.pixels[row * costs.size_x() + x] =
+                    c == cm::cost::unknown ? 128 : static_cast<std::uint16_t>(254 - c);
             }
         cm::write_pgm(image, "costmap_combined.pgm");
         cm::save_map(costs, "costmap_saved.yaml");

@@ -31,7 +31,6 @@ int main() {
             ++marked;
         }
     }
-    std::cout << "robot radius " << footprint.circumscribed_radius() << " m, marked " << marked
-              << " obstacle cells\n";
+    std::cout << "robot radius " << footprint.circumscribed_radius() << " m, marked " << marked << " obstacle cells\n";
     return marked == 2 ? 0 : 1;
 }

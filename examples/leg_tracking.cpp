@@ -14,8 +14,13 @@ namespace ep = emonav::perception;
 
 namespace {
 
-struct Circle { en::core::Vec2 c; double r; };
-struct Segment { en::core::Vec2 a, b; };
+struct Circle {
+    en::core::Vec2 c;
+    double r;
+};
+struct Segment {
+    en::core::Vec2 a, b;
+};
 
 /// Ray-casts circles (legs) and segments (walls, furniture) from the origin; labels leg beams 1, others 0.
 ep::LabelledScan cast(const std::vector<Circle>& legs, const std::vector<Segment>& walls, std::mt19937& rng) {
@@ -37,7 +42,10 @@ ep::LabelledScan cast(const std::vector<Circle>& legs, const std::vector<Segment
         for (const auto& c : legs) {
             const double b = d.dot(c.c), disc = b * b - (c.c.squaredNorm() - c.r * c.r);
             const double t = disc >= 0.0 ? b - std::sqrt(disc) : -1.0;
-            if (t > 0.0 && t < best) { best = t; leg = true; }
+            if (t > 0.0 && t < best) {
+                best = t;
+                leg = true;
+            }
         }
         for (const auto& w : walls) {
             const en::core::Vec2 e = w.b - w.a;
@@ -45,7 +53,10 @@ ep::LabelledScan cast(const std::vector<Circle>& legs, const std::vector<Segment
             if (std::abs(den) < 1e-12) continue;
             const double t = (w.a.x() * e.y() - w.a.y() * e.x()) / den;
             const double u = (w.a.x() * d.y() - w.a.y() * d.x()) / den;
-            if (t > 0.0 && u >= 0.0 && u <= 1.0 && t < best) { best = t; leg = false; }
+            if (t > 0.0 && u >= 0.0 && u <= 1.0 && t < best) {
+                best = t;
+                leg = false;
+            }
         }
         const bool hit = best < s.range_max;
         s.ranges[i] = hit ? static_cast<float>(best + noise(rng)) : std::numeric_limits<float>::quiet_NaN();
@@ -56,8 +67,8 @@ ep::LabelledScan cast(const std::vector<Circle>& legs, const std::vector<Segment
 
 /// A room 8 m x 6 m around the sensor, and a table.
 std::vector<Segment> room() {
-    return {{{-2.0, -3.0}, {6.0, -3.0}}, {{6.0, -3.0}, {6.0, 3.0}}, {{6.0, 3.0}, {-2.0, 3.0}},
-            {{3.0, 1.2}, {3.8, 1.2}},    {{3.8, 1.2}, {3.8, 1.8}},  {{3.8, 1.8}, {3.0, 1.8}}, {{3.0, 1.8}, {3.0, 1.2}}};
+    return {{{-2.0, -3.0}, {6.0, -3.0}}, {{6.0, -3.0}, {6.0, 3.0}}, {{6.0, 3.0}, {-2.0, 3.0}}, {{3.0, 1.2}, {3.8, 1.2}},
+            {{3.8, 1.2}, {3.8, 1.8}},    {{3.8, 1.8}, {3.0, 1.8}},  {{3.0, 1.8}, {3.0, 1.2}}};
 }
 
 /// The two legs of a person at centre c walking along +-x.

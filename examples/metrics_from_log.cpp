@@ -63,7 +63,8 @@ int main() {
             p.colour = er::palette::emotion(e);  // colour-blind-safe emotion colours
             return p;
         };
-        fig.people.push_back(person(Vec2(0.0, 1.0), 1.5, 1.0, emonav::proxemics::Emotion::angry));  // robot assumed neutral
+        fig.people.push_back(
+            person(Vec2(0.0, 1.0), 1.5, 1.0, emonav::proxemics::Emotion::angry));  // robot assumed neutral
         fig.people.push_back(person(Vec2(0.0, -1.0), 0.5, 0.0, emonav::proxemics::Emotion::happy));
         fig.has_start = true;
         fig.start = back.steps.front().robot.position;

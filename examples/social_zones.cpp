@@ -107,7 +107,8 @@ void svg_panel(std::ofstream& out, const Costmap2D& map, double offset_px, doubl
     out << "<circle cx=\"" << p.x() << "\" cy=\"" << p.y() << "\" r=\"" << 0.2 * per_m << "\" fill=\"#2c3e50\"/>\n";
     out << "<circle cx=\"" << r.x() << "\" cy=\"" << r.y() << "\" r=\"" << 0.3 * per_m
         << "\" fill=\"#2e86c1\" fill-opacity=\"0.8\"/>\n";
-    out << "<text x=\"" << map.size_x() * scale / 2 << "\" y=\"-10\" text-anchor=\"middle\" font-family=\"sans-serif\" "
+    out << "<text x=\"" << map.size_x() * scale / 2
+        << "\" y=\"-10\" text-anchor=\"middle\" font-family=\"sans-serif\" "
            "font-size=\"14\">"
         << title << "</text>\n</g>\n";
 }
@@ -144,8 +145,8 @@ int main() {
             << "\" viewBox=\"0 0 " << 3 * panel + 80 << " " << panel + 60 << "\">\n";
         for (int i = 0; i < 3; ++i) {
             char title[96];
-            std::snprintf(title, sizeof title, "%s: personal radius %.1f m", std::string(to_string(emotions[i])).c_str(),
-                          radii[i]);
+            std::snprintf(title, sizeof title, "%s: personal radius %.1f m",
+                          std::string(to_string(emotions[i])).c_str(), radii[i]);
             svg_panel(svg, maps[static_cast<std::size_t>(i)], 20 + i * (panel + 20), scale, title, radii[i]);
         }
         svg << "</svg>\n";

@@ -23,8 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (forest.empty() || forest.input_count() == 0 || forest.input_count() > 4096) return 0;
     const std::size_t n = forest.input_count();
-    const float specials[] = {0.0f, -1e30f, 1e30f, std::numeric_limits<float>::quiet_NaN(),
-                              std::numeric_limits<float>::infinity(), 0.5f};
+    const float specials[] = {
+        0.0f, -1e30f, 1e30f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 0.5f};
     std::vector<float> rows(n * 6);
     for (std::size_t r = 0; r < 6; ++r)
         for (std::size_t i = 0; i < n; ++i) rows[r * n + i] = specials[(r + i) % 6];

@@ -56,7 +56,7 @@ float range_value(FuzzedDataProvider& fdp) {
 double header_value(FuzzedDataProvider& fdp, double lo, double hi) {
     // Mostly plausible values, sometimes anything at all (NaN, inf, denormals, negative).
     return fdp.ConsumeIntegralInRange<int>(0, 7) == 0 ? fdp.ConsumeFloatingPoint<double>()
-                                                       : fdp.ConsumeFloatingPointInRange<double>(lo, hi);
+                                                      : fdp.ConsumeFloatingPointInRange<double>(lo, hi);
 }
 
 void check(bool ok) {
@@ -88,8 +88,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const std::size_t beams = huge ? fdp.ConsumeIntegralInRange<std::size_t>(1, 262144)
                                        : fdp.ConsumeIntegralInRange<std::size_t>(0, 2048);
         scan.ranges.clear();
-        const std::vector<std::uint8_t> pattern = fdp.ConsumeBytes<std::uint8_t>(
-            fdp.ConsumeIntegralInRange<std::size_t>(0, 8192));
+        const std::vector<std::uint8_t> pattern =
+            fdp.ConsumeBytes<std::uint8_t>(fdp.ConsumeIntegralInRange<std::size_t>(0, 8192));
         auto beams_fdp = std::make_unique<FuzzedDataProvider>(pattern.data(), pattern.size());
         for (std::size_t i = 0; i < beams; ++i) {
             if (beams_fdp->remaining_bytes() == 0)

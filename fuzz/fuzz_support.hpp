@@ -1,11 +1,11 @@
 #pragma once
 // Helpers shared by the fuzz targets: a private scratch folder per process and whole-file writes.
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 namespace emonav_fuzz {
 

@@ -20,6 +20,8 @@ EMONAV_SLURM_PACKAGES=(slurm-wlm munge)
 # script; DejaVu fonts so that text renders on a bare system; unshare from util-linux for the network-less
 # namespace).
 EMONAV_BROWSER_PACKAGES=(chromium python3 fonts-dejavu-core util-linux)
+# scripts/test: the layout check (scripts/check_format, pinned to Debian 12's clang-format 14).
+EMONAV_LINT_PACKAGES=(clang-format)
 # scripts/fuzz: clang with libFuzzer and the sanitizer runtimes.
 EMONAV_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 # ROS 1 (Debian 12's ros_comm 1.15): the ros/ package (catkin, message generation, the nodes' libraries),

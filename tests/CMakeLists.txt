@@ -205,3 +205,10 @@ else()
   message(WARNING "no Python 3 interpreter: the layering tests check_layers and check_layers_self_test "
                   "are not added")
 endif()
+
+# Every C++ file is laid out as .clang-format says (scripts/check_format, pinned to clang-format 14; skips
+# with 77 without it unless EMONAV_REQUIRE_CLANG_FORMAT=1, which ./scripts/test sets after installing it); its
+# self-test proves on a made-up file that the check fails and that --fix repairs.
+add_test(NAME check_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format ${PROJECT_SOURCE_DIR})
+add_test(NAME check_format_self_test COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format --self-test)
+set_tests_properties(check_format check_format_self_test PROPERTIES LABELS "lint" TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -32,7 +32,8 @@ report::PathsFigureInput paths_figure(const sim::RunResult& r) {
         report::FigurePerson p;
         p.position = r.person_at(0, i).position;
         p.true_radius = r.true_radius[i];
-        for (std::size_t k = 0; k < r.ticks.size(); ++k) p.planned_radius = std::max(p.planned_radius, r.planned_radius_at(k, i));
+        for (std::size_t k = 0; k < r.ticks.size(); ++k)
+            p.planned_radius = std::max(p.planned_radius, r.planned_radius_at(k, i));
         p.colour = report::palette::emotion(r.person_at(0, i).emotion);
         p.label = std::string(proxemics::to_string(r.person_at(0, i).emotion));
         fig.people.push_back(p);
@@ -50,7 +51,7 @@ int main() try {
     // The source tree: $EMONAV_SOURCE_DIR when set (ctest sets it), else the tree this was built from.
     const char* src = std::getenv("EMONAV_SOURCE_DIR");
     const std::string root = std::string(src ? src : EMONAV_EXAMPLE_SOURCE_DIR) + "/examples/scenarios/paper/";
-    sim::RunnerParams params;         // the whole pipeline: leg detector + tracker on the scan, costmaps, Dijkstra, DWA
+    sim::RunnerParams params;  // the whole pipeline: leg detector + tracker on the scan, costmaps, Dijkstra, DWA
     params.record_diagnostics = true;  // the replay page then also draws the plans and the predicted people
     sim::Runner runner(params);
     for (const char* name : {"angry_known", "angry_unknown"}) {
@@ -59,13 +60,15 @@ int main() try {
         const std::filesystem::path dir = std::filesystem::path("paper_case_study") / name;
         std::filesystem::create_directories(dir);
         report::write_text_file((dir / "paths.svg").string(), report::paths_figure_svg(paths_figure(r)));
-        report::write_text_file((dir / "sii.svg").string(),
-                                report::sii_figure_svg(r.sii, r.metrics.sii_comfort_threshold,
-                                                       r.metrics.sii_safety_threshold, r.name + ": SII with the true zones"));
+        report::write_text_file(
+            (dir / "sii.svg").string(),
+            report::sii_figure_svg(r.sii, r.metrics.sii_comfort_threshold, r.metrics.sii_safety_threshold,
+                                   r.name + ": SII with the true zones"));
         report::write_text_file((dir / "replay.html").string(), report::replay_html(sim::replay_data(r)));
-        std::printf("%-14s goal %-3s path %.2f m  min distance %.2f m  max SII %.3f (threshold 0.14)  %.0fx real time\n",
-                    name, r.reached_goal ? "yes" : "no", r.metrics.path_length_m, r.metrics.min_center_distance_m,
-                    r.metrics.max_sii_true, r.real_time_factor);
+        std::printf(
+            "%-14s goal %-3s path %.2f m  min distance %.2f m  max SII %.3f (threshold 0.14)  %.0fx real time\n", name,
+            r.reached_goal ? "yes" : "no", r.metrics.path_length_m, r.metrics.min_center_distance_m,
+            r.metrics.max_sii_true, r.real_time_factor);
     }
     return 0;
 } catch (const std::exception& e) {

@@ -127,8 +127,8 @@ en::costmap::Costmap2D from_occupancy_grid(const nav_msgs::OccupancyGrid& grid, 
     en::costmap::Costmap2D map(info.width, info.height, info.resolution, origin.position);
     for (unsigned y = 0; y < info.height; ++y)
         for (unsigned x = 0; x < info.width; ++x)
-            map.set_cost(x, y, en::costmap::published_occupancy_to_cost(grid.data[y * info.width + x], true,
-                                                                        track_unknown));
+            map.set_cost(x, y,
+                         en::costmap::published_occupancy_to_cost(grid.data[y * info.width + x], true, track_unknown));
     return map;
 }
 
@@ -186,16 +186,32 @@ std_msgs::ColorRGBA emotion_colour(en::proxemics::Emotion e, float alpha) {
     std_msgs::ColorRGBA c;
     c.a = alpha;
     switch (e) {
-        case en::proxemics::Emotion::happy: c.r = 0.1f; c.g = 0.75f; c.b = 0.2f; break;
-        case en::proxemics::Emotion::neutral: c.r = 0.2f; c.g = 0.4f; c.b = 0.9f; break;
-        case en::proxemics::Emotion::angry: c.r = 0.9f; c.g = 0.1f; c.b = 0.1f; break;
-        case en::proxemics::Emotion::unknown: c.r = 0.55f; c.g = 0.55f; c.b = 0.55f; break;
+        case en::proxemics::Emotion::happy:
+            c.r = 0.1f;
+            c.g = 0.75f;
+            c.b = 0.2f;
+            break;
+        case en::proxemics::Emotion::neutral:
+            c.r = 0.2f;
+            c.g = 0.4f;
+            c.b = 0.9f;
+            break;
+        case en::proxemics::Emotion::angry:
+            c.r = 0.9f;
+            c.g = 0.1f;
+            c.b = 0.1f;
+            break;
+        case en::proxemics::Emotion::unknown:
+            c.r = 0.55f;
+            c.g = 0.55f;
+            c.b = 0.55f;
+            break;
     }
     return c;
 }
 
-void people_markers(const std::vector<en::nav::PlannedPerson>& people, const std::string& frame,
-                    const ros::Time& stamp, visualization_msgs::MarkerArray& out) {
+void people_markers(const std::vector<en::nav::PlannedPerson>& people, const std::string& frame, const ros::Time& stamp,
+                    visualization_msgs::MarkerArray& out) {
     out.markers.clear();
     visualization_msgs::Marker clear;
     clear.header.frame_id = frame;

@@ -156,7 +156,8 @@ void NavigatorNode::on_tick(const ros::TimerEvent&) {
     in.sensor_pose = last_sensor_pose_;
     if (scan_fresh_) {
         scan_fresh_ = false;
-        if (const auto sensor = lookup(scan_->header.frame_id, scan_->header.stamp, params_.node.transform_timeout, error)) {
+        if (const auto sensor =
+                lookup(scan_->header.frame_id, scan_->header.stamp, params_.node.transform_timeout, error)) {
             to_emonav(*scan_, scan_buffer_);
             in.scan = &scan_buffer_;
             in.sensor_pose = last_sensor_pose_ = *sensor;
@@ -224,8 +225,8 @@ void NavigatorNode::publish(const nav::NavigatorOutput& out, const ros::Time& no
         people_markers(*out.people, frame, now, markers_msg_);
         markers_pub_.publish(markers_msg_);
     }
-    if (last_costmap_publish_.isZero() || (now - last_costmap_publish_).toSec() >= params_.node.costmap_publish_period ||
-        now < last_costmap_publish_) {
+    if (last_costmap_publish_.isZero() ||
+        (now - last_costmap_publish_).toSec() >= params_.node.costmap_publish_period || now < last_costmap_publish_) {
         last_costmap_publish_ = now;
         to_ros(navigator_->global_costmap(), frame, now, grid_scratch_, grid_msg_);
         global_costmap_pub_.publish(grid_msg_);

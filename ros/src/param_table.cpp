@@ -52,8 +52,10 @@ using N = NavigatorNodeParams;
 using S = SimNodeParams;
 
 // One entry: the parameter name, unit, description and the field (an lvalue expression of `p`).
-#define EMONAV_PARAM(T, kind, name, unit, expr, what) \
-    ParamSpec<T> { name, unit, what, +[](T& p) -> kind& { return expr; } }
+#define EMONAV_PARAM(T, kind, name, unit, expr, what)         \
+    ParamSpec<T> {                                            \
+        name, unit, what, +[](T& p) -> kind& { return expr; } \
+    }
 
 emonav::nav::NavigatorParams& navigator_of(N& p) { return p.navigator; }
 

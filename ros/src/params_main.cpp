@@ -6,7 +6,8 @@
 
 int main(int argc, char** argv) {
     const std::string which = argc > 1 ? argv[1] : "";
-    if (which == "navigator") std::fputs(emonav_ros::markdown_table(emonav_ros::navigator_param_table()).c_str(), stdout);
+    if (which == "navigator")
+        std::fputs(emonav_ros::markdown_table(emonav_ros::navigator_param_table()).c_str(), stdout);
     else if (which == "sim") std::fputs(emonav_ros::markdown_table(emonav_ros::sim_param_table()).c_str(), stdout);
     else {
         std::fprintf(stderr, "usage: emonav_ros_params navigator|sim\n");

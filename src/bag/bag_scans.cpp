@@ -26,9 +26,7 @@ std::string file_name(const std::string& path) {
     return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-std::string normalised(const std::string& topic) {
-    return topic.empty() || topic[0] == '/' ? topic : "/" + topic;
-}
+std::string normalised(const std::string& topic) { return topic.empty() || topic[0] == '/' ? topic : "/" + topic; }
 
 void open_bag(rosbag::Bag& bag, const std::string& path) {
     try {
@@ -46,8 +44,7 @@ std::set<std::string> bag_topics(const rosbag::Bag& bag) {
 }
 
 // `topic` with a leading slash; throws naming the bag's topics when the bag does not have it.
-std::string require_topic(const std::string& path, const std::set<std::string>& topics,
-                          const std::string& topic) {
+std::string require_topic(const std::string& path, const std::set<std::string>& topics, const std::string& topic) {
     const std::string t = normalised(topic);
     if (topics.count(t)) return t;
     std::string list;
@@ -121,7 +118,8 @@ std::vector<perception::LabelledScan> read_bag_scans(const std::string& path, co
         for (const rosbag::MessageInstance& m : view) {
             const auto msg = m.instantiate<sensor_msgs::LaserScan>();
             if (!msg)
-                throw Error(path + ": topic " + scan_topic + " holds " + m.getDataType() + ", not sensor_msgs/LaserScan");
+                throw Error(path + ": topic " + scan_topic + " holds " + m.getDataType() +
+                            ", not sensor_msgs/LaserScan");
             perception::LabelledScan s;
             s.dataset = "bag";
             s.file = file_name(path);
@@ -152,8 +150,7 @@ void BagOdometryParams::validate() const {
     require(!scan_topic.empty(), self, "scan_topic", scan_topic, "is required (--scan-topic)");
 }
 
-std::vector<perception::OdometrySample> read_bag_odometry(const std::string& path,
-                                                          const BagOdometryParams& params) {
+std::vector<perception::OdometrySample> read_bag_odometry(const std::string& path, const BagOdometryParams& params) {
     params.validate();
     rosbag::Bag bag;
     open_bag(bag, path);
@@ -180,10 +177,9 @@ std::vector<perception::OdometrySample> read_bag_odometry(const std::string& pat
             for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(tf_topic)))
                 if (const auto tf = m.instantiate<tf2_msgs::TFMessage>())
                     for (const auto& t : tf->transforms)
-                        parent[t.child_frame_id] = {
-                            t.header.frame_id,
-                            core::Pose2(t.transform.translation.x, t.transform.translation.y,
-                                        yaw_of(t.transform.rotation))};
+                        parent[t.child_frame_id] = {t.header.frame_id,
+                                                    core::Pose2(t.transform.translation.x, t.transform.translation.y,
+                                                                yaw_of(t.transform.rotation))};
 
         // The scan frame in an odometry child frame, through the static transforms.
         std::map<std::string, core::Pose2> mounts;
@@ -206,8 +202,7 @@ std::vector<perception::OdometrySample> read_bag_odometry(const std::string& pat
         for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(odom_topic))) {
             const auto msg = m.instantiate<nav_msgs::Odometry>();
             if (!msg)
-                throw Error(path + ": topic " + odom_topic + " holds " + m.getDataType() +
-                            ", not nav_msgs/Odometry");
+                throw Error(path + ": topic " + odom_topic + " holds " + m.getDataType() + ", not nav_msgs/Odometry");
             const auto& p = msg->pose.pose;
             const core::Pose2 base(p.position.x, p.position.y, yaw_of(p.orientation));
             out.push_back({msg->header.stamp.toSec(), base.compose(mount(msg->child_frame_id))});

@@ -53,7 +53,6 @@ struct BagOdometryParams {
 /// is not a bag, a topic is missing (listing the bag's topics) or holds another type, the scan topic is
 /// empty, or no static transform chain links the frames (naming both). Stamps are checked by
 /// perception::OdometryInterpolator.
-std::vector<perception::OdometrySample> read_bag_odometry(const std::string& path,
-                                                          const BagOdometryParams& params);
+std::vector<perception::OdometrySample> read_bag_odometry(const std::string& path, const BagOdometryParams& params);
 
 }  // namespace emonav::bag

@@ -42,8 +42,7 @@ std::vector<perception::LabelledScan> read_scan_inputs(const std::vector<std::st
 #endif
 }
 
-BagRecording read_bag_recording(const std::string& path, const std::string& scan_topic,
-                                const std::string& odom_topic) {
+BagRecording read_bag_recording(const std::string& path, const std::string& scan_topic, const std::string& odom_topic) {
 #ifdef EMONAV_WITH_ROSBAG
     BagRecording r;
     bag::BagScanParams scans;

@@ -14,8 +14,8 @@ namespace emonav::cli {
 
 /// The bag options of a legs command.
 struct BagOptions {
-    std::vector<std::string> bags;   ///< --bag FILE (repeatable)
-    std::string topic;               ///< --topic T: the LaserScan topic
+    std::vector<std::string> bags;                           ///< --bag FILE (repeatable)
+    std::string topic;                                       ///< --topic T: the LaserScan topic
     std::string positions_topic = "/leg_cluster_positions";  ///< --positions-topic: leg_tracker's labels
 };
 
@@ -28,15 +28,13 @@ std::vector<perception::LabelledScan> read_scan_inputs(const std::vector<std::st
 
 /// One recording read from a bag, for `emonav legs track`.
 struct BagRecording {
-    std::vector<perception::LabelledScan> scans;  ///< every LaserScan of the scan topic, in time order
-    std::vector<perception::OdometrySample>
-        odometry;  ///< the scan frame's odometry poses; empty without a topic
+    std::vector<perception::LabelledScan> scans;       ///< every LaserScan of the scan topic, in time order
+    std::vector<perception::OdometrySample> odometry;  ///< the scan frame's odometry poses; empty without a topic
 };
 
 /// The scans of `scan_topic` in the bag at `path` and, when `odom_topic` is not empty, the odometry of
 /// that topic (bag::read_bag_odometry). Throws emonav::Error naming the bag and topic when they cannot be
 /// read, or (built without librosbag) naming --bag.
-BagRecording read_bag_recording(const std::string& path, const std::string& scan_topic,
-                                const std::string& odom_topic);
+BagRecording read_bag_recording(const std::string& path, const std::string& scan_topic, const std::string& odom_topic);
 
 }  // namespace emonav::cli

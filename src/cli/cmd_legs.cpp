@@ -47,7 +47,8 @@ void add_train_options(CLI::App* cmd, TrainOptions& o) {
     cmd->add_option("--seed", o.seed, "random seed")->capture_default_str();
     cmd->add_option("--trees", o.trees, "number of trees")->capture_default_str();
     cmd->add_option("--max-depth", o.max_depth, "maximum tree depth")->capture_default_str();
-    cmd->add_option("--min-samples-split", o.min_samples_split, "minimum samples to split a node")->capture_default_str();
+    cmd->add_option("--min-samples-split", o.min_samples_split, "minimum samples to split a node")
+        ->capture_default_str();
     cmd->add_option("--min-samples-leaf", o.min_samples_leaf, "minimum samples per leaf")->capture_default_str();
     cmd->add_option("--features-per-split", o.features_per_split, "features tried per split (0 = sqrt)")
         ->capture_default_str();
@@ -97,8 +98,7 @@ std::string describe(const TrainOptions& o, const std::string& threshold) {
         d << " features=";
         for (std::size_t i = 0; i < o.features.size(); ++i) d << (i ? "," : "") << o.features[i];
     }
-    d
-      << " balance=" << o.balance << " negative_keep_every=" << o.negative_keep_every << " augment_decimation=";
+    d << " balance=" << o.balance << " negative_keep_every=" << o.negative_keep_every << " augment_decimation=";
     for (std::size_t i = 0; i < o.augment_decimation.size(); ++i) d << (i ? "," : "") << o.augment_decimation[i];
     d << " threshold=" << threshold << " scans=";
     for (std::size_t i = 0; i < o.scans.size(); ++i) {
@@ -139,9 +139,9 @@ nlohmann::json or_null(const std::optional<T>& v) {
 }
 
 void print_metrics(const ep::BinaryMetrics& m, const std::string& label) {
-    std::printf("%s clusters=%zu positives=%zu precision=%s recall=%s f1=%s auc=%s ap=%s threshold=%.3f\n", label.c_str(),
-                m.clusters, m.positives, text(m.precision).c_str(), text(m.recall).c_str(), text(m.f1).c_str(),
-                text(m.auc).c_str(), text(m.ap).c_str(), m.threshold);
+    std::printf("%s clusters=%zu positives=%zu precision=%s recall=%s f1=%s auc=%s ap=%s threshold=%.3f\n",
+                label.c_str(), m.clusters, m.positives, text(m.precision).c_str(), text(m.recall).c_str(),
+                text(m.f1).c_str(), text(m.auc).c_str(), text(m.ap).c_str(), m.threshold);
 }
 
 /// Throws emonav::Error (exit status 1) when a metric is undefined on these scans; the metrics have been
@@ -160,11 +160,13 @@ std::optional<double> parse_threshold(const std::string& text) {
     } catch (const std::exception&) {
         used = 0;
     }
-    require(used == text.size() && v >= 0.0 && v <= 1.0, "--threshold", "value", text, "expected auto or a number in [0, 1]");
+    require(used == text.size() && v >= 0.0 && v <= 1.0, "--threshold", "value", text,
+            "expected auto or a number in [0, 1]");
     return v;
 }
 
-void run_train(const TrainOptions& o, const std::string& out_path, const std::string& threshold, int calibration_folds) {
+void run_train(const TrainOptions& o, const std::string& out_path, const std::string& threshold,
+               int calibration_folds) {
     ep::LegTrainingParams params = recipe_of(o);
     params.threshold = parse_threshold(threshold);
     params.calibration_folds = calibration_folds;
@@ -182,19 +184,18 @@ void run_train(const TrainOptions& o, const std::string& out_path, const std::st
     std::printf("trained %zu trees (%zu nodes) on %zu clusters (%zu positive, %zu ignored) from %zu scans in %.1f s\n",
                 forest.tree_count(), forest.node_count(), report.rows, report.positives, report.ignored, report.scans,
                 secs);
-    if (params.threshold)
-        std::printf("threshold %.4f (given)\n", forest.decision_threshold());
+    if (params.threshold) std::printf("threshold %.4f (given)\n", forest.decision_threshold());
     else if (report.calibrated)
         std::printf("threshold %.4f: best F1 %.4f over %zu folds of whole held-out recordings\n",
                     forest.decision_threshold(), report.calibration.f1, report.calibration_folds);
-    else
-        std::printf("threshold 0.5000: not calibrated (too few recordings with both classes for held-out folds)\n");
+    else std::printf("threshold 0.5000: not calibrated (too few recordings with both classes for held-out folds)\n");
     std::printf("saved %s\n", out_path.c_str());
 }
 
 void run_eval(const std::string& model, const std::vector<std::string>& files, const BagOptions& bags, bool json,
               const std::optional<double>& threshold) {
-    if (threshold) require(*threshold >= 0.0 && *threshold <= 1.0, "--threshold", "value", *threshold, "must lie in [0, 1]");
+    if (threshold)
+        require(*threshold >= 0.0 && *threshold <= 1.0, "--threshold", "value", *threshold, "must lie in [0, 1]");
     const auto forest = ep::RandomForest::load(model, ep::kLegFeatureCount);
     const auto scans = read_scan_inputs(files, bags);
     ep::LegSamples samples;
@@ -310,8 +311,9 @@ void add_legs_command(CLI::App& app, int& exit_code) {
     auto* train = legs->add_subcommand("train", "train a random forest on labelled scans");
     add_train_options(train, *train_opts);
     train->add_option("--out", *out_path, "model file to write")->required();
-    train->add_option("--threshold", *train_threshold,
-                      "decision threshold stored with the model: auto (best F1 on held-out recordings) or a number")
+    train
+        ->add_option("--threshold", *train_threshold,
+                     "decision threshold stored with the model: auto (best F1 on held-out recordings) or a number")
         ->capture_default_str();
     train->add_option("--calibration-folds", *calibration_folds, "folds of whole recordings for --threshold auto")
         ->capture_default_str();
@@ -345,21 +347,24 @@ void add_legs_command(CLI::App& app, int& exit_code) {
     auto cv_predictions = std::make_shared<std::string>();
     auto* cv_cmd = legs->add_subcommand("cv", "cross-validate holding out whole recordings (never scans at random)");
     add_train_options(cv_cmd, *cv_opts);
-    cv_cmd->add_option("--split", *cv_split,
-                       "recordings (leave one recording out) | folds (--folds folds of whole recordings) | datasets "
-                       "(leave one dataset out: simulated versus real)")
+    cv_cmd
+        ->add_option("--split", *cv_split,
+                     "recordings (leave one recording out) | folds (--folds folds of whole recordings) | datasets "
+                     "(leave one dataset out: simulated versus real)")
         ->capture_default_str();
     cv_cmd->add_option("--folds", cv->folds, "number of folds for --split folds")->capture_default_str();
     cv_cmd->add_flag("--json", *cv_json, "print one JSON object (pooled metrics and per-fold list)");
     cv_cmd->add_option("--threshold", cv->threshold, "probability threshold")->capture_default_str();
-    cv_cmd->add_option("--test-decimation", cv->test_decimation,
-                       "score the held-out scans at K times coarser angular resolution (a new sensor too)")
+    cv_cmd
+        ->add_option("--test-decimation", cv->test_decimation,
+                     "score the held-out scans at K times coarser angular resolution (a new sensor too)")
         ->capture_default_str();
     cv_cmd->add_option("--eval-range", *cv_range, "score only test clusters with distance in [LO, HI] m")->expected(2);
     cv_cmd->add_option("--extra-train", *cv_extra, "scans CSV file(s) added to the training set of every fold")
         ->expected(1, -1);
-    cv_cmd->add_option("--predictions", *cv_predictions,
-                       "also write the out-of-fold predictions (fold,label,probability per scored cluster) to this CSV");
+    cv_cmd->add_option(
+        "--predictions", *cv_predictions,
+        "also write the out-of-fold predictions (fold,label,probability per scored cluster) to this CSV");
     cv_cmd->callback([cv_opts, cv, cv_split, cv_json, cv_range, cv_extra, cv_predictions, &exit_code]() {
         cv->split = ep::parse_cv_split(*cv_split);
         require(cv_range->empty() || (cv_range->size() == 2 && (*cv_range)[0] <= (*cv_range)[1]), "--eval-range",

@@ -32,9 +32,12 @@ void run_simulate(const SimulateOptions& o) {
         long long scan_id = 0;
         total += sim::record_labelled_scans(
             scene.scenario,
-            [&](const sim::ScanRecord& r) { writer.write("emonav_sim_dr", scene.scenario.name, "/scan", scan_id++, r); },
+            [&](const sim::ScanRecord& r) {
+                writer.write("emonav_sim_dr", scene.scenario.name, "/scan", scan_id++, r);
+            },
             scene.robot_speed);
-        if ((k + 1) % 10 == 0 || k + 1 == o.scenes) std::fprintf(stderr, "%d/%d scenes, %ld scans\n", k + 1, o.scenes, total);
+        if ((k + 1) % 10 == 0 || k + 1 == o.scenes)
+            std::fprintf(stderr, "%d/%d scenes, %ld scans\n", k + 1, o.scenes, total);
     }
     writer.flush();
     std::fprintf(stderr, "wrote %ld scans of %d scenes to %s\n", total, o.scenes, o.out.c_str());
@@ -53,8 +56,10 @@ void add_legs_simulate_command(CLI::App& legs, int& exit_code) {
     cmd->add_option("--odom", o->odom, "also write the laser's odometry (stamp,x,y,yaw)");
     cmd->add_option("--rate", o->params.rate_hz, "scans per second of each scene [Hz]")->capture_default_str();
     cmd->add_option("--duration", o->params.duration, "seconds per scene")->capture_default_str();
-    cmd->add_option("--min-resolution", o->params.min_resolution_deg, "finest beam spacing [deg]")->capture_default_str();
-    cmd->add_option("--max-resolution", o->params.max_resolution_deg, "coarsest beam spacing [deg]")->capture_default_str();
+    cmd->add_option("--min-resolution", o->params.min_resolution_deg, "finest beam spacing [deg]")
+        ->capture_default_str();
+    cmd->add_option("--max-resolution", o->params.max_resolution_deg, "coarsest beam spacing [deg]")
+        ->capture_default_str();
     cmd->add_option("--max-people", o->params.max_people, "most people per scene")->capture_default_str();
     cmd->callback([o, &exit_code]() {
         run_simulate(*o);

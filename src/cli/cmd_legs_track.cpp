@@ -34,9 +34,8 @@ struct TrackOptions {
 // Exactly one recording: --scans, or --bag with --scan-topic; one odometry at most.
 void check_inputs(const TrackOptions& o) {
     if (o.scans.empty() == o.bag.empty())
-        throw Error(o.bag.empty()
-                        ? "legs track: give the recording with --scans F.csv or --bag B --scan-topic T"
-                        : "legs track: --scans and --bag are alternatives: give one");
+        throw Error(o.bag.empty() ? "legs track: give the recording with --scans F.csv or --bag B --scan-topic T"
+                                  : "legs track: --scans and --bag are alternatives: give one");
     if (!o.bag.empty() && o.scan_topic.empty())
         throw Error("legs track --bag: needs --scan-topic (the LaserScan topic)");
     if (o.bag.empty() && !o.scan_topic.empty()) throw Error("legs track --scan-topic: needs --bag");
@@ -67,7 +66,8 @@ void run_track(const TrackOptions& o) {
     if (!o.odom.empty()) odometry.emplace(ep::read_odometry_csv(o.odom), 0.2, o.odom);
     ep::LabelledScanSource source(scans, odometry ? &*odometry : nullptr);
     ep::TrackingCsvWriter writer(ep::TrackingCsvWriter::Kind::tracks, o.out);
-    const std::size_t n = ep::track_recording(source, detector, tracker, [&](const ep::TrackRow& row) { writer.write(row); });
+    const std::size_t n =
+        ep::track_recording(source, detector, tracker, [&](const ep::TrackRow& row) { writer.write(row); });
     writer.flush();
     std::fprintf(stderr, "tracked %zu scans (threshold %.4f, model %s): %lld track rows written to %s\n", n,
                  detector.threshold(), model_path.c_str(), writer.rows(), o.out.c_str());
@@ -106,15 +106,16 @@ void run_mot(const MotOptions& o) {
         std::cout << j.dump() << "\n";
         return;
     }
-    std::printf("frames=%zu truths=%zu matches=%zu misses=%zu false_positives=%zu id_switches=%zu fragmentations=%zu "
-                "mota=%.4f motp=",
-                r.frames, r.truths, r.matches, r.misses, r.false_positives, r.id_switches, r.fragmentations, r.mota);
+    std::printf(
+        "frames=%zu truths=%zu matches=%zu misses=%zu false_positives=%zu id_switches=%zu fragmentations=%zu "
+        "mota=%.4f motp=",
+        r.frames, r.truths, r.matches, r.misses, r.false_positives, r.id_switches, r.fragmentations, r.mota);
     if (r.motp) std::printf("%.4f", *r.motp);
     else std::printf("none");
     std::printf(" match_distance=%.3f\n", o.params.match_distance);
     for (const auto& p : r.people) {
-        std::printf("person %d frames=%zu matched=%zu fragmentations=%zu id_switches=%zu tracks=", p.person_id, p.frames,
-                    p.matched, p.fragmentations, p.id_switches);
+        std::printf("person %d frames=%zu matched=%zu fragmentations=%zu id_switches=%zu tracks=", p.person_id,
+                    p.frames, p.matched, p.fragmentations, p.id_switches);
         for (std::size_t i = 0; i < p.track_ids.size(); ++i) std::printf("%s%d", i ? "," : "", p.track_ids[i]);
         std::printf("\n");
     }
@@ -125,16 +126,14 @@ void run_mot(const MotOptions& o) {
 void add_legs_track_command(CLI::App& legs, int& exit_code) {
     auto o = std::make_shared<TrackOptions>();
     auto* cmd = legs.add_subcommand("track", "run the leg detector and people tracker over a recording");
-    cmd->add_option("--scans", o->scans,
-                    "the recording: a scans CSV of one sensor, in time order (or --bag)");
+    cmd->add_option("--scans", o->scans, "the recording: a scans CSV of one sensor, in time order (or --bag)");
     cmd->add_option("--odom", o->odom,
                     "odometry CSV (stamp,x,y,yaw: the scan frame in the odometry frame), to track in a frame that "
                     "does not move with the robot");
     cmd->add_option("--bag", o->bag, "the recording: a ROS 1 bag (instead of --scans; needs --scan-topic)");
     cmd->add_option("--scan-topic", o->scan_topic, "the bag's sensor_msgs/LaserScan topic");
-    cmd->add_option(
-        "--odom-topic", o->odom_topic,
-        "the bag's nav_msgs/Odometry topic (optional; the scan frame is placed on it through /tf_static)");
+    cmd->add_option("--odom-topic", o->odom_topic,
+                    "the bag's nav_msgs/Odometry topic (optional; the scan frame is placed on it through /tf_static)");
     cmd->add_option("--model", o->model, "forest file (default: the shipped model, or $EMONAV_LEG_MODEL)");
     cmd->add_option("--threshold", o->threshold, "leg probability threshold (default: the model's calibrated one)");
     cmd->add_option("--out", o->out, "tracks CSV to write (stamp,track_id,x,y,vx,vy,confidence)")->required();

@@ -6,8 +6,8 @@
 // coordinates, invalid parameters, a bad command line), with the message on stderr.
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -30,9 +30,9 @@ struct PlanOptions {
     std::string start;
     std::string goal;
     double robot_radius = core::kPepperRadius;  // [m] Pepper's base radius (emonav's Pepper footprint)
-    double inflation_radius = 0.55;  // [m] costmap_2d InflationPlugin default
-    double cost_scaling = 10.0;      // [1/m] costmap_2d InflationPlugin cost_scaling_factor default
-    double tolerance = 0.0;          // [m] navfn default_tolerance
+    double inflation_radius = 0.55;             // [m] costmap_2d InflationPlugin default
+    double cost_scaling = 10.0;                 // [1/m] costmap_2d InflationPlugin cost_scaling_factor default
+    double tolerance = 0.0;                     // [m] navfn default_tolerance
     bool astar = false;
     bool allow_unknown = true;
     bool json = false;
@@ -56,16 +56,15 @@ core::Pose2 parse_pose(const std::string& text, const char* option) {
             throw field_error("plan", option, text, "expected X,Y or X,Y,YAW (finite numbers)");
         values.push_back(v);
     }
-    if (values.size() != 2 && values.size() != 3)
-        throw field_error("plan", option, text, "expected X,Y or X,Y,YAW");
+    if (values.size() != 2 && values.size() != 3) throw field_error("plan", option, text, "expected X,Y or X,Y,YAW");
     return core::Pose2(values[0], values[1], values.size() == 3 ? values[2] : 0.0);
 }
 
 int run_plan(const PlanOptions& o) {
     require(std::isfinite(o.robot_radius) && o.robot_radius >= 0.0, "plan", "--robot-radius", o.robot_radius,
             "must be finite and >= 0");
-    require(std::isfinite(o.inflation_radius) && o.inflation_radius >= o.robot_radius, "plan",
-            "--inflation-radius", o.inflation_radius, "must be finite and >= --robot-radius");
+    require(std::isfinite(o.inflation_radius) && o.inflation_radius >= o.robot_radius, "plan", "--inflation-radius",
+            o.inflation_radius, "must be finite and >= --robot-radius");
     require(std::isfinite(o.cost_scaling) && o.cost_scaling >= 0.0, "plan", "--cost-scaling", o.cost_scaling,
             "must be finite and >= 0");
     const core::Pose2 start = parse_pose(o.start, "--start");
@@ -113,7 +112,8 @@ int run_plan(const PlanOptions& o) {
 
 void add_plan_command(CLI::App& app, int& exit_code) {
     auto options = std::make_shared<PlanOptions>();
-    CLI::App* cmd = app.add_subcommand("plan", "plan a global path on a map_server map (exit 0 path, 2 no path, 1 error)");
+    CLI::App* cmd =
+        app.add_subcommand("plan", "plan a global path on a map_server map (exit 0 path, 2 no path, 1 error)");
     cmd->add_option("--map", options->map, "map_server YAML file")->required();
     cmd->add_option("--start", options->start, "start X,Y[,YAW] in the map frame [m, rad]")->required();
     cmd->add_option("--goal", options->goal, "goal X,Y[,YAW] in the map frame [m, rad]")->required();

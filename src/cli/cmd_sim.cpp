@@ -47,9 +47,10 @@ void require_unique_names(const std::vector<sim::Scenario>& scenarios) {
     for (const auto& sc : scenarios) {
         const auto [it, fresh] = file_of.emplace(sc.name, sc.source);
         if (!fresh)
-            throw field_error(sc.source, "name", sc.name,
-                              "is also the name of " + it->second +
-                                  "; each scenario writes <out>/<name>/, so names must differ within one emonav sim call");
+            throw field_error(
+                sc.source, "name", sc.name,
+                "is also the name of " + it->second +
+                    "; each scenario writes <out>/<name>/, so names must differ within one emonav sim call");
     }
 }
 
@@ -195,7 +196,8 @@ int run_sim(const SimOptions& o) {
     out.seal();
     if (o.json) {
         std::cout << "[";
-        for (std::size_t i = 0; i < results.size(); ++i) std::cout << (i ? ",\n" : "\n") << sim::metrics_json(results[i]);
+        for (std::size_t i = 0; i < results.size(); ++i)
+            std::cout << (i ? ",\n" : "\n") << sim::metrics_json(results[i]);
         std::cout << "\n]\n";
     }
     std::string last = "sim: " + std::to_string(results.size()) + " scenario" + (results.size() == 1 ? "" : "s") +
@@ -216,9 +218,10 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--record-scans", opts->record_scans,
                     "Write every scan, labelled per beam (1 leg, 0 other), to this CSV (the shared scans format); "
                     "the robot drives straight at its goal");
-    cmd->add_option("--record-truth", opts->record_truth,
-                    "With --record-scans: also write the people visible in each scan (stamp,person_id,x,y in the scan's "
-                    "frame; >= 3 beams on them), the ground truth of emonav legs mot");
+    cmd->add_option(
+        "--record-truth", opts->record_truth,
+        "With --record-scans: also write the people visible in each scan (stamp,person_id,x,y in the scan's "
+        "frame; >= 3 beams on them), the ground truth of emonav legs mot");
     cmd->add_option("--record-odom", opts->record_odom,
                     "With --record-scans: also write the laser's odometry pose per scan (stamp,x,y,yaw), the --odom "
                     "input of emonav legs track");
@@ -230,12 +233,14 @@ void add_sim_command(CLI::App& app, int& exit_code) {
                     "Where the robot's people come from: detector (default: leg detector + tracker on the scan) or "
                     "ground_truth (noisy, within the laser's view)");
     cmd->add_option("--local-planner", opts->local_planner, "Local controller: dwa (default) or follower");
-    cmd->add_option("--leg-model", opts->leg_model,
-                    "Forest file for the detector (default: the shipped models/legs_default.forest, or $EMONAV_LEG_MODEL)");
+    cmd->add_option(
+        "--leg-model", opts->leg_model,
+        "Forest file for the detector (default: the shipped models/legs_default.forest, or $EMONAV_LEG_MODEL)");
     cmd->add_flag("--train-model", opts->train_model,
                   "Train the detector's forest on the given scenarios' own labelled scans instead of loading a model");
-    cmd->add_flag("--no-expect", opts->no_expect,
-                  "Do not check the scenarios' expect: blocks (by default a failed expectation makes the exit status 2)");
+    cmd->add_flag(
+        "--no-expect", opts->no_expect,
+        "Do not check the scenarios' expect: blocks (by default a failed expectation makes the exit status 2)");
     cmd->add_option("--memory-limit-mib", opts->memory_limit_mib,
                     "Refuse a scenario whose memory estimate exceeds this many MiB (default 2048; a scenario's "
                     "overrides: runner.memory_limit_mib wins)")

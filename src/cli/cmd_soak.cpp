@@ -46,8 +46,8 @@ std::string report_text(const SoakOptions& o, const sim::SoakParams& sp, const s
     for (const auto& e : r.episodes) peak = std::max(peak, e.rss_bytes);
     char line[512];
     std::string out;
-    std::snprintf(line, sizeof line, "soak: people_source=%s local_planner=%s seed=%llu jobs=%d\n", o.people_source.c_str(),
-                  o.local_planner.c_str(), static_cast<unsigned long long>(sp.seed), sp.jobs);
+    std::snprintf(line, sizeof line, "soak: people_source=%s local_planner=%s seed=%llu jobs=%d\n",
+                  o.people_source.c_str(), o.local_planner.c_str(), static_cast<unsigned long long>(sp.seed), sp.jobs);
     out += line;
     std::snprintf(line, sizeof line,
                   "episodes %zu  goals %d  time_limit %d  episodes_with_collision %d  world_collisions %d  "
@@ -55,7 +55,8 @@ std::string report_text(const SoakOptions& o, const sim::SoakParams& sp, const s
                   r.episodes.size(), r.reached_goal, r.time_limit, r.episodes_with_collision, r.world_collisions,
                   r.people_collisions, r.psych_violations);
     out += line;
-    std::snprintf(line, sizeof line, "contacts: robot_caused %d  other %d\n", r.robot_caused_contacts, r.other_contacts);
+    std::snprintf(line, sizeof line, "contacts: robot_caused %d  other %d\n", r.robot_caused_contacts,
+                  r.other_contacts);
     out += line;
     std::snprintf(line, sizeof line, "time limits: stuck %d  blocked %d  infeasible %d  slow %d\n",
                   r.ends[static_cast<std::size_t>(sim::EpisodeEnd::stuck)],
@@ -68,12 +69,12 @@ std::string report_text(const SoakOptions& o, const sim::SoakParams& sp, const s
     out += line;
     const char* names[] = {"happy", "neutral", "angry"};
     for (std::size_t i = 0; i < 3; ++i) {
-        std::snprintf(line, sizeof line, "zone violations %-7s %d of %d people\n", names[i], r.zone_violations_by_emotion[i],
-                      r.people_by_emotion[i]);
+        std::snprintf(line, sizeof line, "zone violations %-7s %d of %d people\n", names[i],
+                      r.zone_violations_by_emotion[i], r.people_by_emotion[i]);
         out += line;
     }
-    std::snprintf(line, sizeof line, "rss MiB: start %.1f  after first episode %.1f  after last %.1f  peak %.1f\n", mib(rss0),
-                  mib(first.rss_bytes), mib(last.rss_bytes), mib(peak));
+    std::snprintf(line, sizeof line, "rss MiB: start %.1f  after first episode %.1f  after last %.1f  peak %.1f\n",
+                  mib(rss0), mib(first.rss_bytes), mib(last.rss_bytes), mib(peak));
     out += line;
     std::snprintf(line, sizeof line, "wall %.1f s  slowest episode %.2f s\n", r.wall_time_s, r.max_episode_wall_s);
     out += line;
@@ -89,8 +90,8 @@ nlohmann::json report_json(const sim::SoakReport& r) {
     j["other_contacts"] = r.other_contacts;
     j["people_collisions"] = r.people_collisions;
     nlohmann::json limits;
-    for (sim::EpisodeEnd e : {sim::EpisodeEnd::stuck, sim::EpisodeEnd::blocked, sim::EpisodeEnd::infeasible,
-                              sim::EpisodeEnd::slow})
+    for (sim::EpisodeEnd e :
+         {sim::EpisodeEnd::stuck, sim::EpisodeEnd::blocked, sim::EpisodeEnd::infeasible, sim::EpisodeEnd::slow})
         limits[std::string(sim::to_string(e))] = r.ends[static_cast<std::size_t>(e)];
     j["time_limits"] = limits;
     j["feasible_without_people"] = r.feasible;
@@ -107,10 +108,10 @@ void write_episodes_csv(const std::string& path, const sim::SoakReport& r) {
          "robot_caused_contacts,other_contacts,people_collisions,psych_violation,rss_mib\n";
     for (std::size_t k = 0; k < r.episodes.size(); ++k) {
         const sim::SoakEpisode& e = r.episodes[k];
-        f << k << "," << e.seed << "," << e.people << "," << (e.reached_goal ? 1 : 0) << "," << sim::to_string(e.end) << ","
-          << (e.feasible_without_people ? 1 : 0) << "," << e.sim_time_s << "," << e.wall_time_s << "," << e.world_collisions << ","
-          << e.robot_caused_contacts << "," << e.other_contacts << "," << e.people_collisions << ","
-          << (e.psych_violation ? 1 : 0) << "," << mib(e.rss_bytes) << "\n";
+        f << k << "," << e.seed << "," << e.people << "," << (e.reached_goal ? 1 : 0) << "," << sim::to_string(e.end)
+          << "," << (e.feasible_without_people ? 1 : 0) << "," << e.sim_time_s << "," << e.wall_time_s << ","
+          << e.world_collisions << "," << e.robot_caused_contacts << "," << e.other_contacts << ","
+          << e.people_collisions << "," << (e.psych_violation ? 1 : 0) << "," << mib(e.rss_bytes) << "\n";
     }
     f.flush();
     if (!f) throw Error(path + ": cannot write");
@@ -162,7 +163,8 @@ int run_soak(const SoakOptions& o) {
     std::string where = "stdout only (--out DIR keeps it in files)";
     if (out) {
         std::ofstream f(out->file("summary.txt"));
-        f << "leg model: " << (rp.people_source == sim::PeopleSource::detector ? rp.leg_model : "(none)") << "\n" << text;
+        f << "leg model: " << (rp.people_source == sim::PeopleSource::detector ? rp.leg_model : "(none)") << "\n"
+          << text;
         f.flush();
         if (!f) throw Error(out->file("summary.txt") + ": cannot write");
         write_episodes_csv(out->file("episodes.csv"), r);
@@ -185,14 +187,16 @@ int run_soak(const SoakOptions& o) {
 void add_soak_command(CLI::App& app, int& exit_code) {
     auto opts = std::make_shared<SoakOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "soak", "Run seeded random scenarios (rooms, furniture, 1-20 people) through the closed loop and count outcomes");
+        "soak",
+        "Run seeded random scenarios (rooms, furniture, 1-20 people) through the closed loop and count outcomes");
     cmd->add_option("--scenarios", opts->scenarios, "Number of episodes (default 200)");
     cmd->add_option("--seed", opts->seed,
                     "Soak seed (default 1); episode k uses a hash of (seed, k), so different seeds share no episodes");
     cmd->add_option("--jobs", opts->jobs, "Worker threads, one Runner each (default 1)");
     cmd->add_option("--people-source", opts->people_source, "detector (default) or ground_truth");
-    cmd->add_option("--leg-model", opts->leg_model,
-                    "Forest file for the detector (default: the shipped models/legs_default.forest, or $EMONAV_LEG_MODEL)");
+    cmd->add_option(
+        "--leg-model", opts->leg_model,
+        "Forest file for the detector (default: the shipped models/legs_default.forest, or $EMONAV_LEG_MODEL)");
     cmd->add_option("--local-planner", opts->local_planner, "dwa (default) or follower");
     cmd->add_option("--duration", opts->duration, "Episode time limit [s] (default 45)");
     cmd->add_option("--max-people", opts->max_people, "Most people per scenario (default 20)");

@@ -51,7 +51,8 @@ void add_study_command(CLI::App& app, int& exit_code) {
         "study", "Run a randomized study of emotion-aware versus emotion-blind navigation (paired episodes)");
     cmd->add_option("--config", opts->config, "Study YAML (docs/study.md); default: the built-in study")
         ->check(CLI::ExistingFile);
-    cmd->add_option("--episodes", opts->episodes, "Number of episodes (overrides the config)")->check(CLI::Range(1, 10000000));
+    cmd->add_option("--episodes", opts->episodes, "Number of episodes (overrides the config)")
+        ->check(CLI::Range(1, 10000000));
     cmd->add_option("--jobs", opts->jobs, "Worker threads (default: the number of cores)")->check(CLI::Range(1, 1024));
     cmd->add_option("--seed", opts->seed, "Study seed (overrides the config)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--out", opts->out_dir,
@@ -75,7 +76,8 @@ void add_study_command(CLI::App& app, int& exit_code) {
         config.validate();
         // Fail before the runs, not after them: the output folder follows the one rule (output_folder.hpp).
         const report::OutputFolder out(opts->out_dir, "emonav study");
-        const unsigned jobs = opts->jobs > 0 ? static_cast<unsigned>(opts->jobs) : std::max(1u, std::thread::hardware_concurrency());
+        const unsigned jobs =
+            opts->jobs > 0 ? static_cast<unsigned>(opts->jobs) : std::max(1u, std::thread::hardware_concurrency());
         std::cerr << describe(config, jobs) << "\n";
 
         sim::StudyRunOptions run;
@@ -100,8 +102,8 @@ void add_study_command(CLI::App& app, int& exit_code) {
         out.seal();
         char rate[64];
         std::snprintf(rate, sizeof rate, "%.1f per second", static_cast<double>(rows.size()) / std::max(1e-9, elapsed));
-        progress.finish("study: " + std::to_string(rows.size()) + " episode-conditions in " + clock_text(elapsed) + " (" +
-                        rate + ", " + std::to_string(jobs) + " jobs); outputs in " + opts->out_dir +
+        progress.finish("study: " + std::to_string(rows.size()) + " episode-conditions in " + clock_text(elapsed) +
+                        " (" + rate + ", " + std::to_string(jobs) + " jobs); outputs in " + opts->out_dir +
                         " (summary.md, summary.json, episodes.csv, figures)");
         if (opts->json) std::cout << sim::study_summary_json(summary, config);
         exit_code = 0;

@@ -48,7 +48,8 @@ void add_study_merge_command(CLI::App& study, int& exit_code) {
         "merge", "Recombine the --out folders of every `study --shard K/N` run into the whole study's outputs");
     cmd->add_option("shard_dirs", opts->shard_dirs, "The shard folders (each holds study_shard.json), all N of them")
         ->required();
-    cmd->add_option("--out", opts->out_dir, "Output folder: episodes.csv, summary.json, summary.md, figures")->required();
+    cmd->add_option("--out", opts->out_dir, "Output folder: episodes.csv, summary.json, summary.md, figures")
+        ->required();
     cmd->add_flag("--json", opts->json, "Print summary.json to stdout");
     cmd->callback([opts, &exit_code]() {
         report::OutputFolder::check(opts->out_dir, "emonav study merge");

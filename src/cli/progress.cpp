@@ -41,8 +41,8 @@ std::string Progress::status(double done) const {
     const std::string eta = fraction > 0.0 ? clock_text(el / fraction * (1.0 - fraction)) : "?";
     char buf[160];
     std::snprintf(buf, sizeof buf, "%3d%%  %ld/%ld  %s elapsed, ETA %s", static_cast<int>(100.0 * fraction),
-                  static_cast<long>(std::floor(std::min(done, total_) + 1e-9)), static_cast<long>(std::ceil(total_ - 1e-9)),
-                  clock_text(el).c_str(), eta.c_str());
+                  static_cast<long>(std::floor(std::min(done, total_) + 1e-9)),
+                  static_cast<long>(std::ceil(total_ - 1e-9)), clock_text(el).c_str(), eta.c_str());
     return buf;
 }
 
@@ -58,7 +58,8 @@ void Progress::draw(double done) {
 
 void Progress::update(double done) {
     if (terminal_) {
-        if (std::chrono::steady_clock::now() - last_draw_ >= std::chrono::milliseconds(100) || done >= total_) draw(done);
+        if (std::chrono::steady_clock::now() - last_draw_ >= std::chrono::milliseconds(100) || done >= total_)
+            draw(done);
         return;
     }
     const int step = static_cast<int>(std::floor(std::clamp(done / total_, 0.0, 1.0) * 20.0 + 1e-9));  // 5 % steps

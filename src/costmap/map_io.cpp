@@ -64,7 +64,8 @@ MapMetadata parse_metadata(const YAML::Node& root, const std::string& path) {
 
     const YAML::Node origin = required_key(root, "origin", path);
     if (!origin.IsSequence() || origin.size() != 3)
-        throw field_error(path, "origin", origin.IsSequence() ? std::to_string(origin.size()) + " elements" : "not a list",
+        throw field_error(path, "origin",
+                          origin.IsSequence() ? std::to_string(origin.size()) + " elements" : "not a list",
                           "expected [x, y, yaw]");
     const double ox = read_double(origin[0], "origin[0]", path);
     const double oy = read_double(origin[1], "origin[1]", path);
@@ -80,8 +81,8 @@ MapMetadata parse_metadata(const YAML::Node& root, const std::string& path) {
     meta.free_thresh = read_double(required_key(root, "free_thresh", path), "free_thresh", path);
     require(std::isfinite(meta.occupied_thresh) && meta.occupied_thresh >= 0.0 && meta.occupied_thresh <= 1.0, path,
             "occupied_thresh", meta.occupied_thresh, "must be in [0, 1]");
-    require(std::isfinite(meta.free_thresh) && meta.free_thresh >= 0.0 && meta.free_thresh <= 1.0, path,
-            "free_thresh", meta.free_thresh, "must be in [0, 1]");
+    require(std::isfinite(meta.free_thresh) && meta.free_thresh >= 0.0 && meta.free_thresh <= 1.0, path, "free_thresh",
+            meta.free_thresh, "must be in [0, 1]");
     require(meta.free_thresh < meta.occupied_thresh, path, "free_thresh", meta.free_thresh,
             "must be below occupied_thresh = " + emonav::detail::to_text(meta.occupied_thresh));
 
@@ -135,15 +136,15 @@ const char* to_string(MapMode mode) {
 }
 
 void MapInterpretation::validate() const {
-    require(lethal_threshold >= 1 && lethal_threshold <= 100, "MapInterpretation", "lethal_threshold",
-            lethal_threshold, "must be in 1..100");
+    require(lethal_threshold >= 1 && lethal_threshold <= 100, "MapInterpretation", "lethal_threshold", lethal_threshold,
+            "must be in 1..100");
 }
 
 void MapSaveOptions::validate() const {
     require(threshold_free >= 0 && threshold_free <= 100, "MapSaveOptions", "threshold_free", threshold_free,
             "must be in 0..100");
-    require(threshold_occupied > threshold_free && threshold_occupied <= 100, "MapSaveOptions",
-            "threshold_occupied", threshold_occupied, "must be in (threshold_free, 100]");
+    require(threshold_occupied > threshold_free && threshold_occupied <= 100, "MapSaveOptions", "threshold_occupied",
+            threshold_occupied, "must be in (threshold_free, 100]");
 }
 
 namespace {
@@ -221,7 +222,8 @@ Costmap2D load_map(const std::string& yaml_path, const MapInterpretation& interp
     // 256 entries, without the intermediate image and occupancy grid; anything else takes the general path.
     const MapSource source = read_map_yaml(yaml_path);
     const detail::PgmRaster raster = detail::read_pgm_raster(source.image_path);
-    if (!raster.binary || raster.maxval > 255) return occupancy_to_costmap(load_occupancy_grid(yaml_path), interpretation);
+    if (!raster.binary || raster.maxval > 255)
+        return occupancy_to_costmap(load_occupancy_grid(yaml_path), interpretation);
     interpretation.validate();
     std::uint8_t costs[256];
     bool valid[256];

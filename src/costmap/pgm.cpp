@@ -50,7 +50,8 @@ public:
         while (pos_ < bytes_.size() && std::isdigit(static_cast<unsigned char>(bytes_[pos_]))) {
             value = value * 10 + static_cast<unsigned>(bytes_[pos_] - '0');
             if (value > 1000000000ULL)
-                throw field_error(path_, field, std::string(bytes_.substr(start, pos_ - start + 1)), "number too large");
+                throw field_error(path_, field, std::string(bytes_.substr(start, pos_ - start + 1)),
+                                  "number too large");
             ++pos_;
         }
         if (pos_ == start)
@@ -84,7 +85,8 @@ PgmRaster read_pgm_raster(const std::string& path) {
     if (size < 0) throw field_error(path, "image", path, "read error");
     raster.bytes.resize(static_cast<std::size_t>(size));
     in.seekg(0);
-    if (!in.read(reinterpret_cast<char*>(raster.bytes.data()), size)) throw field_error(path, "image", path, "read error");
+    if (!in.read(reinterpret_cast<char*>(raster.bytes.data()), size))
+        throw field_error(path, "image", path, "read error");
     const std::string_view bytes(reinterpret_cast<const char*>(raster.bytes.data()), raster.bytes.size());
 
     if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2'))
@@ -166,8 +168,9 @@ PgmImage read_pgm(const std::string& path) {
         for (std::size_t i = 0; i < count; ++i) {
             unsigned long long v = 0;
             if (!cursor.read_unsigned("pixels", v, true))
-                throw field_error(path, "pixels", i,
-                                  "truncated: found this many values, expected width * height = " + std::to_string(count));
+                throw field_error(
+                    path, "pixels", i,
+                    "truncated: found this many values, expected width * height = " + std::to_string(count));
             if (v > maxval) throw field_error(path, "pixels", v, "pixel above maxval " + std::to_string(maxval));
             pixels[i] = static_cast<std::uint16_t>(v);
         }

@@ -16,8 +16,8 @@ struct PgmRaster {
     unsigned width = 0;
     unsigned height = 0;
     unsigned maxval = 255;
-    bool binary = true;         ///< P5; false: P2 (ASCII)
-    std::size_t offset = 0;     ///< P5: first raster byte; P2: first byte after the header's maxval
+    bool binary = true;      ///< P5; false: P2 (ASCII)
+    std::size_t offset = 0;  ///< P5: first raster byte; P2: first byte after the header's maxval
 };
 
 /// Reads `path` with one read call and checks its header (magic, width, height, maxval, the raster's

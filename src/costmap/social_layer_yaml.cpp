@@ -37,8 +37,10 @@ SocialLayerParams social_layer_params_from_yaml(std::string_view yaml_text, std:
         yu::read_double(root, "factor", p.factor, where, "");
         yu::read_double(root, "keep_time", p.keep_time, where, "");
         yu::read_double(root, "still_speed", p.still_speed, where, "");
-        if (const YAML::Node n = root["use_personal_zone"]) p.use_personal_zone = as_bool(n, where, "use_personal_zone");
-        if (const YAML::Node n = root["overwrite_unknown"]) p.overwrite_unknown = as_bool(n, where, "overwrite_unknown");
+        if (const YAML::Node n = root["use_personal_zone"])
+            p.use_personal_zone = as_bool(n, where, "use_personal_zone");
+        if (const YAML::Node n = root["overwrite_unknown"])
+            p.overwrite_unknown = as_bool(n, where, "overwrite_unknown");
         if (const YAML::Node n = root["zone_cost"]) {
             const double v = yu::as_double(n, where, "zone_cost");
             require(v == std::floor(v) && v >= 0.0 && v <= 255.0, where, "zone_cost", v, "expected an integer cost");

@@ -66,7 +66,8 @@ void validate_value(const KeySpec& spec, const std::string& value, const std::st
         const auto r = core::detail::parse_number(value, v);
         if (r != core::detail::NumberParse::ok)
             throw field_error(source, field, value, core::detail::number_parse_reason<double>(r));
-        if (!std::isfinite(v) || v < lo || v > hi) throw field_error(source, field, value, std::string("must be in ") + range);
+        if (!std::isfinite(v) || v < lo || v > hi)
+            throw field_error(source, field, value, std::string("must be in ") + range);
     };
     switch (spec.kind) {
         case Kind::boolean:
@@ -221,7 +222,8 @@ ScenarioExpectations parse_expectations(std::string_view yaml_text, const std::s
     for (const auto& kv : block) {
         if (!kv.first.IsScalar()) reader.fail("expect", detail::YamlReader::text(kv.first), "keys must be plain names");
         const std::string key = kv.first.Scalar();
-        if (!kv.second.IsScalar()) reader.fail("expect." + key, detail::YamlReader::text(kv.second), "must be a scalar");
+        if (!kv.second.IsScalar())
+            reader.fail("expect." + key, detail::YamlReader::text(kv.second), "must be a scalar");
         entries[key] = kv.second.Scalar();
     }
     return ScenarioExpectations::parse(entries, source);

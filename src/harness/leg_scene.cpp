@@ -165,7 +165,8 @@ PersonSpec random_person(detail::SeededStream& rng, const LegSceneParams& p, int
     ps.speed = rng.uniform(0.3, 1.6);
     const double margin = 0.6;
     const int n = rng.integer(1, 4);
-    for (int k = 0; k < n; ++k) ps.waypoints.emplace_back(rng.uniform(margin, w - margin), rng.uniform(margin, h - margin));
+    for (int k = 0; k < n; ++k)
+        ps.waypoints.emplace_back(rng.uniform(margin, w - margin), rng.uniform(margin, h - margin));
     ps.loop = rng.chance(0.5);
     ps.start_delay = rng.chance(0.2) ? rng.uniform(0.0, 5.0) : 0.0;
     return ps;

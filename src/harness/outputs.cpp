@@ -13,9 +13,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace emonav::sim {
@@ -210,15 +210,26 @@ void write_episode_outputs(const RunResult& r, const std::string& dir) {
     // paths.svg (paper Fig. 2) and sii.svg (Fig. 3) through the report module.
     const report::PathsFigureInput fig = paths_figure(r);
     report::write_text_file((d / "paths.svg").string(), report::paths_figure_svg(fig));
-    report::write_text_file((d / "sii.svg").string(),
-                            report::sii_figure_svg(r.sii, r.metrics.sii_comfort_threshold, r.metrics.sii_safety_threshold,
-                                                   r.name + ": SII with the true zones"));
+    report::write_text_file((d / "sii.svg").string(), report::sii_figure_svg(r.sii, r.metrics.sii_comfort_threshold,
+                                                                             r.metrics.sii_safety_threshold,
+                                                                             r.name + ": SII with the true zones"));
     report::write_text_file((d / "replay.html").string(), report::replay_html(replay_data(r)));
 }
 
 std::vector<std::string> summary_header() {
-    return {"scenario", "goal", "collisions", "robot-caused", "time [s]", "path [m]", "min center distance [m]",
-            "min surface distance [m]", "max SII", "time SII>0.14 [s]", "psych", "phys", "RTF"};
+    return {"scenario",
+            "goal",
+            "collisions",
+            "robot-caused",
+            "time [s]",
+            "path [m]",
+            "min center distance [m]",
+            "min surface distance [m]",
+            "max SII",
+            "time SII>0.14 [s]",
+            "psych",
+            "phys",
+            "RTF"};
 }
 
 std::vector<std::string> summary_cells(const RunResult& r) {
@@ -228,7 +239,9 @@ std::vector<std::string> summary_cells(const RunResult& r) {
         std::snprintf(buf, sizeof buf, format, v);
         return std::string(buf);
     };
-    auto distance = [&](double v) { return std::isfinite(v) ? num("%.2f", v) : std::string("none"); };  // none: no people
+    auto distance = [&](double v) {
+        return std::isfinite(v) ? num("%.2f", v) : std::string("none");
+    };  // none: no people
     return {r.name,
             r.reached_goal ? "yes" : "no",
             std::to_string(r.world_collisions),

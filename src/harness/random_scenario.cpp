@@ -71,7 +71,8 @@ Scenario random_scenario(std::uint64_t seed, const RandomScenarioParams& params)
     std::vector<Disc> taken = {{start, params.clearance}, {goal, params.clearance}};
     auto free_point = [&](double radius, Vec2& out) {
         for (int attempt = 0; attempt < 200; ++attempt) {
-            const Vec2 p(rng.uniform(margin + radius, w - margin - radius), rng.uniform(margin + radius, h - margin - radius));
+            const Vec2 p(rng.uniform(margin + radius, w - margin - radius),
+                         rng.uniform(margin + radius, h - margin - radius));
             if (free_of(taken, p, radius)) {
                 out = p;
                 return true;

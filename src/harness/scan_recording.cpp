@@ -8,7 +8,8 @@
 namespace emonav::sim {
 
 long record_labelled_scans(const Scenario& sc, const std::function<void(const ScanRecord&)>& sink, double speed) {
-    require(std::isfinite(speed) && speed >= 0.0, "record_labelled_scans", "speed", speed, "must be finite and >= 0 [m/s]");
+    require(std::isfinite(speed) && speed >= 0.0, "record_labelled_scans", "speed", speed,
+            "must be finite and >= 0 [m/s]");
     World world(sc);
     core::LaserScan scan;
     BeamLabels labels;
@@ -64,8 +65,8 @@ RecordingWriter::RecordingWriter(const std::string& scans_path, const std::strin
 
 RecordingWriter::~RecordingWriter() = default;
 
-void RecordingWriter::write(std::string_view dataset, std::string_view file, std::string_view topic,
-                            long long scan_id, const ScanRecord& record) {
+void RecordingWriter::write(std::string_view dataset, std::string_view file, std::string_view topic, long long scan_id,
+                            const ScanRecord& record) {
     scans_.write(dataset, file, topic, scan_id, record.time, record.scan, record.labels);
     if (truth_) {
         visible_people(record, visible_);

@@ -46,8 +46,8 @@ int emotion_index(proxemics::Emotion e) {
 
 }  // namespace
 
-SoakReport run_soak(const SoakParams& params, const RunnerParams& runner_params,
-                    const perception::RandomForest& forest, const std::function<void(const SoakEpisode&)>& on_episode) {
+SoakReport run_soak(const SoakParams& params, const RunnerParams& runner_params, const perception::RandomForest& forest,
+                    const std::function<void(const SoakEpisode&)>& on_episode) {
     params.validate();
     const auto t0 = std::chrono::steady_clock::now();
     SoakReport report;

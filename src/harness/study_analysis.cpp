@@ -186,7 +186,8 @@ StudySummary analyse_study(const std::vector<StudyRow>& rows, int resamples, std
         if (out.has_family) out.family = static_cast<StudyFamily>(family);
         return true;
     };
-    const proxemics::Emotion emotions[] = {proxemics::Emotion::happy, proxemics::Emotion::neutral, proxemics::Emotion::angry};
+    const proxemics::Emotion emotions[] = {proxemics::Emotion::happy, proxemics::Emotion::neutral,
+                                           proxemics::Emotion::angry};
     StudyGroup g;
     for (proxemics::Emotion em : emotions)
         if (group(em, kStudyFamilyCount, g)) s.emotions.push_back(g);

@@ -61,8 +61,7 @@ StudyFamilyParams StudyFamilyParams::defaults(StudyFamily family) {
     StudyFamilyParams p;
     p.family = family;
     switch (family) {
-        case StudyFamily::passing_standing:
-            break;  // 4-6 m room, person 3.5-6 m ahead, 0.2-0.9 m off the line
+        case StudyFamily::passing_standing: break;  // 4-6 m room, person 3.5-6 m ahead, 0.2-0.9 m off the line
         case StudyFamily::corridor_oncoming:
             p.width = {2.6, 3.4};           // corridor_oncoming.yaml: 3.0 m
             p.lateral_offset = {0.0, 0.3};  // walker's offset from the corridor's centre line
@@ -77,7 +76,7 @@ StudyFamilyParams StudyFamilyParams::defaults(StudyFamily family) {
             p.lateral_offset = {0.3, 1.5};  // group centre
             break;
         case StudyFamily::cluttered_room:
-            p.width = {6.0, 8.0};           // cluttered_room.yaml: 10 x 8 m
+            p.width = {6.0, 8.0};  // cluttered_room.yaml: 10 x 8 m
             break;
     }
     return p;
@@ -122,7 +121,8 @@ std::string StudyCondition::label() const {
 
 std::vector<StudyFamilyParams> StudyConfig::default_families() {
     std::vector<StudyFamilyParams> out;
-    for (std::size_t i = 0; i < kStudyFamilyCount; ++i) out.push_back(StudyFamilyParams::defaults(static_cast<StudyFamily>(i)));
+    for (std::size_t i = 0; i < kStudyFamilyCount; ++i)
+        out.push_back(StudyFamilyParams::defaults(static_cast<StudyFamily>(i)));
     return out;
 }
 
@@ -141,7 +141,8 @@ void StudyConfig::validate() const {
     const std::string w = source.empty() ? "StudyConfig" : source;
     require(episodes >= 1 && episodes <= 10000000, w, "episodes", episodes, "must be in [1, 1e7]");
     require(!accuracies.empty(), w, "accuracies", "[]", "must list at least one accuracy");
-    for (double a : accuracies) require(std::isfinite(a) && a > 0.0 && a <= 1.0, w, "accuracies", a, "must be in (0, 1]");
+    for (double a : accuracies)
+        require(std::isfinite(a) && a > 0.0 && a <= 1.0, w, "accuracies", a, "must be in (0, 1]");
     require(!emotions.empty(), w, "emotions", "[]", "must list at least one emotion");
     for (auto e : emotions)
         require(e != proxemics::Emotion::unknown, w, "emotions", to_string(e), "must be happy, neutral or angry");
@@ -153,18 +154,20 @@ void StudyConfig::validate() const {
     require(age_sum > 0.0, w, "ages", age_sum, "weights must not all be 0");
     walker_speed.validate(w, "walker_speed", 0.1, 2.5);
     laser_noise.validate(w, "laser_noise", 0.0, 0.5);
-    require(std::isfinite(duration) && duration >= 5.0 && duration <= 3600.0, w, "duration", duration, "must be in [5, 3600] s");
+    require(std::isfinite(duration) && duration >= 5.0 && duration <= 3600.0, w, "duration", duration,
+            "must be in [5, 3600] s");
     require(std::isfinite(map_resolution) && map_resolution >= 0.01 && map_resolution <= 0.2, w, "map_resolution",
             map_resolution, "must be in [0.01, 0.2] m");
     (void)LaserParams::from_preset(laser, w + ": laser");
-    require(bootstrap_resamples >= 100 && bootstrap_resamples <= 1000000, w, "bootstrap_resamples",
-            bootstrap_resamples, "must be in [100, 1e6]");
+    require(bootstrap_resamples >= 100 && bootstrap_resamples <= 1000000, w, "bootstrap_resamples", bootstrap_resamples,
+            "must be in [100, 1e6]");
     require(!families.empty(), w, "families", "{}", "must list at least one family");
     double weight_sum = 0.0;
     for (std::size_t i = 0; i < families.size(); ++i) {
         families[i].validate(w + ": families");
         for (std::size_t j = 0; j < i; ++j)
-            require(families[j].family != families[i].family, w, "families", to_string(families[i].family), "listed twice");
+            require(families[j].family != families[i].family, w, "families", to_string(families[i].family),
+                    "listed twice");
         weight_sum += families[i].weight;
     }
     require(weight_sum > 0.0, w, "families", weight_sum, "weights must not all be 0");

@@ -79,14 +79,17 @@ public:
         StudyConfig c;
         c.source = source();
         if (root.IsNull())
-            fail("<root>", "", "the file is empty (or only comments): a study config states `version: " +
-                                   std::to_string(kStudyConfigVersion) + "` and the keys it changes");
+            fail("<root>", "",
+                 "the file is empty (or only comments): a study config states `version: " +
+                     std::to_string(kStudyConfigVersion) + "` and the keys it changes");
         keys(root, "",
-             {"version", "episodes", "seed", "duration", "map_resolution", "laser", "people_source", "local_planner", "leg_model",
-              "bootstrap_resamples", "accuracies", "emotions", "ages", "walker_speed", "laser_noise", "families"});
+             {"version", "episodes", "seed", "duration", "map_resolution", "laser", "people_source", "local_planner",
+              "leg_model", "bootstrap_resamples", "accuracies", "emotions", "ages", "walker_speed", "laser_noise",
+              "families"});
         if (!root["version"])
-            fail("version", "missing", "a study config starts with `version: " + std::to_string(kStudyConfigVersion) +
-                                           "` (so that a file cut off or of another kind cannot pass as valid)");
+            fail("version", "missing",
+                 "a study config starts with `version: " + std::to_string(kStudyConfigVersion) +
+                     "` (so that a file cut off or of another kind cannot pass as valid)");
         if (integer(root["version"], "version", 0, 1000000) != kStudyConfigVersion)
             fail("version", text(root["version"]),
                  "unsupported (this emonav reads version " + std::to_string(kStudyConfigVersion) + ")");
@@ -101,11 +104,13 @@ public:
             c.local_planner = parse_local_planner(string(root["local_planner"], "local_planner"), source());
         if (root["leg_model"]) {
             std::filesystem::path p = string(root["leg_model"], "leg_model");
-            if (p.is_relative() && !source().empty() && source().front() != '<') p = std::filesystem::path(source()).parent_path() / p;
+            if (p.is_relative() && !source().empty() && source().front() != '<')
+                p = std::filesystem::path(source()).parent_path() / p;
             c.leg_model = p.string();
         }
         if (root["bootstrap_resamples"])
-            c.bootstrap_resamples = static_cast<int>(integer(root["bootstrap_resamples"], "bootstrap_resamples", 100, 1000000));
+            c.bootstrap_resamples =
+                static_cast<int>(integer(root["bootstrap_resamples"], "bootstrap_resamples", 100, 1000000));
         if (const YAML::Node a = root["accuracies"]) {
             if (!a.IsSequence() || a.size() == 0) fail("accuracies", text(a), "must be a non-empty list of numbers");
             c.accuracies.clear();
@@ -149,7 +154,9 @@ public:
                 try {
                     fam = parse_study_family(name, source() + ": " + key);
                 } catch (const Error&) {
-                    fail(key, name, "unknown family (allowed: passing_standing, corridor_oncoming, crossing, group, cluttered_room)");
+                    fail(key, name,
+                         "unknown family (allowed: passing_standing, corridor_oncoming, crossing, group, "
+                         "cluttered_room)");
                 }
                 for (const auto& existing : c.families)
                     if (existing.family == fam) fail(key, name, "duplicate family");
@@ -161,7 +168,6 @@ public:
         c.validate();
         return c;
     }
-
 };
 
 }  // namespace

@@ -102,8 +102,8 @@ std::string study_violation_figure_svg(const StudySummary& summary) {
     for (std::size_t gi = 0; gi < groups.size(); ++gi) {
         const StudyGroup& g = *groups[gi];
         const double x0 = f.left + gi * gw + 0.1 * gw;
-        doc.text(f.left + (gi + 0.5) * gw, f.height - f.bottom + 18, group_name(g) + " (n=" + std::to_string(g.episodes) + ")",
-                 12, "middle");
+        doc.text(f.left + (gi + 0.5) * gw, f.height - f.bottom + 18,
+                 group_name(g) + " (n=" + std::to_string(g.episodes) + ")", 12, "middle");
         for (std::size_t c = 0; c < g.cells.size(); ++c) {
             const StudyCell& cell = g.cells[c];
             if (cell.episodes == 0) continue;
@@ -137,7 +137,8 @@ std::string study_path_figure_svg(const std::vector<StudyRow>& rows, const Study
                            (r.condition != StudyConditionKind::noisy || summary.conditions[c].accuracy == r.accuracy)))
             ++c;
         if (c == nc) continue;
-        const std::size_t g = static_cast<std::size_t>(std::find(emotions.begin(), emotions.end(), r.emotion) - emotions.begin());
+        const std::size_t g =
+            static_cast<std::size_t>(std::find(emotions.begin(), emotions.end(), r.emotion) - emotions.begin());
         const double detour = r.path_length_m - r.straight_m;
         if (g < emotions.size()) data[g * nc + c].push_back(detour);
         data[emotions.size() * nc + c].push_back(detour);
@@ -150,7 +151,9 @@ std::string study_path_figure_svg(const std::vector<StudyRow>& rows, const Study
     f.lo = std::floor(lo / step) * step;
     f.hi = std::max(f.lo + step, std::ceil(hi / step) * step);
     report::SvgDocument doc(f.width, f.height);
-    axes(doc, f, "Path length minus the straight start-goal line (goal-reaching episodes; box: quartiles, whiskers: min-max)", "path - straight line [m]", 1);
+    axes(doc, f,
+         "Path length minus the straight start-goal line (goal-reaching episodes; box: quartiles, whiskers: min-max)",
+         "path - straight line [m]", 1);
     legend(doc, f, summary.conditions);
     const double gw = f.plot_w() / static_cast<double>(ng);
     const double bw = 0.8 * gw / std::max<double>(1.0, static_cast<double>(nc));

@@ -85,7 +85,8 @@ public:
             }
             case StudyFamily::corridor_oncoming: {
                 const double y = cy + side(rng_) * f_.lateral_offset.draw(rng_);
-                PersonSpec p = make_person(1, d_, age(), Behaviour::social_force, core::Pose2(1.0 + length, y, core::kPi));
+                PersonSpec p =
+                    make_person(1, d_, age(), Behaviour::social_force, core::Pose2(1.0 + length, y, core::kPi));
                 p.waypoints = {Vec2(1.0, y)};
                 s.people.push_back(p);
                 break;
@@ -94,8 +95,8 @@ public:
                 const double d = f_.person_distance.draw(rng_);
                 const double dir = side(rng_);  // +1: from the right (low y) to the left
                 const double y0 = dir > 0 ? 0.8 : width - 0.8, y1 = dir > 0 ? width - 0.8 : 0.8;
-                PersonSpec p = make_person(1, d_, age(), Behaviour::social_force,
-                                           core::Pose2(1.0 + d, y0, dir * 0.5 * core::kPi));
+                PersonSpec p =
+                    make_person(1, d_, age(), Behaviour::social_force, core::Pose2(1.0 + d, y0, dir * 0.5 * core::kPi));
                 p.waypoints = {Vec2(1.0 + d, y1)};
                 // Meet the robot near the crossing point: the robot needs about d / 0.5 m/s (+0.5 s to
                 // accelerate), the walker (cy - 0.8) / speed; plus a random jitter.
@@ -171,7 +172,8 @@ private:
 
 std::uint64_t study_episode_seed(std::uint64_t study_seed, int index) {
     using core::detail::splitmix64_hash;
-    return splitmix64_hash(splitmix64_hash(study_seed) ^ (static_cast<std::uint64_t>(index) * 0xD1B54A32D192ED03ull + 1));
+    return splitmix64_hash(splitmix64_hash(study_seed) ^
+                           (static_cast<std::uint64_t>(index) * 0xD1B54A32D192ED03ull + 1));
 }
 
 StudyEpisode generate_study_episode(const StudyConfig& config, int index) {
@@ -187,8 +189,8 @@ StudyEpisode generate_study_episode(const StudyConfig& config, int index) {
     const StudyFamilyParams& family = config.families[weighted_index(rng, weights)];
     e.family = family.family;
     Draws d;
-    d.emotion = config.emotions[std::min(config.emotions.size() - 1,
-                                         static_cast<std::size_t>(unit(rng) * static_cast<double>(config.emotions.size())))];
+    d.emotion = config.emotions[std::min(
+        config.emotions.size() - 1, static_cast<std::size_t>(unit(rng) * static_cast<double>(config.emotions.size())))];
     d.speed = config.walker_speed.draw(rng);
     d.noise = config.laser_noise.draw(rng);
 

@@ -30,7 +30,9 @@ std::string fixed(double v, int decimals) {
 // The summary's numbers: 6 significant digits, null when not finite.
 nlohmann::ordered_json number(double v) { return detail::rounded_number_or_null(v); }
 
-nlohmann::ordered_json interval(double lo, double hi) { return nlohmann::ordered_json::array({number(lo), number(hi)}); }
+nlohmann::ordered_json interval(double lo, double hi) {
+    return nlohmann::ordered_json::array({number(lo), number(hi)});
+}
 
 void add_condition(nlohmann::ordered_json& j, const StudyCondition& c) {
     j["condition"] = std::string(to_string(c.kind));
@@ -116,9 +118,10 @@ std::string study_csv(const std::vector<StudyRow>& rows) {
            << to_string(r.age) << ',' << r.people << ',' << fixed(r.walker_speed, 3) << ',' << fixed(r.laser_noise, 4)
            << ',' << to_string(r.condition) << ',' << fixed(r.accuracy, 3) << ',' << (r.reached_goal ? 1 : 0) << ','
            << r.collisions << ',' << r.person_collisions << ',' << fixed(r.max_sii, 4) << ',' << (r.violation ? 1 : 0)
-           << ',' << (r.phys_violation ? 1 : 0) << ',' << fixed(r.path_length_m, 3) << ',' << fixed(r.straight_m, 3) << ',' << fixed(r.time_s, 2) << ','
-           << fixed(r.min_center_distance_m, 3) << ',' << fixed(r.min_surface_distance_m, 3) << ',' << fixed(r.time_above_threshold_s, 2) << ',' << r.true_zone_entries
-           << ',' << r.plan_failures << '\n';
+           << ',' << (r.phys_violation ? 1 : 0) << ',' << fixed(r.path_length_m, 3) << ',' << fixed(r.straight_m, 3)
+           << ',' << fixed(r.time_s, 2) << ',' << fixed(r.min_center_distance_m, 3) << ','
+           << fixed(r.min_surface_distance_m, 3) << ',' << fixed(r.time_above_threshold_s, 2) << ','
+           << r.true_zone_entries << ',' << r.plan_failures << '\n';
     }
     return os.str();
 }
@@ -151,13 +154,15 @@ std::string study_summary_json(const StudySummary& summary, const StudyConfig& c
 
 std::string study_summary_markdown(const StudySummary& summary, const StudyConfig& config) {
     std::ostringstream os;
-    os << "# emonav study\n\n" << summary.episodes << " episodes x " << summary.conditions.size()
-       << " conditions, seed " << config.seed << ", people source " << to_string(config.people_source)
-       << ", local planner " << to_string(config.local_planner) << ", duration limit " << num(config.duration, 0)
+    os << "# emonav study\n\n"
+       << summary.episodes << " episodes x " << summary.conditions.size() << " conditions, seed " << config.seed
+       << ", people source " << to_string(config.people_source) << ", local planner " << to_string(config.local_planner)
+       << ", duration limit " << num(config.duration, 0)
        << " s. Violation: max SII with the true zone above 0.14. Path and time: means over the episodes that reached "
           "the goal.\n\n";
     os << "## Per emotion and condition\n\n"
-          "| emotion | condition | episodes | zone violation | phys. violation | collision | goal | path [m] | time [s] | "
+          "| emotion | condition | episodes | zone violation | phys. violation | collision | goal | path [m] | time "
+          "[s] | "
           "mean max SII |\n|---|---|---|---|---|---|---|---|---|---|\n";
     auto cells = [&](const StudyGroup& g, const std::string& name) {
         for (const auto& c : g.cells)
@@ -168,7 +173,8 @@ std::string study_summary_markdown(const StudySummary& summary, const StudyConfi
     for (const auto& g : summary.emotions) cells(g, std::string(to_string(g.emotion)));
     cells(summary.overall, "all");
     os << "\n## Paired differences (condition minus blind, same episodes)\n\n"
-          "| emotion | condition | pairs | violation diff [95 % CI] | McNemar p | path pairs | path diff [m] [95 % CI] | "
+          "| emotion | condition | pairs | violation diff [95 % CI] | McNemar p | path pairs | path diff [m] [95 % CI] "
+          "| "
           "Wilcoxon p |\n|---|---|---|---|---|---|---|---|\n";
     auto comparisons = [&](const StudyGroup& g, const std::string& name) {
         for (const auto& c : g.comparisons)

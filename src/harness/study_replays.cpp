@@ -18,8 +18,8 @@ bool collided(const StudyRow& r) { return r.collisions > 0 || r.person_collision
 std::size_t condition_index(const StudyConfig& config, const StudyRow& row) {
     const std::vector<StudyCondition> conditions = config.conditions();
     for (std::size_t c = 0; c < conditions.size(); ++c)
-        if (conditions[c].kind == row.condition && (row.condition != StudyConditionKind::noisy ||
-                                                    conditions[c].accuracy == row.accuracy))
+        if (conditions[c].kind == row.condition &&
+            (row.condition != StudyConditionKind::noisy || conditions[c].accuracy == row.accuracy))
             return c;
     StudyCondition wanted{row.condition, row.accuracy};
     throw field_error("rerun_study_row", "row.condition", wanted.label(), "is not a condition of this study");
@@ -65,7 +65,7 @@ std::vector<std::string> write_study_replays(const StudyConfig& config, const st
     std::optional<perception::RandomForest> loaded;
     if (config.people_source == PeopleSource::detector && !forest) {
         loaded = perception::RandomForest::load(config.leg_model.empty() ? perception::default_leg_model_path()
-                                                                        : config.leg_model);
+                                                                         : config.leg_model);
         forest = &*loaded;
     }
     std::vector<RunResult> results;

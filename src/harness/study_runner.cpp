@@ -124,7 +124,7 @@ std::vector<StudyRow> run_study(const StudyConfig& config, const StudyRunOptions
     std::optional<perception::RandomForest> loaded;
     if (config.people_source == PeopleSource::detector && !forest) {
         loaded = perception::RandomForest::load(config.leg_model.empty() ? perception::default_leg_model_path()
-                                                                        : config.leg_model);
+                                                                         : config.leg_model);
         forest = &*loaded;
     }
     unsigned jobs = options.jobs > 0 ? static_cast<unsigned>(options.jobs) : std::thread::hardware_concurrency();

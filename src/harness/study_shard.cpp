@@ -36,8 +36,9 @@ class FieldReader {
 public:
     FieldReader(const json& object, std::string source, std::string prefix)
         : object_(object), source_(std::move(source)), prefix_(std::move(prefix)) {
-        if (!object_.is_object()) throw field_error(source_, prefix_.empty() ? "document" : prefix_, "not an object",
-                                                    "expected a JSON object");
+        if (!object_.is_object())
+            throw field_error(source_, prefix_.empty() ? "document" : prefix_, "not an object",
+                              "expected a JSON object");
     }
 
     const json& at(const char* key) const {
@@ -134,7 +135,8 @@ StudyRow parse_row(const json& j, const std::string& source, std::size_t index) 
     r.episode = static_cast<int>(f.integer("episode", 0, kMaxInt));
     r.family = f.named("family", [](const std::string& s, const std::string& w) { return parse_study_family(s, w); });
     r.seed = f.unsigned_integer("seed");
-    r.emotion = f.named("emotion", [](const std::string& s, const std::string& w) { return proxemics::parse_emotion(s, w); });
+    r.emotion =
+        f.named("emotion", [](const std::string& s, const std::string& w) { return proxemics::parse_emotion(s, w); });
     r.age = f.named("age", [](const std::string& s, const std::string& w) { return proxemics::parse_age_group(s, w); });
     r.people = static_cast<int>(f.integer("people", 0, kMaxInt));
     r.walker_speed = f.real("walker_speed_mps");
@@ -201,7 +203,8 @@ StudyShardResult parse_study_shard_json(std::string_view text, const std::string
     }
     const FieldReader top(doc, source, "");
     if (top.text("format") != kFormat)
-        throw field_error(source, "format", top.text("format"), "not an emonav study shard (expected emonav-study-shard)");
+        throw field_error(source, "format", top.text("format"),
+                          "not an emonav study shard (expected emonav-study-shard)");
     top.integer("version", kVersion, kVersion);
     StudyShardResult result;
     result.shard.count = static_cast<int>(top.integer("shards", 1, 100000));
@@ -230,7 +233,8 @@ void write_study_shard(const StudyShardResult& result, const std::string& dir) {
 StudyShardResult read_study_shard(const std::string& dir) {
     const std::string path = (std::filesystem::path(dir) / kStudyShardFile).string();
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path + ": cannot open study shard file (is " + dir + " the --out folder of a study --shard run?)");
+    if (!in)
+        throw Error(path + ": cannot open study shard file (is " + dir + " the --out folder of a study --shard run?)");
     std::ostringstream text;
     text << in.rdbuf();
     return parse_study_shard_json(text.str(), path);
@@ -275,8 +279,8 @@ MergedStudy merge_study_shards(const std::vector<std::string>& dirs) {
         for (const StudyRow& r : shards[i].rows) {
             const int c = condition_index(r, conditions);
             if (r.episode >= merged.config.episodes || c < 0 || !shards[i].shard.contains(r.episode))
-                throw Error("study merge: " + dirs[i] + ": a row (episode " + std::to_string(r.episode) + ", condition " +
-                            std::string(to_string(r.condition)) + ") does not belong to shard " +
+                throw Error("study merge: " + dirs[i] + ": a row (episode " + std::to_string(r.episode) +
+                            ", condition " + std::string(to_string(r.condition)) + ") does not belong to shard " +
                             shards[i].shard.label() + " of this study");
             const std::size_t slot = static_cast<std::size_t>(r.episode) * nc + static_cast<std::size_t>(c);
             if (filled[slot])

@@ -15,13 +15,12 @@ void EpisodeParams::validate() const {
     body_radii.validate();
     require(std::isfinite(intimate_radius) && intimate_radius > 0.0, w, "intimate_radius", intimate_radius,
             "must be finite and > 0");
-    require(std::isfinite(personal_radius) && personal_radius > intimate_radius, w, "personal_radius",
-            personal_radius, "must be finite and > intimate_radius");
+    require(std::isfinite(personal_radius) && personal_radius > intimate_radius, w, "personal_radius", personal_radius,
+            "must be finite and > intimate_radius");
     require(std::isfinite(social_radius) && social_radius > personal_radius, w, "social_radius", social_radius,
             "must be finite and > personal_radius");
     require(std::isfinite(collision_margin), w, "collision_margin", collision_margin, "must be finite");
-    require(std::isfinite(still_speed) && still_speed >= 0.0, w, "still_speed", still_speed,
-            "must be finite and >= 0");
+    require(std::isfinite(still_speed) && still_speed >= 0.0, w, "still_speed", still_speed, "must be finite and >= 0");
     require(std::isfinite(still_yaw_rate) && still_yaw_rate >= 0.0, w, "still_yaw_rate", still_yaw_rate,
             "must be finite and >= 0");
     sii.validate();
@@ -73,8 +72,8 @@ StepMetrics EpisodeRecorder::record(double t, const core::Pose2& robot, const st
     scratch_.clear();
     for (const proxemics::Person& p : people) {
         // Non-finite positions/velocities are caught (with the person's id) by the main overload.
-        scratch_.push_back(make_human_state(p, params_.personal_distances.lookup(p.emotion, p.age),
-                                            params_.body_radii.lookup(p.age)));
+        scratch_.push_back(
+            make_human_state(p, params_.personal_distances.lookup(p.emotion, p.age), params_.body_radii.lookup(p.age)));
     }
     return record(t, robot, scratch_.data(), scratch_.size());
 }
@@ -259,7 +258,8 @@ EpisodeMetrics EpisodeRecorder::metrics() const {
     out.mean_speed = out.duration_s > 0.0 ? out.path_length_m / out.duration_s : 0.0;
     out.mean_acceleration = accel_count_ > 0 ? accel_sum_ / static_cast<double>(accel_count_) : 0.0;
     out.mean_jerk = jerk_count_ > 0 ? jerk_sum_ / static_cast<double>(jerk_count_) : 0.0;
-    if (irregularity_count_ > 0) out.path_irregularity_rad = irregularity_sum_ / static_cast<double>(irregularity_count_);
+    if (irregularity_count_ > 0)
+        out.path_irregularity_rad = irregularity_sum_ / static_cast<double>(irregularity_count_);
     else if (params_.has_goal && steps_ > 0) out.path_irregularity_rad = 0.0;
     out.people.clear();
     out.people.reserve(tracks_.size());

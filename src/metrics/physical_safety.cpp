@@ -1,10 +1,10 @@
 // Robot-person clearance with FCL (GJK/EPA via libccd) and the analytic closed forms.
 #include "emonav/metrics/physical_safety.hpp"
 
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,10 +29,7 @@ struct ClearanceChecker::Impl {
     fcl::CollisionRequestd collision_request;
 
     explicit Impl(const RobotBodyParams& p)
-        : params(p),
-          robot_cylinder(p.radius, p.height),
-          robot_box(p.length, p.width, p.height),
-          person(0.3, p.height) {
+        : params(p), robot_cylinder(p.radius, p.height), robot_box(p.length, p.width, p.height), person(0.3, p.height) {
         robot_cylinder.computeLocalAABB();
         robot_box.computeLocalAABB();
         person.computeLocalAABB();
@@ -77,9 +74,9 @@ Clearance ClearanceChecker::query(const core::Pose2& robot, const core::Vec2& pe
     tf_robot.linear() = Eigen::AngleAxisd(robot.yaw, fcl::Vector3d::UnitZ()).toRotationMatrix();
     fcl::Transform3d tf_person = fcl::Transform3d::Identity();
     tf_person.translation() = fcl::Vector3d(person.x(), person.y(), zc);
-    const fcl::CollisionGeometryd* robot_geom =
-        m.params.shape == RobotShape::cylinder ? static_cast<const fcl::CollisionGeometryd*>(&m.robot_cylinder)
-                                               : static_cast<const fcl::CollisionGeometryd*>(&m.robot_box);
+    const fcl::CollisionGeometryd* robot_geom = m.params.shape == RobotShape::cylinder
+                                                    ? static_cast<const fcl::CollisionGeometryd*>(&m.robot_cylinder)
+                                                    : static_cast<const fcl::CollisionGeometryd*>(&m.robot_box);
 
     fcl::CollisionResultd collision_result;
     fcl::collide(robot_geom, tf_robot, &m.person, tf_person, m.collision_request, collision_result);

@@ -1,7 +1,7 @@
 // Trajectory CSV: strict reader (every bad row is an error with its line number) and writer.
+#include "emonav/metrics/trajectory_csv.hpp"
 #include "emonav/core/detail/parse_number.hpp"
 #include "emonav/core/detail/regular_file.hpp"
-#include "emonav/metrics/trajectory_csv.hpp"
 
 #include <algorithm>
 #include <array>
@@ -17,8 +17,8 @@
 namespace emonav::metrics {
 namespace {
 
-constexpr std::array<std::string_view, 11> kColumns = {"t",        "robot_x",  "robot_y",   "robot_yaw",
-                                                       "person_id", "person_x", "person_y",  "person_vx",
+constexpr std::array<std::string_view, 11> kColumns = {"t",         "robot_x",  "robot_y",  "robot_yaw",
+                                                       "person_id", "person_x", "person_y", "person_vx",
                                                        "person_vy", "emotion",  "age"};
 enum Col { T, RX, RY, RYAW, PID, PX, PY, PVX, PVY, EMO, AGE };
 
@@ -56,8 +56,7 @@ int parse_id(const std::string& text, const std::string& at) {
     errno = 0;
     char* end = nullptr;
     const long v = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || v < -2147483647L ||
-        v > 2147483647L)
+    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || v < -2147483647L || v > 2147483647L)
         throw field_error(at, "person_id", text, "not an integer");
     return static_cast<int>(v);
 }
@@ -95,8 +94,9 @@ void check_gaps(const Trajectory& tr, const std::vector<std::size_t>& step_lines
         if (intervals[i] <= params.max_gap_factor * period) continue;
         std::ostringstream why;
         why.precision(6);
-        why << "jumps " << intervals[i] << " s after the previous step, more than max_gap_factor = "
-            << params.max_gap_factor << " times the log's period " << period << " s (the median step)";
+        why << "jumps " << intervals[i]
+            << " s after the previous step, more than max_gap_factor = " << params.max_gap_factor
+            << " times the log's period " << period << " s (the median step)";
         throw field_error(where(source, step_lines[i + 1]), "t", tr.steps[i + 1].t, why.str());
     }
 }
@@ -118,8 +118,7 @@ Trajectory parse_trajectory_csv(std::istream& in, std::string_view source, const
     while (std::getline(in, line)) {
         ++line_no;
         if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
-            continue;
+        if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
         const std::vector<std::string> fields = split(line);
         const std::string at = where(source, line_no);
         if (!have_header) {

@@ -92,8 +92,10 @@ ClearMotResult evaluate_clear_mot(const std::vector<TrackRow>& tracks_in, const 
                 hyp = track_frames[k];
             }
         }
-        require_unique_ids(truth, frame, [](const TruthRow& row) { return row.person_id; }, "person_id");
-        require_unique_ids(tracks, hyp, [](const TrackRow& row) { return row.track_id; }, "track_id");
+        require_unique_ids(
+            truth, frame, [](const TruthRow& row) { return row.person_id; }, "person_id");
+        require_unique_ids(
+            tracks, hyp, [](const TrackRow& row) { return row.track_id; }, "track_id");
         const std::size_t n_truth = frame.end - frame.begin, n_hyp = hyp.end - hyp.begin;
         person_of_row.assign(n_truth, -1);
         track_taken.assign(n_hyp, 0);
@@ -106,7 +108,8 @@ ClearMotResult evaluate_clear_mot(const std::vector<TrackRow>& tracks_in, const 
             PersonProgress& ps = people[truth[frame.begin + i].person_id];
             if (ps.last_track < 0) continue;
             for (std::size_t j = 0; j < n_hyp; ++j)
-                if (!track_taken[j] && tracks[hyp.begin + j].track_id == ps.last_track && dist(i, j) <= params.match_distance) {
+                if (!track_taken[j] && tracks[hyp.begin + j].track_id == ps.last_track &&
+                    dist(i, j) <= params.match_distance) {
                     person_of_row[i] = static_cast<int>(j);
                     track_taken[j] = 1;
                     break;

@@ -50,8 +50,8 @@ std::string default_leg_model_path() {
         if (readable(c)) return c;
         tried += (tried.empty() ? "" : ", ") + c;
     }
-    throw Error("default leg model: no readable " + std::string(kModelFile) + " (looked at: " +
-                (tried.empty() ? std::string("nothing configured") : tried) +
+    throw Error("default leg model: no readable " + std::string(kModelFile) +
+                " (looked at: " + (tried.empty() ? std::string("nothing configured") : tried) +
                 "); set EMONAV_LEG_MODEL to a forest file or pass one explicitly");
 }
 

@@ -123,7 +123,8 @@ RandomForest RandomForest::load(std::istream& in, std::string_view name, std::si
     int version = 0;
     {
         const auto& t = lr.next("the header 'emonav_forest 2'");
-        if (t.size() != 2 || t[0] != kMagic) throw field_error(lr.at(), "magic", lr.line(), "not an emonav forest file");
+        if (t.size() != 2 || t[0] != kMagic)
+            throw field_error(lr.at(), "magic", lr.line(), "not an emonav forest file");
         version = parse_int<int>(t[1], lr.at(), "version");
         require(version == 1 || version == kVersion, lr.at(), "version", version,
                 "unsupported (this build reads versions 1 and 2)");
@@ -140,12 +141,14 @@ RandomForest RandomForest::load(std::istream& in, std::string_view name, std::si
     {
         lr.next("'description ...'");
         const std::string& line = lr.line();
-        if (line.rfind("description", 0) != 0) throw field_error(lr.at(), "description", line, "expected 'description ...'");
+        if (line.rfind("description", 0) != 0)
+            throw field_error(lr.at(), "description", line, "expected 'description ...'");
         f.description_ = line.size() > 12 ? line.substr(12) : std::string();
     }
     if (version >= 2) {
         const auto& t = lr.next("'threshold T'");
-        if (t.size() != 2 || t[0] != "threshold") throw field_error(lr.at(), "threshold", lr.line(), "expected 'threshold T'");
+        if (t.size() != 2 || t[0] != "threshold")
+            throw field_error(lr.at(), "threshold", lr.line(), "expected 'threshold T'");
         const double v = parse_double(t[1], lr.at(), "threshold");
         require(v >= 0.0 && v <= 1.0, lr.at(), "threshold", v, "must lie in [0, 1]");
         f.decision_threshold_ = v;
@@ -159,12 +162,13 @@ RandomForest RandomForest::load(std::istream& in, std::string_view name, std::si
     }
     for (std::size_t k = 0; k < tree_count; ++k) {
         const auto& t = lr.next("'tree " + std::to_string(k) + " NODES'");
-        if (t.size() != 3 || t[0] != "tree") throw field_error(lr.at(), "tree", lr.line(), "expected 'tree INDEX NODES'");
+        if (t.size() != 3 || t[0] != "tree")
+            throw field_error(lr.at(), "tree", lr.line(), "expected 'tree INDEX NODES'");
         const auto index = parse_int<std::size_t>(t[1], lr.at(), "tree index");
         require(index == k, lr.at(), "tree index", index, "expected " + std::to_string(k));
         const auto count = parse_int<std::size_t>(t[2], lr.at(), "node count");
-        require(count >= 1 && count < (1u << 24) && f.nodes_.size() + count <= kMaxNodes, lr.at(), "node count",
-                count, "must be in [1, 2^24) and the forest at most 5e7 nodes");
+        require(count >= 1 && count < (1u << 24) && f.nodes_.size() + count <= kMaxNodes, lr.at(), "node count", count,
+                "must be in [1, 2^24) and the forest at most 5e7 nodes");
         const auto begin = static_cast<std::uint32_t>(f.nodes_.size());
         f.roots_.push_back(begin);
         std::vector<std::uint8_t> referenced(count, 0);

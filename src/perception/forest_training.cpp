@@ -194,8 +194,7 @@ RandomForest RandomForest::train(const TrainingSet& data, const ForestParams& pa
     std::vector<int> active = params.active_features;
     if (active.empty())
         for (std::size_t f = 0; f < data.dims; ++f) active.push_back(static_cast<int>(f));
-    for (int f : active)
-        require(static_cast<std::size_t>(f) < data.dims, s, "active_features", f, "exceeds dims - 1");
+    for (int f : active) require(static_cast<std::size_t>(f) < data.dims, s, "active_features", f, "exceeds dims - 1");
     std::sort(active.begin(), active.end());
     active.erase(std::unique(active.begin(), active.end()), active.end());
     int mtry = params.features_per_split;

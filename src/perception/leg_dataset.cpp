@@ -126,7 +126,8 @@ CvFolds make_cv_folds(const std::vector<LabelledScan>& scans, CvSplit split, int
             names.size(), "cross-validation needs at least two to hold out");
     CvFolds out;
     out.held_out.resize(count);
-    for (std::size_t g = 0; g < names.size(); ++g) out.held_out[static_cast<std::size_t>(fold_of_group[g])].push_back(names[g]);
+    for (std::size_t g = 0; g < names.size(); ++g)
+        out.held_out[static_cast<std::size_t>(fold_of_group[g])].push_back(names[g]);
     out.fold_of_scan.resize(scans.size());
     for (std::size_t s = 0; s < scans.size(); ++s) out.fold_of_scan[s] = fold_of_group[group_of_scan[s]];
     return out;
@@ -214,8 +215,8 @@ BinaryMetrics evaluate_binary(const std::vector<float>& p, const std::vector<std
 
     const std::size_t negatives = m.clusters - m.positives;
     if (m.positives == 0 || negatives == 0) {
-        m.auc = undefined;                         // a ranking needs both classes
-        m.ap = m.positives ? 1.0 : undefined;      // every positive ranks at precision 1
+        m.auc = undefined;                     // a ranking needs both classes
+        m.ap = m.positives ? 1.0 : undefined;  // every positive ranks at precision 1
         return m;
     }
     std::vector<std::size_t> order(p.size());

@@ -9,9 +9,9 @@ namespace emonav::perception {
 
 ForestParams LegTrainingParams::leg_forest_defaults() {
     ForestParams p;
-    p.features_per_split = 2;               // leg_tracker
-    p.balance = ClassBalance::none;         // leg_tracker (with its 1/50 negatives)
-    p.out_of_bag = false;  // model selection uses held-out recordings, never out-of-bag samples
+    p.features_per_split = 2;        // leg_tracker
+    p.balance = ClassBalance::none;  // leg_tracker (with its 1/50 negatives)
+    p.out_of_bag = false;            // model selection uses held-out recordings, never out-of-bag samples
     return p;
 }
 
@@ -60,7 +60,8 @@ std::vector<LabelledScan> decimated(const std::vector<LabelledScan>& scans, int 
     std::vector<LabelledScan> out;
     out.reserve(scans.size());
     for (const auto& s : scans) {
-        const int offset = static_cast<int>(static_cast<unsigned long long>(s.scan_id) % static_cast<unsigned long long>(k));
+        const int offset =
+            static_cast<int>(static_cast<unsigned long long>(s.scan_id) % static_cast<unsigned long long>(k));
         out.push_back(decimate_scan(s, k, offset));
     }
     return out;
@@ -158,8 +159,8 @@ RandomForest train_leg_model(const std::vector<LabelledScan>& scans, const LegTr
     } else {
         std::set<std::string> recordings;
         for (const auto& s : scans) recordings.insert(recording_of(s));
-        const int folds = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(params.calibration_folds),
-                                                                 recordings.size()));
+        const int folds = static_cast<int>(
+            std::min<std::size_t>(static_cast<std::size_t>(params.calibration_folds), recordings.size()));
         FoldRun run;
         if (folds >= 2) {
             const CvFolds cv = make_cv_folds(scans, CvSplit::folds, folds);

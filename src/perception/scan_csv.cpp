@@ -1,7 +1,7 @@
 // Reader and writer of the scans CSV format (see include/emonav/perception/scan_csv.hpp).
+#include "emonav/perception/scan_csv.hpp"
 #include "emonav/core/detail/parse_number.hpp"
 #include "emonav/core/detail/regular_file.hpp"
-#include "emonav/perception/scan_csv.hpp"
 
 #include <array>
 #include <cmath>
@@ -16,12 +16,10 @@ namespace {
 
 constexpr std::size_t kColumns = 12;
 
-std::string where(std::string_view name, std::size_t line) {
-    return std::string(name) + ":" + std::to_string(line);
-}
+std::string where(std::string_view name, std::size_t line) { return std::string(name) + ":" + std::to_string(line); }
 
-using core::detail::NumberParse;
 using core::detail::number_parse_reason;
+using core::detail::NumberParse;
 using core::detail::parse_number;
 
 /// Parses one header field of a row, or throws naming the line, the field and the real reason.
@@ -134,8 +132,7 @@ void check_row(std::string_view dataset, std::string_view file, std::string_view
     scan.validate(where);
     require(labels.size() == scan.ranges.size(), where, "labels.size()", labels.size(),
             "must equal the number of beams " + std::to_string(scan.ranges.size()));
-    for (auto l : labels)
-        require(l >= -1 && l <= 1, where, "label", static_cast<int>(l), "expected -1, 0 or 1");
+    for (auto l : labels) require(l >= -1 && l <= 1, where, "label", static_cast<int>(l), "expected -1, 0 or 1");
 }
 
 }  // namespace
@@ -147,8 +144,7 @@ void read_scans_csv(std::istream& in, std::string_view name, std::vector<Labelle
     if (!std::getline(in, line)) throw Error(std::string(name) + ": empty file, expected the scans CSV header");
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    require(line == kScansCsvHeader, where(name, 1), "header", line,
-            "expected '" + std::string(kScansCsvHeader) + "'");
+    require(line == kScansCsvHeader, where(name, 1), "header", line, "expected '" + std::string(kScansCsvHeader) + "'");
     while (std::getline(in, line)) {
         ++line_no;
         if (line.empty() || line == "\r") continue;
@@ -226,13 +222,15 @@ void ScanCsvWriter::flush() {
 }
 
 void write_scans_csv(std::ostream& out, const std::vector<LabelledScan>& scans) {
-    for (std::size_t k = 0; k < scans.size(); ++k) check_scans_csv_row(scans[k], "write_scans_csv: row " + std::to_string(k + 1));
+    for (std::size_t k = 0; k < scans.size(); ++k)
+        check_scans_csv_row(scans[k], "write_scans_csv: row " + std::to_string(k + 1));
     ScanCsvWriter writer(out, "write_scans_csv");
     for (const auto& s : scans) writer.write(s);
 }
 
 void write_scans_csv(const std::string& path, const std::vector<LabelledScan>& scans) {
-    for (std::size_t k = 0; k < scans.size(); ++k) check_scans_csv_row(scans[k], path + ": row " + std::to_string(k + 1));
+    for (std::size_t k = 0; k < scans.size(); ++k)
+        check_scans_csv_row(scans[k], path + ": row " + std::to_string(k + 1));
     ScanCsvWriter writer(path);
     for (const auto& s : scans) writer.write(s);
     writer.flush();

@@ -48,7 +48,8 @@ void read_rows(std::istream& in, std::string_view name, std::string_view header,
     const std::vector<std::string_view> columns = split(header);
     std::string line;
     std::size_t line_no = 1;
-    if (!std::getline(in, line)) throw Error(std::string(name) + ": empty file, expected the header '" + std::string(header) + "'");
+    if (!std::getline(in, line))
+        throw Error(std::string(name) + ": empty file, expected the header '" + std::string(header) + "'");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     require(line == header, std::string(name) + ":1", "header", line, "expected '" + std::string(header) + "'");
     std::vector<double> values(columns.size());
@@ -109,7 +110,8 @@ std::vector<TrackRow> read_tracks_csv(std::istream& in, std::string_view name) {
         r.velocity = core::Vec2(v[4], v[5]);
         r.confidence = v[6];
         require(r.confidence >= 0.0 && r.confidence <= 1.0, where, "confidence", r.confidence, "must lie in [0, 1]");
-        require(seen.insert({r.stamp, r.track_id}).second, where, "track_id", r.track_id, "appears twice at this stamp");
+        require(seen.insert({r.stamp, r.track_id}).second, where, "track_id", r.track_id,
+                "appears twice at this stamp");
         out.push_back(r);
     });
     return out;
@@ -123,7 +125,8 @@ std::vector<TruthRow> read_truth_csv(std::istream& in, std::string_view name) {
         r.stamp = v[0];
         r.person_id = id_of(v[1], where, "person_id");
         r.position = core::Vec2(v[2], v[3]);
-        require(seen.insert({r.stamp, r.person_id}).second, where, "person_id", r.person_id, "appears twice at this stamp");
+        require(seen.insert({r.stamp, r.person_id}).second, where, "person_id", r.person_id,
+                "appears twice at this stamp");
         out.push_back(r);
     });
     return out;
@@ -140,7 +143,9 @@ TrackingCsvWriter::TrackingCsvWriter(Kind kind, std::ostream& out, std::string n
 }
 
 TrackingCsvWriter::TrackingCsvWriter(Kind kind, const std::string& path)
-    : kind_(kind), file_(std::make_unique<std::ofstream>(path, std::ios::binary | std::ios::trunc)), out_(file_.get()),
+    : kind_(kind),
+      file_(std::make_unique<std::ofstream>(path, std::ios::binary | std::ios::trunc)),
+      out_(file_.get()),
       name_(path) {
     if (!*file_) throw Error(path + ": cannot create file");
     *out_ << header_of(kind_) << '\n';
@@ -150,7 +155,8 @@ TrackingCsvWriter::TrackingCsvWriter(Kind kind, const std::string& path)
 TrackingCsvWriter::~TrackingCsvWriter() = default;
 
 void TrackingCsvWriter::emit(Kind kind, const double* values, std::size_t count, int id) {
-    require(kind == kind_, name_, "row", header_of(kind), "this writer writes '" + std::string(header_of(kind_)) + "' rows");
+    require(kind == kind_, name_, "row", header_of(kind),
+            "this writer writes '" + std::string(header_of(kind_)) + "' rows");
     for (std::size_t i = 0; i < count; ++i)
         require(std::isfinite(values[i]), name_, "value", values[i], "must be finite");
     require(id >= 0, name_, "id", id, "must be >= 0");

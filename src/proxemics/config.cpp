@@ -1,5 +1,5 @@
-#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/proxemics/config.hpp"
+#include "emonav/core/detail/regular_file.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -23,8 +23,7 @@ void read_radius_map(const YAML::Node& node, ProxemicsParams& p, std::string_vie
             case Emotion::happy: p.happy_radius = v; break;
             case Emotion::neutral: p.neutral_radius = v; break;
             case Emotion::angry: p.angry_radius = v; break;
-            case Emotion::unknown:
-                throw field_error(where, field, v, "unknown emotion always uses the neutral radius");
+            case Emotion::unknown: throw field_error(where, field, v, "unknown emotion always uses the neutral radius");
         }
     }
 }
@@ -79,8 +78,7 @@ ConfusionMatrix read_matrix(const YAML::Node& node, std::string_view where) {
 ProxemicsParams proxemics_params_from_yaml(std::string_view yaml_text, std::string_view where) {
     const YAML::Node root = yu::parse(yaml_text, where);
     yu::require_map(root, where, "");
-    yu::reject_unknown_keys(root, {"radius", "age", "confidence_threshold", "robot_radius", "body_radius"}, where,
-                            "");
+    yu::reject_unknown_keys(root, {"radius", "age", "confidence_threshold", "robot_radius", "body_radius"}, where, "");
     ProxemicsParams p;  // a temporary: the caller only ever sees a fully parsed, validated result
     if (root.IsMap()) {
         if (const YAML::Node n = root["radius"]) read_radius_map(n, p, where);

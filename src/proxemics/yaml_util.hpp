@@ -57,8 +57,7 @@ inline double as_double(const YAML::Node& node, std::string_view where, std::str
         } catch (const YAML::Exception&) {
         }
     }
-    throw field_error(where, key, node.IsScalar() ? node.Scalar() : std::string("<not a scalar>"),
-                      "expected a number");
+    throw field_error(where, key, node.IsScalar() ? node.Scalar() : std::string("<not a scalar>"), "expected a number");
 }
 
 /// The scalar `node` as text; anything else -> emonav::Error naming the key.

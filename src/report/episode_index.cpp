@@ -75,7 +75,8 @@ std::string episode_index_html(const std::string& title, const std::string& intr
         out += "<tr>";
         for (const std::string& c : row.cells) out += "<td>" + xml_escape(c) + "</td>";
         out += "<td class=\"links\">";
-        for (const auto& [label, href] : row.links) out += "<a href=\"" + url_path(href) + "\">" + xml_escape(label) + "</a>";
+        for (const auto& [label, href] : row.links)
+            out += "<a href=\"" + url_path(href) + "\">" + xml_escape(label) + "</a>";
         out += "</td></tr>\n";
     }
     out += "</tbody>\n</table>\n</body>\n</html>\n";

@@ -15,7 +15,7 @@
 namespace emonav::report {
 namespace {
 
-const char* const kPalette[] = {palette::black,  palette::blue,       palette::vermillion, palette::bluish_green,
+const char* const kPalette[] = {palette::black,  palette::blue,           palette::vermillion, palette::bluish_green,
                                 palette::orange, palette::reddish_purple, palette::sky_blue};
 
 std::string palette_colour(std::size_t i) { return kPalette[i % (sizeof kPalette / sizeof kPalette[0])]; }
@@ -36,8 +36,8 @@ std::string tick_label(double v, double step) {
 
 /// World -> pixel mapping with a y flip; equal scale when `equal` is set.
 struct Frame {
-    double x0, x1, y0, y1;       // world box
-    double left, top, w, h;      // plot area [px]
+    double x0, x1, y0, y1;   // world box
+    double left, top, w, h;  // plot area [px]
     double sx, sy;
     double px(double x) const { return left + (x - x0) * sx; }
     double py(double y) const { return top + h - (y - y0) * sy; }
@@ -45,8 +45,16 @@ struct Frame {
 
 /// The plot area inside `st` leaving `right_px` extra room on the right (threshold labels).
 Frame make_frame(double x0, double x1, double y0, double y1, const FigureStyle& st, bool equal, double right_px = 0.0) {
-    Frame f{x0, x1, y0, y1, st.margin_px, st.margin_px * 0.75, st.width_px - 1.75 * st.margin_px - right_px,
-            st.height_px - 1.75 * st.margin_px, 1.0, 1.0};
+    Frame f{x0,
+            x1,
+            y0,
+            y1,
+            st.margin_px,
+            st.margin_px * 0.75,
+            st.width_px - 1.75 * st.margin_px - right_px,
+            st.height_px - 1.75 * st.margin_px,
+            1.0,
+            1.0};
     f.sx = f.w / (x1 - x0);
     f.sy = f.h / (y1 - y0);
     if (equal) {
@@ -129,8 +137,12 @@ void draw_legend(SvgDocument& svg, const std::vector<LegendEntry>& entries, cons
             case LegendEntry::dashdot:
                 svg.line(cx - 10, cy, cx + 10, cy, SvgStyle{"none", e.colour, 1.5, "8,3,2,3", 1.0});
                 break;
-            case LegendEntry::dashed_circle: svg.circle(cx, cy, 6.0, SvgStyle{"none", e.colour, 1.5, "4,3", 1.0}); break;
-            case LegendEntry::dotted_circle: svg.circle(cx, cy, 6.0, SvgStyle{"none", e.colour, 1.2, "1.5,2", 1.0}); break;
+            case LegendEntry::dashed_circle:
+                svg.circle(cx, cy, 6.0, SvgStyle{"none", e.colour, 1.5, "4,3", 1.0});
+                break;
+            case LegendEntry::dotted_circle:
+                svg.circle(cx, cy, 6.0, SvgStyle{"none", e.colour, 1.2, "1.5,2", 1.0});
+                break;
             case LegendEntry::filled_circle:
                 svg.circle(cx, cy, 6.0, SvgStyle{e.colour, "none", 1.0, "", 0.2});
                 svg.circle(cx, cy, 6.0, SvgStyle{"none", e.colour, 1.5, "", 1.0});
@@ -226,8 +238,8 @@ Extent paths_extent(const PathsFigureInput& in) {
             e.grow(p.encounter_robot, in.robot_radius);
         }
     }
-    require(std::isfinite(in.robot_radius) && in.robot_radius > 0.0, "paths_figure_svg", "robot_radius", in.robot_radius,
-            "must be finite and > 0");
+    require(std::isfinite(in.robot_radius) && in.robot_radius > 0.0, "paths_figure_svg", "robot_radius",
+            in.robot_radius, "must be finite and > 0");
     if (in.has_start) {
         check_point(in.start, "start");
         e.grow(in.start, 0.2);
@@ -337,16 +349,20 @@ std::string paths_figure_svg(const PathsFigureInput& in, const FigureStyle& styl
     if (!in.people.empty()) {
         std::vector<std::string> colours;
         for (const FigurePerson& p : in.people)
-            if (std::find(colours.begin(), colours.end(), person_colour(p)) == colours.end()) colours.push_back(person_colour(p));
+            if (std::find(colours.begin(), colours.end(), person_colour(p)) == colours.end())
+                colours.push_back(person_colour(p));
         legend.push_back({LegendEntry::filled_circle, colours.size() == 1 ? colours.front() : palette::grey,
                           colours.size() == 1 ? "true personal zone" : "true personal zone (colour: emotion)"});
-        if (any_planned) legend.push_back({LegendEntry::dashed_circle, palette::planned_zone, "zone used by the robot"});
-        if (any_encounter) legend.push_back({LegendEntry::dotted_circle, palette::robot, "robot at the closest approach"});
+        if (any_planned)
+            legend.push_back({LegendEntry::dashed_circle, palette::planned_zone, "zone used by the robot"});
+        if (any_encounter)
+            legend.push_back({LegendEntry::dotted_circle, palette::robot, "robot at the closest approach"});
     }
     if (in.has_start) legend.push_back({LegendEntry::square, palette::start, "start"});
     if (in.has_goal) legend.push_back({LegendEntry::cross, palette::goal, "goal"});
     const double legend_top = f.top + f.h + kAxisBand;
-    const LegendLayout legend_layout = layout_legend(legend, f.left, legend_top, style.width_px - 1.75 * style.margin_px);
+    const LegendLayout legend_layout =
+        layout_legend(legend, f.left, legend_top, style.width_px - 1.75 * style.margin_px);
     const double height = legend_top + legend_layout.height + 4.0;
 
     SvgDocument svg(style.width_px, height);
@@ -377,8 +393,8 @@ std::string paths_figure_svg(const PathsFigureInput& in, const FigureStyle& styl
 std::string sii_figure_svg(const std::vector<SiiCurve>& curves, double comfort_threshold, double safety_threshold,
                            const std::string& title, const FigureStyle& style) {
     style.validate();
-    require(std::isfinite(comfort_threshold) && comfort_threshold >= 0.0 && comfort_threshold <= 1.0,
-            "sii_figure_svg", "comfort_threshold", comfort_threshold, "must lie in [0, 1]");
+    require(std::isfinite(comfort_threshold) && comfort_threshold >= 0.0 && comfort_threshold <= 1.0, "sii_figure_svg",
+            "comfort_threshold", comfort_threshold, "must lie in [0, 1]");
     require(std::isfinite(safety_threshold) && safety_threshold >= 0.0 && safety_threshold <= 1.0, "sii_figure_svg",
             "safety_threshold", safety_threshold, "must lie in [0, 1]");
     double t0 = INFINITY, t1 = -INFINITY;
@@ -392,10 +408,14 @@ std::string sii_figure_svg(const std::vector<SiiCurve>& curves, double comfort_t
             t1 = std::max(t1, c.t[i]);
         }
     }
-    if (!(t1 > t0)) { t0 = std::isfinite(t0) ? t0 : 0.0; t1 = t0 + 1.0; }
+    if (!(t1 > t0)) {
+        t0 = std::isfinite(t0) ? t0 : 0.0;
+        t1 = t0 + 1.0;
+    }
     const std::string comfort_label = "comfort " + svg_number(comfort_threshold, 3);
     const std::string safety_label = "safety " + svg_number(safety_threshold, 3);
-    const double right = 8.0 + detail::text_width(comfort_label.size() > safety_label.size() ? comfort_label : safety_label, 10.0);
+    const double right =
+        8.0 + detail::text_width(comfort_label.size() > safety_label.size() ? comfort_label : safety_label, 10.0);
     const Frame f = make_frame(t0, t1, 0.0, 1.0, style, false, right);
 
     std::vector<LegendEntry> legend;
@@ -405,7 +425,8 @@ std::string sii_figure_svg(const std::vector<SiiCurve>& curves, double comfort_t
         legend.push_back({LegendEntry::line, curves[i].colour.empty() ? palette_colour(i) : curves[i].colour,
                           curves[i].label.empty() ? "SII " + std::to_string(i + 1) : curves[i].label});
     const double legend_top = f.top + f.h + kAxisBand;
-    const LegendLayout legend_layout = layout_legend(legend, f.left, legend_top, style.width_px - 1.75 * style.margin_px);
+    const LegendLayout legend_layout =
+        layout_legend(legend, f.left, legend_top, style.width_px - 1.75 * style.margin_px);
     const double height = legend_top + legend_layout.height + 4.0;
 
     SvgDocument svg(style.width_px, height);

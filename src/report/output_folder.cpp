@@ -23,8 +23,8 @@ constexpr std::string_view kMarkerTitle = "emonav output folder";
 
 /// What an earlier run's marker says.
 struct Marker {
-    bool present = false;    ///< a marker written by emonav
-    bool complete = false;   ///< state complete (else the run was interrupted)
+    bool present = false;         ///< a marker written by emonav
+    bool complete = false;        ///< state complete (else the run was interrupted)
     std::set<std::string> files;  ///< relative paths of the files it wrote (when complete)
 };
 
@@ -118,10 +118,13 @@ OutputFolder::OutputFolder(const std::string& path, std::string command) : path_
     } else if (verdict == Verdict::replace) {
         // Everything in it is an earlier run's: replace it whole.
         std::vector<fs::path> entries;
-        for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) entries.push_back(it->path());
+        for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+            entries.push_back(it->path());
         for (const fs::path& e : entries) {
             fs::remove_all(e, ec);
-            if (ec) throw field_error(where, "path", path, "cannot remove the earlier run's " + e.string() + ": " + ec.message());
+            if (ec)
+                throw field_error(where, "path", path,
+                                  "cannot remove the earlier run's " + e.string() + ": " + ec.message());
         }
     }
     if (::access(folder.c_str(), W_OK | X_OK) != 0) throw field_error(where, "path", path, "is not writable");
@@ -149,7 +152,8 @@ void require_writable_file(const std::string& path, std::string_view what) {
     const fs::path p(path);
     const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
     std::error_code ec;
-    if (!fs::is_directory(parent, ec)) throw field_error(what, "path", path, "its folder " + parent.string() + " does not exist");
+    if (!fs::is_directory(parent, ec))
+        throw field_error(what, "path", path, "its folder " + parent.string() + " does not exist");
     if (::access(parent.c_str(), W_OK | X_OK) != 0)
         throw field_error(what, "path", path, "its folder " + parent.string() + " is not writable");
     const fs::file_status status = fs::status(p, ec);

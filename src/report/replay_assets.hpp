@@ -5,7 +5,7 @@
 
 namespace emonav::report::detail {
 
-extern const std::string_view kReplayPage;    ///< page.html: the skeleton with {{TITLE}}, {{STYLE}}, {{DATA}}, {{SCRIPT}}
+extern const std::string_view kReplayPage;  ///< page.html: the skeleton with {{TITLE}}, {{STYLE}}, {{DATA}}, {{SCRIPT}}
 extern const std::string_view kReplayStyle;   ///< replay.css
 extern const std::string_view kReplayScript;  ///< replay.js
 

@@ -24,8 +24,8 @@ void require_finite(const core::Vec2& p, const std::string& field) {
 }
 
 void require_finite(const core::Pose2& p, const std::string& field) {
-    require(p.position.allFinite() && std::isfinite(p.yaw), kWhere, field,
-            core::Vec2(p.position).transpose(), "must be finite (position and yaw)");
+    require(p.position.allFinite() && std::isfinite(p.yaw), kWhere, field, core::Vec2(p.position).transpose(),
+            "must be finite (position and yaw)");
 }
 
 void require_radius(double r, const std::string& field, bool positive) {
@@ -36,7 +36,8 @@ void require_radius(double r, const std::string& field, bool positive) {
 void validate_tick(const ReplayData& d, std::size_t k) {
     const ReplayTick& tick = d.ticks[k];
     require(std::isfinite(tick.t), kWhere, at_tick(k, "t"), tick.t, "must be finite");
-    if (k > 0) require(tick.t > d.ticks[k - 1].t, kWhere, at_tick(k, "t"), tick.t, "must be above the previous tick's t");
+    if (k > 0)
+        require(tick.t > d.ticks[k - 1].t, kWhere, at_tick(k, "t"), tick.t, "must be above the previous tick's t");
     require_finite(tick.robot, at_tick(k, "robot"));
     require(std::isfinite(tick.sii) && tick.sii >= 0.0 && tick.sii <= 1.0, kWhere, at_tick(k, "sii"), tick.sii,
             "must lie in [0, 1]");
@@ -123,7 +124,8 @@ std::vector<ReplayEvent> replay_events(const ReplayData& data) {
 }
 
 double nearest_person_distance(const ReplayData& data, std::size_t tick) {
-    require(tick < data.ticks.size(), kWhere, "tick", tick, "must be < ticks.size() = " + std::to_string(data.ticks.size()));
+    require(tick < data.ticks.size(), kWhere, "tick", tick,
+            "must be < ticks.size() = " + std::to_string(data.ticks.size()));
     const ReplayTick& t = data.ticks[tick];
     double best = std::numeric_limits<double>::infinity();
     for (const ReplayPersonState& p : t.people) best = std::min(best, (p.position - t.robot.position).norm());

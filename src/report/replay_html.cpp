@@ -257,7 +257,8 @@ std::string fill_template(std::string_view page, const std::vector<std::pair<std
             break;
         }
         const std::size_t close = page.find("}}", open + 2);
-        if (close == std::string_view::npos) throw Error("replay page template: unterminated {{ at " + std::to_string(open));
+        if (close == std::string_view::npos)
+            throw Error("replay page template: unterminated {{ at " + std::to_string(open));
         out.append(page.substr(i, open - i));
         const std::string_view key = page.substr(open + 2, close - open - 2);
         bool found = false;

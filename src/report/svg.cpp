@@ -51,13 +51,13 @@ std::string SvgDocument::style_attributes(const SvgStyle& s) const {
 }
 
 void SvgDocument::rect(double x, double y, double w, double h, const SvgStyle& style) {
-    body_ += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" + svg_number(w) +
-             "\" height=\"" + svg_number(h) + "\"" + style_attributes(style) + "/>\n";
+    body_ += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" + svg_number(w) + "\" height=\"" +
+             svg_number(h) + "\"" + style_attributes(style) + "/>\n";
 }
 
 void SvgDocument::line(double x1, double y1, double x2, double y2, const SvgStyle& style) {
-    body_ += "<line x1=\"" + svg_number(x1) + "\" y1=\"" + svg_number(y1) + "\" x2=\"" + svg_number(x2) +
-             "\" y2=\"" + svg_number(y2) + "\"" + style_attributes(style) + "/>\n";
+    body_ += "<line x1=\"" + svg_number(x1) + "\" y1=\"" + svg_number(y1) + "\" x2=\"" + svg_number(x2) + "\" y2=\"" +
+             svg_number(y2) + "\"" + style_attributes(style) + "/>\n";
 }
 
 void SvgDocument::circle(double cx, double cy, double r, const SvgStyle& style) {
@@ -112,7 +112,8 @@ void SvgDocument::comment(std::string_view content) {
 
 std::string SvgDocument::str() const {
     require(open_groups_ == 0, "SvgDocument", "open groups", open_groups_, "close every group before str()");
-    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
+           "width=\"" +
            svg_number(width_) + "\" height=\"" + svg_number(height_) + "\" viewBox=\"0 0 " + svg_number(width_) + " " +
            svg_number(height_) + "\">\n" + body_ + "</svg>\n";
 }

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <limits>
 
+#include "emonav/core/error.hpp"
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/costmap/map_io.hpp"
-#include "emonav/core/error.hpp"
 
 namespace emonav::sim {
 
@@ -85,8 +85,8 @@ void check_map(std::vector<BodyOverlap>& out, const Disc& d, const costmap::Cost
             }
         }
     if (deepest > kInitialOverlapTolerance)
-        out.push_back({d.name, "the map's occupied cell (" + std::to_string(at_x) + ", " + std::to_string(at_y) + ")",
-                       deepest});
+        out.push_back(
+            {d.name, "the map's occupied cell (" + std::to_string(at_x) + ", " + std::to_string(at_y) + ")", deepest});
 }
 
 }  // namespace

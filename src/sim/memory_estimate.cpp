@@ -34,8 +34,7 @@ double diagnostic_bytes_per_tick(const Scenario& sc, const RunnerParams& rp) {
     const double trajectory = poses * (2.0 * pose + 3.0 * kPageBytesPerNumber);
     const double zone = sizeof(planning::MovingZone) + sizeof(report::ReplayTrack) +
                         predicted * (point + 2.0 * kPageBytesPerNumber) + 3.0 * kPageBytesPerNumber;
-    const double plan =
-        sizeof(planning::Path) + kPlanVerticesEstimate * (pose + point + 2.0 * kPageBytesPerNumber);
+    const double plan = sizeof(planning::Path) + kPlanVerticesEstimate * (pose + point + 2.0 * kPageBytesPerNumber);
     return static_cast<double>(sizeof(NavTickLog)) + trajectory + zones * zone + plan;
 }
 
@@ -43,13 +42,15 @@ MemoryEstimate estimate_episode_memory(const Scenario& sc, const RunnerParams& r
     MemoryEstimate e;
     const double res = sc.map_resolution;
     const double pad = 0.2;  // sim::World::static_map pads the bounds by 0.2 m on each side
-    e.global_cells = cells(sc.bounds_max.x() - sc.bounds_min.x() + 2 * pad, sc.bounds_max.y() - sc.bounds_min.y() + 2 * pad, res);
+    e.global_cells =
+        cells(sc.bounds_max.x() - sc.bounds_min.x() + 2 * pad, sc.bounds_max.y() - sc.bounds_min.y() + 2 * pad, res);
     e.local_cells = cells(rp.navigator.local_size, rp.navigator.local_size, res);
     e.grid_bytes = (e.global_cells + e.local_cells) * kBytesPerGlobalCell;
 
     e.ticks = std::ceil(sc.duration * sc.control_rate) + 1.0;
     const double people = static_cast<double>(sc.people.size());
-    const double per_tick = static_cast<double>(sizeof(TickSample)) + 2.0 * static_cast<double>(sizeof(metrics::SiiSample)) +
+    const double per_tick = static_cast<double>(sizeof(TickSample)) +
+                            2.0 * static_cast<double>(sizeof(metrics::SiiSample)) +
                             people * static_cast<double>(sizeof(proxemics::Person) + sizeof(double)) +
                             (people + 2.0) * kFigureBytesPerPoint;
     e.diagnostic_bytes = e.ticks * diagnostic_bytes_per_tick(sc, rp);

@@ -39,8 +39,8 @@ void require_diagnostics(const RunResult& r) {
         require(n.trajectory_begin <= n.trajectory_end && n.trajectory_end <= poses, "replay_data",
                 at + "trajectory_end", n.trajectory_end,
                 "must lie in [trajectory_begin, trajectory_poses.size() = " + std::to_string(poses) + "]");
-        require(n.zones_begin <= n.zones_end && n.zones_end <= zones, "replay_data", at + "zones_end",
-                n.zones_end, "must lie in [zones_begin, zone_log.size() = " + std::to_string(zones) + "]");
+        require(n.zones_begin <= n.zones_end && n.zones_end <= zones, "replay_data", at + "zones_end", n.zones_end,
+                "must lie in [zones_begin, zone_log.size() = " + std::to_string(zones) + "]");
     }
 }
 
@@ -73,9 +73,11 @@ void fill_diagnostics(const RunResult& r, std::size_t k, report::ReplayTick& tic
 std::string outcome_line(const RunResult& r) {
     const auto& m = r.metrics;
     char nearest[48] = "nobody";
-    if (std::isfinite(m.min_center_distance_m)) std::snprintf(nearest, sizeof nearest, "%.2f m", m.min_center_distance_m);
+    if (std::isfinite(m.min_center_distance_m))
+        std::snprintf(nearest, sizeof nearest, "%.2f m", m.min_center_distance_m);
     char line[320];
-    std::snprintf(line, sizeof line, "goal %s after %.1f s; path %.2f m; nearest person %s; max SII %.3f; %d collision%s",
+    std::snprintf(line, sizeof line,
+                  "goal %s after %.1f s; path %.2f m; nearest person %s; max SII %.3f; %d collision%s",
                   r.reached_goal ? "reached" : "not reached", r.sim_time_s, m.path_length_m, nearest, m.max_sii_true,
                   r.world_collisions, r.world_collisions == 1 ? "" : "s");
     return line;

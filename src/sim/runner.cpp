@@ -18,8 +18,8 @@ namespace emonav::sim {
 
 namespace {
 
-constexpr double kStuckWindow = 10.0;    // [s] an episode that ends at the time limit is stuck when the robot
-constexpr double kStuckDistance = 0.5;   // [m] moved less than this in the last kStuckWindow seconds
+constexpr double kStuckWindow = 10.0;   // [s] an episode that ends at the time limit is stuck when the robot
+constexpr double kStuckDistance = 0.5;  // [m] moved less than this in the last kStuckWindow seconds
 
 metrics::EpisodeParams episode_params(const Scenario& sc) {
     metrics::EpisodeParams ep;
@@ -74,10 +74,10 @@ EpisodeEnd time_limit_reason(const RunResult& r, nav::NavStatus last) {
 }
 
 bool same_poses(const planning::Path& a, const planning::Path& b) {
-    return a.size() == b.size() && std::equal(a.poses.begin(), a.poses.end(), b.poses.begin(),
-                                              [](const core::Pose2& p, const core::Pose2& q) {
-                                                  return p.position == q.position && p.yaw == q.yaw;
-                                              });
+    return a.size() == b.size() &&
+           std::equal(a.poses.begin(), a.poses.end(), b.poses.begin(), [](const core::Pose2& p, const core::Pose2& q) {
+               return p.position == q.position && p.yaw == q.yaw;
+           });
 }
 
 // The index in out.plans of `plan` (as its vertices), appended unless it is the last one stored.
@@ -167,7 +167,8 @@ struct Runner::Impl {
         out.static_map = world.static_map();
         out.feasible_without_people = feasible_without_people(out.static_map, np, sc);
 
-        nav::SocialNavigator navigator(out.static_map, np, detector ? forest : std::optional<perception::RandomForest>());
+        nav::SocialNavigator navigator(out.static_map, np,
+                                       detector ? forest : std::optional<perception::RandomForest>());
         auto annotator = std::make_unique<detail::TruthAnnotator>(world, rp.emotion_accuracy, sc.seed);
         navigator.set_emotion_source(std::move(annotator));
         navigator.set_goal(sc.goal);

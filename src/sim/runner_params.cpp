@@ -11,10 +11,7 @@
 
 namespace emonav::sim {
 
-
-std::string_view to_string(PeopleSource s) {
-    return s == PeopleSource::detector ? "detector" : "ground_truth";
-}
+std::string_view to_string(PeopleSource s) { return s == PeopleSource::detector ? "detector" : "ground_truth"; }
 
 PeopleSource parse_people_source(std::string_view text, std::string_view where) {
     if (text == "ground_truth") return PeopleSource::ground_truth;

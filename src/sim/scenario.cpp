@@ -1,6 +1,6 @@
 // Scenario YAML loading with strict key and value checks.
-#include "emonav/core/detail/regular_file.hpp"
 #include "emonav/sim/scenario.hpp"
+#include "emonav/core/detail/regular_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -105,7 +105,9 @@ public:
             lp = LaserParams::from_preset(n.Scalar(), source() + ": laser");
             return;
         }
-        keys(n, "laser", {"preset", "beams", "fov_deg", "range_min", "range_max", "rate", "noise_std", "dropout", "mixed_pixels", "mount"});
+        keys(n, "laser",
+             {"preset", "beams", "fov_deg", "range_min", "range_max", "rate", "noise_std", "dropout", "mixed_pixels",
+              "mount"});
         if (n["preset"]) lp = LaserParams::from_preset(string(n["preset"], "laser.preset"), source() + ": laser");
         if (n["beams"]) lp.beams = static_cast<int>(number_in(n["beams"], "laser.beams", 2, 100000, "[2, 100000]"));
         if (n["fov_deg"]) lp.fov = core::deg_to_rad(number_in(n["fov_deg"], "laser.fov_deg", 1e-6, 360.0, "(0, 360]"));
@@ -132,12 +134,14 @@ public:
             s.map_file = p.string();
             s.walls = false;  // the map has its own walls
         }
-        if (n["resolution"]) s.map_resolution = number_in(n["resolution"], "world.resolution", 0.005, 1.0, "[0.005, 1] m");
+        if (n["resolution"])
+            s.map_resolution = number_in(n["resolution"], "world.resolution", 0.005, 1.0, "[0.005, 1] m");
         if (n["bounds"]) {
             const auto b = numbers(n["bounds"], "world.bounds", 4, 4);
             s.bounds_min = Vec2(b[0], b[1]);
             s.bounds_max = Vec2(b[2], b[3]);
-            if (!(b[2] > b[0] && b[3] > b[1])) fail("world.bounds", text(n["bounds"]), "expected [xmin, ymin, xmax, ymax] with max > min");
+            if (!(b[2] > b[0] && b[3] > b[1]))
+                fail("world.bounds", text(n["bounds"]), "expected [xmin, ymin, xmax, ymax] with max > min");
             if ((b[2] - b[0]) * (b[3] - b[1]) > 1e6) fail("world.bounds", text(n["bounds"]), "area must be <= 1e6 m^2");
         } else if (s.map_file.empty()) {
             fail("world.bounds", "", "required when world.map is not given");
@@ -210,26 +214,31 @@ public:
                 fu.center = point(f["center"], k + ".center");
                 if (f["yaw"]) fu.yaw = number(f["yaw"], k + ".yaw");
                 if (fu.kind == Furniture::Kind::post) {
-                    fu = Furniture::post(fu.center, number_in(f["leg_radius"], k + ".leg_radius", 0.005, 2.0, "[0.005, 2] m"));
+                    fu = Furniture::post(fu.center,
+                                         number_in(f["leg_radius"], k + ".leg_radius", 0.005, 2.0, "[0.005, 2] m"));
                     s.furniture.push_back(fu);
                     continue;
                 }
                 if (f["size"]) fu.size = positive_size(f["size"], k + ".size");
-                if (f["leg_radius"]) fu.leg_radius = number_in(f["leg_radius"], k + ".leg_radius", 0.002, 0.2, "[0.002, 0.2] m");
-                if (fu.size.minCoeff() < 4.0 * fu.leg_radius) fail(k + ".size", text(f["size"]), "too small for its legs");
+                if (f["leg_radius"])
+                    fu.leg_radius = number_in(f["leg_radius"], k + ".leg_radius", 0.002, 0.2, "[0.002, 0.2] m");
+                if (fu.size.minCoeff() < 4.0 * fu.leg_radius)
+                    fail(k + ".size", text(f["size"]), "too small for its legs");
                 s.furniture.push_back(fu);
             }
         }
     }
 
     void robot(const YAML::Node& n, Scenario& s) const {
-        keys(n, "robot", {"start", "goal", "goal_tolerance", "radius", "max_linear", "max_angular", "max_linear_acc",
-                          "max_angular_acc", "odom_noise_xy", "odom_noise_yaw"});
+        keys(n, "robot",
+             {"start", "goal", "goal_tolerance", "radius", "max_linear", "max_angular", "max_linear_acc",
+              "max_angular_acc", "odom_noise_xy", "odom_noise_yaw"});
         if (!n["start"]) fail("robot.start", "", "required");
         if (!n["goal"]) fail("robot.goal", "", "required");
         s.robot_start = pose(n["start"], "robot.start");
         s.goal = pose(n["goal"], "robot.goal");
-        if (n["goal_tolerance"]) s.goal_tolerance = number_in(n["goal_tolerance"], "robot.goal_tolerance", 0.01, 10.0, "[0.01, 10] m");
+        if (n["goal_tolerance"])
+            s.goal_tolerance = number_in(n["goal_tolerance"], "robot.goal_tolerance", 0.01, 10.0, "[0.01, 10] m");
         auto pos = [&](const char* key, double& field) {
             if (n[key]) field = number_in(n[key], std::string("robot.") + key, 1e-6, 1e3, "(0, 1e3]");
         };
@@ -238,8 +247,10 @@ public:
         pos("max_angular", s.pepper.max_angular);
         pos("max_linear_acc", s.pepper.max_linear_acc);
         pos("max_angular_acc", s.pepper.max_angular_acc);
-        if (n["odom_noise_xy"]) s.pepper.odom_noise_xy = number_in(n["odom_noise_xy"], "robot.odom_noise_xy", 0.0, 1.0, "[0, 1]");
-        if (n["odom_noise_yaw"]) s.pepper.odom_noise_yaw = number_in(n["odom_noise_yaw"], "robot.odom_noise_yaw", 0.0, 1.0, "[0, 1]");
+        if (n["odom_noise_xy"])
+            s.pepper.odom_noise_xy = number_in(n["odom_noise_xy"], "robot.odom_noise_xy", 0.0, 1.0, "[0, 1]");
+        if (n["odom_noise_yaw"])
+            s.pepper.odom_noise_yaw = number_in(n["odom_noise_yaw"], "robot.odom_noise_yaw", 0.0, 1.0, "[0, 1]");
     }
 
     void people(const YAML::Node& n, Scenario& s) const {
@@ -248,26 +259,30 @@ public:
         for (std::size_t i = 0; i < n.size(); ++i) {
             const std::string k = "people[" + std::to_string(i) + "]";
             const YAML::Node p = n[i];
-            keys(p, k, {"id", "emotion", "emotion_known", "age", "behaviour", "start", "waypoints", "loop", "speed",
-                        "start_delay", "clothing"});
+            keys(p, k,
+                 {"id", "emotion", "emotion_known", "age", "behaviour", "start", "waypoints", "loop", "speed",
+                  "start_delay", "clothing"});
             PersonSpec ps;
             if (!p["id"]) fail(k + ".id", "", "required");
             ps.id = static_cast<int>(number_in(p["id"], k + ".id", 0, 1e9, "[0, 1e9]"));
             if (!ids.insert(ps.id).second) fail(k + ".id", text(p["id"]), "duplicate id");
             if (p["emotion"]) {
                 const std::string e = string(p["emotion"], k + ".emotion");
-                if (e != "happy" && e != "neutral" && e != "angry") fail(k + ".emotion", e, "expected happy, neutral or angry");
+                if (e != "happy" && e != "neutral" && e != "angry")
+                    fail(k + ".emotion", e, "expected happy, neutral or angry");
                 ps.emotion = proxemics::parse_emotion(e, source());
             }
             if (p["emotion_known"]) ps.emotion_known = boolean(p["emotion_known"], k + ".emotion_known");
             if (p["age"]) {
                 const std::string a = string(p["age"], k + ".age");
-                if (a != "child" && a != "adult" && a != "elderly") fail(k + ".age", a, "expected child, adult or elderly");
+                if (a != "child" && a != "adult" && a != "elderly")
+                    fail(k + ".age", a, "expected child, adult or elderly");
                 ps.age = proxemics::parse_age_group(a, source());
             }
             ps.body = LegParams::for_age(ps.age);
             ps.speed = ps.body.desired_speed;
-            if (p["clothing"]) ps.body.clothing = parse_clothing(string(p["clothing"], k + ".clothing"), source() + ": " + k);
+            if (p["clothing"])
+                ps.body.clothing = parse_clothing(string(p["clothing"], k + ".clothing"), source() + ": " + k);
             if (p["behaviour"]) {
                 const std::string b = string(p["behaviour"], k + ".behaviour");
                 if (b == "standing") ps.behaviour = Behaviour::standing;
@@ -286,7 +301,8 @@ public:
                 fail(k + ".waypoints", "", "required for a walking behaviour");
             if (p["loop"]) ps.loop = boolean(p["loop"], k + ".loop");
             if (p["speed"]) ps.speed = number_in(p["speed"], k + ".speed", 0.0, 3.0, "[0, 3] m/s");
-            if (p["start_delay"]) ps.start_delay = number_in(p["start_delay"], k + ".start_delay", 0.0, 1e6, "[0, 1e6] s");
+            if (p["start_delay"])
+                ps.start_delay = number_in(p["start_delay"], k + ".start_delay", 0.0, 1e6, "[0, 1e6] s");
             s.people.push_back(ps);
         }
     }
@@ -304,8 +320,9 @@ public:
     Scenario read(const YAML::Node& root) const {
         Scenario s;
         s.source = source();
-        keys(root, "", {"name", "seed", "duration", "control_rate", "physics_substeps", "world", "robot", "laser",
-                        "people", "overrides", "expect", "description"});
+        keys(root, "",
+             {"name", "seed", "duration", "control_rate", "physics_substeps", "world", "robot", "laser", "people",
+              "overrides", "expect", "description"});
         if (!root["name"]) fail("name", "", "required");
         s.name = string(root["name"], "name");
         if (s.name.empty()) fail("name", s.name, "must not be empty");
@@ -318,9 +335,11 @@ public:
             s.seed = static_cast<std::uint64_t>(seed);
         }
         if (root["duration"]) s.duration = number_in(root["duration"], "duration", 0.1, 86400.0, "[0.1, 86400] s");
-        if (root["control_rate"]) s.control_rate = number_in(root["control_rate"], "control_rate", 0.1, 1000.0, "[0.1, 1000] Hz");
+        if (root["control_rate"])
+            s.control_rate = number_in(root["control_rate"], "control_rate", 0.1, 1000.0, "[0.1, 1000] Hz");
         if (root["physics_substeps"])
-            s.physics_substeps = static_cast<int>(number_in(root["physics_substeps"], "physics_substeps", 1, 1000, "[1, 1000]"));
+            s.physics_substeps =
+                static_cast<int>(number_in(root["physics_substeps"], "physics_substeps", 1, 1000, "[1, 1000]"));
         if (!root["world"]) fail("world", "", "required");
         world(root["world"], s);
         if (!root["robot"]) fail("robot", "", "required");
@@ -337,7 +356,6 @@ public:
         require_no_initial_overlap(s);
         return s;
     }
-
 };
 
 }  // namespace
@@ -347,7 +365,8 @@ void Scenario::validate() const {
     require(std::isfinite(duration) && duration > 0.0, where, "duration", duration, "must be > 0");
     require(std::isfinite(control_rate) && control_rate > 0.0, where, "control_rate", control_rate, "must be > 0");
     require(physics_substeps >= 1, where, "physics_substeps", physics_substeps, "must be >= 1");
-    require(std::isfinite(map_resolution) && map_resolution > 0.0, where, "world.resolution", map_resolution, "must be > 0");
+    require(std::isfinite(map_resolution) && map_resolution > 0.0, where, "world.resolution", map_resolution,
+            "must be > 0");
     require(bounds_min.allFinite() && bounds_max.allFinite() && (bounds_max - bounds_min).minCoeff() > 0.0, where,
             "world.bounds", (bounds_max - bounds_min).transpose(), "must be finite with max > min");
     robot_start.validate(where + ": robot.start");
@@ -358,7 +377,8 @@ void Scenario::validate() const {
     auto inside = [&](const Vec2& p) {
         return p.x() > bounds_min.x() && p.y() > bounds_min.y() && p.x() < bounds_max.x() && p.y() < bounds_max.y();
     };
-    require(inside(robot_start.position), where, "robot.start", robot_start.position.transpose(), "must lie inside world.bounds");
+    require(inside(robot_start.position), where, "robot.start", robot_start.position.transpose(),
+            "must lie inside world.bounds");
     require(inside(goal.position), where, "robot.goal", goal.position.transpose(), "must lie inside world.bounds");
     for (std::size_t i = 0; i < obstacles.size(); ++i)
         require(obstacles[i].vertices.size() >= 3 && obstacles[i].vertices.size() <= 8, where,
@@ -370,7 +390,8 @@ void Scenario::validate() const {
         require(inside(people[i].start.position), where, k + ".start", people[i].start.position.transpose(),
                 "must lie inside world.bounds");
         people[i].body.validate(where + ": " + k + ".body");
-        require(std::isfinite(people[i].speed) && people[i].speed >= 0.0, where, k + ".speed", people[i].speed, "must be >= 0");
+        require(std::isfinite(people[i].speed) && people[i].speed >= 0.0, where, k + ".speed", people[i].speed,
+                "must be >= 0");
     }
 }
 

@@ -11,9 +11,9 @@
 #include "emonav/core/detail/splitmix64.hpp"
 #include "emonav/costmap/cost_values.hpp"
 #include "emonav/costmap/map_io.hpp"
-#include "emonav/sim/initial_overlap.hpp"
 #include "emonav/sim/detail/ray_caster.hpp"
 #include "emonav/sim/detail/social_force.hpp"
+#include "emonav/sim/initial_overlap.hpp"
 
 namespace emonav::sim {
 
@@ -41,15 +41,15 @@ enum class Tag : std::uintptr_t { wall = 1, furniture = 2, robot = 3, person = 4
 class ContactCounter : public b2ContactListener {
 public:
     struct Memory {
-        int touching = 0;                 // fixtures of this body touching the robot now
-        double last_end = -1e300;         // [s] when the last contact with the robot ended
+        int touching = 0;          // fixtures of this body touching the robot now
+        double last_end = -1e300;  // [s] when the last contact with the robot ended
         bool encounter_robot_caused = false;
     };
     int touching = 0;
     ContactStats stats;
     std::vector<ContactEvent> events;
-    std::vector<Memory> memory;           // per body (index in the body's user data)
-    std::vector<int> person_of_body;      // per body: the person's index, or -1
+    std::vector<Memory> memory;       // per body (index in the body's user data)
+    std::vector<int> person_of_body;  // per body: the person's index, or -1
     const b2Body* robot = nullptr;
     b2Vec2 command = b2Vec2(0.0f, 0.0f);  // the robot's commanded velocity, world frame
     const double* time = nullptr;
@@ -175,17 +175,17 @@ struct World::Impl {
     std::vector<b2Body*> person_bodies;
     std::vector<PersonState> people;
     std::vector<detail::WalkerState> walkers;
-    std::vector<std::vector<Vec2>> solids;     // every static outline (walls, obstacles, furniture footprints)
-    std::vector<detail::Segment> segments;     // laser-visible static segments
-    std::vector<detail::Circle> circles;       // laser-visible static circles (furniture legs)
+    std::vector<std::vector<Vec2>> solids;  // every static outline (walls, obstacles, furniture footprints)
+    std::vector<detail::Segment> segments;  // laser-visible static segments
+    std::vector<detail::Circle> circles;    // laser-visible static circles (furniture legs)
     detail::RayCaster caster;
-    std::vector<double> mixed_dist;            // cast ranges after mixed pixels (mix_edges)
+    std::vector<double> mixed_dist;  // cast ranges after mixed pixels (mix_edges)
     std::vector<detail::HitKind> mixed_kind;
-    std::vector<std::uint8_t> blank;           // per beam: never returns
+    std::vector<std::uint8_t> blank;  // per beam: never returns
     std::mt19937_64 laser_rng, odom_rng;
     std::normal_distribution<double> normal{0.0, 1.0};
     std::uniform_real_distribution<double> uniform{0.0, 1.0};
-    core::Twist2 velocity;                     // body frame, after the limits
+    core::Twist2 velocity;  // body frame, after the limits
     core::Pose2 odom;
     long ticks = 0;
     long scans = 0;
@@ -283,8 +283,10 @@ struct World::Impl {
             const double t = 0.1;
             const Vec2 lo = sc.bounds_min, hi = sc.bounds_max;
             const double w = hi.x() - lo.x(), h = hi.y() - lo.y();
-            add_static_polygon(box_outline(Vec2(lo.x() + 0.5 * w, lo.y() - 0.5 * t), Vec2(w + 2 * t, t), 0.0), Tag::wall, true);
-            add_static_polygon(box_outline(Vec2(lo.x() + 0.5 * w, hi.y() + 0.5 * t), Vec2(w + 2 * t, t), 0.0), Tag::wall, true);
+            add_static_polygon(box_outline(Vec2(lo.x() + 0.5 * w, lo.y() - 0.5 * t), Vec2(w + 2 * t, t), 0.0),
+                               Tag::wall, true);
+            add_static_polygon(box_outline(Vec2(lo.x() + 0.5 * w, hi.y() + 0.5 * t), Vec2(w + 2 * t, t), 0.0),
+                               Tag::wall, true);
             add_static_polygon(box_outline(Vec2(lo.x() - 0.5 * t, lo.y() + 0.5 * h), Vec2(t, h), 0.0), Tag::wall, true);
             add_static_polygon(box_outline(Vec2(hi.x() + 0.5 * t, lo.y() + 0.5 * h), Vec2(t, h), 0.0), Tag::wall, true);
         }

@@ -45,7 +45,8 @@ double YamlReader::number(const YAML::Node& n, const std::string& key) const {
     }
 }
 
-double YamlReader::number_in(const YAML::Node& n, const std::string& key, double lo, double hi, const char* range) const {
+double YamlReader::number_in(const YAML::Node& n, const std::string& key, double lo, double hi,
+                             const char* range) const {
     const double v = number(n, key);
     if (v < lo || v > hi) fail(key, text(n), std::string("must be in ") + range);
     return v;
@@ -64,9 +65,11 @@ std::string YamlReader::string(const YAML::Node& n, const std::string& key) cons
     return n.Scalar();
 }
 
-std::vector<double> YamlReader::numbers(const YAML::Node& n, const std::string& key, std::size_t lo, std::size_t hi) const {
+std::vector<double> YamlReader::numbers(const YAML::Node& n, const std::string& key, std::size_t lo,
+                                        std::size_t hi) const {
     if (!n.IsSequence() || n.size() < lo || n.size() > hi)
-        fail(key, text(n), "must be a list of " + std::to_string(lo) + (lo == hi ? "" : "-" + std::to_string(hi)) + " numbers");
+        fail(key, text(n),
+             "must be a list of " + std::to_string(lo) + (lo == hi ? "" : "-" + std::to_string(hi)) + " numbers");
     std::vector<double> out;
     for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
     return out;

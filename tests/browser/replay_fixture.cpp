@@ -9,11 +9,11 @@
 #include <exception>
 #include <iostream>
 
+#include "emonav/report/figures.hpp"
 #include "emonav/report/replay.hpp"
 #include "emonav/sim/replay.hpp"
 #include "emonav/sim/runner.hpp"
 #include "emonav/sim/scenario.hpp"
-#include "emonav/report/figures.hpp"
 
 namespace {
 
@@ -34,7 +34,8 @@ void add_navigator_diagnostics(emonav::report::ReplayData& d) {
             emonav::report::ReplayTrack tr;
             tr.position = p.position + Vec2(0.04, -0.03);
             tr.planned_radius = p.planned_radius;
-            for (double t = kStep; t <= kHorizon + 1e-9; t += kStep) tr.predicted.push_back(tr.position + p.velocity * t);
+            for (double t = kStep; t <= kHorizon + 1e-9; t += kStep)
+                tr.predicted.push_back(tr.position + p.velocity * t);
             tick.tracks.push_back(tr);
         }
     }

@@ -51,7 +51,8 @@ inline void write_text(const std::filesystem::path& p, const std::string& text) 
 inline CliRun run_cli(const std::filesystem::path& cwd, const std::string& args, int seconds = 300) {
     const std::filesystem::path out = cwd / ".cli_stdout", err = cwd / ".cli_stderr";
     const std::string cmd = "cd '" + cwd.string() + "' && timeout -k 5 " + std::to_string(seconds) + " '" +
-                            cli_program().string() + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+                            cli_program().string() + "' " + args + " > '" + out.string() + "' 2> '" + err.string() +
+                            "'";
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -65,10 +66,10 @@ inline CliRun run_cli(const std::filesystem::path& cwd, const std::string& args,
 }  // namespace emonav::test
 
 /// Ends the current test case with a warning (counted as passed) when the CLI is not built.
-#define EMONAV_SKIP_WITHOUT_CLI()                                        \
-    do {                                                                 \
-        if (emonav::test::cli_program().empty()) {                       \
-            WARN("skipped: build the emonav_cli target first");          \
-            return;                                                      \
-        }                                                                \
+#define EMONAV_SKIP_WITHOUT_CLI()                               \
+    do {                                                        \
+        if (emonav::test::cli_program().empty()) {              \
+            WARN("skipped: build the emonav_cli target first"); \
+            return;                                             \
+        }                                                       \
     } while (0)

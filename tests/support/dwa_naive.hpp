@@ -90,8 +90,8 @@ inline std::vector<std::int64_t> field(const costmap::Costmap2D& map, const cost
 }  // namespace naive
 
 /// One cycle of the DWA, naively. `goal` is the path's last pose.
-inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::DwaState& st,
-                                const planning::Path& path, const costmap::Costmap2D& map) {
+inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::DwaState& st, const planning::Path& path,
+                                const costmap::Costmap2D& map) {
     NaiveDwaResult out;
     const double res = map.resolution();
     const core::Pose2& goal = path.poses.back();
@@ -105,7 +105,9 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
     naive::window_of(st.velocity.vx, p.acc_lim_x, T, p.min_vel_x, p.max_vel_x, lx, hx);
     naive::window_of(st.velocity.vy, p.acc_lim_y, T, p.min_vel_y, p.max_vel_y, ly, hy);
     naive::window_of(st.velocity.wz, p.acc_lim_theta, T, -p.max_vel_theta, p.max_vel_theta, lw, hw);
-    auto nearest0 = [](double lo, double hi) { return (lo <= 0 && hi >= 0) ? 0.0 : std::min(std::abs(lo), std::abs(hi)); };
+    auto nearest0 = [](double lo, double hi) {
+        return (lo <= 0 && hi >= 0) ? 0.0 : std::min(std::abs(lo), std::abs(hi));
+    };
     double cap = p.max_vel_trans;
     if (p.slow_down_near_goal) cap = std::min(cap, std::sqrt(2.0 * std::min(p.acc_lim_x, p.acc_lim_y) * goal_dist));
     cap = std::max(cap, std::hypot(nearest0(lx, hx), nearest0(ly, hy))) + 1e-9;
@@ -210,8 +212,9 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
     const auto exit_field = naive::field(map, w, exits, 254);
     // goal_front's target: the local goal pushed forward_point_distance along robot -> goal.
     const Vec2Alias to_goal = local_goal - st.pose.position;
-    const Vec2Alias front = to_goal.norm() > 1e-9 ? Vec2Alias(local_goal + to_goal * (p.forward_point_distance / to_goal.norm()))
-                                                  : local_goal;
+    const Vec2Alias front = to_goal.norm() > 1e-9
+                                ? Vec2Alias(local_goal + to_goal * (p.forward_point_distance / to_goal.norm()))
+                                : local_goal;
     long fx0, fy0;
     map.world_to_map_unbounded(front, fx0, fy0);
     const bool front_free = w.contains(static_cast<int>(fx0), static_cast<int>(fy0)) &&
@@ -242,8 +245,7 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
                 if (!map.in_bounds(x, y) || !obstacle(x, y)) continue;
                 const double dx = x - static_cast<double>(c.x), dy = y - static_cast<double>(c.y);
                 if (dx * dx + dy * dy <= ri * ri) return true;
-                if (fp.shape() == core::Footprint::Shape::polygon &&
-                    fp.contains(pose.to_local(map.map_to_world(x, y))))
+                if (fp.shape() == core::Footprint::Shape::polygon && fp.contains(pose.to_local(map.map_to_world(x, y))))
                     return true;
             }
         return false;
@@ -283,7 +285,10 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
         for (int k = 0; k <= steps && ok; ++k) {
             bool off = false;
             const bool b = bad(traj[static_cast<std::size_t>(k)], off);
-            if (off) { ok = false; break; }
+            if (off) {
+                ok = false;
+                break;
+            }
             costmap::Cell c;
             map.world_to_map(traj[static_cast<std::size_t>(k)].position, c);
             const double cost = map.cost(c.x, c.y);
@@ -314,7 +319,8 @@ inline NaiveDwaResult naive_dwa(const planning::DwaParams& p, const planning::Dw
         const std::int64_t pd = lookup(path_field, end.position), gd = lookup(goal_field, end.position);
         if (pd < 0 || gd < 0) ok = false;
         if (!ok) continue;
-        const core::Vec2 fwd = end.position + p.forward_point_distance * core::Vec2(std::cos(end.yaw), std::sin(end.yaw));
+        const core::Vec2 fwd =
+            end.position + p.forward_point_distance * core::Vec2(std::cos(end.yaw), std::sin(end.yaw));
         const std::int64_t pf = lookup(path_field, fwd), gf = lookup(front_field, fwd);
         planning::DwaCriticScores s;
         s.path_distance = pd * res / 5.0;

@@ -20,7 +20,7 @@ inline std::filesystem::path shared_file(const std::string& relative) {
 }  // namespace emonav::test
 
 /// Ends the current test case with a warning (counted as passed) when `path` is empty.
-#define EMONAV_SKIP_IF_EMPTY(path)                                              \
+#define EMONAV_SKIP_IF_EMPTY(path)                                             \
     do {                                                                       \
         if ((path).empty()) {                                                  \
             WARN("skipped: shared data is not available beside the checkout"); \

@@ -68,8 +68,7 @@ Error field_error(std::string_view where, std::string_view field, const T& value
 
 /// Throws field_error(where, field, value, reason) unless `condition` holds.
 template <typename T>
-void require(bool condition, std::string_view where, std::string_view field, const T& value,
-             std::string_view reason) {
+void require(bool condition, std::string_view where, std::string_view field, const T& value, std::string_view reason) {
     if (!condition) throw field_error(where, field, value, reason);
 }
 

@@ -53,8 +53,8 @@ const FieldSpec<Params>* find_field(const std::vector<FieldSpec<Params>>& table,
 /// it rejects the word; `params` is unchanged then. `shown_name` is the name the user wrote (a file's key,
 /// a ROS parameter). Ranges are not checked here: the struct's validate() checks them.
 template <class Params>
-void set_field_from_text(const FieldSpec<Params>& spec, Params& params, const std::string& text,
-                         std::string_view where, std::string_view shown_name) {
+void set_field_from_text(const FieldSpec<Params>& spec, Params& params, const std::string& text, std::string_view where,
+                         std::string_view shown_name) {
     const auto fail = [&](std::string_view expected) {
         return field_error(where, shown_name, text, std::string("must be ") + std::string(expected));
     };

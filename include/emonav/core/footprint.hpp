@@ -54,8 +54,7 @@ public:
     /// the polygon is not strictly convex, or the origin is not strictly inside.
     static Footprint polygon(std::vector<Vec2> vertices) {
         require(vertices.size() >= 3, "Footprint", "vertices.size()", vertices.size(), "needs at least 3");
-        for (const Vec2& v : vertices)
-            require(v.allFinite(), "Footprint", "vertex", v.transpose(), "must be finite");
+        for (const Vec2& v : vertices) require(v.allFinite(), "Footprint", "vertex", v.transpose(), "must be finite");
         double signed_area = 0.0;
         for (std::size_t i = 0; i < vertices.size(); ++i) {
             const Vec2& a = vertices[i];

@@ -54,9 +54,7 @@ struct Pose2 {
     Vec2 to_local(const Vec2& parent) const { return rotation().inverse() * (parent - position); }
 
     /// The composition this * other (other expressed in this pose's frame); yaw normalised.
-    Pose2 compose(const Pose2& other) const {
-        return {to_parent(other.position), normalize_angle(yaw + other.yaw)};
-    }
+    Pose2 compose(const Pose2& other) const { return {to_parent(other.position), normalize_angle(yaw + other.yaw)}; }
     /// The inverse transform, so that p.compose(p.inverse()) is the identity.
     Pose2 inverse() const {
         const Vec2 p = rotation().inverse() * (-position);

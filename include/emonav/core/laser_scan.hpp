@@ -16,13 +16,13 @@ namespace emonav::core {
 /// Beam i points at angle_min + i * angle_increment. A range that is NaN, infinite, below range_min or
 /// above range_max means "no return" for that beam (sensor_msgs/LaserScan semantics).
 struct LaserScan {
-    double angle_min = 0.0;        ///< angle of the first beam [rad]
-    double angle_increment = 0.0;  ///< angle between beams [rad]; negative for clockwise scanners; != 0
-    double time_increment = 0.0;   ///< time between beams [s] (informational)
-    double scan_time = 0.0;        ///< time between scans [s] (informational)
-    double range_min = 0.0;        ///< minimum valid range [m], >= 0
-    double range_max = 0.0;        ///< maximum valid range [m], > range_min
-    std::vector<float> ranges;     ///< [m], one per beam
+    double angle_min = 0.0;          ///< angle of the first beam [rad]
+    double angle_increment = 0.0;    ///< angle between beams [rad]; negative for clockwise scanners; != 0
+    double time_increment = 0.0;     ///< time between beams [s] (informational)
+    double scan_time = 0.0;          ///< time between scans [s] (informational)
+    double range_min = 0.0;          ///< minimum valid range [m], >= 0
+    double range_max = 0.0;          ///< maximum valid range [m], > range_min
+    std::vector<float> ranges;       ///< [m], one per beam
     std::vector<float> intensities;  ///< optional, empty or one per beam
 
     std::size_t size() const { return ranges.size(); }
@@ -51,10 +51,9 @@ struct LaserScan {
     void validate(std::string_view what = "LaserScan") const {
         require(!ranges.empty(), what, "ranges.size()", ranges.size(), "scan has no beams");
         require(std::isfinite(angle_min), what, "angle_min", angle_min, "must be finite");
-        require(std::isfinite(angle_increment) && angle_increment != 0.0, what, "angle_increment",
-                angle_increment, "must be finite and non-zero");
-        require(std::isfinite(range_min) && range_min >= 0.0, what, "range_min", range_min,
-                "must be finite and >= 0");
+        require(std::isfinite(angle_increment) && angle_increment != 0.0, what, "angle_increment", angle_increment,
+                "must be finite and non-zero");
+        require(std::isfinite(range_min) && range_min >= 0.0, what, "range_min", range_min, "must be finite and >= 0");
         require(std::isfinite(range_max) && range_max > range_min, what, "range_max", range_max,
                 "must be finite and > range_min");
         require(intensities.empty() || intensities.size() == ranges.size(), what, "intensities.size()",

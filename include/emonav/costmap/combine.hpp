@@ -30,7 +30,8 @@ inline std::uint8_t combine_cell(std::uint8_t master, std::uint8_t layer, Combin
             if (layer == cost::unknown) return master;
             if (master == cost::unknown) return layer;
             const unsigned sum = static_cast<unsigned>(master) + layer;
-            return sum >= cost::inscribed ? static_cast<std::uint8_t>(cost::inscribed - 1) : static_cast<std::uint8_t>(sum);
+            return sum >= cost::inscribed ? static_cast<std::uint8_t>(cost::inscribed - 1)
+                                          : static_cast<std::uint8_t>(sum);
         }
     }
     return master;

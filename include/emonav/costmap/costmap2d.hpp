@@ -52,10 +52,10 @@ public:
     Costmap2D(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin,
               std::uint8_t fill = cost::free_space);
 
-    unsigned size_x() const { return size_x_; }                 ///< [cells]
-    unsigned size_y() const { return size_y_; }                 ///< [cells]
-    double resolution() const { return resolution_; }           ///< [m/cell]
-    const core::Vec2& origin() const { return origin_; }        ///< lower-left corner [m]
+    unsigned size_x() const { return size_x_; }                ///< [cells]
+    unsigned size_y() const { return size_y_; }                ///< [cells]
+    double resolution() const { return resolution_; }          ///< [m/cell]
+    const core::Vec2& origin() const { return origin_; }       ///< lower-left corner [m]
     double size_x_m() const { return size_x_ * resolution_; }  ///< [m]
     double size_y_m() const { return size_y_ * resolution_; }  ///< [m]
     std::size_t cell_count() const { return data_.size(); }

@@ -13,9 +13,12 @@ namespace emonav::costmap {
 
 /// Parameters of inflation (costmap_2d InflationPlugin.cfg / nav2 inflation_layer).
 struct InflationParams {
-    double inflation_radius = 0.55;     ///< [m] cells farther than this from every obstacle keep their cost; costmap_2d default 0.55
-    double cost_scaling_factor = 10.0;  ///< [1/m] decay of the cost beyond the inscribed radius; costmap_2d default 10 (Nav2 bringup 3)
-    bool inflate_unknown = false;       ///< unknown cells take any inflated cost > 0 (else only >= 253); costmap_2d default false
+    double inflation_radius =
+        0.55;  ///< [m] cells farther than this from every obstacle keep their cost; costmap_2d default 0.55
+    double cost_scaling_factor =
+        10.0;  ///< [1/m] decay of the cost beyond the inscribed radius; costmap_2d default 10 (Nav2 bringup 3)
+    bool inflate_unknown =
+        false;  ///< unknown cells take any inflated cost > 0 (else only >= 253); costmap_2d default false
     bool inflate_around_unknown = false;  ///< unknown cells are inflated like obstacles; nav2 default false
 
     /// Throws emonav::Error naming the field when inflation_radius is not finite and >= 0 or
@@ -33,9 +36,9 @@ std::uint8_t inflation_cost(double distance, double inscribed_radius, double cos
 /// lethal cell (and unknown cell with inflate_around_unknown) when d <= inflation_radius (+1e-9 m), combined
 /// with the cell's old value as costmap_2d does: an unknown cell takes the cost only when it is >= 253
 /// (any cost > 0 with inflate_unknown), any other cell keeps max(old, cost); obstacle cells themselves
-/// are left as they are (an unknown cell inflated around stays unknown, unlike nav2 which makes it lethal). Exact: equals the
-/// brute-force minimum over all obstacle cells. Time linear in the window (padded by the radius).
-/// One thread per instance.
+/// are left as they are (an unknown cell inflated around stays unknown, unlike nav2 which makes it lethal). Exact:
+/// equals the brute-force minimum over all obstacle cells. Time linear in the window (padded by the radius). One thread
+/// per instance.
 class Inflator {
 public:
     /// Throws emonav::Error on invalid params or an inscribed radius that is not finite and >= 0 [m].
@@ -61,10 +64,10 @@ private:
 
     InflationParams params_;
     double inscribed_radius_ = 0.0;
-    double table_resolution_ = 0.0;     ///< resolution the cost table was built for (0: none)
-    std::uint32_t max_d2_ = 0;          ///< largest squared cell distance that is inflated
-    unsigned cell_radius_ = 0;          ///< floor(sqrt(max_d2_))
-    std::vector<std::uint8_t> costs_;   ///< cost by squared cell distance, 0..max_d2_
+    double table_resolution_ = 0.0;    ///< resolution the cost table was built for (0: none)
+    std::uint32_t max_d2_ = 0;         ///< largest squared cell distance that is inflated
+    unsigned cell_radius_ = 0;         ///< floor(sqrt(max_d2_))
+    std::vector<std::uint8_t> costs_;  ///< cost by squared cell distance, 0..max_d2_
     detail::SiteRule sites_{};
     detail::EdtScratch scratch_;
 };

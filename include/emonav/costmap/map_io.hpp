@@ -27,31 +27,31 @@ const char* to_string(MapMode mode);
 
 /// The metadata of a map_server YAML file.
 struct MapMetadata {
-    std::string image;               ///< image path as written in the YAML (relative to the YAML's folder)
-    double resolution = 0.05;        ///< [m/pixel], finite and > 0
+    std::string image;                       ///< image path as written in the YAML (relative to the YAML's folder)
+    double resolution = 0.05;                ///< [m/pixel], finite and > 0
     core::Vec2 origin = core::Vec2::Zero();  ///< world position of the lower-left pixel's corner [m]
-    double origin_yaw = 0.0;         ///< [rad]; read and kept, but the grid itself is axis-aligned (as costmap_2d)
-    bool negate = false;             ///< invert shades before thresholding
-    double occupied_thresh = 0.65;   ///< occupancy above this is occupied (map_server default 0.65)
-    double free_thresh = 0.196;      ///< occupancy below this is free (map_server default 0.196)
-    MapMode mode = MapMode::trinary; ///< optional key; map_server's default is trinary
+    double origin_yaw = 0.0;          ///< [rad]; read and kept, but the grid itself is axis-aligned (as costmap_2d)
+    bool negate = false;              ///< invert shades before thresholding
+    double occupied_thresh = 0.65;    ///< occupancy above this is occupied (map_server default 0.65)
+    double free_thresh = 0.196;       ///< occupancy below this is free (map_server default 0.196)
+    MapMode mode = MapMode::trinary;  ///< optional key; map_server's default is trinary
 };
 
 /// A map_server occupancy grid: values 0..100 (occupancy percent) or -1 (unknown), row 0 at the bottom
 /// (world y = origin.y), like nav_msgs/OccupancyGrid.
 struct OccupancyGrid {
-    unsigned width = 0;   ///< [cells]
-    unsigned height = 0;  ///< [cells]
-    MapMetadata meta;     ///< the YAML it came from
+    unsigned width = 0;             ///< [cells]
+    unsigned height = 0;            ///< [cells]
+    MapMetadata meta;               ///< the YAML it came from
     std::vector<std::int8_t> data;  ///< width * height values, row-major, bottom row first
 };
 
 /// How occupancy values become costs: costmap_2d's StaticLayer parameters and their defaults.
 struct MapInterpretation {
-    int lethal_threshold = 100;      ///< occupancy >= this is lethal (254) [percent]; costmap_2d default 100
-    bool track_unknown_space = true; ///< unknown (-1) stays 255; otherwise it becomes free; costmap_2d default true
-    bool trinary_costmap = true;     ///< values below the threshold become free; otherwise scaled
-                                     ///< value / lethal_threshold * 254; costmap_2d default true
+    int lethal_threshold = 100;       ///< occupancy >= this is lethal (254) [percent]; costmap_2d default 100
+    bool track_unknown_space = true;  ///< unknown (-1) stays 255; otherwise it becomes free; costmap_2d default true
+    bool trinary_costmap = true;      ///< values below the threshold become free; otherwise scaled
+                                      ///< value / lethal_threshold * 254; costmap_2d default true
 
     /// Throws emonav::Error naming the field when lethal_threshold is outside 1..100.
     void validate() const;

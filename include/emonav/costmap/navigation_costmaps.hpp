@@ -20,10 +20,10 @@ namespace emonav::costmap {
 /// Parameters of make_global_costmap.
 struct GlobalCostmapParams {
     core::Footprint footprint = core::Footprint::pepper();  ///< Pepper's 0.30 m circle (see Footprint::pepper)
-    StaticLayerParams static_layer;       ///< costmap_2d defaults (true overwrite)
-    ObstacleLayerParams obstacle_layer;   ///< costmap_2d defaults, one marking + clearing laser source
-    InflationParams inflation;            ///< costmap_2d defaults (0.55 m, factor 10)
-    bool track_unknown_space = true;      ///< master default 255 (else 0); nav2 bringup's global setting
+    StaticLayerParams static_layer;                         ///< costmap_2d defaults (true overwrite)
+    ObstacleLayerParams obstacle_layer;  ///< costmap_2d defaults, one marking + clearing laser source
+    InflationParams inflation;           ///< costmap_2d defaults (0.55 m, factor 10)
+    bool track_unknown_space = true;     ///< master default 255 (else 0); nav2 bringup's global setting
 
     /// Validates every nested struct; throws emonav::Error naming the field.
     void validate() const;

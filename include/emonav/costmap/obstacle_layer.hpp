@@ -17,11 +17,11 @@ namespace emonav::costmap {
 /// One observation source (costmap_2d per-source parameters and defaults; heights do not apply to a
 /// planar scan).
 struct ObservationSource {
-    std::string name = "scan";    ///< for diagnostics (costmap_2d: the source's name)
-    double obstacle_range = 2.5;  ///< [m] returns closer than this are marked; costmap_2d default 2.5
-    double raytrace_range = 3.0;  ///< [m] beams clear free space up to this; costmap_2d default 3.0
-    bool marking = true;          ///< mark returns; costmap_2d default true
-    bool clearing = false;        ///< ray-trace free space; costmap_2d default false (laser configs set true)
+    std::string name = "scan";       ///< for diagnostics (costmap_2d: the source's name)
+    double obstacle_range = 2.5;     ///< [m] returns closer than this are marked; costmap_2d default 2.5
+    double raytrace_range = 3.0;     ///< [m] beams clear free space up to this; costmap_2d default 3.0
+    bool marking = true;             ///< mark returns; costmap_2d default true
+    bool clearing = false;           ///< ray-trace free space; costmap_2d default false (laser configs set true)
     bool clear_on_no_return = true;  ///< a beam without a return (NaN, +inf, >= range_max) clears up to
                                      ///< raytrace_range without marking (costmap_2d's inf_is_valid
                                      ///< behaviour for max-range readings)
@@ -42,9 +42,9 @@ struct ObstacleLayerParams {
     std::vector<ObservationSource> sources{laser_source()};  ///< add_scan(.., source) indexes this; at least one
     CombinationMethod combination = CombinationMethod::max;  ///< costmap_2d combination_method default 1 (max)
     bool footprint_clearing_enabled = true;  ///< clear the footprint each update; costmap_2d default true
-    bool track_unknown_space = true;  ///< unobserved cells are unknown (else free); costmap_2d inherits
-                                      ///< the master's (default false); true keeps a static map's
-                                      ///< unknown cells unknown under max (nav2 bringup global setting)
+    bool track_unknown_space = true;         ///< unobserved cells are unknown (else free); costmap_2d inherits
+                                             ///< the master's (default false); true keeps a static map's
+                                             ///< unknown cells unknown under max (nav2 bringup global setting)
 
     /// Throws emonav::Error naming the field when there is no source or a source is invalid.
     void validate() const;

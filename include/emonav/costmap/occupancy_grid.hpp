@@ -26,7 +26,7 @@ constexpr std::int8_t cost_to_published_occupancy(std::uint8_t cost) {
 /// otherwise free when `trinary`, else value / lethal_threshold * 254 (static_layer.cpp interpretValue).
 /// Values below -1 or above 100 are treated as unknown.
 constexpr std::uint8_t published_occupancy_to_cost(std::int8_t value, bool trinary = true, bool track_unknown = true,
-                                         int lethal_threshold = 100) {
+                                                   int lethal_threshold = 100) {
     if (value == -1 || value < -1 || value > 100) return track_unknown ? cost::unknown : cost::free_space;
     if (value >= lethal_threshold) return cost::lethal;
     if (trinary) return cost::free_space;

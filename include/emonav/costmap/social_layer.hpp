@@ -128,11 +128,11 @@ private:
         core::Vec2 position = core::Vec2::Zero();
         double cos_h = 1.0;  ///< heading as cos, sin
         double sin_h = 0.0;
-        double radius = 0.0;      ///< zone radius drawn [m] (0 when use_personal_zone is false)
+        double radius = 0.0;         ///< zone radius drawn [m] (0 when use_personal_zone is false)
         double inv2var_front = 0.0;  ///< 1 / (2 varx) ahead
-        bool radial = true;       ///< no front lobe: costs depend on distance only
+        bool radial = true;          ///< no front lobe: costs depend on distance only
         double stamp = 0.0;
-        WorldBounds box;          ///< world box of every cell this entry writes
+        WorldBounds box;  ///< world box of every cell this entry writes
     };
 
     void prepare(Entry& e, const proxemics::Person& p, double radius, double time) const;

@@ -44,11 +44,12 @@ struct BodyRadiusTable {
 /// One person as the metrics judge them (ground truth, map frame). Plain data; no invariants are kept
 /// except by validate().
 struct HumanState {
-    int id = -1;                                         ///< person id, stable over an episode
-    core::Vec2 position = core::Vec2::Zero();            ///< [m], map frame, centre of the body
-    core::Vec2 velocity = core::Vec2::Zero();            ///< [m/s], map frame
-    double personal_distance = proxemics::kNeutralZoneRadius;  ///< TRUE personal distance d_c [m], > 0 (SII sigma = d_c/2)
-    double body_radius = BodyRadiusTable{}.adult;        ///< body cylinder radius [m], > 0 (an adult's, BodyRadiusTable)
+    int id = -1;                               ///< person id, stable over an episode
+    core::Vec2 position = core::Vec2::Zero();  ///< [m], map frame, centre of the body
+    core::Vec2 velocity = core::Vec2::Zero();  ///< [m/s], map frame
+    double personal_distance =
+        proxemics::kNeutralZoneRadius;             ///< TRUE personal distance d_c [m], > 0 (SII sigma = d_c/2)
+    double body_radius = BodyRadiusTable{}.adult;  ///< body cylinder radius [m], > 0 (an adult's, BodyRadiusTable)
     proxemics::Emotion emotion = proxemics::Emotion::neutral;  ///< true emotion (reported only)
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;      ///< age group (reported only)
 
@@ -73,10 +74,11 @@ struct PersonalDistanceTable {
     double happy = proxemics::kHappyZoneRadius;      ///< [m] seed paper (0.5)
     double neutral = proxemics::kNeutralZoneRadius;  ///< [m] seed paper (1.0)
     double angry = proxemics::kAngryZoneRadius;      ///< [m] seed paper (1.5)
-    double unknown = proxemics::kNeutralZoneRadius;  ///< [m] neutral radius (seed paper's "unknown emotion" plans with neutral)
-    double child_factor = 1.0;  ///< [-] multiplies the emotion radius for children; no source, neutral default
-    double adult_factor = 1.0;  ///< [-] for adults
-    double elderly_factor = 1.0;  ///< [-] for elderly people; no source, neutral default
+    double unknown =
+        proxemics::kNeutralZoneRadius;  ///< [m] neutral radius (seed paper's "unknown emotion" plans with neutral)
+    double child_factor = 1.0;          ///< [-] multiplies the emotion radius for children; no source, neutral default
+    double adult_factor = 1.0;          ///< [-] for adults
+    double elderly_factor = 1.0;        ///< [-] for elderly people; no source, neutral default
 
     /// d_c [m] for `emotion` and `age`.
     double lookup(proxemics::Emotion emotion, proxemics::AgeGroup age) const {
@@ -114,8 +116,7 @@ struct PersonalDistanceTable {
 
 /// A HumanState from a proxemics::Person whose `emotion` is taken as the TRUE emotion, with the given true
 /// personal distance [m] and body radius [m]. No validation (call validate() on the result).
-inline HumanState make_human_state(const proxemics::Person& person, double personal_distance,
-                                   double body_radius) {
+inline HumanState make_human_state(const proxemics::Person& person, double personal_distance, double body_radius) {
     HumanState h;
     h.id = person.id;
     h.position = person.position;

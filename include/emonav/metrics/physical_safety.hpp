@@ -23,8 +23,8 @@ enum class ClearanceBackend { fcl, analytic };
 /// Geometry of the robot base for physical safety.
 struct RobotBodyParams {
     RobotShape shape = RobotShape::cylinder;  ///< cylinder (default) or box
-    double radius = core::kPepperRadius;  ///< [m] cylinder radius: Pepper's robot radius in social-navigation
-                                          ///< evaluations (Cardiff social_nav_metrics config robot_radius 0.3)
+    double radius = core::kPepperRadius;      ///< [m] cylinder radius: Pepper's robot radius in social-navigation
+                                              ///< evaluations (Cardiff social_nav_metrics config robot_radius 0.3)
     double length = 0.425;  ///< [m] box depth along the robot's x: Pepper spec-sheet footprint (unverified)
     double width = 0.48;    ///< [m] box width along the robot's y: Pepper spec-sheet footprint (unverified)
     double height = 1.20;   ///< [m] extrusion height of the solids (Pepper is 1.20 m tall); people use the
@@ -35,8 +35,8 @@ struct RobotBodyParams {
 
 /// Result of one robot-person clearance query.
 struct Clearance {
-    double distance = 0.0;  ///< minimum surface distance [m]; negative = penetration depth (overlap)
-    bool collision = false; ///< true when the solids overlap or touch (distance <= 0)
+    double distance = 0.0;   ///< minimum surface distance [m]; negative = penetration depth (overlap)
+    bool collision = false;  ///< true when the solids overlap or touch (distance <= 0)
 };
 
 /// Surface distance between a robot base and person bodies (upright cylinders) in the plane, using FCL's
@@ -57,7 +57,8 @@ public:
     /// Clearance between the robot at `robot` (map frame; the box turns with yaw) and a person's body, a
     /// cylinder of `body_radius` [m] > 0 centred at `person` [m]. FCL decides overlap and computes positive
     /// distances; on overlap the distance is minus the exact penetration depth of the primitive pair (closed
-    /// form, since libccd's EPA depth is approximate for boxes). Throws emonav::Error on non-finite input or a non-positive radius.
+    /// form, since libccd's EPA depth is approximate for boxes). Throws emonav::Error on non-finite input or a
+    /// non-positive radius.
     Clearance query(const core::Pose2& robot, const core::Vec2& person, double body_radius);
 
     const RobotBodyParams& robot() const;

@@ -83,8 +83,8 @@ inline CircleFit fit_circle_taubin(const std::vector<core::Vec2>& points) {
 
 /// Parameters of the SGI (after the social_navigation_monitor package's sgi_calculator).
 struct SgiParams {
-    double sigma_scale = 0.5;   ///< sigma_g = sigma_scale * max(group radius, min_radius) [-]
-    double min_radius = 0.1;    ///< [m] floor of the group radius in sigma_g
+    double sigma_scale = 0.5;  ///< sigma_g = sigma_scale * max(group radius, min_radius) [-]
+    double min_radius = 0.1;   ///< [m] floor of the group radius in sigma_g
     /// Throws emonav::Error naming "SgiParams" unless both are finite and > 0.
     void validate() const;
 };

@@ -22,8 +22,8 @@ struct ConfidenceInterval {
 /// blind). `resamples` draws with replacement from a std::mt19937_64 seeded with `seed`, so the interval is
 /// reproducible. `level` in (0, 1), e.g. 0.95. An empty sample gives {NaN, NaN, NaN}; a single value gives
 /// a zero-width interval. Throws emonav::Error when resamples < 1 or level is outside (0, 1).
-ConfidenceInterval bootstrap_mean_ci(const std::vector<double>& values, int resamples = 10000,
-                                     double level = 0.95, std::uint64_t seed = 1);
+ConfidenceInterval bootstrap_mean_ci(const std::vector<double>& values, int resamples = 10000, double level = 0.95,
+                                     std::uint64_t seed = 1);
 
 /// McNemar's exact two-sided test for paired binary outcomes: `only_first` pairs where the first condition
 /// had the event and the second did not, `only_second` the reverse. Under the null the discordant pairs

@@ -32,9 +32,9 @@ namespace emonav::metrics {
 
 /// One logged step: time, robot ground-truth pose, and the people present (emotion = TRUE emotion).
 struct TrajectoryStep {
-    double t = 0.0;                          ///< [s]
-    core::Pose2 robot;                       ///< [m, rad] map frame
-    std::vector<proxemics::Person> people;   ///< map frame; only id, position, velocity, emotion, age are logged
+    double t = 0.0;                         ///< [s]
+    core::Pose2 robot;                      ///< [m, rad] map frame
+    std::vector<proxemics::Person> people;  ///< map frame; only id, position, velocity, emotion, age are logged
 };
 
 /// A whole log, steps in time order.

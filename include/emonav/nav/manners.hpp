@@ -25,8 +25,8 @@ double least_zone_gap(const core::Vec2& robot, const std::vector<planning::Movin
 ///   near_speed + (max_speed - near_speed) * clamp(gap / slow_distance, 0, 1)
 /// with gap = least_zone_gap(robot, zones, horizon, heading); +infinity when manners.slow_down is off or there
 /// are no zones. At most max(max_speed, near_speed).
-double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
-                               double horizon, double max_speed, const MannersParams& manners,
+double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones, double horizon,
+                               double max_speed, const MannersParams& manners,
                                const core::Vec2& heading = core::Vec2::Zero());
 
 }  // namespace emonav::nav

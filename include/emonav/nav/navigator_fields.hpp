@@ -26,7 +26,12 @@ std::vector<core::FieldSpec<Outer>> navigator_fields_of() {
     using Choice = core::ChoiceField<Outer>;
     // The choices' getters read through Project, which takes a mutable Outer; they never write.
 #define EMONAV_NAV_FIELD(T, name, unit, expr, what) \
-    Spec { name, unit, what, +[](Outer& o) -> T& { NavigatorParams& p = Project(o); return expr; } }
+    Spec {                                          \
+        name, unit, what, +[](Outer& o) -> T& {     \
+            NavigatorParams& p = Project(o);        \
+            return expr;                            \
+        }                                           \
+    }
     // clang-format off
     return {
         Spec{"footprint_radius", "m", "robot radius (a circular footprint; Pepper 0.30)",
@@ -127,7 +132,8 @@ std::vector<core::FieldSpec<Outer>> navigator_fields_of() {
 
 /// The table of NavigatorParams itself (built once, on first use).
 inline const std::vector<core::FieldSpec<NavigatorParams>>& navigator_fields() {
-    static const std::vector<core::FieldSpec<NavigatorParams>> table = navigator_fields_of<NavigatorParams, navigator_itself>();
+    static const std::vector<core::FieldSpec<NavigatorParams>> table =
+        navigator_fields_of<NavigatorParams, navigator_itself>();
     return table;
 }
 

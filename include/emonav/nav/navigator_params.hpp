@@ -139,7 +139,7 @@ struct RecoveryParams {
 /// gets no closer than braking at once would. A command that fails is replaced by the safe one (braking, or
 /// stepping away) that keeps the most clearance.
 struct SafetyParams {
-    bool enabled = true;             ///< emonav: on
+    bool enabled = true;  ///< emonav: on
     /// [m] beyond the footprint's circumscribed radius; emonav 0.02 m: a contact begins a centimetre before
     /// the footprint meets a wall (the simulator's collision skin, a real base's bumper), and a wider margin
     /// would cut the local planner's passes through doors.
@@ -192,7 +192,7 @@ struct NavigatorParams {
     /// See PeopleTrackerParams; with a detector, min_leg_probability is replaced by the detector's threshold
     /// (LegDetectorParams::leg_threshold, else the model's calibrated decision threshold).
     perception::PeopleTrackerParams tracker;
-    proxemics::ProxemicsParams proxemics;    ///< paper radii 0.5 / 1.0 / 1.5 m
+    proxemics::ProxemicsParams proxemics;  ///< paper radii 0.5 / 1.0 / 1.5 m
     /// [m] added to every planned zone radius (e.g. for tracking error); emonav 0.
     double zone_margin = 0.0;
     /// [s] with the detector, a standing person whose track ends (out of the laser's view, occluded, or
@@ -215,18 +215,18 @@ struct NavigatorParams {
     MannersParams manners;
 
     // ------------------------------------------------------------- costmaps
-    double local_size = 6.0;              ///< [m] side of the rolling local costmap (make_local_costmap default)
-    double local_update_period = 0.2;     ///< [s] costmap_2d's local update_frequency 5 Hz
-    double inflation_radius = 0.55;       ///< [m] costmap_2d InflationLayer default
-    double cost_scaling_factor = 10.0;    ///< [1/m] costmap_2d InflationLayer default
-    double obstacle_range = 2.5;          ///< [m] costmap_2d obstacle_range
-    double raytrace_range = 3.0;          ///< [m] costmap_2d raytrace_range
+    double local_size = 6.0;            ///< [m] side of the rolling local costmap (make_local_costmap default)
+    double local_update_period = 0.2;   ///< [s] costmap_2d's local update_frequency 5 Hz
+    double inflation_radius = 0.55;     ///< [m] costmap_2d InflationLayer default
+    double cost_scaling_factor = 10.0;  ///< [1/m] costmap_2d InflationLayer default
+    double obstacle_range = 2.5;        ///< [m] costmap_2d obstacle_range
+    double raytrace_range = 3.0;        ///< [m] costmap_2d raytrace_range
     /// Unobserved cells are unknown (else free); costmap_2d's track_unknown_space, default false here (a
     /// robot with a full static map).
     bool track_unknown_space = false;
 
     // ------------------------------------------------------------- planners
-    planning::DijkstraParams dijkstra;    ///< navfn's cost model
+    planning::DijkstraParams dijkstra;  ///< navfn's cost model
     /// [s] global replanning period (also replans when the path ahead is blocked); 2 Hz, twice nav2
     /// planner_server's 1 Hz, for the walkers.
     double replan_period = 0.5;

@@ -33,8 +33,9 @@ public:
 
     /// Advances to time `t` [s] (non-decreasing). `stuck`: no way forward this tick. `can_shrink`: some
     /// blocking zone is still above the physical-safety distance. `people_move`: what blocks is walking
-    /// (when their zones are at the safety distance the ladder starts over at wait instead of blocked). Returns the rung to act on
-    /// this tick (none when not stuck). When it returns shrink, shrink_due() tells whether to take a step now.
+    /// (when their zones are at the safety distance the ladder starts over at wait instead of blocked). Returns the
+    /// rung to act on this tick (none when not stuck). When it returns shrink, shrink_due() tells whether to take a
+    /// step now.
     Rung update(double t, bool stuck, bool can_shrink, bool people_move);
 
     /// Whether the current shrink rung should take a step at the time of the last update: at once on
@@ -62,12 +63,12 @@ private:
 
     RecoveryParams params_;
     Rung rung_ = Rung::none;
-    double on_rung_ = 0.0;       // [s] stuck time on the current level
-    double next_shrink_ = 0.0;   // [s] earliest time of the next shrink step
+    double on_rung_ = 0.0;      // [s] stuck time on the current level
+    double next_shrink_ = 0.0;  // [s] earliest time of the next shrink step
     double last_t_ = 0.0;
-    double last_stuck_ = 0.0;    // [s] the last stuck tick
-    double stuck_since_ = 0.0;   // [s] start of the current unbroken stuck stretch
-    bool first_step_ = false;    // the shrink rung has not taken a step yet
+    double last_stuck_ = 0.0;   // [s] the last stuck tick
+    double stuck_since_ = 0.0;  // [s] start of the current unbroken stuck stretch
+    bool first_step_ = false;   // the shrink rung has not taken a step yet
     bool was_stuck_ = false;
     bool started_ = false;
 };

@@ -19,11 +19,11 @@ namespace emonav::nav {
 
 /// The robot's motion limits the check simulates with.
 struct SafetyLimits {
-    double acc_x = 0.55;           ///< [m/s^2] braking / acceleration along x (Pepper)
-    double acc_y = 0.55;           ///< [m/s^2] along y
-    double acc_theta = 3.0;        ///< [rad/s^2]
-    double control_period = 0.1;   ///< [s] a command is held this long before the robot could brake
-    double max_speed = 0.55;       ///< [m/s] the robot's top planar speed (bounds what can be reached)
+    double acc_x = 0.55;                        ///< [m/s^2] braking / acceleration along x (Pepper)
+    double acc_y = 0.55;                        ///< [m/s^2] along y
+    double acc_theta = 3.0;                     ///< [rad/s^2]
+    double control_period = 0.1;                ///< [s] a command is held this long before the robot could brake
+    double max_speed = 0.55;                    ///< [m/s] the robot's top planar speed (bounds what can be reached)
     double robot_radius = core::kPepperRadius;  ///< [m] circumscribed radius of the footprint (Pepper, 0.30)
     /// [m] robot radius + person body radius + person_margin: closer to a person's centre is a contact.
     double person_distance = 0.6;
@@ -31,9 +31,9 @@ struct SafetyLimits {
 
 /// Result of SafetyCheck::filter.
 struct SafetyVerdict {
-    core::Twist2 cmd;          ///< the command to send
-    bool cut = false;          ///< the planner's command failed the check and was replaced
-    double clearance = 0.0;    ///< [m] the sent command's least clearance over the horizon (obstacles and people)
+    core::Twist2 cmd;        ///< the command to send
+    bool cut = false;        ///< the planner's command failed the check and was replaced
+    double clearance = 0.0;  ///< [m] the sent command's least clearance over the horizon (obstacles and people)
 };
 
 /// Checks a command against the latest scan's points, the lethal cells of a costmap and people's
@@ -69,8 +69,7 @@ public:
     /// tracked person, whom the people given to filter() cover: they are not obstacle points. No allocation
     /// once the buffers have grown.
     void set_obstacles(const core::LaserScan* scan, const core::Pose2& sensor, const core::Pose2& robot,
-                       const costmap::Costmap2D& obstacles,
-                       const std::vector<std::uint8_t>* person_beams = nullptr);
+                       const costmap::Costmap2D& obstacles, const std::vector<std::uint8_t>* person_beams = nullptr);
 
     /// The verdict on `cmd` for the robot at `robot` moving at `velocity` (body frame), with `people` (their
     /// predicted motion; radius fields are not used) and the obstacles of the last set_obstacles().
@@ -130,8 +129,8 @@ private:
     double view_min_ = 0.0, view_max_ = 0.0;
     std::vector<core::Vec2> scan_points_;      // scan points near the robot on the static map, map frame
     std::vector<core::Vec2> unmapped_points_;  // the other scan points near the robot, map frame
-    std::vector<core::Vec2> cell_points_;  // lethal cell centres near the robot, map frame
-    double cell_slack_ = 0.0;              // [m] half a cell's diagonal of the last obstacles costmap
+    std::vector<core::Vec2> cell_points_;      // lethal cell centres near the robot, map frame
+    double cell_slack_ = 0.0;                  // [m] half a cell's diagonal of the last obstacles costmap
 };
 
 }  // namespace emonav::nav

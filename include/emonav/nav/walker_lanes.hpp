@@ -16,7 +16,7 @@ namespace emonav::nav {
 struct WalkerLane {
     core::Vec2 position = core::Vec2::Zero();  ///< [m] the walker now (map frame)
     core::Vec2 velocity = core::Vec2::Zero();  ///< [m/s] predicted constant velocity
-    double radius = 1.0;                        ///< [m] the zone kept around them (> 0)
+    double radius = 1.0;                       ///< [m] the zone kept around them (> 0)
 };
 
 /// The cost the lanes write: passable but dear (navfn's cost of a cell is 50 + 0.8 v: 252 costs 5x a free

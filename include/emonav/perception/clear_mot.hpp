@@ -38,15 +38,15 @@ struct PersonMotScore {
 
 /// CLEAR MOT over all scored stamps.
 struct ClearMotResult {
-    std::size_t frames = 0;           ///< scored stamps: the distinct stamps of the truth
-    std::size_t truths = 0;           ///< annotated people summed over the frames (the MOTA denominator)
-    std::size_t matches = 0;          ///< (person, track) correspondences summed over the frames
-    std::size_t misses = 0;           ///< annotated people without a track
-    std::size_t false_positives = 0;  ///< tracks at scored stamps without a person
-    std::size_t id_switches = 0;      ///< sum over the people
-    std::size_t fragmentations = 0;   ///< sum over the people
-    double mota = 0.0;                ///< 1 - (misses + false_positives + id_switches) / truths, <= 1
-    std::optional<double> motp;       ///< [m] mean distance of the matches; empty when there is none
+    std::size_t frames = 0;              ///< scored stamps: the distinct stamps of the truth
+    std::size_t truths = 0;              ///< annotated people summed over the frames (the MOTA denominator)
+    std::size_t matches = 0;             ///< (person, track) correspondences summed over the frames
+    std::size_t misses = 0;              ///< annotated people without a track
+    std::size_t false_positives = 0;     ///< tracks at scored stamps without a person
+    std::size_t id_switches = 0;         ///< sum over the people
+    std::size_t fragmentations = 0;      ///< sum over the people
+    double mota = 0.0;                   ///< 1 - (misses + false_positives + id_switches) / truths, <= 1
+    std::optional<double> motp;          ///< [m] mean distance of the matches; empty when there is none
     std::vector<PersonMotScore> people;  ///< by person_id
 };
 

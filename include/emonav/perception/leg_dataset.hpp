@@ -27,9 +27,9 @@ ClusterLabel label_cluster(const std::vector<std::int8_t>& beam_labels, const Se
 
 /// Labelled cluster samples of a set of scans.
 struct LegSamples {
-    TrainingSet set;                       ///< kLegFeatureCount features per row, label 1 = leg
-    std::vector<std::uint32_t> scan;       ///< index of the source scan of each row
-    std::size_t ignored = 0;               ///< clusters left out by the labelling rule
+    TrainingSet set;                  ///< kLegFeatureCount features per row, label 1 = leg
+    std::vector<std::uint32_t> scan;  ///< index of the source scan of each row
+    std::size_t ignored = 0;          ///< clusters left out by the labelling rule
 };
 
 /// Segments every scan, labels its clusters with label_cluster and appends the features of the positive
@@ -63,7 +63,7 @@ CvSplit parse_cv_split(std::string_view text);
 /// The folds of a split: one fold index per scan, in [0, fold count), and the held-out recordings (or
 /// datasets) of each fold.
 struct CvFolds {
-    std::vector<int> fold_of_scan;                ///< per scan
+    std::vector<int> fold_of_scan;                   ///< per scan
     std::vector<std::vector<std::string>> held_out;  ///< per fold: recording_of() names, or dataset names
     std::size_t count() const { return held_out.size(); }
 };
@@ -86,13 +86,14 @@ struct BinaryMetrics {
     std::size_t positives = 0;  ///< of which label 1
     std::size_t true_positives = 0;
     std::size_t false_positives = 0;
-    double threshold = 0.5;     ///< predicted positive when p > threshold
+    double threshold = 0.5;  ///< predicted positive when p > threshold
     /// Each metric below is NaN when it is undefined on these samples (never a made-up 0 or 0.5):
-    double precision = 0.0;     ///< TP / (TP + FP); NaN when nothing is predicted positive
-    double recall = 0.0;        ///< TP / positives; NaN when there are no positives
-    double f1 = 0.0;            ///< 2 P R / (P + R), 0 when P + R = 0; NaN when P or R is undefined
-    double auc = 0.0;           ///< ROC AUC (Mann-Whitney, ties count 1/2); NaN unless both classes occur
-    double ap = 0.0;            ///< average precision: sum over thresholds of (R_k - R_{k-1}) P_k (sklearn); NaN without positives
+    double precision = 0.0;  ///< TP / (TP + FP); NaN when nothing is predicted positive
+    double recall = 0.0;     ///< TP / positives; NaN when there are no positives
+    double f1 = 0.0;         ///< 2 P R / (P + R), 0 when P + R = 0; NaN when P or R is undefined
+    double auc = 0.0;        ///< ROC AUC (Mann-Whitney, ties count 1/2); NaN unless both classes occur
+    double ap =
+        0.0;  ///< average precision: sum over thresholds of (R_k - R_{k-1}) P_k (sklearn); NaN without positives
 
     /// The names of the undefined (NaN) metrics, e.g. "recall, f1, auc, ap"; empty when all are defined.
     std::string undefined() const;

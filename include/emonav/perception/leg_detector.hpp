@@ -36,7 +36,7 @@ struct LegCandidate {
     float probability = 0.0f;                  ///< forest probability of being a leg, [0, 1]
     std::uint32_t first_beam = 0;              ///< beam span of the cluster
     std::uint32_t last_beam = 0;
-    std::uint32_t points = 0;                  ///< number of points
+    std::uint32_t points = 0;  ///< number of points
 };
 
 /// Detects leg candidates in scans. Owns the forest and all scratch buffers: no allocation per scan after

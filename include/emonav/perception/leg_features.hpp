@@ -16,36 +16,36 @@ namespace emonav::perception {
 
 /// Index of each feature in a feature vector. 0..16 are leg_tracker's 17 in its order.
 enum LegFeature : int {
-    kNumPoints = 0,          ///< n [points]
-    kStd,                    ///< sqrt(sum |p - mean|^2 / (n - 1)) [m]
-    kAvgMedianDev,           ///< mean |p - coordinate-wise median| [m]
-    kWidth,                  ///< |p_1 - p_n| [m]
-    kLinearity,              ///< smallest eigenvalue of the scatter matrix (TLS residual sum of squares) [m^2]
-    kCircularity,            ///< sum (r_c - |p - c|)^2 of the algebraic circle fit [m^2]
-    kRadius,                 ///< fitted circle radius r_c, capped at kMaxFitRadius [m]
-    kBoundaryLength,         ///< sum |p_{k+1} - p_k| [m]
-    kBoundaryRegularity,     ///< sample std of the n - 1 segment lengths [m]
-    kMeanCurvature,          ///< mean Menger curvature of consecutive triples [1/m]
-    kMeanAngDiff,            ///< mean angle at p_k from p_{k+1} - p_k to p_{k-1} - p_k, in [0, 2 pi) [rad]
-    kIav,                    ///< mean inscribed angle at p_k from p_n - p_k to p_1 - p_k, in [0, 2 pi) [rad]
-    kStdIav,                 ///< sample std of those inscribed angles [rad]
-    kDistance,               ///< |coordinate-wise median point| [m]
-    kDistancePerPoint,       ///< distance / n [m]
-    kOccludedPrev,           ///< 1 unless beam first-1 is valid and farther than beam first (leg_tracker) [0/1]
-    kOccludedNext,           ///< 1 unless beam last+1 is valid and farther than beam last [0/1]
-    kPrevJump,               ///< |p_first - p_{first-1}|, 0 when that beam is absent or invalid (leg_detector) [m]
-    kNextJump,               ///< |p_last - p_{last+1}|, same rule [m]
-    kCircleRms,              ///< sqrt(circularity / n) [m]
-    kLinearityRms,           ///< sqrt(linearity / n) [m]
-    kAspect,                 ///< smallest / largest scatter eigenvalue, in [0, 1]
-    kAngularWidth,           ///< (last_beam - first_beam) |angle_increment| distance [m]
-    kBeamFill,               ///< n / (last_beam - first_beam + 1), in (0, 1]
-    kDensityRatio,           ///< (n - 1) |angle_increment| distance / width, capped at 10
-    kDepthExtent,            ///< max range - min range over the cluster's beams [m]
-    kBulge,                  ///< mean signed distance from the chord p_1 p_n (toward the sensor > 0) / width
-    kOcclusionDepthPrev,     ///< clamp(r_{first-1} - r_first, -1, 1); +1 when that beam is absent or invalid [m]
-    kOcclusionDepthNext,     ///< clamp(r_{last+1} - r_last, -1, 1); same rule [m]
-    kLegFeatureCount         ///< number of features (29)
+    kNumPoints = 0,       ///< n [points]
+    kStd,                 ///< sqrt(sum |p - mean|^2 / (n - 1)) [m]
+    kAvgMedianDev,        ///< mean |p - coordinate-wise median| [m]
+    kWidth,               ///< |p_1 - p_n| [m]
+    kLinearity,           ///< smallest eigenvalue of the scatter matrix (TLS residual sum of squares) [m^2]
+    kCircularity,         ///< sum (r_c - |p - c|)^2 of the algebraic circle fit [m^2]
+    kRadius,              ///< fitted circle radius r_c, capped at kMaxFitRadius [m]
+    kBoundaryLength,      ///< sum |p_{k+1} - p_k| [m]
+    kBoundaryRegularity,  ///< sample std of the n - 1 segment lengths [m]
+    kMeanCurvature,       ///< mean Menger curvature of consecutive triples [1/m]
+    kMeanAngDiff,         ///< mean angle at p_k from p_{k+1} - p_k to p_{k-1} - p_k, in [0, 2 pi) [rad]
+    kIav,                 ///< mean inscribed angle at p_k from p_n - p_k to p_1 - p_k, in [0, 2 pi) [rad]
+    kStdIav,              ///< sample std of those inscribed angles [rad]
+    kDistance,            ///< |coordinate-wise median point| [m]
+    kDistancePerPoint,    ///< distance / n [m]
+    kOccludedPrev,        ///< 1 unless beam first-1 is valid and farther than beam first (leg_tracker) [0/1]
+    kOccludedNext,        ///< 1 unless beam last+1 is valid and farther than beam last [0/1]
+    kPrevJump,            ///< |p_first - p_{first-1}|, 0 when that beam is absent or invalid (leg_detector) [m]
+    kNextJump,            ///< |p_last - p_{last+1}|, same rule [m]
+    kCircleRms,           ///< sqrt(circularity / n) [m]
+    kLinearityRms,        ///< sqrt(linearity / n) [m]
+    kAspect,              ///< smallest / largest scatter eigenvalue, in [0, 1]
+    kAngularWidth,        ///< (last_beam - first_beam) |angle_increment| distance [m]
+    kBeamFill,            ///< n / (last_beam - first_beam + 1), in (0, 1]
+    kDensityRatio,        ///< (n - 1) |angle_increment| distance / width, capped at 10
+    kDepthExtent,         ///< max range - min range over the cluster's beams [m]
+    kBulge,               ///< mean signed distance from the chord p_1 p_n (toward the sensor > 0) / width
+    kOcclusionDepthPrev,  ///< clamp(r_{first-1} - r_first, -1, 1); +1 when that beam is absent or invalid [m]
+    kOcclusionDepthNext,  ///< clamp(r_{last+1} - r_last, -1, 1); same rule [m]
+    kLegFeatureCount      ///< number of features (29)
 };
 
 /// Cap of the fitted circle radius (nearly straight clusters) [m].

@@ -59,14 +59,14 @@ TrainingSet training_rows(const TrainingSet& all, int negative_keep_every);
 
 /// What train_leg_model did.
 struct LegTrainingReport {
-    std::size_t scans = 0;           ///< scans read
-    std::size_t rows = 0;            ///< training rows (after negative sampling)
-    std::size_t positives = 0;       ///< of which positive
-    std::size_t ignored = 0;         ///< clusters the labelling rule left out
-    bool calibrated = false;         ///< the threshold came from held-out recordings
+    std::size_t scans = 0;      ///< scans read
+    std::size_t rows = 0;       ///< training rows (after negative sampling)
+    std::size_t positives = 0;  ///< of which positive
+    std::size_t ignored = 0;    ///< clusters the labelling rule left out
+    bool calibrated = false;    ///< the threshold came from held-out recordings
     std::size_t calibration_folds = 0;
-    BestThreshold calibration;       ///< the chosen threshold and its pooled out-of-fold F1
-    OutOfBag out_of_bag;             ///< when params.forest.out_of_bag
+    BestThreshold calibration;  ///< the chosen threshold and its pooled out-of-fold F1
+    OutOfBag out_of_bag;        ///< when params.forest.out_of_bag
 };
 
 /// Trains a leg model on `scans`: samples (extract_leg_samples), rows (training_rows), forest, and the
@@ -93,7 +93,7 @@ struct CvOptions {
 struct CvFoldScore {
     std::vector<std::string> held_out;  ///< recordings (or datasets) of the fold
     std::size_t train_rows = 0;
-    std::size_t clusters = 0;           ///< scored held-out clusters
+    std::size_t clusters = 0;  ///< scored held-out clusters
     std::size_t positives = 0;
     /// All metrics, when the fold holds both classes.
     std::optional<BinaryMetrics> metrics;
@@ -109,12 +109,12 @@ struct CvFoldScore {
 /// Cross-validation results.
 struct CvResult {
     std::vector<CvFoldScore> folds;
-    BinaryMetrics pooled;              ///< over all out-of-fold predictions
-    std::optional<BestThreshold> best; ///< best-F1 threshold of the pooled predictions (needs positives)
-    std::vector<float> probability;    ///< out-of-fold prediction per scored cluster
+    BinaryMetrics pooled;               ///< over all out-of-fold predictions
+    std::optional<BestThreshold> best;  ///< best-F1 threshold of the pooled predictions (needs positives)
+    std::vector<float> probability;     ///< out-of-fold prediction per scored cluster
     std::vector<std::uint8_t> label;
-    std::vector<int> fold;             ///< its fold
-    std::vector<std::uint32_t> scan;   ///< its source scan (index into the scans given)
+    std::vector<int> fold;            ///< its fold
+    std::vector<std::uint32_t> scan;  ///< its source scan (index into the scans given)
 };
 
 /// For each fold of options.split: trains params' recipe on the other folds' scans plus `extra_train`

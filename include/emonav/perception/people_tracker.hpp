@@ -62,14 +62,14 @@ struct PeopleTrackerParams {
 
 /// One tracked person (internal state, exposed for inspection).
 struct PersonTrack {
-    int id = 0;                                      ///< unique, increasing from 0
-    Eigen::Vector4d state = Eigen::Vector4d::Zero(); ///< x [m], y [m], vx [m/s], vy [m/s]
+    int id = 0;                                       ///< unique, increasing from 0
+    Eigen::Vector4d state = Eigen::Vector4d::Zero();  ///< x [m], y [m], vx [m/s], vy [m/s]
     Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();
-    int hits = 0;                                    ///< updates received (birth counts as 1)
-    double last_update = 0.0;                        ///< [s] time of the last update
-    double confidence = 0.0;                         ///< [0, 1] filtered leg probability
-    int legs = 0;                                    ///< legs associated in the last update (0, 1, 2)
-    bool confirmed = false;                          ///< hits >= confirm_hits at some point
+    int hits = 0;              ///< updates received (birth counts as 1)
+    double last_update = 0.0;  ///< [s] time of the last update
+    double confidence = 0.0;   ///< [0, 1] filtered leg probability
+    int legs = 0;              ///< legs associated in the last update (0, 1, 2)
+    bool confirmed = false;    ///< hits >= confirm_hits at some point
 };
 
 /// Tracks people from leg candidates given in a fixed frame (transform them with the robot pose first,
@@ -136,10 +136,10 @@ private:
     double last_time_ = 0.0;
     bool started_ = false;
     // scratch
-    std::vector<int> legs_;              // indices of usable legs
-    std::vector<double> cost_;           // (2 tracks) x legs
+    std::vector<int> legs_;     // indices of usable legs
+    std::vector<double> cost_;  // (2 tracks) x legs
     std::vector<int> assignment_;
-    std::vector<int> leg_track_;         // per usable leg: track index or -1
+    std::vector<int> leg_track_;  // per usable leg: track index or -1
     std::vector<int> track_leg_a_, track_leg_b_;
     detail::Hungarian hungarian_;
 };

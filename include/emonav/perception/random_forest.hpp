@@ -17,9 +17,9 @@ namespace emonav::perception {
 
 /// Training samples: a row-major matrix of float features and a 0/1 label per row.
 struct TrainingSet {
-    std::size_t dims = 0;            ///< features per row
-    std::vector<float> x;            ///< rows * dims values, row-major
-    std::vector<std::uint8_t> y;     ///< 0 (negative) or 1 (positive) per row
+    std::size_t dims = 0;         ///< features per row
+    std::vector<float> x;         ///< rows * dims values, row-major
+    std::vector<std::uint8_t> y;  ///< 0 (negative) or 1 (positive) per row
 
     std::size_t rows() const { return y.size(); }
     const float* row(std::size_t i) const { return x.data() + i * dims; }
@@ -39,19 +39,19 @@ enum class ClassBalance : std::uint8_t {
 /// Forest training parameters. Defaults follow leg_tracker's forest (angusleigh/leg_tracker,
 /// train_leg_detector.cpp: 100 trees, depth 20, min sample count 2) unless noted.
 struct ForestParams {
-    int trees = 100;                 ///< [trees] number of trees; leg_tracker 100. >= 1
-    int max_depth = 20;              ///< [levels] maximum depth (root = 0); leg_tracker 20. >= 1, <= 64
-    int min_samples_split = 2;       ///< [samples] a node with fewer distinct in-bag samples is a leaf; leg_tracker 2. >= 2
-    int min_samples_leaf = 1;        ///< [samples] each child needs at least this many; sklearn default 1. >= 1
+    int trees = 100;            ///< [trees] number of trees; leg_tracker 100. >= 1
+    int max_depth = 20;         ///< [levels] maximum depth (root = 0); leg_tracker 20. >= 1, <= 64
+    int min_samples_split = 2;  ///< [samples] a node with fewer distinct in-bag samples is a leaf; leg_tracker 2. >= 2
+    int min_samples_leaf = 1;   ///< [samples] each child needs at least this many; sklearn default 1. >= 1
     /// [features] features tried per split; 0 = round(sqrt(active features)) (sklearn's default;
     /// leg_tracker uses 2). >= 0
     int features_per_split = 0;
-    bool bootstrap = true;           ///< draw each tree's sample with replacement (size N); else use all rows
+    bool bootstrap = true;  ///< draw each tree's sample with replacement (size N); else use all rows
     ClassBalance balance = ClassBalance::weighted;  ///< emonav default; leg_tracker undersamples negatives 1/50
-    std::uint64_t seed = 42;         ///< RNG seed; tree t uses a stream derived from (seed, t)
-    int threads = 1;                 ///< worker threads (>= 1); results do not depend on it
-    bool out_of_bag = true;          ///< compute the out-of-bag estimate (needs bootstrap)
-    std::vector<int> active_features;  ///< columns the trees may split on; empty = all
+    std::uint64_t seed = 42;                        ///< RNG seed; tree t uses a stream derived from (seed, t)
+    int threads = 1;                                ///< worker threads (>= 1); results do not depend on it
+    bool out_of_bag = true;                         ///< compute the out-of-bag estimate (needs bootstrap)
+    std::vector<int> active_features;               ///< columns the trees may split on; empty = all
 
     /// Throws emonav::Error naming ForestParams, the field and the value when out of range.
     void validate() const;
@@ -78,9 +78,9 @@ public:
 
     RandomForest() = default;
 
-    /// Trains on `data` (at most 255 features). Throws emonav::Error on invalid params, an empty set, rows without both classes,
-    /// labels other than 0/1, non-finite features, or an active feature index out of range.
-    /// Deterministic for a given (data, params without threads). Compiled: link emonav::emonav.
+    /// Trains on `data` (at most 255 features). Throws emonav::Error on invalid params, an empty set, rows without both
+    /// classes, labels other than 0/1, non-finite features, or an active feature index out of range. Deterministic for
+    /// a given (data, params without threads). Compiled: link emonav::emonav.
     static RandomForest train(const TrainingSet& data, const ForestParams& params, OutOfBag* oob = nullptr);
     /// As train(data, params, oob), calling `on_tree(trees_done, trees_total)` after each tree (from the
     /// training threads, never concurrently) so that a caller can show progress. The forest is the same;
@@ -122,8 +122,8 @@ public:
     void save(const std::string& path) const;
     /// Reads a forest. `name` prefixes error messages. Throws emonav::Error (with the line number) on a
     /// bad magic, unsupported version, truncation, malformed number, a node index or feature out of range,
-    /// a non-finite threshold, a leaf value outside [0, 1], more than 255 inputs, or `expected_inputs` (when non-zero) not
-    /// matching the file's input count. The forest is built in a temporary: nothing half-loaded escapes.
+    /// a non-finite threshold, a leaf value outside [0, 1], more than 255 inputs, or `expected_inputs` (when non-zero)
+    /// not matching the file's input count. The forest is built in a temporary: nothing half-loaded escapes.
     static RandomForest load(std::istream& in, std::string_view name, std::size_t expected_inputs = 0);
     /// Loads from a file (see above); throws emonav::Error when it cannot be opened.
     static RandomForest load(const std::string& path, std::size_t expected_inputs = 0);
@@ -147,10 +147,10 @@ private:
     void build_walk();
 
     std::size_t inputs_ = 0;
-    std::vector<WalkNode> walk_;              ///< nodes_.size() + 1: the last is a leaf of value 0
-    std::vector<std::uint32_t> walk_roots_;   ///< roots_, then the index of that last leaf
-    std::vector<Node> nodes_;            ///< all trees' nodes; tree t starts at roots_[t]
-    std::vector<std::uint32_t> roots_;   ///< offset of each tree's root in nodes_
+    std::vector<WalkNode> walk_;             ///< nodes_.size() + 1: the last is a leaf of value 0
+    std::vector<std::uint32_t> walk_roots_;  ///< roots_, then the index of that last leaf
+    std::vector<Node> nodes_;                ///< all trees' nodes; tree t starts at roots_[t]
+    std::vector<std::uint32_t> roots_;       ///< offset of each tree's root in nodes_
     std::string description_;
     double decision_threshold_ = 0.5;
 };

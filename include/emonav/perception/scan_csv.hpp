@@ -31,13 +31,13 @@ inline constexpr std::string_view kScansCsvHeader =
 
 /// One row of the scans CSV: a scan, where it came from, and one label per beam.
 struct LabelledScan {
-    std::string dataset;             ///< data set id, e.g. "lt_train"
-    std::string file;                ///< source recording; the grouping key for cross-validation
-    std::string topic;               ///< sensor topic within the recording
-    long long scan_id = 0;           ///< index within `file` (restarts at 0 per file)
-    double stamp = 0.0;              ///< [s]
-    core::LaserScan scan;            ///< ranges are NaN for invalid beams
-    std::vector<std::int8_t> labels; ///< one of kBeamLeg, kBeamNotLeg, kBeamUnknown per beam
+    std::string dataset;              ///< data set id, e.g. "lt_train"
+    std::string file;                 ///< source recording; the grouping key for cross-validation
+    std::string topic;                ///< sensor topic within the recording
+    long long scan_id = 0;            ///< index within `file` (restarts at 0 per file)
+    double stamp = 0.0;               ///< [s]
+    core::LaserScan scan;             ///< ranges are NaN for invalid beams
+    std::vector<std::int8_t> labels;  ///< one of kBeamLeg, kBeamNotLeg, kBeamUnknown per beam
 };
 
 /// Reads every row of a scans CSV from `in`. `name` (usually the file path) prefixes error messages.
@@ -75,8 +75,8 @@ public:
     /// Appends one row. Throws emonav::Error (see check_scans_csv_row, or a write error naming the output).
     void write(const LabelledScan& scan);
     /// Appends one row from its parts (no copy of the scan). Same checks and errors as write(LabelledScan).
-    void write(std::string_view dataset, std::string_view file, std::string_view topic, long long scan_id,
-               double stamp, const core::LaserScan& scan, const std::vector<std::int8_t>& labels);
+    void write(std::string_view dataset, std::string_view file, std::string_view topic, long long scan_id, double stamp,
+               const core::LaserScan& scan, const std::vector<std::int8_t>& labels);
     /// Flushes the output; throws emonav::Error naming it when the flush fails.
     void flush();
     /// Rows written so far.

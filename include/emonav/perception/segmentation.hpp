@@ -29,20 +29,20 @@ struct SegmentationParams {
 /// One cluster: a set of valid beams, stored as a range [begin, begin + count) of Segmentation::beams
 /// (beam indices in increasing order).
 struct Cluster {
-    std::uint32_t begin = 0;       ///< first entry in Segmentation::beams
-    std::uint32_t count = 0;       ///< number of beams (points)
-    std::uint32_t first_beam = 0;  ///< lowest beam index
-    std::uint32_t last_beam = 0;   ///< highest beam index
+    std::uint32_t begin = 0;                   ///< first entry in Segmentation::beams
+    std::uint32_t count = 0;                   ///< number of beams (points)
+    std::uint32_t first_beam = 0;              ///< lowest beam index
+    std::uint32_t last_beam = 0;               ///< highest beam index
     core::Vec2 centroid = core::Vec2::Zero();  ///< mean of the points, sensor frame [m]
 };
 
 /// Output of Segmenter::segment, owned by the caller and reused across scans (no allocation once the
 /// vectors have grown to the largest scan).
 struct Segmentation {
-    std::vector<Cluster> clusters;      ///< in order of their first beam
-    std::vector<std::uint32_t> beams;   ///< beam indices, grouped by cluster
-    std::vector<core::Vec2> points;     ///< the point of every beam of the scan (+inf for invalid beams) [m]
-    std::vector<std::uint8_t> valid;    ///< 1 when the beam carries a return (see Segmenter::segment)
+    std::vector<Cluster> clusters;     ///< in order of their first beam
+    std::vector<std::uint32_t> beams;  ///< beam indices, grouped by cluster
+    std::vector<core::Vec2> points;    ///< the point of every beam of the scan (+inf for invalid beams) [m]
+    std::vector<std::uint8_t> valid;   ///< 1 when the beam carries a return (see Segmenter::segment)
 };
 
 /// Splits scans into clusters. A beam is valid when its range r is finite and range_min < r < range_max.
@@ -81,8 +81,8 @@ private:
     std::vector<std::uint32_t> count_;
     std::vector<std::uint32_t> window_end_;  // per valid beam: one past the last beam its window reaches
     std::vector<std::int32_t> cluster_of_root_;
-    std::vector<double> cos_, sin_;  // beam directions of the last scan geometry
-    std::vector<GridPoint> grid_;    // grid search (dense scans): points sorted by cell
+    std::vector<double> cos_, sin_;     // beam directions of the last scan geometry
+    std::vector<GridPoint> grid_;       // grid search (dense scans): points sorted by cell
     std::vector<std::uint32_t> cells_;  // first index in grid_ of each cell, then grid_.size()
     double cached_angle_min_ = 0.0;
     double cached_increment_ = 0.0;

@@ -22,9 +22,9 @@ namespace emonav::perception {
 
 /// One scan of a recording as the tracker consumes it.
 struct RecordingScan {
-    double stamp = 0.0;                       ///< [s]
-    const core::LaserScan* scan = nullptr;    ///< valid until the source's next call
-    std::optional<core::Pose2> sensor_odom;   ///< [m, rad] the scan frame in the odometry frame, when known
+    double stamp = 0.0;                      ///< [s]
+    const core::LaserScan* scan = nullptr;   ///< valid until the source's next call
+    std::optional<core::Pose2> sensor_odom;  ///< [m, rad] the scan frame in the odometry frame, when known
 };
 
 /// The scans of a recording in time order.

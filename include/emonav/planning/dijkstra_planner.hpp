@@ -127,8 +127,7 @@ public:
     /// Plans from `start` to `goal` (world frame, map `costmap`'s frame) into `result` (overwritten).
     /// Throws emonav::Error when a pose is not finite (NaN or infinite x, y or yaw); every other outcome is
     /// a status value.
-    void plan(const costmap::Costmap2D& costmap, const core::Pose2& start, const core::Pose2& goal,
-              PlanResult& result);
+    void plan(const costmap::Costmap2D& costmap, const core::Pose2& start, const core::Pose2& goal, PlanResult& result);
     /// As above, returning a new result.
     PlanResult plan(const costmap::Costmap2D& costmap, const core::Pose2& start, const core::Pose2& goal);
 
@@ -166,15 +165,15 @@ private:
     };
 
     DijkstraParams params_;
-    double cost_lut_[256] = {};     ///< c per costmap value, < 0 when not traversable
+    double cost_lut_[256] = {};       ///< c per costmap value, < 0 when not traversable
     double half_cost_lut_[256] = {};  ///< c / 2, < 0 when not traversable
     Potential half_f_[256] = {};      ///< c / 2 as used by the search, < 0 when not traversable
     double min_cell_cost_ = 50.0;
     double max_cell_cost_ = 50.0;
 
     // Per-map scratch, sized (size_x + 2) * (size_y + 2) with a non-traversable border.
-    unsigned nx_ = 0, ny_ = 0;       ///< size of the last map [cells]
-    std::size_t stride_ = 0;         ///< padded row length
+    unsigned nx_ = 0, ny_ = 0;  ///< size of the last map [cells]
+    std::size_t stride_ = 0;    ///< padded row length
     template <typename T>
     using LargeVector = std::vector<T, core::detail::LargePageAllocator<T>>;
     /// Both per-map grids in one block: the padded potentials (cells_ of them), then the padded copy of the
@@ -192,7 +191,7 @@ private:
     /// search_dijkstra).
     std::vector<std::vector<std::uint32_t>> dial_buckets_;
     std::vector<std::vector<BucketEntry>> buckets_;  ///< A*'s ring of buckets
-    std::size_t goal_x_ = 0, goal_y_ = 0;  ///< A* target (padded coordinates)
+    std::size_t goal_x_ = 0, goal_y_ = 0;            ///< A* target (padded coordinates)
     std::size_t expanded_ = 0;
     bool have_potentials_ = false;
 

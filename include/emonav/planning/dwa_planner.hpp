@@ -81,10 +81,10 @@ public:
 private:
     struct Sample {
         core::Twist2 twist;
-        DwaCriticScores scores;  // end-point critics, total = partial
-        float partial = 0.0f;    // partial score, for the heap
+        DwaCriticScores scores;      // end-point critics, total = partial
+        float partial = 0.0f;        // partial score, for the heap
         double partial_total = 0.0;  // the same in double precision
-        bool scored = false;     // the end-point critics found it reachable
+        bool scored = false;         // the end-point critics found it reachable
     };
     struct Rollout {
         DwaRejection rejection = DwaRejection::none;
@@ -108,15 +108,15 @@ private:
     /// A zone that can matter this cycle.
     struct ActiveZone {
         const MovingZone* zone = nullptr;
-        bool inside = false;          // the robot starts inside it
-        std::size_t rejections = 0;   // samples it rejected this cycle
+        bool inside = false;         // the robot starts inside it
+        std::size_t rejections = 0;  // samples it rejected this cycle
     };
     /// What the path walk found (see seed_path_field).
     struct PathWalk {
         bool have_local_goal = false;
         core::Vec2 local_goal = core::Vec2::Zero();
-        bool blocked_exit = false;    // the path left the window inside a blocked stretch
-        bool have_beyond = false;     // ... and `beyond` is its first free point after it
+        bool blocked_exit = false;  // the path left the window inside a blocked stretch
+        bool have_beyond = false;   // ... and `beyond` is its first free point after it
         core::Vec2 beyond = core::Vec2::Zero();
     };
 
@@ -140,8 +140,8 @@ private:
     double sample_window(const DwaState& state, double goal_dist, DwaResult& out);
     /// Clearance, escape mode and the path, goal, front (and escape) fields; writes the window, the closest
     /// path index, the carrot and the local goal of `out`. False when no free path cell is in the window.
-    bool prepare_fields(const DwaState& state, const costmap::Cell& robot_cell, double fastest,
-                        const Path& global_path, const costmap::Costmap2D& local, DwaResult& out);
+    bool prepare_fields(const DwaState& state, const costmap::Cell& robot_cell, double fastest, const Path& global_path,
+                        const costmap::Costmap2D& local, DwaResult& out);
     /// The zones that can come within reach this cycle, into zones_.
     void select_zones(const DwaState& state, const std::vector<MovingZone>& zones, double fastest);
     /// The end-point critics and partial score of every sample (reads the fields and lock_); counts the

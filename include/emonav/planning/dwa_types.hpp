@@ -30,8 +30,8 @@ struct DwaState {
 
 /// What a control cycle concluded. Every status comes with a command within the acceleration limits.
 enum class DwaStatus {
-    ok,                   ///< a trajectory was chosen; cmd is its velocity
-    escaping,             ///< the robot started inside a high-cost zone; cmd leads out of it
+    ok,        ///< a trajectory was chosen; cmd is its velocity
+    escaping,  ///< the robot started inside a high-cost zone; cmd leads out of it
     /// no trajectory keeps out of every walker's predicted zone (one is coming towards the robot); cmd is the
     /// trajectory that intrudes least, never within a contact radius (standing people's zones stay hard)
     yielding,
@@ -79,30 +79,30 @@ struct DwaCriticScores {
     /// Time integral of the depth inside the zones the robot starts inside of [m s] (0 when it starts
     /// outside every zone).
     double people_intrusion = 0.0;
-    double total = 0.0;           ///< weighted sum; for a rejected trajectory, the sum of the critics scored
+    double total = 0.0;  ///< weighted sum; for a rejected trajectory, the sum of the critics scored
 };
 
 /// One sampled velocity with its scores.
 struct DwaCandidate {
-    bool present = false;                            ///< false when there is no such trajectory
-    core::Twist2 twist;                              ///< the sampled velocity
-    DwaCriticScores scores;                          ///< raw values and total
-    DwaRejection rejection = DwaRejection::none;     ///< why it was rejected (none for the chosen one)
+    bool present = false;                         ///< false when there is no such trajectory
+    core::Twist2 twist;                           ///< the sampled velocity
+    DwaCriticScores scores;                       ///< raw values and total
+    DwaRejection rejection = DwaRejection::none;  ///< why it was rejected (none for the chosen one)
 };
 
 /// A forward-simulated trajectory: constant body velocity `twist`, poses every `dt` from the start.
 struct DwaTrajectory {
-    core::Twist2 twist;               ///< [m/s, rad/s]
-    double dt = 0.0;                  ///< [s] between poses
-    std::vector<core::Pose2> poses;   ///< start pose first; empty when nothing was chosen
+    core::Twist2 twist;              ///< [m/s, rad/s]
+    double dt = 0.0;                 ///< [s] between poses
+    std::vector<core::Pose2> poses;  ///< start pose first; empty when nothing was chosen
 };
 
 /// The outcome of one control cycle. Reused across cycles: its buffers keep their capacity.
 struct DwaResult {
     DwaStatus status = DwaStatus::no_valid_trajectory;
-    core::Twist2 cmd;             ///< the command to send [m/s, rad/s]
-    DwaTrajectory trajectory;     ///< the chosen trajectory (empty unless status is ok or escaping)
-    DwaCandidate chosen;          ///< scores of the chosen trajectory
+    core::Twist2 cmd;          ///< the command to send [m/s, rad/s]
+    DwaTrajectory trajectory;  ///< the chosen trajectory (empty unless status is ok or escaping)
+    DwaCandidate chosen;       ///< scores of the chosen trajectory
     /// The best-scored rejected trajectory among those that competed with the chosen one (scored before
     /// the rejection was found; its total lacks the obstacle term). Absent when none was rejected.
     DwaCandidate best_rejected;
@@ -117,7 +117,7 @@ struct DwaResult {
     /// Id of the zone that rejected the most samples this cycle, or -1 (none rejected any): the person who
     /// blocks the way when status is no_valid_trajectory.
     int blocking_zone_id = -1;
-    std::size_t zones_considered = 0;            ///< zones close enough to matter this cycle
+    std::size_t zones_considered = 0;  ///< zones close enough to matter this cycle
 };
 
 }  // namespace emonav::planning

@@ -20,14 +20,14 @@ namespace emonav::planning {
 /// starts inside (a walker came close, or the zone was shrunk by the recovery ladder), it must at least stay
 /// farther than contact_radius from the person's predicted centre.
 struct MovingZone {
-    int id = -1;                                ///< the person's track id (diagnostics only)
-    core::Vec2 position = core::Vec2::Zero();   ///< [m] at t = 0, in the local costmap's frame
-    core::Vec2 velocity = core::Vec2::Zero();   ///< [m/s] predicted constant velocity
-    double radius = 1.0;                        ///< [m] centre distance the robot keeps at t = 0 (> 0)
-    double growth = 0.0;                        ///< [m/s] radius growth per second of prediction (>= 0)
-    double speed_error = 0.0;                   ///< [1] relative error of the speed, in [0, 1)
-    double front_time = 0.0;                    ///< [s] stretch of the zone ahead along the velocity (>= 0)
-    double contact_radius = 0.5;                ///< [m] physical-safety distance (robot + body + margin), <= radius
+    int id = -1;                               ///< the person's track id (diagnostics only)
+    core::Vec2 position = core::Vec2::Zero();  ///< [m] at t = 0, in the local costmap's frame
+    core::Vec2 velocity = core::Vec2::Zero();  ///< [m/s] predicted constant velocity
+    double radius = 1.0;                       ///< [m] centre distance the robot keeps at t = 0 (> 0)
+    double growth = 0.0;                       ///< [m/s] radius growth per second of prediction (>= 0)
+    double speed_error = 0.0;                  ///< [1] relative error of the speed, in [0, 1)
+    double front_time = 0.0;                   ///< [s] stretch of the zone ahead along the velocity (>= 0)
+    double contact_radius = 0.5;               ///< [m] physical-safety distance (robot + body + margin), <= radius
 
     /// Zone radius at prediction time t [m].
     double radius_at(double t) const { return radius + growth * t; }
@@ -53,8 +53,8 @@ struct MovingZone {
         require(std::isfinite(growth) && growth >= 0.0, what, "growth", growth, "must be finite and >= 0");
         require(std::isfinite(front_time) && front_time >= 0.0, what, "front_time", front_time,
                 "must be finite and >= 0");
-        require(std::isfinite(speed_error) && speed_error >= 0.0 && speed_error < 1.0, what, "speed_error",
-                speed_error, "must lie in [0, 1)");
+        require(std::isfinite(speed_error) && speed_error >= 0.0 && speed_error < 1.0, what, "speed_error", speed_error,
+                "must lie in [0, 1)");
         require(std::isfinite(contact_radius) && contact_radius >= 0.0 && contact_radius <= radius, what,
                 "contact_radius", contact_radius, "must be finite, >= 0 and <= radius");
     }

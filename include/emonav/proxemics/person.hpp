@@ -65,13 +65,13 @@ inline AgeGroup parse_age_group(std::string_view text, std::string_view where = 
 /// A person in the map frame. Filled by the tracker (position, velocity, id) and an emotion source
 /// (emotion, emotion_confidence), or by the user from their own perception.
 struct Person {
-    int id = -1;                                ///< track id, unique among live tracks
-    core::Vec2 position = core::Vec2::Zero();   ///< [m], map frame
-    core::Vec2 velocity = core::Vec2::Zero();   ///< [m/s], map frame
-    Emotion emotion = Emotion::unknown;         ///< as estimated (or known) by the robot
-    double emotion_confidence = 1.0;            ///< [0, 1], confidence of `emotion`
+    int id = -1;                               ///< track id, unique among live tracks
+    core::Vec2 position = core::Vec2::Zero();  ///< [m], map frame
+    core::Vec2 velocity = core::Vec2::Zero();  ///< [m/s], map frame
+    Emotion emotion = Emotion::unknown;        ///< as estimated (or known) by the robot
+    double emotion_confidence = 1.0;           ///< [0, 1], confidence of `emotion`
     AgeGroup age = AgeGroup::adult;
-    double track_confidence = 1.0;              ///< [0, 1], confidence that this is a person
+    double track_confidence = 1.0;  ///< [0, 1], confidence that this is a person
 
     /// Heading of motion [rad] (atan2 of the velocity; 0 for a standing person).
     double heading() const { return velocity.squaredNorm() > 0.0 ? std::atan2(velocity.y(), velocity.x()) : 0.0; }
@@ -81,10 +81,10 @@ struct Person {
     void validate(std::string_view what = "Person") const {
         require(position.allFinite(), what, "position", position.transpose(), "must be finite");
         require(velocity.allFinite(), what, "velocity", velocity.transpose(), "must be finite");
-        require(emotion_confidence >= 0.0 && emotion_confidence <= 1.0, what, "emotion_confidence",
-                emotion_confidence, "must lie in [0, 1]");
-        require(track_confidence >= 0.0 && track_confidence <= 1.0, what, "track_confidence",
-                track_confidence, "must lie in [0, 1]");
+        require(emotion_confidence >= 0.0 && emotion_confidence <= 1.0, what, "emotion_confidence", emotion_confidence,
+                "must lie in [0, 1]");
+        require(track_confidence >= 0.0 && track_confidence <= 1.0, what, "track_confidence", track_confidence,
+                "must lie in [0, 1]");
     }
 };
 

@@ -65,8 +65,8 @@ struct ProxemicsParams {
         non_negative(elderly_extra, "elderly_extra");
         non_negative(child_min_radius, "child_min_radius");
         non_negative(elderly_min_radius, "elderly_min_radius");
-        require(std::isfinite(confidence_threshold) && confidence_threshold >= 0.0 && confidence_threshold <= 1.0,
-                self, "confidence_threshold", confidence_threshold, "must lie in [0, 1]");
+        require(std::isfinite(confidence_threshold) && confidence_threshold >= 0.0 && confidence_threshold <= 1.0, self,
+                "confidence_threshold", confidence_threshold, "must lie in [0, 1]");
         non_negative(robot_radius, "robot_radius");
         non_negative(body_radius, "body_radius");
     }
@@ -133,9 +133,7 @@ public:
 
     /// The personal radius [m] of `person` (emotion, emotion_confidence, age). Does not validate the
     /// position; throws emonav::Error on a confidence outside [0, 1].
-    double radius(const Person& person) const {
-        return radius(person.emotion, person.emotion_confidence, person.age);
-    }
+    double radius(const Person& person) const { return radius(person.emotion, person.emotion_confidence, person.age); }
 
     /// The emotion radius of a point of affect before confidence, age and floor [m]:
     ///   k = (1 + arousal) / 2                         intensity, 0 (calm) .. 1 (excited)

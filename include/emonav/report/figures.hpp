@@ -39,7 +39,7 @@ struct FigurePerson {
     double true_radius = 1.0;                  ///< [m]
     double planned_radius = 0.0;               ///< [m]
     std::string label;                         ///< placed beside the person where it overlaps nothing
-    std::string colour;                        ///< dot and zone colour; empty = grey (palette::emotion gives the emotion's)
+    std::string colour;  ///< dot and zone colour; empty = grey (palette::emotion gives the emotion's)
     /// Draws the robot's footprint at `encounter_robot`, dotted, joined to the person, with "t s".
     bool has_encounter = false;
     core::Vec2 encounter_robot = core::Vec2::Zero();  ///< [m] the robot's position at the encounter
@@ -78,7 +78,8 @@ struct SiiCurve {
 
 /// The SII-over-time figure (paper Fig. 3): curves on a 0..1 axis against time, horizontal threshold lines
 /// at `comfort_threshold` (0.14, dashed) and `safety_threshold` (0.54, dash-dot) labelled in the right
-/// margin, axes with ticks and labels, and the legend below the plot. Throws emonav::Error when a curve's lengths differ or a value is not finite.
+/// margin, axes with ticks and labels, and the legend below the plot. Throws emonav::Error when a curve's lengths
+/// differ or a value is not finite.
 std::string sii_figure_svg(const std::vector<SiiCurve>& curves, double comfort_threshold = 0.14,
                            double safety_threshold = 0.54, const std::string& title = "SII over time",
                            const FigureStyle& style = {});

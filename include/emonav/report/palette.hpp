@@ -18,7 +18,7 @@ inline constexpr const char* vermillion = "#D55E00";
 inline constexpr const char* reddish_purple = "#CC79A7";
 inline constexpr const char* grey = "#999999";
 
-inline constexpr const char* robot = black;             ///< the robot's path and footprint
+inline constexpr const char* robot = black;                 ///< the robot's path and footprint
 inline constexpr const char* global_plan = reddish_purple;  ///< the global plan (dashed)
 inline constexpr const char* local_trajectory = orange;     ///< the chosen local trajectory
 inline constexpr const char* predicted = sky_blue;          ///< predicted paths of perceived people (dotted)

@@ -45,9 +45,9 @@ struct ReplayTrack {
 
 /// One control tick.
 struct ReplayTick {
-    double t = 0.0;      ///< [s] strictly increasing over the ticks
-    core::Pose2 robot;   ///< [m, rad] ground truth, map frame
-    double sii = 0.0;    ///< SII with the true zones, in [0, 1]
+    double t = 0.0;     ///< [s] strictly increasing over the ticks
+    core::Pose2 robot;  ///< [m, rad] ground truth, map frame
+    double sii = 0.0;   ///< SII with the true zones, in [0, 1]
     /// Contact onsets of the robot with anything so far (the physics engine's count; non-decreasing).
     int collisions = 0;
     std::vector<ReplayPersonState> people;      ///< one per ReplayData::people, same order
@@ -60,17 +60,17 @@ struct ReplayTick {
 
 /// Everything a replay shows. Plain data; ReplayData::validate() checks it.
 struct ReplayData {
-    std::string name;     ///< episode name (page title)
-    std::string summary;  ///< one line under the title (optional)
-    core::Vec2 bounds_min = core::Vec2::Zero();  ///< [m] lower-left corner of the world
-    core::Vec2 bounds_max = core::Vec2::Zero();  ///< [m] upper-right corner, > bounds_min on both axes
+    std::string name;                               ///< episode name (page title)
+    std::string summary;                            ///< one line under the title (optional)
+    core::Vec2 bounds_min = core::Vec2::Zero();     ///< [m] lower-left corner of the world
+    core::Vec2 bounds_max = core::Vec2::Zero();     ///< [m] upper-right corner, > bounds_min on both axes
     std::vector<std::vector<core::Vec2>> outlines;  ///< [m] closed polygons: walls, obstacles, furniture
     bool has_goal = false;
-    core::Vec2 goal = core::Vec2::Zero();  ///< [m]
-    double goal_tolerance = 0.2;           ///< [m] drawn around the goal, >= 0
+    core::Vec2 goal = core::Vec2::Zero();       ///< [m]
+    double goal_tolerance = 0.2;                ///< [m] drawn around the goal, >= 0
     double robot_radius = core::kPepperRadius;  ///< [m] the robot's circular footprint, > 0 (Pepper, 0.30)
-    double comfort_threshold = 0.14;       ///< SII comfort threshold Tc (paper)
-    double safety_threshold = 0.54;        ///< SII safety threshold Tp (paper)
+    double comfort_threshold = 0.14;            ///< SII comfort threshold Tc (paper)
+    double safety_threshold = 0.54;             ///< SII safety threshold Tp (paper)
     std::vector<ReplayPerson> people;
     std::vector<ReplayTick> ticks;
 

@@ -18,9 +18,9 @@ namespace emonav::sim {
 
 /// Two bodies that overlap at t = 0.
 struct BodyOverlap {
-    std::string first;    ///< e.g. "robot", "people[0] (id 1)"
-    std::string second;   ///< e.g. "people[2] (id 3)", "world.obstacles[0]", "the wall along world.bounds"
-    double depth_m = 0.0; ///< how far the first body reaches into the second [m], > 0
+    std::string first;     ///< e.g. "robot", "people[0] (id 1)"
+    std::string second;    ///< e.g. "people[2] (id 3)", "world.obstacles[0]", "the wall along world.bounds"
+    double depth_m = 0.0;  ///< how far the first body reaches into the second [m], > 0
 };
 
 /// Overlaps deeper than this are refused [m]; shallower contacts (e.g. a person placed exactly against a

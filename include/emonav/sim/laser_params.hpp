@@ -94,7 +94,8 @@ struct LaserParams {
         mount.validate(std::string(where) + ".mount");
         for (const auto& r : blank_ranges)
             require(r.first >= 0 && r.first < r.second && r.second <= beams, where, "blank_ranges",
-                    std::to_string(r.first) + ".." + std::to_string(r.second), "must satisfy 0 <= first < last <= beams");
+                    std::to_string(r.first) + ".." + std::to_string(r.second),
+                    "must satisfy 0 <= first < last <= beams");
     }
 };
 

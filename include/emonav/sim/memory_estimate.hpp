@@ -47,12 +47,12 @@ double diagnostic_bytes_per_tick(const Scenario& scenario, const RunnerParams& p
 
 /// The parts of an episode's estimated memory.
 struct MemoryEstimate {
-    double global_cells = 0.0;  ///< cells of the global grid
-    double local_cells = 0.0;   ///< cells of the rolling local costmap
-    double ticks = 0.0;         ///< control ticks at most (duration x control_rate)
-    double grid_bytes = 0.0;    ///< [bytes] (global + local cells) x kBytesPerGlobalCell
-    double log_bytes = 0.0;     ///< [bytes] the per-tick logs and figures, diagnostic_bytes included
-    double diagnostic_bytes = 0.0;  ///< [bytes] of log_bytes: ticks x diagnostic_bytes_per_tick
+    double global_cells = 0.0;              ///< cells of the global grid
+    double local_cells = 0.0;               ///< cells of the rolling local costmap
+    double ticks = 0.0;                     ///< control ticks at most (duration x control_rate)
+    double grid_bytes = 0.0;                ///< [bytes] (global + local cells) x kBytesPerGlobalCell
+    double log_bytes = 0.0;                 ///< [bytes] the per-tick logs and figures, diagnostic_bytes included
+    double diagnostic_bytes = 0.0;          ///< [bytes] of log_bytes: ticks x diagnostic_bytes_per_tick
     double base_bytes = kBaseEpisodeBytes;  ///< [bytes]
     /// [bytes] the whole estimate.
     double total_bytes() const { return grid_bytes + log_bytes + base_bytes; }

@@ -96,9 +96,9 @@ nav::NavigatorParams navigator_params(const RunnerParams& params, const Scenario
 
 /// One control tick of the episode (ground truth). The people of the tick are in RunResult's flat logs.
 struct TickSample {
-    double t = 0.0;                   ///< [s]
-    core::Pose2 robot;                ///< [m, rad]
-    int collisions = 0;               ///< contact onsets of the robot with anything so far (Box2D)
+    double t = 0.0;      ///< [s]
+    core::Pose2 robot;   ///< [m, rad]
+    int collisions = 0;  ///< contact onsets of the robot with anything so far (Box2D)
 };
 
 /// The navigator's diagnostics of one tick (RunnerParams::record_diagnostics); ranges index RunResult's flat
@@ -107,21 +107,21 @@ struct NavTickLog {
     nav::NavStatus status = nav::NavStatus::idle;
     planning::DwaStatus local_status = planning::DwaStatus::empty_path;
     bool safety_cut = false;
-    double speed_limit = 0.0;              ///< [m/s] the manners' cap (inf: none)
-    std::size_t plan = 0;                  ///< index into RunResult::plans of the plan followed (an empty Path: none)
-    std::size_t trajectory_begin = 0;      ///< [begin, end) of RunResult::trajectory_poses: the chosen local trajectory
+    double speed_limit = 0.0;          ///< [m/s] the manners' cap (inf: none)
+    std::size_t plan = 0;              ///< index into RunResult::plans of the plan followed (an empty Path: none)
+    std::size_t trajectory_begin = 0;  ///< [begin, end) of RunResult::trajectory_poses: the chosen local trajectory
     std::size_t trajectory_end = 0;
-    std::size_t zones_begin = 0;           ///< [begin, end) of RunResult::zone_log: the people's predicted zones
+    std::size_t zones_begin = 0;  ///< [begin, end) of RunResult::zone_log: the people's predicted zones
     std::size_t zones_end = 0;
 };
 
 /// The outcome of one episode.
 struct RunResult {
     std::string name;
-    metrics::EpisodeMetrics metrics;         ///< ground-truth metrics (true zones)
-    std::vector<metrics::SiiSample> sii;     ///< SII over time
-    std::vector<TickSample> ticks;           ///< the trajectory
-    std::size_t people_count = 0;            ///< people per tick in the logs below (the scenario's people)
+    metrics::EpisodeMetrics metrics;      ///< ground-truth metrics (true zones)
+    std::vector<metrics::SiiSample> sii;  ///< SII over time
+    std::vector<TickSample> ticks;        ///< the trajectory
+    std::size_t people_count = 0;         ///< people per tick in the logs below (the scenario's people)
     /// Per tick, per person (scenario order): TRUE emotion, position, velocity; ticks.size() * people_count.
     std::vector<proxemics::Person> people_log;
     /// Per tick, per person: the zone radius the robot planned with [m], 0 = not seen that tick.
@@ -130,24 +130,25 @@ struct RunResult {
     const proxemics::Person& person_at(std::size_t k, std::size_t i) const { return people_log[k * people_count + i]; }
     /// Planned zone radius [m] of person `i` at tick `k`; both must be in range.
     double planned_radius_at(std::size_t k, std::size_t i) const { return planned_radius_log[k * people_count + i]; }
-    std::vector<double> true_radius;         ///< per person (scenario order): true zone radius [m]
-    std::vector<double> body_radius;         ///< per person (scenario order): body circle radius [m]
+    std::vector<double> true_radius;            ///< per person (scenario order): true zone radius [m]
+    std::vector<double> body_radius;            ///< per person (scenario order): body circle radius [m]
     double robot_radius = core::kPepperRadius;  ///< [m] the robot's collision circle (the scenario's PepperParams)
-    int world_collisions = 0;                ///< contact onsets robot vs anything (Box2D); = contacts.onsets
-    ContactStats contacts;                   ///< the contacts split by fault (robot-caused or other)
-    std::vector<ContactEvent> contact_events;  ///< every contact onset, in time order
+    int world_collisions = 0;                   ///< contact onsets robot vs anything (Box2D); = contacts.onsets
+    ContactStats contacts;                      ///< the contacts split by fault (robot-caused or other)
+    std::vector<ContactEvent> contact_events;   ///< every contact onset, in time order
     bool reached_goal = false;
-    EpisodeEnd end = EpisodeEnd::slow;       ///< how it ended (goal, or the time limit's reason)
+    EpisodeEnd end = EpisodeEnd::slow;  ///< how it ended (goal, or the time limit's reason)
     /// A path to the goal exists on the static map without people (the robot's start and goal free).
     bool feasible_without_people = true;
-    nav::NavigatorStats navigator;           ///< the navigator's counters (recovery, shrinks, safety cuts)
-    double sim_time_s = 0.0;                 ///< simulated time [s]
-    double wall_time_s = 0.0;                ///< wall-clock time of the loop [s]
-    double real_time_factor = 0.0;           ///< sim_time / wall_time
-    int replans = 0;                         ///< = navigator.replans
-    int plan_failures = 0;                   ///< = navigator.plan_failures
-    int dwa_no_trajectory = 0;               ///< control ticks on which the DWA found no valid trajectory
-    std::uint64_t state_hash = 0;            ///< running hash of the world states and the perceived people's positions (determinism)
+    nav::NavigatorStats navigator;  ///< the navigator's counters (recovery, shrinks, safety cuts)
+    double sim_time_s = 0.0;        ///< simulated time [s]
+    double wall_time_s = 0.0;       ///< wall-clock time of the loop [s]
+    double real_time_factor = 0.0;  ///< sim_time / wall_time
+    int replans = 0;                ///< = navigator.replans
+    int plan_failures = 0;          ///< = navigator.plan_failures
+    int dwa_no_trajectory = 0;      ///< control ticks on which the DWA found no valid trajectory
+    std::uint64_t state_hash =
+        0;  ///< running hash of the world states and the perceived people's positions (determinism)
     /// The static map (walls, obstacles, furniture footprints) for figures.
     costmap::Costmap2D static_map;
     /// The static world for figures: outlines of walls/obstacles/furniture, bounds.
@@ -163,9 +164,9 @@ struct RunResult {
     /// vertices: the poses the planner places along a straight segment (every pose_spacing_cells) are left
     /// out, so the polyline is the same (sim::plan_vertices). An empty Path stands for "no plan".
     std::vector<planning::Path> plans;
-    std::vector<core::Pose2> trajectory_poses;      ///< the chosen local trajectories, flat
-    std::vector<planning::MovingZone> zone_log;     ///< the predicted zones, flat
-    double goal_tolerance = 0.2;             ///< [m] the scenario's goal tolerance
+    std::vector<core::Pose2> trajectory_poses;   ///< the chosen local trajectories, flat
+    std::vector<planning::MovingZone> zone_log;  ///< the predicted zones, flat
+    double goal_tolerance = 0.2;                 ///< [m] the scenario's goal tolerance
     /// [s] the local planner's horizon (the navigator's DwaParams::sim_time): zone_log's zones are predicted
     /// over [0, local_horizon_s].
     double local_horizon_s = 0.0;

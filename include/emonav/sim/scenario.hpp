@@ -55,38 +55,38 @@ std::string_view to_string(Behaviour b);
 struct PersonSpec {
     int id = 0;
     proxemics::Emotion emotion = proxemics::Emotion::neutral;  ///< true emotion (never unknown)
-    bool emotion_known = true;           ///< whether the robot is told the emotion (paper's known/unknown)
+    bool emotion_known = true;  ///< whether the robot is told the emotion (paper's known/unknown)
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;
     Behaviour behaviour = Behaviour::standing;
-    core::Pose2 start;                   ///< [m, rad] start pose (yaw = facing direction)
-    std::vector<core::Vec2> waypoints;   ///< [m] visited in order after the start
-    bool loop = false;                   ///< go back to the first waypoint after the last
-    double speed = 1.34;                 ///< [m/s] desired speed (default per age, LegParams::for_age)
-    double start_delay = 0.0;            ///< [s] stands still until this time
-    LegParams body;                      ///< body and leg geometry (default per age)
+    core::Pose2 start;                  ///< [m, rad] start pose (yaw = facing direction)
+    std::vector<core::Vec2> waypoints;  ///< [m] visited in order after the start
+    bool loop = false;                  ///< go back to the first waypoint after the last
+    double speed = 1.34;                ///< [m/s] desired speed (default per age, LegParams::for_age)
+    double start_delay = 0.0;           ///< [s] stands still until this time
+    LegParams body;                     ///< body and leg geometry (default per age)
 };
 
 /// A whole scenario.
 struct Scenario {
-    std::string name = "scenario";     ///< output folder name; [A-Za-z0-9_-]+
-    std::string source;                ///< the file it was loaded from ("" when built in code)
-    std::uint64_t seed = 1;            ///< seeds laser noise, dropouts and odometry noise
-    double duration = 60.0;            ///< [s] episode time limit
-    double control_rate = 10.0;        ///< [Hz] control loop (laser, perception, planning)
-    int physics_substeps = 10;         ///< physics steps per control tick (100 Hz at 10 Hz control)
+    std::string name = "scenario";  ///< output folder name; [A-Za-z0-9_-]+
+    std::string source;             ///< the file it was loaded from ("" when built in code)
+    std::uint64_t seed = 1;         ///< seeds laser noise, dropouts and odometry noise
+    double duration = 60.0;         ///< [s] episode time limit
+    double control_rate = 10.0;     ///< [Hz] control loop (laser, perception, planning)
+    int physics_substeps = 10;      ///< physics steps per control tick (100 Hz at 10 Hz control)
 
     // World
-    std::string map_file;              ///< map_server YAML (resolved against the scenario's folder), or ""
-    double map_resolution = 0.05;      ///< [m] grid resolution of the planner map built from the geometry
-    core::Vec2 bounds_min{0.0, 0.0};   ///< [m] world rectangle (required unless map_file is given)
+    std::string map_file;             ///< map_server YAML (resolved against the scenario's folder), or ""
+    double map_resolution = 0.05;     ///< [m] grid resolution of the planner map built from the geometry
+    core::Vec2 bounds_min{0.0, 0.0};  ///< [m] world rectangle (required unless map_file is given)
     core::Vec2 bounds_max{10.0, 10.0};
-    bool walls = true;                 ///< surround the bounds with 0.1 m thick walls
+    bool walls = true;  ///< surround the bounds with 0.1 m thick walls
     std::vector<Obstacle> obstacles;
     std::vector<Furniture> furniture;
 
     // Robot
-    core::Pose2 robot_start;           ///< [m, rad]
-    core::Pose2 goal;                  ///< [m, rad] (the goal's yaw is not required to be reached)
+    core::Pose2 robot_start;  ///< [m, rad]
+    core::Pose2 goal;         ///< [m, rad] (the goal's yaw is not required to be reached)
     double goal_tolerance = metrics::kDefaultGoalTolerance;  ///< [m] (nav2 xy_goal_tolerance 0.25)
     PepperParams pepper;
     LaserParams laser;
@@ -94,8 +94,8 @@ struct Scenario {
     std::vector<PersonSpec> people;
     SocialForceParams social_force;
 
-    /// Free-form parameter overrides, "section.field" -> scalar text (e.g. "dwa.sim_time" -> "2.0"; docs/scenarios.md lists the keys), applied
-    /// and validated by the loop that owns the section.
+    /// Free-form parameter overrides, "section.field" -> scalar text (e.g. "dwa.sim_time" -> "2.0"; docs/scenarios.md
+    /// lists the keys), applied and validated by the loop that owns the section.
     std::map<std::string, std::string> overrides;
 
     /// Control period 1 / control_rate [s].

@@ -20,13 +20,13 @@ namespace emonav::sim {
 /// Ground truth of one pedestrian after a step.
 struct PersonState {
     int id = 0;
-    core::Vec2 position = core::Vec2::Zero();  ///< [m] body centre, world frame
-    core::Vec2 velocity = core::Vec2::Zero();  ///< [m/s] world frame
-    double yaw = 0.0;                          ///< [rad] facing direction
+    core::Vec2 position = core::Vec2::Zero();                                ///< [m] body centre, world frame
+    core::Vec2 velocity = core::Vec2::Zero();                                ///< [m/s] world frame
+    double yaw = 0.0;                                                        ///< [rad] facing direction
     std::array<core::Vec2, 2> legs{core::Vec2::Zero(), core::Vec2::Zero()};  ///< [m] leg centres (left, right)
-    double leg_radius = 0.06;                  ///< [m]
-    Clothing clothing = Clothing::none;        ///< what the laser sees at leg height (LegParams::clothing)
-    double skirt_radius = 0.0;                 ///< [m] radius of the skirt circle about the legs' midpoint
+    double leg_radius = 0.06;                                                ///< [m]
+    Clothing clothing = Clothing::none;  ///< what the laser sees at leg height (LegParams::clothing)
+    double skirt_radius = 0.0;           ///< [m] radius of the skirt circle about the legs' midpoint
     proxemics::Emotion emotion = proxemics::Emotion::neutral;  ///< true emotion
     bool emotion_known = true;
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;
@@ -52,12 +52,12 @@ struct ContactStats {
 
 /// One contact onset of the robot with another body.
 struct ContactEvent {
-    double t = 0.0;                 ///< [s] simulated time of the onset
-    bool with_person = false;       ///< the other body is a person (else a wall, box or furniture)
-    int person = -1;                ///< the person's index (scenario order) when with_person
-    bool robot_caused = false;      ///< see ContactStats
-    double robot_speed_toward = 0.0;    ///< [m/s] the robot's velocity towards the other body at onset
-    double command_speed_toward = 0.0;  ///< [m/s] the robot's command towards the other body at onset
+    double t = 0.0;                         ///< [s] simulated time of the onset
+    bool with_person = false;               ///< the other body is a person (else a wall, box or furniture)
+    int person = -1;                        ///< the person's index (scenario order) when with_person
+    bool robot_caused = false;              ///< see ContactStats
+    double robot_speed_toward = 0.0;        ///< [m/s] the robot's velocity towards the other body at onset
+    double command_speed_toward = 0.0;      ///< [m/s] the robot's command towards the other body at onset
     core::Vec2 where = core::Vec2::Zero();  ///< [m] the robot's position at onset
 };
 
@@ -91,11 +91,11 @@ public:
     /// True when a new scan is due at the current time (the laser's rate may be below the control rate).
     bool scan_due() const;
 
-    double time() const;                   ///< [s] simulated time since the start
+    double time() const;  ///< [s] simulated time since the start
     const Scenario& scenario() const;
-    core::Pose2 robot_pose() const;        ///< [m, rad] ground truth
-    core::Twist2 robot_velocity() const;   ///< [m/s, rad/s] body frame, after the limits
-    core::Pose2 odom_pose() const;         ///< [m, rad] odometry (ground truth when noise is 0)
+    core::Pose2 robot_pose() const;                  ///< [m, rad] ground truth
+    core::Twist2 robot_velocity() const;             ///< [m/s, rad/s] body frame, after the limits
+    core::Pose2 odom_pose() const;                   ///< [m, rad] odometry (ground truth when noise is 0)
     const std::vector<PersonState>& people() const;  ///< ground truth, in scenario order
 
     /// Number of contact onsets between the robot and any other body (walls, furniture, people).

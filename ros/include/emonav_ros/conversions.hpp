@@ -72,7 +72,7 @@ std_msgs::ColorRGBA emotion_colour(en::proxemics::Emotion e, float alpha);
 /// emotion; "planned_zone": a flat disc of the planned radius; "kept_zone": a ring of the effective
 /// radius kept this tick; "label": the emotion and radius as text). Ids are stable per person; markers of
 /// people no longer seen are deleted (DELETEALL first). `out.markers` keeps its capacity.
-void people_markers(const std::vector<en::nav::PlannedPerson>& people, const std::string& frame,
-                    const ros::Time& stamp, visualization_msgs::MarkerArray& out);
+void people_markers(const std::vector<en::nav::PlannedPerson>& people, const std::string& frame, const ros::Time& stamp,
+                    visualization_msgs::MarkerArray& out);
 
 }  // namespace emonav_ros

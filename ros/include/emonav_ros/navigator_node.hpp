@@ -68,7 +68,7 @@ private:
 
     // Latest inputs.
     sensor_msgs::LaserScan::ConstPtr scan_;
-    bool scan_fresh_ = false;                 // a scan arrived since the last tick
+    bool scan_fresh_ = false;  // a scan arrived since the last tick
     bool scan_seen_ = false;
     emonav::core::Twist2 odom_velocity_;
     EmotionPeople::ConstPtr people_msg_;

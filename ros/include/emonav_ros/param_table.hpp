@@ -27,9 +27,9 @@ using ParamSpec = emonav::core::FieldSpec<Params>;
 
 /// The navigator node's own settings (frames, rates, sources); the library's are in NavigatorParams.
 struct NodeParams {
-    std::string global_frame = "map";     ///< REP-105 map frame: plans, costmaps, people
-    std::string base_frame = "base_link"; ///< REP-105 robot base frame
-    double controller_frequency = 10.0;   ///< [Hz] control ticks (the paper's and the simulator's 10 Hz)
+    std::string global_frame = "map";      ///< REP-105 map frame: plans, costmaps, people
+    std::string base_frame = "base_link";  ///< REP-105 robot base frame
+    double controller_frequency = 10.0;    ///< [Hz] control ticks (the paper's and the simulator's 10 Hz)
     /// Leg detector forest file; "" = the shipped model (emonav::perception::default_leg_model_path()).
     std::string leg_model;
     /// [s] the people topic counts as silent when its last message is older than this; the navigator then
@@ -51,7 +51,7 @@ struct NavigatorNodeParams {
 
 /// The simulator node's settings.
 struct SimNodeParams {
-    std::string scenario;                 ///< scenario file (docs/scenarios.md); required
+    std::string scenario;  ///< scenario file (docs/scenarios.md); required
     std::string map_frame = "map";
     std::string odom_frame = "odom";
     std::string base_frame = "base_link";
@@ -61,9 +61,9 @@ struct SimNodeParams {
     /// After each step, wait for a cmd_vel before the next (up to lockstep_timeout): the navigator sees
     /// every scan and the run does not depend on the machine's speed (the closed loop of `emonav sim`).
     bool lockstep = true;
-    double lockstep_timeout = 2.0;        ///< [s] of wall time; then the step goes on with the last command
-    bool publish_people = true;           ///< publish the people topic (ground truth with emotions)
-    bool publish_scan = true;             ///< publish the scan (off: a silent laser)
+    double lockstep_timeout = 2.0;  ///< [s] of wall time; then the step goes on with the last command
+    bool publish_people = true;     ///< publish the people topic (ground truth with emotions)
+    bool publish_scan = true;       ///< publish the scan (off: a silent laser)
     /// [s] simulated time after the episode's end (goal or duration) before the node exits; < 0 keeps
     /// it running, publishing the last state.
     double exit_after = -1.0;

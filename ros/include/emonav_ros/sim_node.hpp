@@ -4,7 +4,8 @@
 /// scenario and publishes /clock, the scan, odometry, tf (map -> odom -> base_link -> laser), the map
 /// (latched), the people (ground truth; the true emotion where the scenario says the robot knows it,
 /// else "unknown"), the goal (latched) and, at the episode's end, its metrics judged on ground truth
-/// (~episode, JSON, latched), and the true zones for RViz (~true_zones); drives Pepper from cmd_vel. Topics and parameters: docs/ros.md.
+/// (~episode, JSON, latched), and the true zones for RViz (~true_zones); drives Pepper from cmd_vel. Topics and
+/// parameters: docs/ros.md.
 
 #include <memory>
 #include <string>

@@ -116,8 +116,7 @@ geometry_msgs::Quaternion yaw_quaternion(double yaw) {
     return q;
 }
 
-geometry_msgs::TransformStamped static_transform(const std::string& parent, const std::string& child,
-                                                 const Pose2& p) {
+geometry_msgs::TransformStamped static_transform(const std::string& parent, const std::string& child, const Pose2& p) {
     geometry_msgs::TransformStamped t;
     t.header.frame_id = parent;
     t.child_frame_id = child;
@@ -194,7 +193,8 @@ TEST_CASE("bag: without cluster positions every valid beam is a negative", "[bag
     REQUIRE(scans.size() == 5);
     for (const auto& s : scans)
         for (std::size_t i = 0; i < s.labels.size(); ++i)
-            CHECK(s.labels[i] == (s.scan.is_valid(i) ? emonav::perception::kBeamNotLeg : emonav::perception::kBeamUnknown));
+            CHECK(s.labels[i] ==
+                  (s.scan.is_valid(i) ? emonav::perception::kBeamNotLeg : emonav::perception::kBeamUnknown));
     fs::remove(path);
 }
 
@@ -274,15 +274,14 @@ TEST_CASE("bag: odometry poses the scan frame through the static transforms", "[
     fs::remove(bare);
 }
 
-TEST_CASE("bag: legs track --bag tracks a bag as --scans and --odom track the same recording's CSV",
-          "[bag][cli]") {
+TEST_CASE("bag: legs track --bag tracks a bag as --scans and --odom track the same recording's CSV", "[bag][cli]") {
     EMONAV_SKIP_WITHOUT_CLI();
     namespace ep = emonav::perception;
     using emonav::test::run_cli;
     const fs::path dir = emonav::test::scratch_dir("bag_legs_track");
     const fs::path scenario = emonav::test::source_dir() / "tests" / "data" / "legs_track_walker.yaml";
-    REQUIRE(run_cli(dir, "sim '" + scenario.string() + "' --record-scans s.csv --record-odom o.csv", 60)
-                .exit_code == 0);
+    REQUIRE(run_cli(dir, "sim '" + scenario.string() + "' --record-scans s.csv --record-odom o.csv", 60).exit_code ==
+            0);
 
     // The recording as a bag: its scans on /scan (frame laser), its odometry on /odom as base_footprint's.
     const auto scans = ep::read_scans_csv((dir / "s.csv").string());
@@ -306,8 +305,7 @@ TEST_CASE("bag: legs track --bag tracks a bag as --scans and --odom track the sa
             m.ranges.assign(s.scan.ranges.begin(), s.scan.ranges.end());
             bag.write("/scan", m.header.stamp + start, m);
         }
-        for (const auto& o : odometry)
-            bag.write("/odom", ros::Time(o.stamp) + start, odom_msg(o.stamp, o.pose));
+        for (const auto& o : odometry) bag.write("/odom", ros::Time(o.stamp) + start, odom_msg(o.stamp, o.pose));
     }
 
     const auto csv = run_cli(dir, "legs track --scans s.csv --odom o.csv --out csv_tracks.csv", 60);

@@ -65,7 +65,8 @@ TEST_CASE("legs train: --out is checked before training; progress and where the 
     write_text(dir / "legs.csv", leg_scans_csv(30));
     const CliRun missing = run_cli(dir, "legs train --scans legs.csv --trees 5 --out no/such/m.forest");
     CHECK(missing.exit_code == 1);
-    CHECK_THAT(missing.err, Catch::Contains("legs train --out: path = 'no/such/m.forest'") && Catch::Contains("does not exist"));
+    CHECK_THAT(missing.err,
+               Catch::Contains("legs train --out: path = 'no/such/m.forest'") && Catch::Contains("does not exist"));
     const CliRun r = run_cli(dir, "legs train --scans legs.csv --trees 5 --out m.forest");
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.err, Catch::Contains("legs train: 5 trees in") && Catch::Contains("model written to m.forest"));
@@ -77,31 +78,34 @@ TEST_CASE("legs train: --out is checked before training; progress and where the 
 TEST_CASE("exit status: one scheme for every command, CLI11's errors included") {
     EMONAV_SKIP_WITHOUT_CLI();
     const fs::path dir = scratch_dir("cli_exit_codes");
-    CHECK(run_cli(dir, "--bogus").exit_code == 1);          // CLI11: 109 before
-    CHECK(run_cli(dir, "sim").exit_code == 1);              // a required argument: 106 before
-    CHECK(run_cli(dir, "legs").exit_code == 1);             // a required subcommand
+    CHECK(run_cli(dir, "--bogus").exit_code == 1);  // CLI11: 109 before
+    CHECK(run_cli(dir, "sim").exit_code == 1);      // a required argument: 106 before
+    CHECK(run_cli(dir, "legs").exit_code == 1);     // a required subcommand
     CHECK(run_cli(dir, "sim --memory-limit-mib -3 x.yaml").exit_code == 1);
     CHECK(run_cli(dir, "plan --map m.yaml --start 0,0 --goal nope").exit_code == 1);
     CHECK(run_cli(dir, "--version").exit_code == 0);
-    for (const char* cmd : {"--help", "sim --help", "plan --help", "legs eval --help", "study --help", "soak --help",
-                            "metrics --help"}) {
+    for (const char* cmd :
+         {"--help", "sim --help", "plan --help", "legs eval --help", "study --help", "soak --help", "metrics --help"}) {
         INFO(cmd);
         const CliRun help = run_cli(dir, cmd);
         CHECK(help.exit_code == 0);
-        CHECK_THAT(help.out, Catch::Contains("Exit status: 0 success; 1 error") && Catch::Contains("2 ran, negative verdict"));
+        CHECK_THAT(help.out,
+                   Catch::Contains("Exit status: 0 success; 1 error") && Catch::Contains("2 ran, negative verdict"));
     }
 }
 
 TEST_CASE("soak: the shipped model from any folder, seeds by hash, outputs and progress") {
     EMONAV_SKIP_WITHOUT_CLI();
     const fs::path dir = scratch_dir("cli_soak");  // outside the source tree: no models/ here
-    const CliRun r = run_cli(dir, "soak --scenarios 2 --seed 3 --duration 2 --max-people 2 --out results --verbose", 300);
+    const CliRun r =
+        run_cli(dir, "soak --scenarios 2 --seed 3 --duration 2 --max-people 2 --out results --verbose", 300);
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.out, Catch::Contains("episodes 2"));
     CHECK_THAT(r.err, Catch::Contains("soak: seed ") && Catch::Contains("2/2") &&
                           Catch::Contains("soak: 2 episodes in") && Catch::Contains("outputs in results"));
-    CHECK_THAT(read_text(dir / "results/summary.txt"),
-               Catch::Contains("leg model: ") && Catch::Contains("legs_default.forest") && Catch::Contains("episodes 2"));
+    CHECK_THAT(read_text(dir / "results/summary.txt"), Catch::Contains("leg model: ") &&
+                                                           Catch::Contains("legs_default.forest") &&
+                                                           Catch::Contains("episodes 2"));
     const std::string csv = read_text(dir / "results/episodes.csv");
     CHECK_THAT(csv, Catch::StartsWith("episode,seed,people,reached_goal"));
     CHECK_THAT(read_text(dir / "results/.emonav-output"), Catch::Contains("file: episodes.csv"));
@@ -123,13 +127,16 @@ TEST_CASE("study: an empty config is an error; outputs follow the one folder rul
         CHECK(r.exit_code == 1);
         CHECK_THAT(r.err, Catch::Contains(f) && Catch::Contains("empty"));
     }
-    write_text(dir / "one.yaml", "version: 1\nepisodes: 1\naccuracies: [1.0]\nbootstrap_resamples: 100\n"
-                                 "families:\n  passing_standing:\n");
+    write_text(dir / "one.yaml",
+               "version: 1\nepisodes: 1\naccuracies: [1.0]\nbootstrap_resamples: 100\n"
+               "families:\n  passing_standing:\n");
     const CliRun r = run_cli(dir, "study --config one.yaml --jobs 1 --out results", 300);
     REQUIRE(r.exit_code == 0);
-    CHECK_THAT(r.err, Catch::Contains("study: one.yaml: 1 episodes x 2 conditions, seed 1, families passing_standing") &&
-                          Catch::Contains("study: 2 episode-conditions in") && Catch::Contains("outputs in results"));
-    CHECK_THAT(read_text(dir / "results/episodes.csv"), Catch::Contains("min_center_distance_m,min_surface_distance_m"));
+    CHECK_THAT(r.err,
+               Catch::Contains("study: one.yaml: 1 episodes x 2 conditions, seed 1, families passing_standing") &&
+                   Catch::Contains("study: 2 episode-conditions in") && Catch::Contains("outputs in results"));
+    CHECK_THAT(read_text(dir / "results/episodes.csv"),
+               Catch::Contains("min_center_distance_m,min_surface_distance_m"));
     CHECK_THAT(read_text(dir / "results/.emonav-output"), Catch::Contains("file: summary.json"));
     write_text(dir / "results/extra.csv", "x");
     const CliRun mixed = run_cli(dir, "study --config one.yaml --jobs 1 --out results", 30);
@@ -165,7 +172,8 @@ TEST_CASE("legs eval: a bad model file is quoted with escaped bytes; a huge rang
     write_text(dir / "ok.csv", scans_csv(1, "2.0", 0));
     const CliRun r = run_cli(dir, "legs eval --model png.forest --scans ok.csv");
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Catch::Contains("png.forest:1: magic = '\\x89PNG'") && Catch::Contains("not an emonav forest file"));
+    CHECK_THAT(r.err,
+               Catch::Contains("png.forest:1: magic = '\\x89PNG'") && Catch::Contains("not an emonav forest file"));
     for (unsigned char c : r.err) CHECK((c == '\n' || (c >= 0x20 && c < 0x7f)));  // nothing raw reaches the terminal
     write_text(dir / "huge.csv", scans_csv(1, "1e300", 0));
     write_text(dir / "flat.forest", kFlatForest);
@@ -201,8 +209,10 @@ TEST_CASE("distances and the goal verdict mean the same in emonav sim and emonav
     const auto met = nlohmann::json::parse(m.out);
     CHECK(sim["reached_goal"] == met["reached_goal"]);
     CHECK(sim["path_length_m"].get<double>() == Approx(met["path_length_m"].get<double>()).margin(1e-6));
-    CHECK(sim["min_center_distance_m"].get<double>() == Approx(met["min_center_distance_m"].get<double>()).margin(1e-6));
-    CHECK(sim["min_surface_distance_m"].get<double>() == Approx(met["min_surface_distance_m"].get<double>()).margin(1e-4));
+    CHECK(sim["min_center_distance_m"].get<double>() ==
+          Approx(met["min_center_distance_m"].get<double>()).margin(1e-6));
+    CHECK(sim["min_surface_distance_m"].get<double>() ==
+          Approx(met["min_surface_distance_m"].get<double>()).margin(1e-4));
     CHECK(!sim.contains("min_distance_m"));
     CHECK(!met.contains("min_distance_m"));
     CHECK(sim["people"][1]["min_surface_distance_m"].get<double>() ==

@@ -27,8 +27,7 @@ namespace {
 void record_walker(const fs::path& dir) {
     const fs::path scenario = source_dir() / "tests" / "data" / "legs_track_walker.yaml";
     const CliRun r = run_cli(
-        dir, "sim '" + scenario.string() + "' --record-scans s.csv --record-truth t.csv --record-odom o.csv",
-        60);
+        dir, "sim '" + scenario.string() + "' --record-scans s.csv --record-truth t.csv --record-odom o.csv", 60);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     REQUIRE(fs::exists(dir / "t.csv"));
@@ -93,8 +92,7 @@ TEST_CASE("legs track: a missing file, both or neither recordings, and lone bag 
         {"--bag a.bag", "--bag: needs --scan-topic"},
         {"--scans a.csv --scan-topic /scan", "--scan-topic: needs --bag"},
         {"--scans a.csv --odom-topic /odom", "--odom-topic: needs --bag"},
-        {"--bag a.bag --scan-topic /scan --odom a.csv --odom-topic /odom",
-         "--odom and --odom-topic are alternatives"},
+        {"--bag a.bag --scan-topic /scan --odom a.csv --odom-topic /odom", "--odom and --odom-topic are alternatives"},
     };
     for (const Case& c : cases) {
         const CliRun r = run_cli(dir, "legs track " + c.args + " --out tracks.csv", 30);

@@ -20,8 +20,9 @@ TEST_CASE("memory estimate: within 10 % above and 40 % below the measured peak o
     return;
 #endif
     const fs::path dir = emonav::test::scratch_dir("cli_sim_memory_measured");
-    emonav::test::write_text(dir / "wide.yaml", "name: wide\nduration: 0.5\nworld:\n  bounds: [0, 0, 150, 150]\n"
-                                                "robot:\n  start: [1, 1, 0]\n  goal: [149, 149]\n");
+    emonav::test::write_text(dir / "wide.yaml",
+                             "name: wide\nduration: 0.5\nworld:\n  bounds: [0, 0, 150, 150]\n"
+                             "robot:\n  start: [1, 1, 0]\n  goal: [149, 149]\n");
     const auto sc = emonav::sim::load_scenario((dir / "wide.yaml").string());
     const double estimate = emonav::sim::estimate_episode_memory(sc, emonav::sim::RunnerParams{}).total_bytes();
     // The only child of this test case: its peak is RUSAGE_CHILDREN's maximum.

@@ -31,9 +31,10 @@ TEST_CASE("sim: an unwritable --out is refused before any episode runs") {
     const fs::path dir = scratch_dir("cli_sim_out_unwritable");
     // A scenario that would run for a long time (the goal walled off, 3000 s limit): a command that
     // returns at once with it has checked before running.
-    write_text(dir / "long.yaml", "name: long\nduration: 3000\nworld:\n  bounds: [0, 0, 6, 4]\n"
-                         "  obstacles:\n    - box: {center: [3.0, 2.0], size: [0.2, 3.8]}\n"
-                         "robot:\n  start: [1.0, 2.0, 0]\n  goal: [5.0, 2.0]\n");
+    write_text(dir / "long.yaml",
+               "name: long\nduration: 3000\nworld:\n  bounds: [0, 0, 6, 4]\n"
+               "  obstacles:\n    - box: {center: [3.0, 2.0], size: [0.2, 3.8]}\n"
+               "robot:\n  start: [1.0, 2.0, 0]\n  goal: [5.0, 2.0]\n");
     write_text(dir / "afile", "not a folder\n");
     const CliRun r = sim(dir, "long.yaml --out afile/results", 30);
     CHECK(r.exit_code == 1);  // not 124: nothing ran for 3000 simulated seconds
@@ -69,8 +70,8 @@ TEST_CASE("sim: an earlier run's folder is replaced whole; any other non-empty f
     write_room_scenario(dir, "b.yaml", "beta");
     REQUIRE(sim(dir, "a.yaml --out out").exit_code == 0);
     REQUIRE(fs::exists(dir / "out/alpha/metrics.json"));
-    CHECK_THAT(read_text(dir / "out/.emonav-output"), Catch::Contains("state: complete") &&
-                                                          Catch::Contains("file: alpha/metrics.json"));
+    CHECK_THAT(read_text(dir / "out/.emonav-output"),
+               Catch::Contains("state: complete") && Catch::Contains("file: alpha/metrics.json"));
     // The second run replaces the first one's folder whole: no alpha/ beside beta's summary.
     REQUIRE(sim(dir, "b.yaml --out out").exit_code == 0);
     CHECK(!fs::exists(dir / "out/alpha"));
@@ -119,14 +120,16 @@ TEST_CASE("sim: bodies overlapping at t = 0 are refused, naming both and the ove
         CHECK_THAT(r.err, Catch::Contains("s.yaml: ") && Catch::Contains(c.words) && Catch::Contains("t = 0"));
     }
     // The robot inside a box, and against the wall along the bounds.
-    write_text(dir / "box.yaml", "name: box\nworld:\n  bounds: [0, 0, 6, 4]\n  obstacles:\n"
-                                 "    - box: {center: [1.2, 2.0], size: [0.4, 0.4]}\nrobot:\n  start: [1.0, 2.0, 0]\n"
-                                 "  goal: [5.0, 2.0]\n");
+    write_text(dir / "box.yaml",
+               "name: box\nworld:\n  bounds: [0, 0, 6, 4]\n  obstacles:\n"
+               "    - box: {center: [1.2, 2.0], size: [0.4, 0.4]}\nrobot:\n  start: [1.0, 2.0, 0]\n"
+               "  goal: [5.0, 2.0]\n");
     const CliRun box = sim(dir, "box.yaml --out out");
     CHECK(box.exit_code == 1);
     CHECK_THAT(box.err, Catch::Contains("robot and world.obstacles[0] overlap by 0.300 m"));
-    write_text(dir / "wall.yaml", "name: wall\nworld:\n  bounds: [0, 0, 6, 4]\nrobot:\n  start: [0.1, 2.0, 0]\n"
-                                  "  goal: [5.0, 2.0]\n");
+    write_text(dir / "wall.yaml",
+               "name: wall\nworld:\n  bounds: [0, 0, 6, 4]\nrobot:\n  start: [0.1, 2.0, 0]\n"
+               "  goal: [5.0, 2.0]\n");
     const CliRun wall = sim(dir, "wall.yaml --out out");
     CHECK(wall.exit_code == 1);
     CHECK_THAT(wall.err, Catch::Contains("robot and the wall along world.bounds overlap by 0.200 m"));
@@ -137,8 +140,9 @@ TEST_CASE("sim: a world too large for memory is refused at once, naming the esti
     EMONAV_SKIP_WITHOUT_CLI();
     const fs::path dir = scratch_dir("cli_sim_memory");
     // The issue's case: 1000 m x 1000 m at 0.05 m ran 142 s and took 6.6 GB.
-    write_text(dir / "huge.yaml", "name: huge\nworld:\n  bounds: [0, 0, 1000, 1000]\n  resolution: 0.05\n"
-                                  "robot:\n  start: [1, 1, 0]\n  goal: [999, 999]\n");
+    write_text(dir / "huge.yaml",
+               "name: huge\nworld:\n  bounds: [0, 0, 1000, 1000]\n  resolution: 0.05\n"
+               "robot:\n  start: [1, 1, 0]\n  goal: [999, 999]\n");
     const CliRun r = sim(dir, "huge.yaml --out out", 30);
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.err, Catch::Contains("huge.yaml: memory estimate: needs about 6") &&
@@ -169,8 +173,8 @@ TEST_CASE("sim: the expect block sets the exit status; misspelt keys are refused
     CHECK_THAT(failed.err, Catch::Contains("fail: expectation FAILED: max_sii_above 0.5: got 0.0000") &&
                                Catch::Contains("reached_goal false: got true"));
     CHECK_THAT(failed.err, !Catch::Contains("pass: expectation FAILED"));
-    CHECK_THAT(read_text(dir / "out/summary.md"), Catch::Contains("## Expectations not met") &&
-                                                      Catch::Contains("fail: FAILED"));
+    CHECK_THAT(read_text(dir / "out/summary.md"),
+               Catch::Contains("## Expectations not met") && Catch::Contains("fail: FAILED"));
     CHECK(fs::exists(dir / "out/fail/metrics.json"));  // the outputs are written all the same
     CHECK(sim(dir, "fail.yaml --out out --no-expect").exit_code == 0);
     const CliRun typo = sim(dir, "typo.yaml --out out");
@@ -180,8 +184,8 @@ TEST_CASE("sim: the expect block sets the exit status; misspelt keys are refused
     write_room_scenario(dir, "ref.yaml", "ref", "expect:\n  shorter_than: elsewhere\n");
     const CliRun skipped = sim(dir, "ref.yaml --out out");
     CHECK(skipped.exit_code == 0);
-    CHECK_THAT(skipped.err, Catch::Contains("expectation skipped: shorter_than elsewhere") &&
-                                Catch::Contains("not in this run"));
+    CHECK_THAT(skipped.err,
+               Catch::Contains("expectation skipped: shorter_than elsewhere") && Catch::Contains("not in this run"));
 }
 
 TEST_CASE("sim: off a terminal, a line per scenario and where the outputs went") {

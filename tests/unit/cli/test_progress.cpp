@@ -56,7 +56,8 @@ TEST_CASE("progress: on a terminal, a bar redrawn in place that the final line r
     Progress p(out, true, "sim", 4.0);
     p.update(4.0);  // the last update always draws
     const std::string bar = out.str();
-    CHECK_THAT(bar, Catch::StartsWith("\rsim [##############################] 100%  4/4") && Catch::Contains("ETA 0:00"));
+    CHECK_THAT(bar,
+               Catch::StartsWith("\rsim [##############################] 100%  4/4") && Catch::Contains("ETA 0:00"));
     CHECK(bar.find('\n') == std::string::npos);
     p.item(4.0, "scenario d: goal reached");
     p.finish("sim: 4 scenarios; outputs in out");

@@ -21,7 +21,7 @@ TEST_CASE("Costmap2D world <-> map conversions") {
     // Off the map: a status, never wrapping or clamping.
     c = Cell{7, 7};
     CHECK_FALSE(map.world_to_map(Vec2(-1.001, 2.1), c));
-    CHECK_FALSE(map.world_to_map(Vec2(4.0, 2.1), c));   // x = 5 m past origin, map is 5 m wide
+    CHECK_FALSE(map.world_to_map(Vec2(4.0, 2.1), c));  // x = 5 m past origin, map is 5 m wide
     CHECK_FALSE(map.world_to_map(Vec2(0.0, 4.5), c));
     CHECK_FALSE(map.world_to_map(Vec2(NAN, 2.5), c));
     CHECK(c == Cell{7, 7});

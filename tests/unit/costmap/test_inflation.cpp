@@ -170,9 +170,9 @@ TEST_CASE("inflation of a single obstacle follows the radial profile") {
     CHECK(map.cost(26, 20) == inflation_cost(6 * 0.05, 0.3, 10.0));
     CHECK(map.cost(27, 20) == inflation_cost(0.35, 0.3, 10.0));
     CHECK(map.cost(31, 20) == inflation_cost(0.55, 0.3, 10.0));  // exactly at the radius: inflated
-    CHECK(map.cost(32, 20) == cost::free_space);                  // beyond it: untouched
+    CHECK(map.cost(32, 20) == cost::free_space);                 // beyond it: untouched
     CHECK(map.cost(20 + 7, 20 + 7) == inflation_cost(std::sqrt(98.0) * 0.05, 0.3, 10.0));
-    CHECK(map.cost(20 + 8, 20 + 8) == cost::free_space);          // 0.566 m
+    CHECK(map.cost(20 + 8, 20 + 8) == cost::free_space);  // 0.566 m
 }
 
 TEST_CASE("InflationLayer bounds: whole map first then grown by the radius") {

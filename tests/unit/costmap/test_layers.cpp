@@ -34,8 +34,9 @@ public:
         last_window = window;
         for (int y = window.min_y; y < window.max_y; ++y)
             for (int x = window.min_x; x < window.max_x; ++x)
-                master.set_cost(static_cast<unsigned>(x), static_cast<unsigned>(y),
-                                combine_cell(master.cost(static_cast<unsigned>(x), static_cast<unsigned>(y)), value, method));
+                master.set_cost(
+                    static_cast<unsigned>(x), static_cast<unsigned>(y),
+                    combine_cell(master.cost(static_cast<unsigned>(x), static_cast<unsigned>(y)), value, method));
     }
     std::uint8_t value = 7;
     CombinationMethod method = CombinationMethod::max;
@@ -63,7 +64,9 @@ Costmap2D random_static_map(std::mt19937& rng, unsigned w, unsigned h, double re
     for (int b = 0; b < 25; ++b) {
         const unsigned x = rng() % w, y = rng() % h, bw = 1 + rng() % 6, bh = 1 + rng() % 6;
         const std::uint8_t v = rng() % 5 == 0 ? cost::unknown : cost::lethal;
-        map.fill(CellWindow{static_cast<int>(x), static_cast<int>(y), static_cast<int>(x + bw), static_cast<int>(y + bh)}, v);
+        map.fill(
+            CellWindow{static_cast<int>(x), static_cast<int>(y), static_cast<int>(x + bw), static_cast<int>(y + bh)},
+            v);
     }
     return map;
 }
@@ -99,7 +102,8 @@ Costmap2D reference_costs(const Costmap2D& master, std::uint8_t default_value, c
     for (unsigned y = 0; y < ref.size_y(); ++y)
         for (unsigned x = 0; x < ref.size_x(); ++x) {
             Cell c;
-            const std::uint8_t s = static_map.world_to_map(ref.map_to_world(x, y), c) ? static_map.cost(c.x, c.y) : cost::unknown;
+            const std::uint8_t s =
+                static_map.world_to_map(ref.map_to_world(x, y), c) ? static_map.cost(c.x, c.y) : cost::unknown;
             ref.set_cost(x, y, combine_cell(s, obstacle_grid.cost(x, y), CombinationMethod::max));
         }
     Inflator(inflation, inscribed).inflate(ref);
@@ -133,7 +137,8 @@ TEST_CASE("combine_cell follows the costmap_2d combination rules") {
     // combine_span agrees with combine_cell for every pair and method.
     std::vector<std::uint8_t> master(256 * 256), layer(256 * 256);
     for (int m = 0; m < 256; ++m)
-        for (int l = 0; l < 256; ++l) master[m * 256 + l] = static_cast<std::uint8_t>(m), layer[m * 256 + l] = static_cast<std::uint8_t>(l);
+        for (int l = 0; l < 256; ++l)
+            master[m * 256 + l] = static_cast<std::uint8_t>(m), layer[m * 256 + l] = static_cast<std::uint8_t>(l);
     for (M method : {M::true_overwrite, M::overwrite, M::max, M::max_without_unknown_overwrite, M::addition}) {
         std::vector<std::uint8_t> out = master;
         combine_span(out.data(), layer.data(), out.size(), method);
@@ -216,7 +221,8 @@ TEST_CASE("StaticLayer copies a global map and the matching window of a rolling 
         for (unsigned y = 0; y < 30; ++y)
             for (unsigned x = 0; x < 30; ++x) {
                 Cell c;
-                const std::uint8_t expect = map.world_to_map(m.map_to_world(x, y), c) ? map.cost(c.x, c.y) : cost::unknown;
+                const std::uint8_t expect =
+                    map.world_to_map(m.map_to_world(x, y), c) ? map.cost(c.x, c.y) : cost::unknown;
                 REQUIRE(m.cost(x, y) == expect);
             }
     }
@@ -373,7 +379,8 @@ TEST_CASE("property: global costmap window updates equal a full update of the sa
         GlobalCostmapParams p;
         p.inflation.inflation_radius = 0.2 + 0.1 * (rng() % 5);
         NavigationCostmap global = make_global_costmap(map, p);
-        std::uniform_real_distribution<double> ux(-1.8, -2.0 + map.size_x_m() - 0.2), uy(1.2, 1.0 + map.size_y_m() - 0.2);
+        std::uniform_real_distribution<double> ux(-1.8, -2.0 + map.size_x_m() - 0.2),
+            uy(1.2, 1.0 + map.size_y_m() - 0.2);
         for (int tick = 0; tick < 12; ++tick) {
             const Pose2 robot(ux(rng), uy(rng), 0.3 * tick);
             const int scans = rng() % 3;
@@ -434,7 +441,8 @@ TEST_CASE("property: rolling shifts keep world-fixed obstacles world-fixed") {
             scan.ranges.assign(12, 0.0f);
             for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
                 scan.ranges[i] = static_cast<float>(0.4 + 0.15 * (rng() % 12));
-                marked.push_back(robot.position + scan.ranges[i] * Vec2(std::cos(scan.angle(i)), std::sin(scan.angle(i))));
+                marked.push_back(robot.position +
+                                 scan.ranges[i] * Vec2(std::cos(scan.angle(i)), std::sin(scan.angle(i))));
             }
             local.add_scan(scan, robot);
         }
@@ -442,7 +450,11 @@ TEST_CASE("property: rolling shifts keep world-fixed obstacles world-fixed") {
         const Costmap2D& m = local.costmap();
         const Costmap2D& g = local.obstacle_layer().grid();
         // A point that leaves the window is forgotten (the rolling grid holds only what is in view).
-        marked.erase(std::remove_if(marked.begin(), marked.end(), [&](const Vec2& w) { Cell c; return !m.world_to_map(w, c); }),
+        marked.erase(std::remove_if(marked.begin(), marked.end(),
+                                    [&](const Vec2& w) {
+                                        Cell c;
+                                        return !m.world_to_map(w, c);
+                                    }),
                      marked.end());
         std::size_t expected_lethal = 0;
         std::vector<std::uint8_t> seen(g.cell_count(), 0);

@@ -41,7 +41,8 @@ std::string error_of(F&& f) {
 }
 
 std::string map_yaml(const std::string& image) {
-    return "image: " + image + "\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\n"
+    return "image: " + image +
+           "\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\n"
            "free_thresh: 0.196\n";
 }
 

@@ -59,11 +59,11 @@ TEST_CASE("load_map reads the example office map") {
         REQUIRE(map.world_to_map(Vec2(x, y), c));
         return map.cost(c.x, c.y);
     };
-    CHECK(at(0.02, 4.0) == cost::lethal);   // west wall
+    CHECK(at(0.02, 4.0) == cost::lethal);  // west wall
     CHECK(at(4.0, 4.0) == cost::free_space);
-    CHECK(at(8.05, 2.0) == cost::lethal);   // partition
+    CHECK(at(8.05, 2.0) == cost::lethal);      // partition
     CHECK(at(8.05, 4.0) == cost::free_space);  // doorway
-    CHECK(at(2.5, 5.4) == cost::lethal);    // the table sits in the upper half: rows were flipped
+    CHECK(at(2.5, 5.4) == cost::lethal);       // the table sits in the upper half: rows were flipped
     CHECK(at(2.5, 2.6) == cost::free_space);
 }
 
@@ -98,7 +98,7 @@ TEST_CASE("PGM P2 with comments rows flipped and modes") {
     CHECK(s.data[1] == 100);
 
     const OccupancyGrid r = load_occupancy_grid((dir / "raw.yaml").string());
-    CHECK(r.data[3] == -1);   // raw 255 is unknown
+    CHECK(r.data[3] == -1);  // raw 255 is unknown
     CHECK(r.data[4] == 0);
     CHECK(r.data[1] == 40);
     CHECK(r.data[5] == 100);  // raw values above 100 are occupied
@@ -224,24 +224,41 @@ TEST_CASE("load_map rejects malformed YAML naming file and field") {
     const std::vector<Case> cases = {
         {"syntax", "image: [m.pgm\nresolution: 0.1\n", "yaml"},
         {"scalar_doc", "just a string\n", "document"},
-        {"no_image", "resolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "image"},
-        {"no_resolution", "image: m.pgm\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "resolution"},
-        {"no_origin", "image: m.pgm\nresolution: 0.1\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "origin"},
-        {"no_negate", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "negate"},
-        {"no_occ", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\nfree_thresh: 0.196\n", "occupied_thresh"},
-        {"no_free", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\n", "free_thresh"},
+        {"no_image", "resolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+         "image"},
+        {"no_resolution", "image: m.pgm\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+         "resolution"},
+        {"no_origin", "image: m.pgm\nresolution: 0.1\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+         "origin"},
+        {"no_negate", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+         "negate"},
+        {"no_occ", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\nfree_thresh: 0.196\n",
+         "occupied_thresh"},
+        {"no_free", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\n",
+         "free_thresh"},
         {"zero_res", yaml_text("m.pgm", "", 0.0), "resolution"},
         {"neg_res", yaml_text("m.pgm", "", -0.05), "resolution"},
-        {"nan_res", "image: m.pgm\nresolution: .nan\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "resolution"},
-        {"text_res", "image: m.pgm\nresolution: fine\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "resolution"},
+        {"nan_res",
+         "image: m.pgm\nresolution: .nan\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+         "resolution"},
+        {"text_res",
+         "image: m.pgm\nresolution: fine\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+         "resolution"},
         {"nan_origin", yaml_text("m.pgm", "", 0.1, "[.nan, 0.0, 0.0]"), "origin[0]"},
         {"inf_origin", yaml_text("m.pgm", "", 0.1, "[0.0, .inf, 0.0]"), "origin[1]"},
         {"short_origin", yaml_text("m.pgm", "", 0.1, "[0.0, 0.0]"), "origin"},
         {"scalar_origin", yaml_text("m.pgm", "", 0.1, "3"), "origin"},
-        {"bad_negate", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 2\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "negate"},
-        {"order", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.1\nfree_thresh: 0.5\n", "free_thresh"},
-        {"occ_range", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 1.5\nfree_thresh: 0.196\n", "occupied_thresh"},
-        {"free_nan", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: .nan\n", "free_thresh"},
+        {"bad_negate",
+         "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 2\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+         "negate"},
+        {"order", "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.1\nfree_thresh: 0.5\n",
+         "free_thresh"},
+        {"occ_range",
+         "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 1.5\nfree_thresh: 0.196\n",
+         "occupied_thresh"},
+        {"free_nan",
+         "image: m.pgm\nresolution: 0.1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: .nan\n",
+         "free_thresh"},
         {"mode", yaml_text("m.pgm", "mode: fancy\n"), "mode"},
     };
     for (const Case& c : cases) {

@@ -13,7 +13,8 @@ TEST_CASE("cost_to_published_occupancy follows the costmap_2d publisher table") 
     CHECK(cost_to_published_occupancy(255) == -1);
     // Monotone over the graded band.
     for (int c = 1; c < 252; ++c)
-        CHECK(cost_to_published_occupancy(static_cast<std::uint8_t>(c)) <= cost_to_published_occupancy(static_cast<std::uint8_t>(c + 1)));
+        CHECK(cost_to_published_occupancy(static_cast<std::uint8_t>(c)) <=
+              cost_to_published_occupancy(static_cast<std::uint8_t>(c + 1)));
 }
 
 TEST_CASE("published_occupancy_to_cost reads grids as the static layer does") {

@@ -32,8 +32,9 @@ CellWindow cycle(SocialLayer& layer, Costmap2D& map, double time = 0.0) {
     UpdateContext ctx;
     ctx.time = time;
     layer.update_bounds(ctx, bounds);
-    const CellWindow w = bounds.empty() ? CellWindow{}
-                                        : map.window_of(Vec2(bounds.min_x, bounds.min_y), Vec2(bounds.max_x, bounds.max_y));
+    const CellWindow w = bounds.empty()
+                             ? CellWindow{}
+                             : map.window_of(Vec2(bounds.min_x, bounds.min_y), Vec2(bounds.max_x, bounds.max_y));
     map.fill(w, cost::free_space);
     layer.update_costs(map, w);
     return w;
@@ -50,7 +51,8 @@ int reference_cost(const SocialLayerParams& p, double radius, const Person& pers
     const double angle = std::atan2(d.y(), d.x());
     const double diff = std::abs(emonav::core::angle_diff(angle, heading));
     const bool moving = speed > p.still_speed;
-    const double varx = (diff < emonav::core::kPi / 2 && moving) ? p.covariance * (1.0 + speed * p.factor) : p.covariance;
+    const double varx =
+        (diff < emonav::core::kPi / 2 && moving) ? p.covariance * (1.0 + speed * p.factor) : p.covariance;
     const double e = h - r;
     const double mx = std::cos(angle - heading) * e, my = std::sin(angle - heading) * e;
     const double a = p.amplitude * std::exp(-(mx * mx / (2 * varx) + my * my / (2 * p.covariance)));

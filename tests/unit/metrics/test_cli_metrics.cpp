@@ -39,7 +39,8 @@ TEST_CASE("emonav metrics prints JSON and reports bad rows with their line") {
     }
     const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
     int rc = std::system(("\"" + exe.string() + "\" metrics --trajectory \"" + (dir / "good.csv").string() +
-                          "\" --json --goal 1.5 0 > \"" + out + "\" 2> \"" + err + "\"").c_str());
+                          "\" --json --goal 1.5 0 > \"" + out + "\" 2> \"" + err + "\"")
+                             .c_str());
     REQUIRE(rc == 0);
     const nlohmann::json j = nlohmann::json::parse(slurp(out));
     CHECK(j["reached_goal"] == true);
@@ -47,11 +48,13 @@ TEST_CASE("emonav metrics prints JSON and reports bad rows with their line") {
     CHECK(j["sii_threshold"].get<double>() == 0.14);
     CHECK(j["psych_violation"] == true);
     rc = std::system(("\"" + exe.string() + "\" metrics --trajectory \"" + (dir / "bad.csv").string() + "\" > \"" +
-                      out + "\" 2> \"" + err + "\"").c_str());
+                      out + "\" 2> \"" + err + "\"")
+                         .c_str());
     CHECK(rc != 0);
     CHECK_THAT(slurp(err), Catch::Contains("bad.csv:3") && Catch::Contains("person_y"));
-    rc = std::system(("\"" + exe.string() + "\" metrics --trajectory \"" + (dir / "missing.csv").string() +
-                      "\" > \"" + out + "\" 2> \"" + err + "\"").c_str());
+    rc = std::system(("\"" + exe.string() + "\" metrics --trajectory \"" + (dir / "missing.csv").string() + "\" > \"" +
+                      out + "\" 2> \"" + err + "\"")
+                         .c_str());
     CHECK(rc != 0);
     CHECK_THAT(slurp(err), Catch::Contains("cannot open"));
 }

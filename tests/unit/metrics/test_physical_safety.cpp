@@ -38,8 +38,7 @@ TEST_CASE("FCL box distances match the analytic box-disc distance") {
     CHECK(checker.query(Pose2(0, 0, 0), Vec2(1.0, 0.0), 0.3).distance == Approx(1.0 - 0.2125 - 0.3).margin(1e-4));
     CHECK(checker.query(Pose2(0, 0, 0), Vec2(0.0, -1.0), 0.3).distance == Approx(1.0 - 0.24 - 0.3).margin(1e-4));
     // Rotated by 90 degrees: the long side now faces +x.
-    CHECK(checker.query(Pose2(0, 0, M_PI / 2), Vec2(1.0, 0.0), 0.3).distance ==
-          Approx(1.0 - 0.24 - 0.3).margin(1e-4));
+    CHECK(checker.query(Pose2(0, 0, M_PI / 2), Vec2(1.0, 0.0), 0.3).distance == Approx(1.0 - 0.24 - 0.3).margin(1e-4));
     // Corner region.
     CHECK(checker.query(Pose2(0, 0, 0), Vec2(1.0, 1.0), 0.2).distance ==
           Approx(std::hypot(1.0 - 0.2125, 1.0 - 0.24) - 0.2).margin(1e-4));

@@ -49,8 +49,9 @@ TEST_CASE("Trajectory CSV parses steps people and empty steps") {
 }
 
 TEST_CASE("Trajectory CSV columns may come in any order") {
-    const m::Trajectory tr = parse("age,emotion,person_vy,person_vx,person_y,person_x,person_id,robot_yaw,robot_y,robot_x,t\n"
-                                   "elderly,neutral,0,0,2,1,5,0,0,0,0\n");
+    const m::Trajectory tr = parse(
+        "age,emotion,person_vy,person_vx,person_y,person_x,person_id,robot_yaw,robot_y,robot_x,t\n"
+        "elderly,neutral,0,0,2,1,5,0,0,0,0\n");
     REQUIRE(tr.steps.size() == 1);
     CHECK(tr.steps[0].people[0].position.isApprox(Vec2(1, 2)));
     CHECK(tr.steps[0].people[0].age == emonav::proxemics::AgeGroup::elderly);
@@ -113,12 +114,16 @@ TEST_CASE("Trajectory CSV writes HumanState steps") {
 TEST_CASE("Trajectory CSV bad input names the line") {
     CHECK_THAT(error_of(""), Catch::Contains("empty"));
     CHECK_THAT(error_of(kHeader), Catch::Contains("no data rows"));
-    CHECK_THAT(error_of("t,robot_x,robot_y,robot_yaw,person_id,person_x,person_y,person_vx,person_vy,emotion\n0,0,0,0,,,,,,\n"),
-               Catch::Contains("missing column") && Catch::Contains("age"));
+    CHECK_THAT(
+        error_of(
+            "t,robot_x,robot_y,robot_yaw,person_id,person_x,person_y,person_vx,person_vy,emotion\n0,0,0,0,,,,,,\n"),
+        Catch::Contains("missing column") && Catch::Contains("age"));
     CHECK_THAT(error_of(kHeader + "0,0,0,0,1,3,0.5,0,0,angry,adult\n0.1,0,0,0,1,nan,0.5,0,0,angry,adult\n"),
                Catch::Contains("log.csv:3") && Catch::Contains("person_x"));
-    CHECK_THAT(error_of(kHeader + "0,0,0,0,1,3,0.5,0,0,angry\n"), Catch::Contains("log.csv:2") && Catch::Contains("field count"));
-    CHECK_THAT(error_of(kHeader + "0,0,0,0,1,3,0.5,0,0,furious,adult\n"), Catch::Contains("log.csv:2") && Catch::Contains("furious"));
+    CHECK_THAT(error_of(kHeader + "0,0,0,0,1,3,0.5,0,0,angry\n"),
+               Catch::Contains("log.csv:2") && Catch::Contains("field count"));
+    CHECK_THAT(error_of(kHeader + "0,0,0,0,1,3,0.5,0,0,furious,adult\n"),
+               Catch::Contains("log.csv:2") && Catch::Contains("furious"));
     CHECK_THAT(error_of(kHeader + "0,0,0,0,1,3,0.5,0,0,angry,teen\n"), Catch::Contains("teen"));
     CHECK_THAT(error_of(kHeader + "0,0,0,0,1,3,0.5,0,0,angry,adult\n0,0.1,0,0,2,3,0.5,0,0,angry,adult\n"),
                Catch::Contains("log.csv:3") && Catch::Contains("robot pose"));
@@ -131,8 +136,9 @@ TEST_CASE("Trajectory CSV bad input names the line") {
     CHECK_THAT(error_of(kHeader + "0,0,0,0,1.5,3,0.5,0,0,angry,adult\n"), Catch::Contains("person_id"));
     CHECK_THAT(error_of(kHeader + "0,0x,0,0,1,3,0.5,0,0,angry,adult\n"), Catch::Contains("robot_x"));
     CHECK_THAT(error_of(kHeader + "inf,0,0,0,1,3,0.5,0,0,angry,adult\n"), Catch::Contains("finite"));
-    CHECK_THAT(error_of("t,robot_x,robot_y,robot_yaw,person_id,person_x,person_y,person_vx,person_vy,emotion,age,extra\n"),
-               Catch::Contains("unknown column"));
+    CHECK_THAT(
+        error_of("t,robot_x,robot_y,robot_yaw,person_id,person_x,person_y,person_vx,person_vy,emotion,age,extra\n"),
+        Catch::Contains("unknown column"));
     CHECK_THROWS_AS(m::read_trajectory_csv("does/not/exist.csv"), emonav::Error);
 }
 
@@ -200,7 +206,8 @@ TEST_CASE("Trajectory CSV refuses a time column that jumps far beyond the log's 
     bad.max_gap_factor = 0.5;
     CHECK_THROWS_WITH(bad.validate(), Catch::Contains("max_gap_factor = 0.5"));
     // A number beyond the double range says so instead of "not a number".
-    CHECK_THAT(error_of(kHeader + "0,1e400,0,0,,,,,,,\n"), Catch::Contains("robot_x = '1e400': outside the range of a 64-bit double"));
+    CHECK_THAT(error_of(kHeader + "0,1e400,0,0,,,,,,,\n"),
+               Catch::Contains("robot_x = '1e400': outside the range of a 64-bit double"));
 }
 
 TEST_CASE("Trajectory CSV reader refuses folders and devices") {

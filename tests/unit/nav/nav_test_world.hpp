@@ -18,7 +18,8 @@ using en::core::Vec2;
 /// A room of width x height [m] at 0.05 m with 0.1 m walls, origin at (0, 0).
 inline en::costmap::Costmap2D room(double width, double height) {
     const double res = 0.05;
-    en::costmap::Costmap2D map(static_cast<unsigned>(width / res), static_cast<unsigned>(height / res), res, Vec2(0.0, 0.0));
+    en::costmap::Costmap2D map(static_cast<unsigned>(width / res), static_cast<unsigned>(height / res), res,
+                               Vec2(0.0, 0.0));
     for (unsigned y = 0; y < map.size_y(); ++y)
         for (unsigned x = 0; x < map.size_x(); ++x)
             if (x < 2 || y < 2 || x + 2 >= map.size_x() || y + 2 >= map.size_y())
@@ -30,7 +31,8 @@ inline en::costmap::Costmap2D room(double width, double height) {
 inline void wall(en::costmap::Costmap2D& map, const Vec2& lo, const Vec2& hi) {
     const en::costmap::CellWindow w = map.window_of(lo, hi);
     for (int y = w.min_y; y < w.max_y; ++y)
-        for (int x = w.min_x; x < w.max_x; ++x) map.set_cost(static_cast<unsigned>(x), static_cast<unsigned>(y), en::costmap::cost::lethal);
+        for (int x = w.min_x; x < w.max_x; ++x)
+            map.set_cost(static_cast<unsigned>(x), static_cast<unsigned>(y), en::costmap::cost::lethal);
 }
 
 /// A person standing at `at` with `emotion`, id `id`.
@@ -54,8 +56,7 @@ struct Run {
 };
 
 /// Drives `nav` from `start` for at most `max_ticks` 0.1 s ticks; people walk at constant velocity.
-inline Run drive(en::nav::SocialNavigator& nav, Pose2 start, std::vector<en::proxemics::Person> people,
-                 int max_ticks) {
+inline Run drive(en::nav::SocialNavigator& nav, Pose2 start, std::vector<en::proxemics::Person> people, int max_ticks) {
     Run run;
     Pose2 pose = start;
     Twist2 v;
@@ -70,7 +71,8 @@ inline Run drive(en::nav::SocialNavigator& nav, Pose2 start, std::vector<en::pro
         run.poses.push_back(pose);
         run.statuses.push_back(out.status);
         run.ticks = k + 1;
-        for (const auto& p : people) run.least_distance = std::min(run.least_distance, (p.position - pose.position).norm());
+        for (const auto& p : people)
+            run.least_distance = std::min(run.least_distance, (p.position - pose.position).norm());
         if (out.status == en::nav::NavStatus::goal_reached) {
             run.reached = true;
             break;

@@ -30,7 +30,7 @@ TEST_CASE("the ladder climbs wait, back off, shrink while stuck") {
     RecoveryLadder l(params());
     CHECK(l.update(0.0, false, true, false) == Rung::none);
     CHECK(l.update(0.1, true, true, false) == Rung::wait);
-    CHECK(run(l, 0.2, 2.0, true) == Rung::wait);     // 1.9 s on the rung
+    CHECK(run(l, 0.2, 2.0, true) == Rung::wait);      // 1.9 s on the rung
     CHECK(run(l, 2.1, 2.2, true) == Rung::back_off);  // 2.0 s reached at 2.1
     CHECK(run(l, 2.3, 3.0, true) == Rung::back_off);
     CHECK(run(l, 3.1, 3.2, true) == Rung::shrink);
@@ -50,9 +50,9 @@ TEST_CASE("a way forward that flickers keeps the level; only clear_time resets i
     CHECK(l.update(2.6, false, true, false) == Rung::none);  // acts normally this tick
     CHECK(l.rung() == Rung::back_off);                       // but remembers the level
     CHECK(l.update(2.7, true, true, false) == Rung::back_off);
-    run(l, 2.8, 4.0, false);                                 // 1.3 s clear: still remembered
+    run(l, 2.8, 4.0, false);  // 1.3 s clear: still remembered
     CHECK(l.rung() == Rung::back_off);
-    run(l, 4.1, 4.8, false);                                 // 2.1 s clear: back to the bottom
+    run(l, 4.1, 4.8, false);  // 2.1 s clear: back to the bottom
     CHECK(l.rung() == Rung::none);
     CHECK(l.update(4.9, true, true, false) == Rung::wait);
 }

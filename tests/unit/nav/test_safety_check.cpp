@@ -106,7 +106,7 @@ TEST_CASE("safety: the safest command steps out of a walker's way, and a disable
     const std::vector<planning::MovingZone> people{person(Vec2(2.0, 0.0), Vec2(-1.0, 0.0))};
     const auto s = sc.safest(Pose2(), Twist2{}, people);
     CHECK(std::abs(s.cmd.vy) > 0.0);  // sideways, out of their line
-    CHECK(s.cmd.vx <= 0.0);             // never towards them
+    CHECK(s.cmd.vx <= 0.0);           // never towards them
     CHECK_FALSE(s.cut);
     nav::SafetyParams off;
     off.enabled = false;

@@ -80,8 +80,8 @@ TEST_CASE("CLEAR MOT: a kept correspondence beats a nearer track; the assignment
     CHECK(kept.false_positives == 1);
     CHECK(*kept.motp == Approx(0.2));
     // A(0, 0), B(0.6, 0), tracks at 0.3 and 0.95: A-1, B-2 (both matched) although B-1 is nearer than B-2.
-    const auto both = evaluate_clear_mot({track(0, 1, 0.3, 0), track(0, 2, 0.95, 0)},
-                                         {person(0, 1, 0, 0), person(0, 2, 0.6, 0)});
+    const auto both =
+        evaluate_clear_mot({track(0, 1, 0.3, 0), track(0, 2, 0.95, 0)}, {person(0, 1, 0, 0), person(0, 2, 0.6, 0)});
     CHECK(both.matches == 2);
     CHECK(*both.motp == Approx(0.325));
     // Beyond the match distance a track is no match: one miss and one false positive.
@@ -124,7 +124,9 @@ TEST_CASE("tracks, truth and odometry CSV round trip") {
         CHECK_THROWS_WITH(w.write(TrackRow{NAN, 1, {0.0, 0.0}, {0.0, 0.0}, 0.5}), Catch::Contains("finite"));
         CHECK(w.rows() == 2);
     }
-    CHECK(io.str().rfind("stamp,track_id,x,y,vx,vy,confidence\n1.250000000,3,0.500000,-1.250000,0.100000,-0.200000,0.750000\n", 0) == 0);
+    CHECK(io.str().rfind(
+              "stamp,track_id,x,y,vx,vy,confidence\n1.250000000,3,0.500000,-1.250000,0.100000,-0.200000,0.750000\n",
+              0) == 0);
     const auto tracks = read_tracks_csv(io, "mem");
     REQUIRE(tracks.size() == 2);
     CHECK(tracks[0].track_id == 3);
@@ -167,7 +169,8 @@ TEST_CASE("tracks, truth and odometry CSV errors name the line and the column") 
     CHECK_THAT(tracks_error(h + "1,2,0,0,0,0,1\n\n1,2,1,1,0,0,1\n"), Catch::Contains("t.csv:4: track_id = 2"));
     CHECK(tracks_error(h + "1,2,0,0,0,0,1\r\n").empty());
     std::istringstream odom("stamp,x,y,yaw\n1,0,0,0\n1,1,0,0\n");
-    CHECK_THROWS_WITH(read_odometry_csv(odom, "o.csv"), Catch::Contains("o.csv:3: stamp = 1") && Catch::Contains("increase"));
+    CHECK_THROWS_WITH(read_odometry_csv(odom, "o.csv"),
+                      Catch::Contains("o.csv:3: stamp = 1") && Catch::Contains("increase"));
     std::istringstream truth("stamp,person_id,x,y\n0,1,0,0\n0,1,1,1\n");
     CHECK_THROWS_WITH(read_truth_csv(truth, "g.csv"), Catch::Contains("g.csv:3: person_id = 1"));
     CHECK_THROWS_WITH(read_truth_csv("/nonexistent/truth.csv"), Catch::Contains("cannot open"));

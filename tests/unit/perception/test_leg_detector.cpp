@@ -12,7 +12,9 @@ using namespace emonav;
 using namespace emonav::perception;
 
 namespace {
-std::vector<LabelledScan> synthetic_scans(int count, unsigned seed) { return test::synthetic_leg_scans(count, seed, 4); }
+std::vector<LabelledScan> synthetic_scans(int count, unsigned seed) {
+    return test::synthetic_leg_scans(count, seed, 4);
+}
 
 RandomForest train_synthetic() {
     LegSamples samples;
@@ -29,10 +31,10 @@ TEST_CASE("cluster labelling rule") {
     seg.points.assign(6, core::Vec2::Zero());
     seg.beams = {0, 1, 2, 3, 4, 5};
     seg.clusters = {{0, 4, 0, 3, core::Vec2::Zero()}, {4, 2, 4, 5, core::Vec2::Zero()}};
-    CHECK(label_cluster({1, 1, 0, 0, 0, 0}, seg, 0) == ClusterLabel::positive);   // half carry 1
-    CHECK(label_cluster({1, 0, 0, 0, 0, 0}, seg, 0) == ClusterLabel::ignored);    // some 1 but < half
-    CHECK(label_cluster({0, 0, -1, -1, 0, 0}, seg, 0) == ClusterLabel::negative); // no 1, half 0
-    CHECK(label_cluster({0, -1, -1, -1, 0, 0}, seg, 0) == ClusterLabel::ignored); // no 1, < half 0
+    CHECK(label_cluster({1, 1, 0, 0, 0, 0}, seg, 0) == ClusterLabel::positive);    // half carry 1
+    CHECK(label_cluster({1, 0, 0, 0, 0, 0}, seg, 0) == ClusterLabel::ignored);     // some 1 but < half
+    CHECK(label_cluster({0, 0, -1, -1, 0, 0}, seg, 0) == ClusterLabel::negative);  // no 1, half 0
+    CHECK(label_cluster({0, -1, -1, -1, 0, 0}, seg, 0) == ClusterLabel::ignored);  // no 1, < half 0
     CHECK(label_cluster({-1, -1, -1, -1, 1, -1}, seg, 1) == ClusterLabel::positive);
     CHECK_THROWS_AS(label_cluster({0, 0}, seg, 0), Error);
     CHECK_THROWS_AS(label_cluster({0, 0, 0, 0, 0, 0}, seg, 2), Error);

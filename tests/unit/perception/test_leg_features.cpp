@@ -67,8 +67,8 @@ TEST_CASE("features of a circle arc recover its radius") {
             CHECK(std::min(std::abs(f[kIav] - iav_a), std::abs(f[kIav] - iav_b)) < 2e-3);
             // Menger curvature of points on a circle is 1 / R.
             CHECK(f[kMeanCurvature] == Approx(1.0 / R).epsilon(2e-2));
-            CHECK(f[kBulge] > 0.0f);                            // convex toward the sensor
-            CHECK(f[kOccludedPrev] == 1.0f);                    // nothing behind: no return on either side
+            CHECK(f[kBulge] > 0.0f);          // convex toward the sensor
+            CHECK(f[kOccludedPrev] == 1.0f);  // nothing behind: no return on either side
             CHECK(f[kOcclusionDepthNext] == 1.0f);
             CHECK(f[kDistance] == Approx(dist - R).epsilon(0.02));
             CHECK(f[kAngularWidth] == Approx(f[kWidth]).epsilon(0.25));
@@ -99,8 +99,8 @@ TEST_CASE("features of a corner") {
     // An inner corner (concave toward the sensor) and an outer one (convex toward it).
     for (bool convex : {false, true}) {
         const double tip = convex ? 1.7 : 2.3;
-        const auto r = features_near(test::cast_scan({}, {{{2.0, -0.3}, {tip, 0.0}}, {{tip, 0.0}, {2.0, 0.3}}}),
-                                     {2.0, 0.0});
+        const auto r =
+            features_near(test::cast_scan({}, {{{2.0, -0.3}, {tip, 0.0}}, {{tip, 0.0}, {2.0, 0.3}}}), {2.0, 0.0});
         const auto& f = r.f;
         CHECK(f[kLinearity] == Approx(smallest_scatter_eigenvalue(r.pts)).epsilon(1e-3));
         CHECK(f[kLinearity] > 1e-3);

@@ -107,8 +107,8 @@ TEST_CASE("cross-validation splits never put a recording on both sides") {
         }
         const auto f3 = make_cv_folds(scans, CvSplit::folds, 3);
         // Positive recordings pos_a, pos_b, scene_1, sim pos_a -> folds 0, 1, 2, 0; negatives continue 1, 2, 0.
-        CHECK(f3.fold_of_scan[0] == 0);                      // real pos_a
-        CHECK(f3.fold_of_scan[9] == 1);                      // real pos_b
+        CHECK(f3.fold_of_scan[0] == 0);  // real pos_a
+        CHECK(f3.fold_of_scan[9] == 1);  // real pos_b
         CHECK(grouped_folds(scans, 3) == f3.fold_of_scan);
     }
     SECTION("leave one dataset out: sim to real and real to sim") {
@@ -318,7 +318,8 @@ TEST_CASE("the model file stores the decision threshold; version 1 files load wi
     CHECK(old.node_count() == forest.node_count());
     // A threshold outside [0, 1] or missing in version 2 is an error naming the line.
     std::string bad = text;
-    bad.replace(bad.find("threshold ") + 10, bad.find('\n', bad.find("threshold ")) - bad.find("threshold ") - 10, "1.5");
+    bad.replace(bad.find("threshold ") + 10, bad.find('\n', bad.find("threshold ")) - bad.find("threshold ") - 10,
+                "1.5");
     std::istringstream in_bad(bad);
     CHECK_THROWS_WITH(RandomForest::load(in_bad, "bad"), Catch::Contains("bad:4") && Catch::Contains("threshold"));
     std::istringstream in_missing(v1.replace(0, 15, "emonav_forest 2"));

@@ -21,6 +21,5 @@ TEST_CASE("forest and scans CSV loaders refuse folders and devices") {
         CHECK_THROWS_WITH(perception::RandomForest::load("/dev/zero"), Catch::Contains("/dev/zero"));
         CHECK_THROWS_WITH(perception::read_scans_csv("/dev/zero"), Catch::Contains("not a regular file"));
     }
-    CHECK_THROWS_WITH(perception::RandomForest::load((dir / "absent.forest").string()),
-                      Catch::Contains("cannot open"));
+    CHECK_THROWS_WITH(perception::RandomForest::load((dir / "absent.forest").string()), Catch::Contains("cannot open"));
 }

@@ -2,11 +2,11 @@
 // This file replaces the global allocation functions of the test executable with counting ones.
 #include <catch2/catch.hpp>
 
+#include "counting_allocator.hpp"
 #include "emonav/perception/leg_dataset.hpp"
 #include "emonav/perception/leg_detector.hpp"
 #include "emonav/perception/people_tracker.hpp"
 #include "scan_shapes.hpp"
-#include "counting_allocator.hpp"
 
 namespace {
 long allocations() { return emonav::test::allocation_count().load(); }
@@ -23,8 +23,10 @@ TEST_CASE("detector and tracker do not allocate per scan after warm-up") {
         const double t = 0.1 * k;
         const double s = 0.15 * std::sin(5.6 * t);
         const core::Vec2 a(0.5 + 0.8 * t, 0.3), b(3.5 - 0.8 * t, -0.3);
-        std::vector<test::CircleShape> legs = {{a + core::Vec2(s, 0.1), 0.055}, {a + core::Vec2(-s, -0.1), 0.055},
-                                               {b + core::Vec2(-s, 0.1), 0.055}, {b + core::Vec2(s, -0.1), 0.055}};
+        std::vector<test::CircleShape> legs = {{a + core::Vec2(s, 0.1), 0.055},
+                                               {a + core::Vec2(-s, -0.1), 0.055},
+                                               {b + core::Vec2(-s, 0.1), 0.055},
+                                               {b + core::Vec2(s, -0.1), 0.055}};
         scans.push_back(test::cast_scan(legs, {{{5.0, -3.0}, {5.0, 3.0}}, {{2.0, 2.0}, {3.0, 2.5}}}));
         LabelledScan ls;
         ls.scan = scans.back();
@@ -47,7 +49,8 @@ TEST_CASE("detector and tracker do not allocate per scan after warm-up") {
     const long before = allocations();
     REQUIRE(before > 0);  // the counter sees the allocations of the set-up above
     std::size_t people = 0;
-    for (std::size_t k = 0; k < scans.size(); ++k) people += tracker.update(detector.detect(scans[k]), 10.0 + 0.1 * k).size();
+    for (std::size_t k = 0; k < scans.size(); ++k)
+        people += tracker.update(detector.detect(scans[k]), 10.0 + 0.1 * k).size();
     const long during = allocations() - before;
     CHECK(during == 0);
     CHECK(people > 40);  // the loop really tracked people

@@ -36,7 +36,8 @@ TEST_CASE("hungarian equals brute force on small matrices") {
     perception::detail::Hungarian h;
     std::vector<int> a;
     for (int trial = 0; trial < 200; ++trial) {
-        const std::size_t rows = 1 + static_cast<std::size_t>(trial % 5), cols = 1 + static_cast<std::size_t>((trial / 5) % 5);
+        const std::size_t rows = 1 + static_cast<std::size_t>(trial % 5),
+                          cols = 1 + static_cast<std::size_t>((trial / 5) % 5);
         std::vector<double> c(rows * cols);
         for (auto& v : c) v = std::floor(u(rng));  // integers: ties happen
         const double got = h.solve(c, rows, cols, a);
@@ -91,8 +92,7 @@ TEST_CASE("tracker keeps identities when two people pass at 0.6 m") {
                 truth.clear();
                 legs_of(w, t, truth);
                 for (const auto& p : truth)
-                    if (u(rng) > 0.1)
-                        legs.push_back({p + core::Vec2(noise(rng), noise(rng)), 0.9f, 0, 0, 5});
+                    if (u(rng) > 0.1) legs.push_back({p + core::Vec2(noise(rng), noise(rng)), 0.9f, 0, 0, 5});
             }
             const auto& people = tracker.update(legs, t);
             if (k < 10) continue;

@@ -184,7 +184,8 @@ TEST_CASE("forest save and load round trip gives bit-exact predictions") {
         double sum = 0.0;
         for (std::uint32_t r : f.roots()) {
             std::uint32_t k = r;
-            while (f.nodes()[k].feature >= 0) k = f.nodes()[k].left + (x[f.nodes()[k].feature] > f.nodes()[k].value ? 1 : 0);
+            while (f.nodes()[k].feature >= 0)
+                k = f.nodes()[k].left + (x[f.nodes()[k].feature] > f.nodes()[k].value ? 1 : 0);
             sum += f.nodes()[k].value;
         }
         CHECK(f.predict(x) == Approx(sum / static_cast<double>(f.tree_count())).epsilon(1e-5));
@@ -213,11 +214,14 @@ TEST_CASE("forest load rejects truncated garbled and mismatched files") {
     CHECK(load_error(head + "tree 0 3\n0 0x1p-1 1\n-1 0x0p+0 0\n-1 0x1p+0 0\nend\n").empty());
     CHECK(load_error(head + "tree 0 3\n5 0x1p-1 1\n-1 0x0p+0 0\n-1 0x1p+0 0\nend\n").find("m.forest:6: feature = 5") !=
           std::string::npos);
-    CHECK(load_error(head + "tree 0 3\n0 0x1p-1 0\n-1 0x0p+0 0\n-1 0x1p+0 0\nend\n").find("left = 0") != std::string::npos);
-    CHECK(load_error(head + "tree 0 5\n0 0x1p-1 1\n0 0x1p-2 3\n0 0x1p-2 3\n-1 0 0\n-1 1 0\nend\n").find("already has a parent") !=
+    CHECK(load_error(head + "tree 0 3\n0 0x1p-1 0\n-1 0x0p+0 0\n-1 0x1p+0 0\nend\n").find("left = 0") !=
           std::string::npos);
-    CHECK(load_error(head + "tree 0 3\n0 0x1p-1 2\n-1 0x0p+0 0\n-1 0x1p+0 0\nend\n").find("left = 2") != std::string::npos);
-    CHECK(load_error(head + "tree 0 3\n0 0x1p-1 1\n-1 2.0 0\n-1 0x1p+0 0\nend\n").find("leaf value") != std::string::npos);
+    CHECK(load_error(head + "tree 0 5\n0 0x1p-1 1\n0 0x1p-2 3\n0 0x1p-2 3\n-1 0 0\n-1 1 0\nend\n")
+              .find("already has a parent") != std::string::npos);
+    CHECK(load_error(head + "tree 0 3\n0 0x1p-1 2\n-1 0x0p+0 0\n-1 0x1p+0 0\nend\n").find("left = 2") !=
+          std::string::npos);
+    CHECK(load_error(head + "tree 0 3\n0 0x1p-1 1\n-1 2.0 0\n-1 0x1p+0 0\nend\n").find("leaf value") !=
+          std::string::npos);
     CHECK(load_error(head + "tree 0 3\n0 nan 1\n-1 0 0\n-1 1 0\nend\n").find("threshold") != std::string::npos);
     CHECK(load_error(head + "tree 0 3\n0 abc 1\n-1 0 0\n-1 1 0\nend\n").find("value = 'abc'") != std::string::npos);
     // Numbers beyond their type, and garbage bytes: the real reason, the bytes escaped.

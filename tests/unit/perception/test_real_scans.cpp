@@ -28,7 +28,8 @@ TEST_CASE("grouped cross-validation on the real training scans") {
     const auto folds = grouped_folds(scans, 3);
     // No recording of positives is split across folds.
     for (std::size_t s = 1; s < scans.size(); ++s)
-        if (scans[s].file == scans[s - 1].file && scans[s].file.rfind("positive", 0) == 0) CHECK(folds[s] == folds[s - 1]);
+        if (scans[s].file == scans[s - 1].file && scans[s].file.rfind("positive", 0) == 0)
+            CHECK(folds[s] == folds[s - 1]);
 
     ForestParams params;
     params.trees = 12;

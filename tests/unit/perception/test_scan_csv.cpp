@@ -90,18 +90,18 @@ TEST_CASE("scans csv rejects malformed rows with line numbers") {
     const std::string h = header() + good_row();
     CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,4,1.5 nan 2.25 3\n").find("t.csv:3: columns") !=
           std::string::npos);
-    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,4,1.5 x 2.25 3,1 -1 0 0\n").find("t.csv:3: ranges = 'x'") !=
-          std::string::npos);
-    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,5,1.5 1 2.25 3,1 -1 0 0\n").find("t.csv:3: ranges = 4") !=
-          std::string::npos);
-    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,4,1.5 1 2.25 3,1 -1 0\n").find("t.csv:3: labels = 3") !=
-          std::string::npos);
-    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,4,1.5 1 2.25 3,1 -1 0 2\n").find("t.csv:3: labels = '2'") !=
-          std::string::npos);
+    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,4,1.5 x 2.25 3,1 -1 0 0\n")
+              .find("t.csv:3: ranges = 'x'") != std::string::npos);
+    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,5,1.5 1 2.25 3,1 -1 0 0\n")
+              .find("t.csv:3: ranges = 4") != std::string::npos);
+    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,4,1.5 1 2.25 3,1 -1 0\n")
+              .find("t.csv:3: labels = 3") != std::string::npos);
+    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,11.0,4,1.5 1 2.25 3,1 -1 0 2\n")
+              .find("t.csv:3: labels = '2'") != std::string::npos);
     CHECK(error_of(h + "ds,rec.bag,/scan,x,12.5,-1.0,0.5,0.03,11.0,4,1.5 1 2.25 3,1 -1 0 0\n").find("scan_id") !=
           std::string::npos);
-    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.0,0.03,11.0,4,1.5 1 2.25 3,1 -1 0 0\n").find("t.csv:3: angle_increment") !=
-          std::string::npos);
+    CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.0,0.03,11.0,4,1.5 1 2.25 3,1 -1 0 0\n")
+              .find("t.csv:3: angle_increment") != std::string::npos);
     CHECK(error_of(h + "ds,rec.bag,/scan,3,12.5,-1.0,0.5,0.03,0.01,4,1.5 1 2.25 3,1 -1 0 0\n").find("range_max") !=
           std::string::npos);
     CHECK_THROWS_AS(read_scans_csv("no/such/file.csv"), Error);
@@ -147,7 +147,8 @@ TEST_CASE("the streaming scans writer: a rejected row leaves nothing, the others
     const std::string after_first = io.str();
     LabelledScan bad = s;
     bad.labels[0] = 2;
-    CHECK_THROWS_WITH(writer.write(bad), Catch::Contains("mem") && Catch::Contains("label = 2") && Catch::Contains("row 2"));
+    CHECK_THROWS_WITH(writer.write(bad),
+                      Catch::Contains("mem") && Catch::Contains("label = 2") && Catch::Contains("row 2"));
     bad = s;
     bad.topic = "a\nb";
     CHECK_THROWS_WITH(writer.write(bad), Catch::Contains("topic"));

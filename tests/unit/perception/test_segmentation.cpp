@@ -40,8 +40,7 @@ std::vector<int> brute_components(const core::LaserScan& s, double d) {
 }  // namespace
 
 TEST_CASE("segmentation separates two legs and a wall") {
-    const auto scan = test::cast_scan({{{1.5, 0.2}, 0.06}, {{1.5, -0.2}, 0.06}},
-                                      {{{4.0, -3.0}, {4.0, 3.0}}});
+    const auto scan = test::cast_scan({{{1.5, 0.2}, 0.06}, {{1.5, -0.2}, 0.06}}, {{{4.0, -3.0}, {4.0, 3.0}}});
     Segmenter seg;
     Segmentation out;
     seg.segment(scan, out);
@@ -67,8 +66,8 @@ TEST_CASE("segmentation handles invalid beams min points and max range") {
     s.range_min = 0.05;
     s.range_max = 20.0;
     s.ranges.assign(21, 2.0f);
-    s.ranges[10] = NAN;        // splits? no: 2 cm apart beams across one missing beam stay within 0.13 m
-    s.ranges[3] = 0.01f;       // below range_min: invalid
+    s.ranges[10] = NAN;   // splits? no: 2 cm apart beams across one missing beam stay within 0.13 m
+    s.ranges[3] = 0.01f;  // below range_min: invalid
     Segmenter seg;
     Segmentation out;
     seg.segment(s, out);
@@ -216,7 +215,7 @@ TEST_CASE("segmentation of a huge scan at a tiny increment stays fast") {
     const auto t0 = std::chrono::steady_clock::now();
     seg.segment(s, out);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    CHECK(seconds < 2.0);  // the window search took minutes here
+    CHECK(seconds < 2.0);               // the window search took minutes here
     REQUIRE(out.clusters.size() == 1);  // all points lie within 0.06 mm of each other
     CHECK(out.clusters[0].count == 262144 - 263);
 }

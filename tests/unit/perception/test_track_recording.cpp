@@ -12,7 +12,8 @@ using namespace emonav::perception;
 namespace {
 /// A forest that calls every cluster a leg (one leaf, probability 1).
 RandomForest always_leg() {
-    std::istringstream in("emonav_forest 1\ninputs 29\ndescription always a leg\ntrees 1\ntree 0 1\n-1 0x1p+0 0\nend\n");
+    std::istringstream in(
+        "emonav_forest 1\ninputs 29\ndescription always a leg\ntrees 1\ntree 0 1\n-1 0x1p+0 0\nend\n");
     return RandomForest::load(in, "always_leg", kLegFeatureCount);
 }
 
@@ -42,7 +43,8 @@ MovingSensorRecording moving_sensor(int n) {
 }  // namespace
 
 TEST_CASE("odometry interpolation: position linear, yaw along the shorter arc, bounded extrapolation") {
-    const OdometryInterpolator odom({{0.0, core::Pose2(0.0, 0.0, 3.0)}, {1.0, core::Pose2(2.0, -1.0, -3.0)}}, 0.2, "o.csv");
+    const OdometryInterpolator odom({{0.0, core::Pose2(0.0, 0.0, 3.0)}, {1.0, core::Pose2(2.0, -1.0, -3.0)}}, 0.2,
+                                    "o.csv");
     const core::Pose2 mid = odom.at(0.5);
     CHECK(mid.position.x() == Approx(1.0));
     CHECK(mid.position.y() == Approx(-0.5));

@@ -55,7 +55,8 @@ inline void inflate(Costmap2D& map, double inscribed, double radius, double k = 
                     if (!map.in_bounds(nx, ny)) continue;
                     const double d = std::hypot(dx, dy) * map.resolution();
                     if (d > radius) continue;
-                    std::uint8_t v = d <= inscribed ? 253 : static_cast<std::uint8_t>(252.0 * std::exp(-k * (d - inscribed)));
+                    std::uint8_t v =
+                        d <= inscribed ? 253 : static_cast<std::uint8_t>(252.0 * std::exp(-k * (d - inscribed)));
                     if (d == 0.0) v = 254;
                     const auto ux = static_cast<unsigned>(nx), uy = static_cast<unsigned>(ny);
                     map.set_cost(ux, uy, std::max(map.cost(ux, uy), v));
@@ -74,7 +75,8 @@ inline en::planning::Path grid_path(const Costmap2D& map, const Vec2& start, con
     std::vector<int> parent(static_cast<std::size_t>(w * h), -1);
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-    const int si = static_cast<int>(s.y) * w + static_cast<int>(s.x), gi = static_cast<int>(g.y) * w + static_cast<int>(g.x);
+    const int si = static_cast<int>(s.y) * w + static_cast<int>(s.x),
+              gi = static_cast<int>(g.y) * w + static_cast<int>(g.x);
     d[static_cast<std::size_t>(si)] = 0;
     q.push({0.0, si});
     while (!q.empty()) {
@@ -132,13 +134,13 @@ struct RunLog {
     bool reached = false;
     double max_speed = 0.0, max_vx = -1e9, min_vx = 1e9, max_abs_vy = 0.0, max_abs_wz = 0.0;
     double max_dvx = 0.0, max_dvy = 0.0, max_dwz = 0.0;  // per control period
-    std::vector<Pose2> poses;                             // robot pose at every cycle
+    std::vector<Pose2> poses;                            // robot pose at every cycle
     int non_ok_cycles = 0;
 };
 
 /// Runs the planner in closed loop with a robot that tracks each command exactly for one control period.
-inline RunLog drive(en::planning::DwaPlanner& planner, const en::planning::Path& path, const Costmap2D& map,
-                    Pose2 pose, int max_cycles) {
+inline RunLog drive(en::planning::DwaPlanner& planner, const en::planning::Path& path, const Costmap2D& map, Pose2 pose,
+                    int max_cycles) {
     RunLog log;
     Twist2 v;
     en::planning::DwaResult r;

@@ -10,9 +10,9 @@
 
 using namespace emonav;
 using namespace emonav::planning;
-using costmap::Costmap2D;
 using core::Pose2;
 using core::Vec2;
+using costmap::Costmap2D;
 
 namespace {
 
@@ -101,8 +101,8 @@ TEST_CASE("Dijkstra cost equals a textbook Dijkstra on random maps") {
             CHECK(result.status == PlanStatus::goal_in_obstacle);
             continue;
         }
-        const auto ref = test::reference_potentials(map, [&](std::uint8_t v) { return navfn_cost(v, params); }, sx,
-                                                    sy, false);
+        const auto ref = test::reference_potentials(
+            map, [&](std::uint8_t v) { return navfn_cost(v, params); }, sx, sy, false);
         const double expected = ref[gy * nx + gx];
         if (expected == kInf) {
             CHECK(result.status == PlanStatus::no_path);
@@ -117,7 +117,7 @@ TEST_CASE("Dijkstra cost equals a textbook Dijkstra on random maps") {
         CHECK(result.cost >= expected * (1.0 - 1e-12));  // never beats the optimum
         CHECK(result.cost == Approx(expected).epsilon(kRelTol));
         CHECK(astar_result.cost == Approx(expected).epsilon(kRelTol));
-        
+
         // Every expanded cell's potential is exact; check all finite potentials are upper bounds.
         for (unsigned y = 0; y < ny; ++y)
             for (unsigned x = 0; x < nx; ++x)
@@ -139,8 +139,8 @@ TEST_CASE("Dijkstra cost equals a textbook Dijkstra on random maps") {
         for (int v = 0; v < 256; ++v) lut[v] = navfn_cost(static_cast<std::uint8_t>(v), params);
         for (std::size_t i = 0; i + 1 < result.path.size(); ++i) {
             double c = 0.0;
-            REQUIRE(planning::detail::segment_cost(map, lut, result.path.poses[i].position, result.path.poses[i + 1].position,
-                                         true, c));
+            REQUIRE(planning::detail::segment_cost(map, lut, result.path.poses[i].position,
+                                                   result.path.poses[i + 1].position, true, c));
             integral += c;
         }
         CHECK(integral == Approx(result.path_cost).epsilon(1e-9));
@@ -168,8 +168,8 @@ TEST_CASE("Dijkstra with corner cutting and without unknown matches the referenc
             CHECK(r.status != PlanStatus::ok);
             continue;
         }
-        const auto ref =
-            test::reference_potentials(map, [&](std::uint8_t v) { return navfn_cost(v, params); }, sx, sy, true);
+        const auto ref = test::reference_potentials(
+            map, [&](std::uint8_t v) { return navfn_cost(v, params); }, sx, sy, true);
         const double expected = ref[gy * nx + gx];
         if (expected == kInf) {
             CHECK(r.status == PlanStatus::no_path);
@@ -251,7 +251,8 @@ TEST_CASE("Dijkstra gives symmetric costs on symmetric maps") {
             for (unsigned x = 0; x <= y; ++x) {
                 const int r = pick(rng);
                 const std::uint8_t v = r < 12 ? costmap::cost::lethal : r < 40 ? static_cast<std::uint8_t>(r * 5) : 0;
-                for (auto [a, b] : {std::pair<unsigned, unsigned>{x, y}, {y, x}, {n - 1 - x, n - 1 - y}, {n - 1 - y, n - 1 - x}})
+                for (auto [a, b] :
+                     {std::pair<unsigned, unsigned>{x, y}, {y, x}, {n - 1 - x, n - 1 - y}, {n - 1 - y, n - 1 - x}})
                     map.set_cost(a, b, v);
             }
         }

@@ -54,7 +54,9 @@ TEST_CASE("DWA compute does not allocate in steady state") {
         if (measure) {
             counting() = false;
             during += allocation_count();
-            if (allocation_count() > 0) WARN("cycle " << i << " allocs " << allocation_count() << " window " << r.window.width() << "x" << r.window.height() << " status " << int(r.status));
+            if (allocation_count() > 0)
+                WARN("cycle " << i << " allocs " << allocation_count() << " window " << r.window.width() << "x"
+                              << r.window.height() << " status " << int(r.status));
         }
         if (r.status == emonav::planning::DwaStatus::ok) ++ok_cycles;
         if (r.status == emonav::planning::DwaStatus::goal_reached) break;

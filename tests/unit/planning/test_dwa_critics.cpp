@@ -98,8 +98,8 @@ TEST_CASE("DWA critic scores match analytic values for a pinned velocity") {
     CHECK(s.obstacle == Approx(static_cast<double>(ex)));  // x grows along this arc: the end is the max
     const auto& w = p.weights;
     const double total = w.path_distance * s.path_distance + w.path_alignment * s.path_alignment +
-                         w.goal_distance * s.goal_distance + w.goal_heading * s.goal_heading +
-                         w.progress * s.progress + w.twirling * s.twirling + w.obstacle * s.obstacle;
+                         w.goal_distance * s.goal_distance + w.goal_heading * s.goal_heading + w.progress * s.progress +
+                         w.twirling * s.twirling + w.obstacle * s.obstacle;
     CHECK(s.total == Approx(total).epsilon(1e-6));
     // The chosen trajectory: sim_time / sim_granularity steps from the start to the analytic end.
     REQUIRE(r.trajectory.poses.size() == 35);

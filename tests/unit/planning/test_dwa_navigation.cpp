@@ -40,7 +40,8 @@ Costmap2D random_room(std::mt19937& rng) {
         map.set_cost(0, i, 254);
         map.set_cost(159, i, 254);
     }
-    for (int k = 0; k < 5; ++k) paint_disc(map, Vec2(1.5 + 5.0 * u(rng), 1.5 + 5.0 * u(rng)), 0.15 + 0.35 * u(rng), 254);
+    for (int k = 0; k < 5; ++k)
+        paint_disc(map, Vec2(1.5 + 5.0 * u(rng), 1.5 + 5.0 * u(rng)), 0.15 + 0.35 * u(rng), 254);
     for (int k = 0; k < 2; ++k) {
         const Vec2 c(1.5 + 5.0 * u(rng), 1.5 + 5.0 * u(rng));
         const Vec2 half(0.1 + 0.6 * u(rng), 0.1 + 0.6 * u(rng));

@@ -5,9 +5,9 @@
 
 #include "emonav/planning.hpp"
 
+using emonav::planning::dwa_velocity_samples;
 using emonav::planning::DwaParams;
 using emonav::planning::DwaPlanner;
-using emonav::planning::dwa_velocity_samples;
 
 namespace {
 // The message of the emonav::Error thrown by validate() for `p`, or "" when it passes.
@@ -72,7 +72,11 @@ TEST_CASE("DwaParams validate names the struct field and value") {
         {"sim_granularity", [](DwaParams& p) { p.sim_granularity = 2.0; }},
         {"control_period", [](DwaParams& p) { p.control_period = 0.0; }},
         {"min_vel_trans", [](DwaParams& p) { p.min_vel_trans = 1.0; }},
-        {"min_vel_trans", [](DwaParams& p) { p.min_vel_trans = 0.3; p.min_vel_theta = 1.0; }},
+        {"min_vel_trans",
+         [](DwaParams& p) {
+             p.min_vel_trans = 0.3;
+             p.min_vel_theta = 1.0;
+         }},
         {"xy_goal_tolerance", [](DwaParams& p) { p.xy_goal_tolerance = -0.1; }},
         {"field_radius", [](DwaParams& p) { p.field_radius = 0.0; }},
         {"forward_point_distance", [](DwaParams& p) { p.forward_point_distance = NAN; }},
@@ -85,7 +89,8 @@ TEST_CASE("DwaParams validate names the struct field and value") {
         const std::string message = error_of(p);
         INFO(c.field << ": " << message);
         CHECK(message.find(c.field) != std::string::npos);
-        CHECK((message.find("DwaParams") != std::string::npos || message.find("DwaCriticWeights") != std::string::npos));
+        CHECK(
+            (message.find("DwaParams") != std::string::npos || message.find("DwaCriticWeights") != std::string::npos));
         // A planner refuses it too, and set_params leaves the old parameters in place.
         CHECK_THROWS_AS(DwaPlanner(p), emonav::Error);
         DwaPlanner planner;

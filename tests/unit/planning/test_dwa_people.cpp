@@ -139,7 +139,8 @@ TEST_CASE("DWA: inside a walker's zone, no chosen trajectory moves towards them"
     for (std::size_t k = 0; k < r.trajectory.poses.size(); ++k) {
         const double t = r.trajectory.dt * static_cast<double>(k);
         INFO("pose " << k << " status " << emonav::planning::to_string(r.status));
-        CHECK(walker.spine_distance(r.trajectory.poses[k].position, t) >= walker.spine_distance(Vec2(0.0, 0.0), t) - tol);
+        CHECK(walker.spine_distance(r.trajectory.poses[k].position, t) >=
+              walker.spine_distance(Vec2(0.0, 0.0), t) - tol);
     }
 }
 

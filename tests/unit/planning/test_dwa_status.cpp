@@ -95,12 +95,14 @@ TEST_CASE("DWA rejects non-finite input with emonav::Error and leaves the result
     CHECK(message_of(planner, {Pose2(NAN, 0.0, 0.0), Twist2{}}, path, map, r).find("DwaState.pose: x") !=
           std::string::npos);
     CHECK(message_of(planner, {Pose2(0.0, 0.0, INFINITY), Twist2{}}, path, map, r).find("yaw") != std::string::npos);
-    CHECK(message_of(planner, {Pose2(0.0, 0.0, 0.0), Twist2{0.1, NAN, 0.0}}, path, map, r).find("DwaState.velocity: vy") !=
-          std::string::npos);
+    CHECK(message_of(planner, {Pose2(0.0, 0.0, 0.0), Twist2{0.1, NAN, 0.0}}, path, map, r)
+              .find("DwaState.velocity: vy") != std::string::npos);
     auto bad = path;
     bad.poses[3].yaw = NAN;
-    CHECK(message_of(planner, {Pose2(0.0, 0.0, 0.0), Twist2{}}, bad, map, r).find("Path: poses[3]") != std::string::npos);
-    CHECK(message_of(planner, {Pose2(0.0, 0.0, 0.0), Twist2{}}, path, Costmap2D(), r).find("empty") != std::string::npos);
+    CHECK(message_of(planner, {Pose2(0.0, 0.0, 0.0), Twist2{}}, bad, map, r).find("Path: poses[3]") !=
+          std::string::npos);
+    CHECK(message_of(planner, {Pose2(0.0, 0.0, 0.0), Twist2{}}, path, Costmap2D(), r).find("empty") !=
+          std::string::npos);
     CHECK(r.status == DwaStatus::ok);
     CHECK(r.cmd.vx == cmd.vx);
     CHECK(r.cmd.wz == cmd.wz);

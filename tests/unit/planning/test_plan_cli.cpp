@@ -80,8 +80,8 @@ TEST_CASE("emonav plan prints one JSON object and exits 0 on a path") {
     CHECK(r.out.find("\"status\":\"ok\"") != std::string::npos);
     for (const char* key : {"\"length_m\":", "\"cost\":", "\"expanded\":", "\"time_ms\":", "\"path\":[[0.0,0.0],"})
         CHECK(r.out.find(key) != std::string::npos);
-    CHECK(r.out.find("[4.0,0.5]]") != std::string::npos);            // ends at the goal
-    CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);       // exactly one line, one object
+    CHECK(r.out.find("[4.0,0.5]]") != std::string::npos);      // ends at the goal
+    CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);  // exactly one line, one object
     CHECK(r.out.front() == '{');
     // Around the wall's end at y = 2.5 m, clear of its inscribed zone (y >= 2.775 m at x = 3.025 m).
     const auto at = r.out.find("\"length_m\":");
@@ -90,7 +90,8 @@ TEST_CASE("emonav plan prints one JSON object and exits 0 on a path") {
     CHECK(length < 8.0);
 
     // Human summary.
-    r = run_cli(dir, "plan --map '" + yaml.string() + "' --start 0,0 --goal 4,0.5 --robot-radius 0.2 --inflation-radius 0.4");
+    r = run_cli(
+        dir, "plan --map '" + yaml.string() + "' --start 0,0 --goal 4,0.5 --robot-radius 0.2 --inflation-radius 0.4");
     CHECK(r.exit_code == 0);
     CHECK(r.out.find("status: ok") != std::string::npos);
 

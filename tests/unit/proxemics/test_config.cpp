@@ -88,10 +88,9 @@ TEST_CASE("Emotion source YAML errors name the key") {
     CHECK_THROWS_WITH(emotion_source_from_yaml("type: noisy\naccuracy: 1.8", always_angry),
                       Catch::Contains("accuracy"));
     CHECK_THROWS_WITH(emotion_source_from_yaml("type: noisy", always_angry), Catch::Contains("accuracy"));
-    CHECK_THROWS_WITH(
-        emotion_source_from_yaml("type: noisy\nmatrix: {happy: [1, 0, 0], neutral: [0, 1, 0], calm: [0, 0, 1]}",
-                                 always_angry),
-        Catch::Contains("matrix.calm"));
+    CHECK_THROWS_WITH(emotion_source_from_yaml(
+                          "type: noisy\nmatrix: {happy: [1, 0, 0], neutral: [0, 1, 0], calm: [0, 0, 1]}", always_angry),
+                      Catch::Contains("matrix.calm"));
     CHECK_THROWS_WITH(
         emotion_source_from_yaml("type: noisy\nmatrix: {happy: [1, 0, 0], neutral: [0, 1, 0], angry: [0, 0, 0.5]}",
                                  always_angry),

@@ -110,7 +110,8 @@ TEST_CASE("Policy continuous affect form reproduces the paper anchors") {
         }
     }
     // Same age and confidence rules as the labels.
-    CHECK(policy.radius(kHappyAffect, 1.0, AgeGroup::child) == Approx(policy.radius(Emotion::happy, 1.0, AgeGroup::child)));
+    CHECK(policy.radius(kHappyAffect, 1.0, AgeGroup::child) ==
+          Approx(policy.radius(Emotion::happy, 1.0, AgeGroup::child)));
     CHECK(policy.radius(kAngryAffect, 0.25) == Approx(policy.radius(Emotion::angry, 0.25)));
 }
 

@@ -37,7 +37,8 @@ TEST_CASE("output folder: a run marks its folder and lists what it wrote; the ne
     const fs::path dir = fresh("report_output_folder") / "out";
     {
         const OutputFolder out(dir.string(), "emonav test");
-        CHECK_THAT(read(dir / ".emonav-output"), Catch::Contains("written by emonav test") && Catch::Contains("state: running"));
+        CHECK_THAT(read(dir / ".emonav-output"),
+                   Catch::Contains("written by emonav test") && Catch::Contains("state: running"));
         touch(out.file("a/metrics.json"));
         touch(out.file("summary.md"));
         out.seal();
@@ -80,15 +81,17 @@ TEST_CASE("output folder: foreign, unmarked and non-folder paths are refused bef
     // A file emonav did not write as the marker's name is not a marker.
     touch(dir / "fake/.emonav-output", "my notes\n");
     touch(dir / "fake/data.csv");
-    CHECK_THROWS_WITH(OutputFolder::check((dir / "fake").string(), "emonav sim"), Catch::Contains("was not written by emonav"));
+    CHECK_THROWS_WITH(OutputFolder::check((dir / "fake").string(), "emonav sim"),
+                      Catch::Contains("was not written by emonav"));
 }
 
 TEST_CASE("output folder: single output files are checked for writing without being created") {
     const fs::path dir = fresh("report_output_file");
     CHECK_NOTHROW(emonav::report::require_writable_file((dir / "model.forest").string(), "legs train --out"));
     CHECK(!fs::exists(dir / "model.forest"));
-    CHECK_THROWS_WITH(emonav::report::require_writable_file((dir / "no/such/model.forest").string(), "legs train --out"),
-                      Catch::Contains("legs train --out: path = '") && Catch::Contains("does not exist"));
+    CHECK_THROWS_WITH(
+        emonav::report::require_writable_file((dir / "no/such/model.forest").string(), "legs train --out"),
+        Catch::Contains("legs train --out: path = '") && Catch::Contains("does not exist"));
     CHECK_THROWS_WITH(emonav::report::require_writable_file(dir.string(), "legs train --out"),
                       Catch::Contains("exists and is not a regular file"));
 }

@@ -174,7 +174,8 @@ TEST_CASE("replay page: the optional parts, each path stored once per run of ide
     for (int k = 0; k < 6; ++k) {
         if (k < 4) d.ticks[static_cast<std::size_t>(k)].global_plan = plan;
         d.ticks[static_cast<std::size_t>(k)].local_trajectory = {Pose2(0.1 * k, 0, 0), Pose2(0.1 * k + 0.5, 0.1, 0.2)};
-        d.ticks[static_cast<std::size_t>(k)].tracks.push_back({Vec2(5.02, 0.49), 1.0, {Vec2(5.02, 0.49), Vec2(5.1, 0.5)}});
+        d.ticks[static_cast<std::size_t>(k)].tracks.push_back(
+            {Vec2(5.02, 0.49), 1.0, {Vec2(5.02, 0.49), Vec2(5.1, 0.5)}});
     }
     d.ticks[5].global_plan = {Vec2(0.5, 0), Vec2(10, 0)};
     const nlohmann::json j = embedded_data(r::replay_html(d));

@@ -86,8 +86,8 @@ std::size_t count(const std::string& s, const std::string& what) {
 r::PathsFigureInput scene(emonav::costmap::Costmap2D& map) {
     map = emonav::costmap::Costmap2D(40, 30, 0.1, Vec2(-1.0, -1.5));
     map.fill(emonav::costmap::cost::free_space);
-    for (unsigned x = 0; x < 40; ++x) map.set_cost(x, 0, emonav::costmap::cost::lethal);    // one wall row
-    for (unsigned x = 10; x < 15; ++x) map.set_cost(x, 10, 200);                             // graded run
+    for (unsigned x = 0; x < 40; ++x) map.set_cost(x, 0, emonav::costmap::cost::lethal);  // one wall row
+    for (unsigned x = 10; x < 15; ++x) map.set_cost(x, 10, 200);                          // graded run
     map.set_cost(20, 20, emonav::costmap::cost::unknown);
     r::PathsFigureInput in;
     in.title = "Angry person <unknown> & neutral zone";
@@ -233,7 +233,9 @@ TEST_CASE("Paths figure: legend below the plot, labels apart, encounters drawn")
         CHECK(std::stod(svg.substr(at + 4)) > plot_bottom);
     // Labels: estimated boxes (0.6 em per character, 13 px high, text baseline 3 px above the box bottom)
     // do not overlap.
-    struct Box { double x0, y0, x1, y1; };
+    struct Box {
+        double x0, y0, x1, y1;
+    };
     std::vector<Box> boxes;
     const std::size_t labels = svg.find("<g id=\"labels\">");
     const std::size_t labels_end = svg.find("</g>", labels);

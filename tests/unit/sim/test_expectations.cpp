@@ -51,12 +51,16 @@ TEST_CASE("expectations: unknown keys and bad values name the file, the key and 
     CHECK_THAT(error_of({{"reached_gaol", "true"}}),
                Catch::Contains("s.yaml: expect.reached_gaol = 'reached_gaol': unknown key (allowed: max_collisions,"));
     CHECK_THAT(error_of({{"min_distance_above", "0.6"}}), Catch::Contains("renamed to min_center_distance_above"));
-    CHECK_THAT(error_of({{"reached_goal", "yes"}}), Catch::Contains("expect.reached_goal = 'yes': must be true or false"));
-    CHECK_THAT(error_of({{"max_collisions", "-1"}}), Catch::Contains("expect.max_collisions = '-1': must be an integer >= 0"));
+    CHECK_THAT(error_of({{"reached_goal", "yes"}}),
+               Catch::Contains("expect.reached_goal = 'yes': must be true or false"));
+    CHECK_THAT(error_of({{"max_collisions", "-1"}}),
+               Catch::Contains("expect.max_collisions = '-1': must be an integer >= 0"));
     CHECK_THAT(error_of({{"max_collisions", "1.5"}}), Catch::Contains("expect.max_collisions"));
-    CHECK_THAT(error_of({{"max_sii_below", "1.5"}}), Catch::Contains("expect.max_sii_below = '1.5': must be in [0, 1]"));
+    CHECK_THAT(error_of({{"max_sii_below", "1.5"}}),
+               Catch::Contains("expect.max_sii_below = '1.5': must be in [0, 1]"));
     CHECK_THAT(error_of({{"max_sii_below", "low"}}), Catch::Contains("not a number"));
-    CHECK_THAT(error_of({{"min_center_distance_above", "1e999"}}), Catch::Contains("outside the range of a 64-bit double"));
+    CHECK_THAT(error_of({{"min_center_distance_above", "1e999"}}),
+               Catch::Contains("outside the range of a 64-bit double"));
     CHECK_THAT(error_of({{"max_time_to_goal_s", "0"}}), Catch::Contains("expect.max_time_to_goal_s"));
     CHECK_THAT(error_of({{"shorter_than", "a b"}}), Catch::Contains("expect.shorter_than = 'a b'"));
     CHECK(error_of({{"reached_goal", "true"}, {"max_sii_below", "0.14"}, {"shorter_than", "other"}}).empty());

@@ -46,7 +46,7 @@ TEST_CASE("initial overlap: a clear scenario has none") {
 
 TEST_CASE("initial overlap: depths of circle pairs, walls, obstacles and furniture") {
     sim::Scenario s = room();
-    s.people = {person(1, 1.2, 2.0), person(2, 3.0, 0.1)};  // on the robot; across the bottom wall
+    s.people = {person(1, 1.2, 2.0), person(2, 3.0, 0.1)};               // on the robot; across the bottom wall
     s.obstacles = {sim::Obstacle::box(Vec2(3.0, 0.2), Vec2(1.0, 0.4))};  // y 0 .. 0.4: person 2's centre 0.1 m inside
     sim::Furniture table;
     table.center = Vec2(1.0, 3.3);

@@ -141,9 +141,10 @@ people: [{id: 1, start: [2.5, 1], clothing: skirt}]
     const std::string head = "name: t\nrobot: {start: [1, 3, 0], goal: [5, 5]}\n";
     CHECK_THAT(error_of(head + "world: {bounds: [0, 0, 6, 6], furniture: [{type: post, center: [4, 3]}]}\n"),
                Catch::Contains("leg_radius") && Catch::Contains("required"));
-    CHECK_THAT(error_of(head + "world: {bounds: [0, 0, 6, 6], furniture: [{type: post, center: [4, 3], leg_radius: 0.1, "
-                               "size: [1, 1]}]}\n"),
-               Catch::Contains("size"));
+    CHECK_THAT(
+        error_of(head + "world: {bounds: [0, 0, 6, 6], furniture: [{type: post, center: [4, 3], leg_radius: 0.1, "
+                        "size: [1, 1]}]}\n"),
+        Catch::Contains("size"));
     CHECK_THAT(error_of(head + "world: {bounds: [0, 0, 6, 6]}\npeople: [{id: 1, start: [2, 2], clothing: kilt}]\n"),
                Catch::Contains("clothing = 'kilt'"));
     CHECK_THAT(error_of(head + "world: {bounds: [0, 0, 6, 6]}\nlaser: {mixed_pixels: 2}\n"),
@@ -221,8 +222,8 @@ TEST_CASE("a simulated recording: files read back, and the tracker scores well a
     {
         sim::RecordingWriter writer(scans_path, truth_path, odom_path);
         long long id = 0;
-        sim::record_labelled_scans(s, [&](const sim::ScanRecord& r) { writer.write("emonav_sim", "walkers", "/scan", id++, r); },
-                                   0.3);
+        sim::record_labelled_scans(
+            s, [&](const sim::ScanRecord& r) { writer.write("emonav_sim", "walkers", "/scan", id++, r); }, 0.3);
         writer.flush();
     }
     const auto scans = perception::read_scans_csv(scans_path);
@@ -233,9 +234,8 @@ TEST_CASE("a simulated recording: files read back, and the tracker scores well a
     CHECK(truth.size() > scans.size());  // both people are visible most of the time
     for (const auto& t : truth) CHECK((t.person_id == 10 || t.person_id == 11));
 
-    perception::LegDetector detector(
-        perception::RandomForest::load((test::source_dir() / "models/legs_default.forest").string(),
-                                       perception::kLegFeatureCount));
+    perception::LegDetector detector(perception::RandomForest::load(
+        (test::source_dir() / "models/legs_default.forest").string(), perception::kLegFeatureCount));
     perception::PeopleTrackerParams tp;
     tp.min_leg_probability = detector.threshold();
     perception::PeopleTracker tracker(tp);

@@ -20,8 +20,8 @@ namespace {
 
 // Turns the robot in place (0.8 rad/s) for `ticks` control periods and returns, per tick, how many of the
 // navigator's people lie within 0.5 m of the standing person and whether the person is behind the laser.
-std::vector<std::pair<int, bool>> turn_in_place(double people_memory, int ticks, const sim::PersonSpec* walker = nullptr,
-                                                double walker_memory = 2.0) {
+std::vector<std::pair<int, bool>> turn_in_place(double people_memory, int ticks,
+                                                const sim::PersonSpec* walker = nullptr, double walker_memory = 2.0) {
     sim::Scenario sc;
     sc.name = "memory";
     sc.bounds_min = Vec2(0, 0);
@@ -84,7 +84,7 @@ TEST_CASE("people memory: a standing person behind the laser stays planned, as o
         if (near_with == 1) ++kept_behind;
         if (without[static_cast<std::size_t>(k)].first == 0) ++lost_behind;
     }
-    REQUIRE(behind_ticks >= 10);  // the person was behind the laser for at least a second
+    REQUIRE(behind_ticks >= 10);             // the person was behind the laser for at least a second
     CHECK(kept_behind == behind_ticks);      // remembered the whole time
     CHECK(lost_behind >= behind_ticks / 2);  // without memory the track ends (0.8 s unseen)
     CHECK(duplicates == 0);                  // seen again, the memory gives way to the new track
@@ -116,5 +116,5 @@ TEST_CASE("people memory: a walker behind the laser is believed to walk on, for 
     // little off: 0.96 m/s for 0.8 in this run, so the belief drifts by about 0.16 m a second).
     CHECK(kept_first_second == 10);
     CHECK(kept_first_second_without < 10);  // the tracker's own coasting ends sooner
-    CHECK(lost >= behind_ticks / 2);  // without walker memory the track ends
+    CHECK(lost >= behind_ticks / 2);        // without walker memory the track ends
 }

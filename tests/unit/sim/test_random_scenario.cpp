@@ -42,8 +42,7 @@ TEST_CASE("random scenarios are deterministic per seed and valid") {
             emotions.insert(static_cast<int>(person.emotion));
             behaviours.insert(static_cast<int>(person.behaviour));
         }
-        for (const auto& f : a.furniture)
-            CHECK((f.center - a.robot_start.position).norm() >= p.clearance);
+        for (const auto& f : a.furniture) CHECK((f.center - a.robot_start.position).norm() >= p.clearance);
         people_counts.insert(a.people.size());
         if (!a.furniture.empty()) ++with_furniture;
     }
@@ -76,7 +75,8 @@ TEST_CASE("a room too full for min_people gives up furniture or boxes until they
 TEST_CASE("random scenario params validate") {
     sim::RandomScenarioParams p;
     p.max_people = 0;
-    CHECK_THROWS_WITH(sim::random_scenario(1, p), Catch::Contains("RandomScenarioParams") && Catch::Contains("max_people"));
+    CHECK_THROWS_WITH(sim::random_scenario(1, p),
+                      Catch::Contains("RandomScenarioParams") && Catch::Contains("max_people"));
     p = {};
     p.min_room_size = 2.0;
     CHECK_THROWS_WITH(p.validate(), Catch::Contains("min_room_size"));

@@ -23,7 +23,8 @@ TEST_CASE("shape-major casting equals brute force on random scenes") {
         std::vector<Segment> segs;
         std::vector<Circle> circles;
         for (int i = 0; i < 12; ++i) segs.push_back({Vec2(u(rng), u(rng)), Vec2(u(rng), u(rng)), HitKind::wall});
-        for (int i = 0; i < 12; ++i) circles.push_back({Vec2(u(rng), u(rng)), ur(rng), i % 2 ? HitKind::leg : HitKind::furniture});
+        for (int i = 0; i < 12; ++i)
+            circles.push_back({Vec2(u(rng), u(rng)), ur(rng), i % 2 ? HitKind::leg : HitKind::furniture});
         const Vec2 origin(0.3 * u(rng), 0.3 * u(rng));
         const int n = trial % 3 == 0 ? 61 : 720;
         const double fov = trial % 4 == 0 ? 2.0 * emonav::core::kPi * (n - 1) / n : emonav::core::deg_to_rad(270);

@@ -138,10 +138,10 @@ TEST_CASE("replay data: the navigator's plan, local trajectory and predicted pat
         const DiagnosticCounts c = count_diagnostics(d);
         INFO("plans " << c.plans << ", trajectories " << c.trajectories << ", tracks " << c.tracks << ", predicted "
                       << c.predicted << " of " << n << " ticks");
-        CHECK(c.plans == n);                     // the goal is reachable throughout
-        CHECK(c.trajectories >= n * 9 / 10);     // the DWA found a trajectory on almost every tick
-        CHECK(c.tracks >= n / 2);                // the standing person is in view most of the way
-        CHECK(c.predicted >= 30);                // the walker, while it walks in view (about 70 ticks)
+        CHECK(c.plans == n);                  // the goal is reachable throughout
+        CHECK(c.trajectories >= n * 9 / 10);  // the DWA found a trajectory on almost every tick
+        CHECK(c.tracks >= n / 2);             // the standing person is in view most of the way
+        CHECK(c.predicted >= 30);             // the walker, while it walks in view (about 70 ticks)
         for (std::size_t k = 0; k + 1 < n; k += 13) {
             const sim::NavTickLog& log = r.nav_log[k];
             CHECK(same_poses(d.ticks[k].local_trajectory, recorded_trajectory(r, k)));
@@ -246,7 +246,7 @@ TEST_CASE("paths figure: a walker's zone at the closest approach, with the robot
     CHECK(walker.encounter_t == r.ticks[closest].t);
     CHECK(walker.colour == report::palette::emotion(proxemics::Emotion::happy));
     CHECK((fig.people[0].position - r.person_at(0, 0).position).norm() < 0.01);  // standing
-    CHECK(fig.paths.size() == 2);  // the robot and the walker
+    CHECK(fig.paths.size() == 2);                                                // the robot and the walker
 }
 
 TEST_CASE("study replays: collisions first, then the highest SII; re-runs give the study's rows") {

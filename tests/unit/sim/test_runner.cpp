@@ -175,11 +175,12 @@ TEST_CASE("outputs are written and the JSON names the required fields") {
     const auto& r = run_cached("paper/angry_unknown.yaml");
     const auto dir = std::filesystem::temp_directory_path() / "emonav_test_sim_out";
     sim::write_episode_outputs(r, dir.string());
-    for (const char* f : {"metrics.json", "trajectory.csv", "paths.svg", "sii.svg"}) CHECK(std::filesystem::exists(dir / f));
+    for (const char* f : {"metrics.json", "trajectory.csv", "paths.svg", "sii.svg"})
+        CHECK(std::filesystem::exists(dir / f));
     const std::string j = sim::metrics_json(r);
     for (const char* k : {"\"name\"", "\"reached_goal\"", "\"collisions\"", "\"time_s\"", "\"path_length_m\"",
-                          "\"min_center_distance_m\"", "\"min_surface_distance_m\"", "\"max_sii\"", "\"sii_threshold\"", "\"time_above_sii_threshold_s\"",
-                          "\"psych_violation\"", "\"phys_violation\""})
+                          "\"min_center_distance_m\"", "\"min_surface_distance_m\"", "\"max_sii\"", "\"sii_threshold\"",
+                          "\"time_above_sii_threshold_s\"", "\"psych_violation\"", "\"phys_violation\""})
         CHECK(j.find(k) != std::string::npos);
     CHECK(j.find("\"min_distance_m\"") == std::string::npos);  // one name per meaning
     CHECK(sim::summary_markdown({r}).find("angry_unknown") != std::string::npos);

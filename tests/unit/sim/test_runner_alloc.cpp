@@ -4,9 +4,9 @@
 // directly and is not counted).
 #include <catch2/catch.hpp>
 
+#include "counting_allocator.hpp"
 #include "emonav/sim.hpp"
 #include "test_paths.hpp"
-#include "counting_allocator.hpp"
 
 namespace {
 long allocations() { return emonav::test::allocation_count().load(); }

@@ -57,7 +57,8 @@ TEST_CASE("a minimal scenario gets the documented defaults") {
 
 TEST_CASE("the paper scenarios put the person within 1 m of the straight line") {
     for (const char* n : {"happy_known", "happy_unknown", "angry_known", "angry_unknown", "neutral"}) {
-        const auto s = sim::load_scenario((test::source_dir() / "examples/scenarios/paper" / (std::string(n) + ".yaml")).string());
+        const auto s =
+            sim::load_scenario((test::source_dir() / "examples/scenarios/paper" / (std::string(n) + ".yaml")).string());
         REQUIRE(s.people.size() == 1);
         const core::Vec2 a = s.robot_start.position, b = s.goal.position, p = s.people[0].start.position;
         const core::Vec2 e = (b - a).normalized();
@@ -74,7 +75,8 @@ people:
      waypoints: [[3, 3], [4, 2]], speed: 0.8, loop: true}
 laser: {preset: pepper, noise_std: 0}
 overrides: {dwa.max_vx: 0.4}
-)", "p.yaml");
+)",
+                                                "p.yaml");
     REQUIRE(s.people.size() == 1);
     const auto& p = s.people[0];
     CHECK(p.id == 3);
@@ -101,7 +103,8 @@ TEST_CASE("unknown keys and bad values are errors naming the file and the key") 
     has(error_of(std::string(kMinimal) + "people: [{id: 1, emotion: sad, start: [1, 2]}]\n"), "people[0].emotion");
     has(error_of(std::string(kMinimal) + "people: [{id: 1, age: teen, start: [1, 2]}]\n"), "people[0].age");
     has(error_of(std::string(kMinimal) + "people: [{id: 1, start: [1, 2], hat: 1}]\n"), "people[0].hat");
-    has(error_of(std::string(kMinimal) + "people: [{id: 1, behaviour: waypoints, start: [1, 2]}]\n"), "people[0].waypoints");
+    has(error_of(std::string(kMinimal) + "people: [{id: 1, behaviour: waypoints, start: [1, 2]}]\n"),
+        "people[0].waypoints");
     has(error_of(std::string(kMinimal) + "people: [{id: 1, start: [1, 2]}, {id: 1, start: [2, 2]}]\n"), "duplicate id");
     has(error_of(std::string(kMinimal) + "people: [{id: 1, start: [9, 2]}]\n"), "people[0].start");
     has(error_of(std::string(kMinimal) + "laser: sparse\n"), "preset");
@@ -112,10 +115,12 @@ TEST_CASE("unknown keys and bad values are errors naming the file and the key") 
     has(error_of("name: t\nworld: {bounds: [0, 0, 5, 5]}\nrobot: {start: [1, 1]}\n"), "robot.goal");
     has(error_of("name: t\nworld: {bounds: [5, 0, 0, 5]}\nrobot: {start: [1, 1], goal: [2, 2]}\n"), "world.bounds");
     has(error_of("name: t\nworld: {bounds: [0, 0, 5, 5], obstacles: [{polygon: [[0, 0], [1, 1], [2, 2]]}]}\n"
-                 "robot: {start: [1, 1], goal: [2, 2]}\n"), "polygon");
+                 "robot: {start: [1, 1], goal: [2, 2]}\n"),
+        "polygon");
     has(error_of(std::string(kMinimal) + "seed: 3\nseed: 4\n"), "duplicate key");
     has(error_of("name: t\nworld: {bounds: [0, 0, 5, 5], furniture: [{type: sofa, center: [1, 1]}]}\n"
-                 "robot: {start: [1, 1], goal: [2, 2]}\n"), "furniture[0].type");
+                 "robot: {start: [1, 1], goal: [2, 2]}\n"),
+        "furniture[0].type");
     has(error_of("name: [unclosed\n"), "malformed YAML");
     has(error_of("name: 'a b'\nworld: {bounds: [0, 0, 5, 5]}\nrobot: {start: [1, 1], goal: [2, 2]}\n"), "name");
     CHECK_THROWS_AS(sim::load_scenario("/nonexistent/x.yaml"), Error);
@@ -123,7 +128,8 @@ TEST_CASE("unknown keys and bad values are errors naming the file and the key") 
 
 TEST_CASE("the simulator writes scans in the shared format, losslessly") {
     const auto path = std::filesystem::temp_directory_path() / "emonav_test_scans.csv";
-    sim::Scenario s = sim::parse_scenario(std::string(kMinimal) + "people: [{id: 1, start: [2.5, 1, 3.14159]}]\n", "c.yaml");
+    sim::Scenario s =
+        sim::parse_scenario(std::string(kMinimal) + "people: [{id: 1, start: [2.5, 1, 3.14159]}]\n", "c.yaml");
     sim::World w(s);
     core::LaserScan scan;
     sim::BeamLabels labels;
@@ -141,7 +147,8 @@ TEST_CASE("the simulator writes scans in the shared format, losslessly") {
     std::string header, row;
     std::getline(in, header);
     std::getline(in, row);
-    CHECK(header == "dataset,file,topic,scan_id,stamp,angle_min,angle_increment,range_min,range_max,n_beams,ranges,labels");
+    CHECK(header ==
+          "dataset,file,topic,scan_id,stamp,angle_min,angle_increment,range_min,range_max,n_beams,ranges,labels");
     std::vector<std::string> cols;
     std::stringstream ss(row);
     for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
@@ -175,8 +182,8 @@ TEST_CASE("fuzz regression: a non-scalar mapping key is an error naming the file
     // Found by fuzz/fuzz_scenario.cpp: yaml-cpp's conversion exception escaped from the key check.
     const std::string complex_key = std::string(kMinimal) + "? [start_delay, 2.0]\n: 1\n";
     CHECK_THAT(error_of(complex_key), Catch::Contains("bad.yaml") && Catch::Contains("keys must be plain names"));
-    const std::string nested = std::string(kMinimal) +
-        "people:\n  - id: 1\n    emotion: happy\n    ? {a: 1}\n    : 2\n    start: [2, 2]\n";
+    const std::string nested =
+        std::string(kMinimal) + "people:\n  - id: 1\n    emotion: happy\n    ? {a: 1}\n    : 2\n    start: [2, 2]\n";
     CHECK_THAT(error_of(nested), Catch::Contains("bad.yaml") && Catch::Contains("people[0]"));
 }
 

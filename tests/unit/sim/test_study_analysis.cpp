@@ -38,15 +38,14 @@ std::vector<sim::StudyRow> table() {
     using proxemics::Emotion;
     const auto A = StudyConditionKind::aware, B = StudyConditionKind::blind, N = StudyConditionKind::noisy;
     return {
-        row(0, Emotion::angry, A, 1, false, true, 10.0),  row(0, Emotion::angry, B, 1, true, true, 10.5),
-        row(1, Emotion::angry, A, 1, false, true, 11.0),  row(1, Emotion::angry, B, 1, true, true, 11.0),
-        row(2, Emotion::angry, A, 1, true, true, 12.0),   row(2, Emotion::angry, B, 1, true, true, 11.5),
-        row(3, Emotion::angry, A, 1, false, false, 20.0), row(3, Emotion::angry, B, 1, true, true, 9.0),
-        row(4, Emotion::angry, A, 1, false, true, 10.0),  row(4, Emotion::angry, B, 1, false, true, 10.2),
-        row(0, Emotion::angry, N, 0.85, true, true, 10.4), row(1, Emotion::angry, N, 0.85, false, true, 11.0),
+        row(0, Emotion::angry, A, 1, false, true, 10.0),    row(0, Emotion::angry, B, 1, true, true, 10.5),
+        row(1, Emotion::angry, A, 1, false, true, 11.0),    row(1, Emotion::angry, B, 1, true, true, 11.0),
+        row(2, Emotion::angry, A, 1, true, true, 12.0),     row(2, Emotion::angry, B, 1, true, true, 11.5),
+        row(3, Emotion::angry, A, 1, false, false, 20.0),   row(3, Emotion::angry, B, 1, true, true, 9.0),
+        row(4, Emotion::angry, A, 1, false, true, 10.0),    row(4, Emotion::angry, B, 1, false, true, 10.2),
+        row(0, Emotion::angry, N, 0.85, true, true, 10.4),  row(1, Emotion::angry, N, 0.85, false, true, 11.0),
         row(2, Emotion::angry, N, 0.85, false, true, 11.5), row(3, Emotion::angry, N, 0.85, false, true, 9.0),
-        row(4, Emotion::angry, N, 0.85, false, true, 10.2),
-        row(5, Emotion::happy, A, 1, false, true, 9.0),
+        row(4, Emotion::angry, N, 0.85, false, true, 10.2), row(5, Emotion::happy, A, 1, false, true, 9.0),
     };
 }
 

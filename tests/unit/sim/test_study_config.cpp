@@ -203,9 +203,7 @@ TEST_CASE("study generator: draws stay within the configured ranges and weights"
                 CHECK(s.people[0].behaviour == sim::Behaviour::social_force);
                 CHECK(e.walker_speed > 0.0);
                 break;
-            case StudyFamily::crossing:
-                FAIL("a family of weight 0 was drawn");
-                break;
+            case StudyFamily::crossing: FAIL("a family of weight 0 was drawn"); break;
         }
     }
     CHECK(families.count(StudyFamily::crossing) == 0);
@@ -254,8 +252,12 @@ TEST_CASE("study config: the shipped example configs load and default.yaml equal
         INFO(sim::to_string(b.family));
         CHECK(a.family == b.family);
         CHECK(a.weight == b.weight);
-        for (auto [x, y] : {std::pair{a.length, b.length}, {a.width, b.width}, {a.person_distance, b.person_distance},
-                            {a.group_size, b.group_size}, {a.group_radius, b.group_radius}, {a.furniture, b.furniture},
+        for (auto [x, y] : {std::pair{a.length, b.length},
+                            {a.width, b.width},
+                            {a.person_distance, b.person_distance},
+                            {a.group_size, b.group_size},
+                            {a.group_radius, b.group_radius},
+                            {a.furniture, b.furniture},
                             {a.timing_jitter, b.timing_jitter}}) {
             CHECK(x.lo == y.lo);
             CHECK(x.hi == y.hi);

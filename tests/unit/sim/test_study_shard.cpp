@@ -210,11 +210,11 @@ TEST_CASE("study shard: malformed shard files name the file and the field") {
                Catch::Contains("rows[0].family") && Catch::Contains("ballroom"));
     CHECK_THAT(error(replaced("\"collisions\": 0", "\"collisions\": -1")), Catch::Contains("rows[0].collisions"));
     CHECK_THAT(error(replaced("\"max_sii\": 0.0", "\"max_sii\": \"lots\"")), Catch::Contains("rows[0].max_sii"));
-    CHECK_THAT(error(replaced("\"reached_goal\": false,", "")), Catch::Contains("rows[0].reached_goal") &&
-                                                                     Catch::Contains("missing"));
+    CHECK_THAT(error(replaced("\"reached_goal\": false,", "")),
+               Catch::Contains("rows[0].reached_goal") && Catch::Contains("missing"));
     const fs::path dir = scratch("missing");
-    CHECK_THROWS_WITH(sim::read_study_shard(dir.string()), Catch::Contains("study_shard.json") &&
-                                                                Catch::Contains("cannot open"));
+    CHECK_THROWS_WITH(sim::read_study_shard(dir.string()),
+                      Catch::Contains("study_shard.json") && Catch::Contains("cannot open"));
 }
 
 TEST_CASE("study shard: merge refuses shard sets that are not one complete study") {
@@ -243,8 +243,7 @@ TEST_CASE("study shard: merge refuses shard sets that are not one complete study
     CHECK_THROWS_WITH(sim::merge_study_shards({a, write(other_n, "n")}), Catch::Contains("not from the same study"));
     sim::StudyShardResult other_config = s1;
     other_config.config_yaml += "duration: 30\n";
-    CHECK_THROWS_WITH(sim::merge_study_shards({a, write(other_config, "config")}),
-                      Catch::Contains("configs differ"));
+    CHECK_THROWS_WITH(sim::merge_study_shards({a, write(other_config, "config")}), Catch::Contains("configs differ"));
 
     sim::StudyShardResult short_rows = s1;
     short_rows.rows.pop_back();

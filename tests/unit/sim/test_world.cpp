@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "emonav/sim.hpp"
 #include "emonav/costmap/map_io.hpp"
+#include "emonav/sim.hpp"
 #include "test_paths.hpp"
 
 using namespace emonav;

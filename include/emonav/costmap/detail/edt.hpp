@@ -28,11 +28,11 @@ struct SiteRule {
 struct EdtScratch {
     /// Column distances over the source window, row-major (on huge pages when large).
     std::vector<std::uint16_t, core::detail::LargePageAllocator<std::uint16_t>> g;
-    std::vector<std::uint8_t> row_near;    ///< per row: some g < cap
-    std::vector<std::int64_t> s, t;        ///< Meijster's envelope: parabola apex and start
-    std::vector<std::uint32_t> row;        ///< squared distances of one row
-    std::vector<std::int16_t> g2_padded;   ///< small-cap path: g^2 of one row, padded by cap on both sides
-    std::vector<std::int16_t> best;        ///< small-cap path: running minimum of one row
+    std::vector<std::uint8_t> row_near;   ///< per row: some g < cap
+    std::vector<std::int64_t> s, t;       ///< Meijster's envelope: parabola apex and start
+    std::vector<std::uint32_t> row;       ///< squared distances of one row
+    std::vector<std::int16_t> g2_padded;  ///< small-cap path: g^2 of one row, padded by cap on both sides
+    std::vector<std::int16_t> best;       ///< small-cap path: running minimum of one row
 };
 
 /// Caps up to this use the windowed row pass (exact, O(cap) per cell, vectorised); larger caps use
@@ -47,10 +47,11 @@ inline constexpr unsigned kSmallCap = 32;
 /// kSmallCap, where the row pass is a vectorised minimum over the 2 cap - 1 nearest columns, faster than
 /// the envelope there); no allocation once warm.
 template <typename Sink>
-void squared_edt_rows(const Costmap2D& map, const SiteRule& site, CellWindow source, CellWindow rows,
-                      unsigned cap, EdtScratch& scratch, Sink&& sink) {
+void squared_edt_rows(const Costmap2D& map, const SiteRule& site, CellWindow source, CellWindow rows, unsigned cap,
+                      EdtScratch& scratch, Sink&& sink) {
     source = map.clip(source);
-    rows = CellWindow{source.min_x, std::max(rows.min_y, source.min_y), source.max_x, std::min(rows.max_y, source.max_y)};
+    rows =
+        CellWindow{source.min_x, std::max(rows.min_y, source.min_y), source.max_x, std::min(rows.max_y, source.max_y)};
     if (source.empty() || rows.empty()) return;
     cap = std::clamp(cap, 1u, 65535u);
     const std::size_t w = static_cast<std::size_t>(source.width());

@@ -13,9 +13,7 @@ namespace emonav::costmap {
 EMONAV_INLINE void combine_span(std::uint8_t* master, const std::uint8_t* layer, std::size_t count,
                                 CombinationMethod method) {
     switch (method) {
-        case CombinationMethod::true_overwrite:
-            std::memcpy(master, layer, count);
-            return;
+        case CombinationMethod::true_overwrite: std::memcpy(master, layer, count); return;
         case CombinationMethod::max:
             for (std::size_t i = 0; i < count; ++i) {
                 const std::uint8_t l = layer[i], m = master[i];
@@ -31,9 +29,9 @@ EMONAV_INLINE void combine_span(std::uint8_t* master, const std::uint8_t* layer,
 EMONAV_INLINE void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& window,
                            CombinationMethod method) {
     if (master.size_x() != layer.size_x() || master.size_y() != layer.size_y())  // per update: no eager message
-        throw field_error("combine", "layer size", std::to_string(layer.size_x()) + "x" + std::to_string(layer.size_y()),
-                          "must equal the master's " + std::to_string(master.size_x()) + "x" +
-                              std::to_string(master.size_y()));
+        throw field_error(
+            "combine", "layer size", std::to_string(layer.size_x()) + "x" + std::to_string(layer.size_y()),
+            "must equal the master's " + std::to_string(master.size_x()) + "x" + std::to_string(master.size_y()));
     const CellWindow w = master.clip(window);
     for (int y = w.min_y; y < w.max_y; ++y) {
         const std::size_t i = master.index(static_cast<unsigned>(w.min_x), static_cast<unsigned>(y));

@@ -19,19 +19,19 @@ EMONAV_INLINE void check_geometry(unsigned size_x, unsigned size_y, double resol
     require(std::isfinite(origin.x()), "Costmap2D", "origin.x", origin.x(), "must be finite");
     require(std::isfinite(origin.y()), "Costmap2D", "origin.y", origin.y(), "must be finite");
     const auto cells = static_cast<unsigned long long>(size_x) * size_y;
-    require(cells <= static_cast<unsigned long long>(std::numeric_limits<int>::max()), "Costmap2D",
-            "size_x * size_y", cells, "exceeds 2^31 - 1 cells");
+    require(cells <= static_cast<unsigned long long>(std::numeric_limits<int>::max()), "Costmap2D", "size_x * size_y",
+            cells, "exceeds 2^31 - 1 cells");
 }
 
 }  // namespace detail
 
 EMONAV_INLINE Costmap2D::Costmap2D(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin,
-                            std::uint8_t fill) {
+                                   std::uint8_t fill) {
     resize(size_x, size_y, resolution, origin, fill);
 }
 
 EMONAV_INLINE void Costmap2D::resize(unsigned size_x, unsigned size_y, double resolution, const core::Vec2& origin,
-                              std::uint8_t fill) {
+                                     std::uint8_t fill) {
     detail::check_geometry(size_x, size_y, resolution, origin);
     size_x_ = size_x;
     size_y_ = size_y;
@@ -44,8 +44,7 @@ EMONAV_INLINE bool Costmap2D::world_to_map(const core::Vec2& w, Cell& out) const
     if (!w.allFinite()) return false;
     const double fx = std::floor((w.x() - origin_.x()) / resolution_);
     const double fy = std::floor((w.y() - origin_.y()) / resolution_);
-    if (fx < 0.0 || fy < 0.0 || fx >= static_cast<double>(size_x_) || fy >= static_cast<double>(size_y_))
-        return false;
+    if (fx < 0.0 || fy < 0.0 || fx >= static_cast<double>(size_x_) || fy >= static_cast<double>(size_y_)) return false;
     out.x = static_cast<unsigned>(fx);
     out.y = static_cast<unsigned>(fy);
     return true;
@@ -96,8 +95,7 @@ EMONAV_INLINE Costmap2D Costmap2D::copy_window(const CellWindow& window) const {
 }
 
 EMONAV_INLINE std::pair<long, long> Costmap2D::shift_origin(const core::Vec2& new_origin, std::uint8_t fill_value) {
-    require(new_origin.allFinite(), "Costmap2D::shift_origin", "new_origin", new_origin.transpose(),
-            "must be finite");
+    require(new_origin.allFinite(), "Costmap2D::shift_origin", "new_origin", new_origin.transpose(), "must be finite");
     const long dx = std::lround(std::floor((new_origin.x() - origin_.x()) / resolution_ + 0.5));
     const long dy = std::lround(std::floor((new_origin.y() - origin_.y()) / resolution_ + 0.5));
     if (dx == 0 && dy == 0) return {0, 0};
@@ -120,7 +118,8 @@ EMONAV_INLINE std::pair<long, long> Costmap2D::shift_origin(const core::Vec2& ne
     };
     if (dy >= 0) {
         for (long y = 0; y < sy - dy; ++y) move_row(y);
-        for (long y = sy - dy; y < sy; ++y) std::memset(data_.data() + y * sx, fill_value, static_cast<std::size_t>(sx));
+        for (long y = sy - dy; y < sy; ++y)
+            std::memset(data_.data() + y * sx, fill_value, static_cast<std::size_t>(sx));
     } else {
         for (long y = sy - 1; y >= -dy; --y) move_row(y);
         for (long y = 0; y < -dy; ++y) std::memset(data_.data() + y * sx, fill_value, static_cast<std::size_t>(sx));

@@ -39,16 +39,17 @@ EMONAV_INLINE void DistanceTransform::metres(const Costmap2D& map, std::vector<f
     const std::size_t w = map.size_x();
     const double res = map.resolution();
     constexpr float inf = std::numeric_limits<float>::infinity();
-    detail::squared_edt_rows(map, obstacles.rule(), map.full_window(), map.full_window(), cap, scratch_,
-                             [&](int y, const std::uint32_t* d2) {
-                                 float* row = out.data() + static_cast<std::size_t>(y) * w;
-                                 if (d2 == nullptr) {
-                                     std::fill(row, row + w, inf);
-                                     return;
-                                 }
-                                 for (std::size_t x = 0; x < w; ++x)
-                                     row[x] = d2[x] >= limit ? inf : static_cast<float>(std::sqrt(static_cast<double>(d2[x])) * res);
-                             });
+    detail::squared_edt_rows(
+        map, obstacles.rule(), map.full_window(), map.full_window(), cap, scratch_,
+        [&](int y, const std::uint32_t* d2) {
+            float* row = out.data() + static_cast<std::size_t>(y) * w;
+            if (d2 == nullptr) {
+                std::fill(row, row + w, inf);
+                return;
+            }
+            for (std::size_t x = 0; x < w; ++x)
+                row[x] = d2[x] >= limit ? inf : static_cast<float>(std::sqrt(static_cast<double>(d2[x])) * res);
+        });
 }
 
 EMONAV_INLINE void squared_distance_transform(const Costmap2D& map, std::vector<std::uint32_t>& out,

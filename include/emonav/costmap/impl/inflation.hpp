@@ -16,8 +16,8 @@ inline constexpr unsigned kMaxCellRadius = 4096;
 EMONAV_INLINE void InflationParams::validate() const {
     require(std::isfinite(inflation_radius) && inflation_radius >= 0.0, "InflationParams", "inflation_radius",
             inflation_radius, "must be finite and >= 0");
-    require(std::isfinite(cost_scaling_factor) && cost_scaling_factor >= 0.0, "InflationParams",
-            "cost_scaling_factor", cost_scaling_factor, "must be finite and >= 0");
+    require(std::isfinite(cost_scaling_factor) && cost_scaling_factor >= 0.0, "InflationParams", "cost_scaling_factor",
+            cost_scaling_factor, "must be finite and >= 0");
 }
 
 EMONAV_INLINE std::uint8_t inflation_cost(double distance, double inscribed_radius, double cost_scaling_factor) {
@@ -27,8 +27,9 @@ EMONAV_INLINE std::uint8_t inflation_cost(double distance, double inscribed_radi
     return static_cast<std::uint8_t>((cost::inscribed - 1) * factor);
 }
 
-EMONAV_INLINE Inflator::Inflator(const InflationParams& params, double inscribed_radius) { set_parameters(params,
-                                 inscribed_radius); }
+EMONAV_INLINE Inflator::Inflator(const InflationParams& params, double inscribed_radius) {
+    set_parameters(params, inscribed_radius);
+}
 
 EMONAV_INLINE void Inflator::set_parameters(const InflationParams& params, double inscribed_radius) {
     params.validate();
@@ -69,29 +70,31 @@ EMONAV_INLINE void Inflator::inflate(Costmap2D& map, const CellWindow& window) {
     if (table_resolution_ != map.resolution()) rebuild_table(map.resolution());
     if (max_d2_ == 0) return;  // the radius is below one cell: no cell but the obstacles themselves is in reach
     const int pad = static_cast<int>(cell_radius_);
-    const CellWindow source = map.clip({target.min_x - pad, target.min_y - pad, target.max_x + pad, target.max_y + pad});
+    const CellWindow source =
+        map.clip({target.min_x - pad, target.min_y - pad, target.max_x + pad, target.max_y + pad});
     const std::uint8_t* table = costs_.data();
     const std::uint32_t max_d2 = max_d2_;
     const bool inflate_unknown = params_.inflate_unknown;
     std::uint8_t* cells = map.data();
     const std::size_t stride = map.size_x();
     const int x_begin = target.min_x - source.min_x, x_end = target.max_x - source.min_x;
-    detail::squared_edt_rows(
-        map, sites_, source, target, cell_radius_ + 1, scratch_, [&](int y, const std::uint32_t* d2) {
-            if (d2 == nullptr) return;
-            std::uint8_t* row = cells + static_cast<std::size_t>(y) * stride + source.min_x;
-            for (int x = x_begin; x < x_end; ++x) {
-                const std::uint32_t d = d2[x];
-                if (d == 0 || d > max_d2) continue;  // obstacle cells keep their value (lethal or unknown)
-                const std::uint8_t c = table[d];
-                const std::uint8_t old = row[x];
-                if (old == cost::unknown) {
-                    if (inflate_unknown ? c > cost::free_space : c >= cost::inscribed) row[x] = c;
-                } else if (c > old) {
-                    row[x] = c;
-                }
-            }
-        });
+    detail::squared_edt_rows(map, sites_, source, target, cell_radius_ + 1, scratch_,
+                             [&](int y, const std::uint32_t* d2) {
+                                 if (d2 == nullptr) return;
+                                 std::uint8_t* row = cells + static_cast<std::size_t>(y) * stride + source.min_x;
+                                 for (int x = x_begin; x < x_end; ++x) {
+                                     const std::uint32_t d = d2[x];
+                                     if (d == 0 || d > max_d2)
+                                         continue;  // obstacle cells keep their value (lethal or unknown)
+                                     const std::uint8_t c = table[d];
+                                     const std::uint8_t old = row[x];
+                                     if (old == cost::unknown) {
+                                         if (inflate_unknown ? c > cost::free_space : c >= cost::inscribed) row[x] = c;
+                                     } else if (c > old) {
+                                         row[x] = c;
+                                     }
+                                 }
+                             });
 }
 
 EMONAV_INLINE void inflate(Costmap2D& map, const InflationParams& params, double inscribed_radius) {

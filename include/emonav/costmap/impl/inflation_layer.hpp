@@ -28,8 +28,9 @@ EMONAV_INLINE void InflationLayer::update_bounds(const UpdateContext& context, W
     bounds.expand(bounds.max_x + r, bounds.max_y + r);
 }
 
-EMONAV_INLINE void InflationLayer::update_costs(Costmap2D& master, const CellWindow& window) { inflator_.inflate(master,
-                                                window); }
+EMONAV_INLINE void InflationLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+    inflator_.inflate(master, window);
+}
 
 EMONAV_INLINE void InflationLayer::set_parameters(const InflationParams& params, const core::Footprint& footprint) {
     inflator_.set_parameters(params, footprint.inscribed_radius());

@@ -16,9 +16,10 @@ EMONAV_INLINE WorldBounds extent_of(const Costmap2D& map) {
 }
 
 EMONAV_INLINE LayeredCostmap::LayeredCostmap(unsigned size_x, unsigned size_y, double resolution,
-                                             const core::Vec2& origin,
-                                      bool rolling_window, std::uint8_t default_value)
-    : master_(size_x, size_y, resolution, origin, default_value), rolling_(rolling_window), default_value_(default_value) {}
+                                             const core::Vec2& origin, bool rolling_window, std::uint8_t default_value)
+    : master_(size_x, size_y, resolution, origin, default_value),
+      rolling_(rolling_window),
+      default_value_(default_value) {}
 
 EMONAV_INLINE void LayeredCostmap::add_layer(std::shared_ptr<Layer> layer) {
     require(layer != nullptr, "LayeredCostmap", "layer", "null", "must not be null");

@@ -1,4 +1,5 @@
-// Inline definitions of emonav/costmap/navigation_costmaps.hpp, which includes this file at its end: not for direct use.
+// Inline definitions of emonav/costmap/navigation_costmaps.hpp, which includes this file at its end: not for direct
+// use.
 #pragma once
 #include "emonav/core/inline.hpp"
 #include "emonav/costmap/navigation_costmaps.hpp"
@@ -27,8 +28,8 @@ EMONAV_INLINE void LocalCostmapParams::validate() const {
 EMONAV_INLINE NavigationCostmap make_global_costmap(const Costmap2D& static_map, const GlobalCostmapParams& params) {
     params.validate();
     require(static_map.cell_count() > 0, "make_global_costmap", "static_map", "0 cells", "the static map is empty");
-    LayeredCostmap layered(static_map.size_x(), static_map.size_y(), static_map.resolution(), static_map.origin(), false,
-                           params.track_unknown_space ? cost::unknown : cost::free_space);
+    LayeredCostmap layered(static_map.size_x(), static_map.size_y(), static_map.resolution(), static_map.origin(),
+                           false, params.track_unknown_space ? cost::unknown : cost::free_space);
     auto s = std::make_shared<StaticLayer>(static_map, params.static_layer);
     auto o = std::make_shared<ObstacleLayer>(params.obstacle_layer, params.footprint);
     auto i = std::make_shared<InflationLayer>(params.inflation, params.footprint);

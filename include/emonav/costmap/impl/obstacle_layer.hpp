@@ -53,8 +53,7 @@ EMONAV_INLINE void ObstacleLayer::add_scan(const core::LaserScan& scan, const co
 }
 
 EMONAV_INLINE void ObstacleLayer::add_scan(const core::LaserScan& scan, const core::Pose2& sensor_pose,
-                                           std::size_t source,
-                                    const std::vector<std::uint8_t>& skip_marking) {
+                                           std::size_t source, const std::vector<std::uint8_t>& skip_marking) {
     if (!skip_marking.empty() && skip_marking.size() != scan.ranges.size())
         throw field_error("ObstacleLayer::add_scan", "skip_marking.size()", skip_marking.size(),
                           "must be 0 or the number of beams " + std::to_string(scan.ranges.size()));
@@ -111,7 +110,8 @@ EMONAV_INLINE void ObstacleLayer::raytrace(const Observation& o, WorldBounds& bo
             continue;  // negative, -inf or below range_min: not a usable beam
         }
         const double a = first + scan.angle_increment * static_cast<double>(i);
-        const core::Vec2 end = detail::clip_to_box(origin, origin + length * core::Vec2(std::cos(a), std::sin(a)), lo, hi);
+        const core::Vec2 end =
+            detail::clip_to_box(origin, origin + length * core::Vec2(std::cos(a), std::sin(a)), lo, hi);
         long x1, y1;
         grid_.world_to_map_unbounded(end, x1, y1);
         // The end is clipped to the grid; clamping its cell too (against rounding) puts both ends on the

@@ -132,8 +132,7 @@ EMONAV_INLINE void SocialLayer::prepare(Entry& e, const proxemics::Person& p, do
 }
 
 EMONAV_INLINE void SocialLayer::set_people(const std::vector<proxemics::Person>& people,
-                                           const proxemics::ProxemicsPolicy& policy,
-                                    double time) {
+                                           const proxemics::ProxemicsPolicy& policy, double time) {
     require(std::isfinite(time), "SocialLayer::set_people", "time", time, "must be finite");
     // Validate everything and compute every radius before touching the entries.
     scratch_radii_.resize(people.size());
@@ -145,8 +144,7 @@ EMONAV_INLINE void SocialLayer::set_people(const std::vector<proxemics::Person>&
 }
 
 EMONAV_INLINE void SocialLayer::set_people(const std::vector<proxemics::Person>& people,
-                                           const std::vector<double>& radii,
-                                    double time) {
+                                           const std::vector<double>& radii, double time) {
     require(std::isfinite(time), "SocialLayer::set_people", "time", time, "must be finite");
     if (radii.size() != people.size())
         throw field_error("SocialLayer::set_people", "radii.size()", radii.size(),
@@ -520,7 +518,8 @@ EMONAV_INLINE void SocialLayer::update_costs(Costmap2D& master, const CellWindow
     const CellWindow clipped = master.clip(window);
     if (clipped.empty()) return;
     auto window_of = [&](const Entry& e) {
-        const CellWindow ew = master.window_of(core::Vec2(e.box.min_x, e.box.min_y), core::Vec2(e.box.max_x, e.box.max_y));
+        const CellWindow ew =
+            master.window_of(core::Vec2(e.box.min_x, e.box.min_y), core::Vec2(e.box.max_x, e.box.max_y));
         return CellWindow{std::max(ew.min_x, clipped.min_x), std::max(ew.min_y, clipped.min_y),
                           std::min(ew.max_x, clipped.max_x), std::min(ew.max_y, clipped.max_y)};
     };
@@ -534,12 +533,9 @@ EMONAV_INLINE void SocialLayer::update_costs(Costmap2D& master, const CellWindow
         const CellWindow w = window_of(e);
         if (w.empty()) continue;
         const int slot = table_for(e.radius);
-        if (!e.radial)
-            draw_general(e, slot, master, w);
-        else if (slot >= 0)
-            draw_table(e, slot, master, w);
-        else
-            draw_radial(e, master, w);
+        if (!e.radial) draw_general(e, slot, master, w);
+        else if (slot >= 0) draw_table(e, slot, master, w);
+        else draw_radial(e, master, w);
     }
 }
 

@@ -13,8 +13,8 @@
 
 namespace emonav::costmap {
 
-EMONAV_INLINE StaticLayer::StaticLayer(Costmap2D map, const StaticLayerParams& params) : map_(std::move(map)),
-                                       params_(params) {
+EMONAV_INLINE StaticLayer::StaticLayer(Costmap2D map, const StaticLayerParams& params)
+    : map_(std::move(map)), params_(params) {
     params_.validate();
     require(map_.cell_count() > 0, "StaticLayer", "map", "0 cells", "the static map is empty");
 }
@@ -33,7 +33,8 @@ EMONAV_INLINE void StaticLayer::match_size(const Costmap2D& master) {
     const double fx = (master.origin().x() - map_.origin().x()) / map_.resolution();
     const double fy = (master.origin().y() - map_.origin().y()) / map_.resolution();
     require(std::abs(fx - std::round(fx)) <= 1e-6 && std::abs(fy - std::round(fy)) <= 1e-6, "StaticLayer",
-            "master origin", master.origin().transpose(), "must lie a whole number of cells from the static map's origin");
+            "master origin", master.origin().transpose(),
+            "must lie a whole number of cells from the static map's origin");
     offset_x_ = std::lround(fx);
     offset_y_ = std::lround(fy);
     master_extent_ = extent_of(master);
@@ -69,8 +70,8 @@ EMONAV_INLINE void StaticLayer::update_costs(Costmap2D& master, const CellWindow
             std::memset(row + w.min_x, cost::unknown, static_cast<std::size_t>(on_x0 - w.min_x));
             std::memset(row + on_x1, cost::unknown, static_cast<std::size_t>(w.max_x - on_x1));
         }
-        const std::uint8_t* src =
-            map_.data() + static_cast<std::size_t>(static_y) * map_.size_x() + static_cast<std::size_t>(on_x0 + offset_x_);
+        const std::uint8_t* src = map_.data() + static_cast<std::size_t>(static_y) * map_.size_x() +
+                                  static_cast<std::size_t>(on_x0 + offset_x_);
         combine_span(row + on_x0, src, static_cast<std::size_t>(on_x1 - on_x0), method);
     }
 }

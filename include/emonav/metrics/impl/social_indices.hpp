@@ -14,8 +14,8 @@ EMONAV_INLINE void SiiParams::validate() const {
     const char* w = "SiiParams";
     require(std::isfinite(comfort_threshold) && comfort_threshold > 0.0 && comfort_threshold < 1.0, w,
             "comfort_threshold", comfort_threshold, "must lie in (0, 1)");
-    require(std::isfinite(safety_threshold) && safety_threshold > 0.0 && safety_threshold < 1.0, w,
-            "safety_threshold", safety_threshold, "must lie in (0, 1)");
+    require(std::isfinite(safety_threshold) && safety_threshold > 0.0 && safety_threshold < 1.0, w, "safety_threshold",
+            safety_threshold, "must lie in (0, 1)");
     require(comfort_threshold < safety_threshold, w, "comfort_threshold", comfort_threshold,
             "must be below safety_threshold");
     require(std::isfinite(fixed_personal_distance) && fixed_personal_distance > 0.0, w, "fixed_personal_distance",
@@ -32,14 +32,13 @@ EMONAV_INLINE void SgiParams::validate() const {
 EMONAV_INLINE void RmiParams::validate() const {
     require(std::isfinite(min_distance) && min_distance > 0.0, "RmiParams", "min_distance", min_distance,
             "must be finite and > 0");
-    require(std::isfinite(threshold) && threshold > 0.0, "RmiParams", "threshold", threshold,
-            "must be finite and > 0");
+    require(std::isfinite(threshold) && threshold > 0.0, "RmiParams", "threshold", threshold, "must be finite and > 0");
 }
 
 EMONAV_INLINE double sii_gaussian(double distance, double personal_distance) {
     require(std::isfinite(distance) && distance >= 0.0, "sii", "distance", distance, "must be finite and >= 0");
-    require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii", "personal_distance",
-            personal_distance, "must be finite and > 0");
+    require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii", "personal_distance", personal_distance,
+            "must be finite and > 0");
     const double q = distance / personal_distance;  // d_c > 0: no division by zero; d = 0 gives exp(0) = 1
     return std::exp(-2.0 * q * q);
 }
@@ -47,8 +46,8 @@ EMONAV_INLINE double sii_gaussian(double distance, double personal_distance) {
 EMONAV_INLINE double sii_threshold_distance(double threshold, double personal_distance) {
     require(std::isfinite(threshold) && threshold > 0.0 && threshold < 1.0, "sii_threshold_distance", "threshold",
             threshold, "must lie in (0, 1)");
-    require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii_threshold_distance",
-            "personal_distance", personal_distance, "must be finite and > 0");
+    require(std::isfinite(personal_distance) && personal_distance > 0.0, "sii_threshold_distance", "personal_distance",
+            personal_distance, "must be finite and > 0");
     return 0.5 * personal_distance * std::sqrt(-2.0 * std::log(threshold));
 }
 
@@ -118,7 +117,12 @@ EMONAV_INLINE CircleFit fit_circle_taubin(const core::Vec2* points, std::size_t 
         mzz += zi * zi;
     }
     const double n = static_cast<double>(count);
-    mxx /= n; myy /= n; mxy /= n; mxz /= n; myz /= n; mzz /= n;
+    mxx /= n;
+    myy /= n;
+    mxy /= n;
+    mxz /= n;
+    myz /= n;
+    mzz /= n;
     const double mz = mxx + myy;
     const double cov_xy = mxx * myy - mxy * mxy;
     const double var_z = mzz - mz * mz;
@@ -174,8 +178,7 @@ EMONAV_INLINE double sgi(const core::Vec2& robot, const std::vector<std::vector<
 }
 
 EMONAV_INLINE double rmi(const core::Vec2& robot, const core::Vec2& robot_velocity, const HumanState* people,
-                         std::size_t count,
-                  const RmiParams& params) {
+                         std::size_t count, const RmiParams& params) {
     params.validate();
     detail::check_robot(robot, "rmi");
     require(robot_velocity.allFinite(), "rmi", "robot velocity", robot_velocity.transpose(), "must be finite");

@@ -47,7 +47,7 @@ EMONAV_INLINE std::vector<double> signed_rank_ranks(const std::vector<double>& n
 EMONAV_INLINE double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
 EMONAV_INLINE ConfidenceInterval bootstrap_mean_ci(const std::vector<double>& values, int resamples, double level,
-                                            std::uint64_t seed) {
+                                                   std::uint64_t seed) {
     require(resamples >= 1, "bootstrap_mean_ci", "resamples", resamples, "must be >= 1");
     require(level > 0.0 && level < 1.0, "bootstrap_mean_ci", "level", level, "must lie in (0, 1)");
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -110,7 +110,8 @@ EMONAV_INLINE double wilcoxon_signed_rank_p(const std::vector<double>& diffs) {
         long reach = 0;
         for (long r : doubled) {
             for (long s = reach; s >= 0; --s)
-                if (counts[static_cast<std::size_t>(s)] > 0.0) counts[static_cast<std::size_t>(s + r)] += counts[static_cast<std::size_t>(s)];
+                if (counts[static_cast<std::size_t>(s)] > 0.0)
+                    counts[static_cast<std::size_t>(s + r)] += counts[static_cast<std::size_t>(s)];
             reach += r;
         }
         const double all = std::ldexp(1.0, static_cast<int>(n));

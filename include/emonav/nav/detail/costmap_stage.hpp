@@ -27,10 +27,10 @@ public:
     /// `person_beams` (one per beam, or empty) clear without marking.
     void update_local(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
                       const core::Pose2& sensor, const core::Pose2& robot, double t);
-    /// Updates the global costmap from `scan` (null: none; `person_beams` as for update_local), then builds the plan map from it: the standing
-    /// people's zones (a zone the robot stands in is drawn only up to the robot, so that the plan can leave
-    /// it) and the walkers' lanes (robot_speed: the robot's top speed, for their arrival times; travel: its
-    /// direction to the goal, for the keep-side rule).
+    /// Updates the global costmap from `scan` (null: none; `person_beams` as for update_local), then builds the plan
+    /// map from it: the standing people's zones (a zone the robot stands in is drawn only up to the robot, so that the
+    /// plan can leave it) and the walkers' lanes (robot_speed: the robot's top speed, for their arrival times; travel:
+    /// its direction to the goal, for the keep-side rule).
     void update_global(const core::LaserScan* scan, const std::vector<std::uint8_t>& person_beams,
                        const core::Pose2& sensor, const core::Pose2& robot, double t,
                        const std::vector<PlannedPerson>& people, double robot_speed, const core::Vec2& travel);

@@ -60,8 +60,8 @@ public:
     /// A deliberate shrink of one person's zone.
     struct Shrink {
         int id = -1;
-        double metres = 0.0;    ///< [m] taken off the planned radius
-        double last_seen = 0.0; ///< [s] the person was last in view
+        double metres = 0.0;     ///< [m] taken off the planned radius
+        double last_seen = 0.0;  ///< [s] the person was last in view
     };
     /// The shrinks in force (for the restore rule).
     const std::vector<Shrink>& shrinks() const { return shrinks_; }
@@ -85,18 +85,18 @@ private:
     std::optional<perception::LegDetector> detector_;
     perception::PeopleTracker tracker_;
     std::unique_ptr<proxemics::EmotionSource> emotions_;
-    std::vector<proxemics::Person> people_;       // this tick's people (annotated)
+    std::vector<proxemics::Person> people_;  // this tick's people (annotated)
     std::vector<PlannedPerson> planned_;
     std::vector<planning::MovingZone> zones_;
     std::vector<proxemics::Person> standing_;
     std::vector<double> standing_radii_;
     std::vector<Shrink> shrinks_;
-    std::vector<int> walkers_, walkers_next_;      // ids classified as walkers (hysteresis)
+    std::vector<int> walkers_, walkers_next_;  // ids classified as walkers (hysteresis)
     std::vector<std::uint8_t> person_beams_;
     /// A person out of the tracker: standing, kept where they stood (NavigatorParams::people_memory); a
     /// walker, walking on at their last velocity (NavigatorParams::walker_memory).
     struct Remembered {
-        proxemics::Person person;         ///< as last tracked; position: where they are believed now
+        proxemics::Person person;                      ///< as last tracked; position: where they are believed now
         core::Vec2 last_seen_at = core::Vec2::Zero();  ///< [m] their position when the track ended
         bool walker = false;
         double since = 0.0;  ///< [s] when the track ended

@@ -13,12 +13,11 @@
 namespace emonav::nav::detail {
 
 EMONAV_INLINE costmap::NavigationCostmap local_costmap(const NavigatorParams& params, const costmap::Costmap2D& map,
-                                                const std::shared_ptr<costmap::SocialLayer>& social) {
+                                                       const std::shared_ptr<costmap::SocialLayer>& social) {
     costmap::LocalCostmapParams p = local_costmap_params(params);
     p.extra_layers = {social};
     return costmap::make_local_costmap(map, p);
 }
-
 
 EMONAV_INLINE CostmapStage::CostmapStage(const NavigatorParams& params, const costmap::Costmap2D& static_map)
     : params_(params),
@@ -35,23 +34,22 @@ EMONAV_INLINE CostmapStage::CostmapStage(const NavigatorParams& params, const co
 }
 
 EMONAV_INLINE void CostmapStage::set_people(const std::vector<proxemics::Person>& standing,
-                                            const std::vector<double>& radii,
-                                     double t) {
+                                            const std::vector<double>& radii, double t) {
     social_local_->set_people(standing, radii, t);
 }
 
 EMONAV_INLINE void CostmapStage::update_local(const core::LaserScan* scan,
-                                              const std::vector<std::uint8_t>& person_beams,
-                                       const core::Pose2& sensor, const core::Pose2& robot, double t) {
+                                              const std::vector<std::uint8_t>& person_beams, const core::Pose2& sensor,
+                                              const core::Pose2& robot, double t) {
     if (scan) local_.add_scan(*scan, sensor, 0, person_beams);
     local_.update(robot, t);
 }
 
 EMONAV_INLINE void CostmapStage::update_global(const core::LaserScan* scan,
-                                               const std::vector<std::uint8_t>& person_beams,
-                                        const core::Pose2& sensor, const core::Pose2& robot, double t,
-                                        const std::vector<PlannedPerson>& people, double robot_speed,
-                                        const core::Vec2& travel) {
+                                               const std::vector<std::uint8_t>& person_beams, const core::Pose2& sensor,
+                                               const core::Pose2& robot, double t,
+                                               const std::vector<PlannedPerson>& people, double robot_speed,
+                                               const core::Vec2& travel) {
     if (scan) global_.add_scan(*scan, sensor, 0, person_beams);
     global_.update(robot, t);
     if (!social_in_plan_) return;
@@ -77,8 +75,8 @@ EMONAV_INLINE void CostmapStage::update_global(const core::LaserScan* scan,
     costmap::WorldBounds bounds;
     social_plan_.update_bounds({robot, t}, bounds);
     if (!bounds.empty())
-        social_plan_.update_costs(
-            plan_map_, plan_map_.window_of(core::Vec2(bounds.min_x, bounds.min_y), core::Vec2(bounds.max_x, bounds.max_y)));
+        social_plan_.update_costs(plan_map_, plan_map_.window_of(core::Vec2(bounds.min_x, bounds.min_y),
+                                                                 core::Vec2(bounds.max_x, bounds.max_y)));
 
     // Walkers: their predicted lanes.
     for (const PlannedPerson& p : people) {

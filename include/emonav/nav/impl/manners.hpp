@@ -10,8 +10,7 @@
 namespace emonav::nav {
 
 EMONAV_INLINE double least_zone_gap(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
-                                    double horizon,
-                             const core::Vec2& heading) {
+                                    double horizon, const core::Vec2& heading) {
     constexpr double kStep = 0.25;  // [s]
     double least = std::numeric_limits<double>::infinity();
     for (const planning::MovingZone& z : zones) {
@@ -25,8 +24,8 @@ EMONAV_INLINE double least_zone_gap(const core::Vec2& robot, const std::vector<p
 }
 
 EMONAV_INLINE double speed_limit_near_people(const core::Vec2& robot, const std::vector<planning::MovingZone>& zones,
-                                      double horizon, double max_speed, const MannersParams& manners,
-                                      const core::Vec2& heading) {
+                                             double horizon, double max_speed, const MannersParams& manners,
+                                             const core::Vec2& heading) {
     if (!manners.slow_down || zones.empty()) return std::numeric_limits<double>::infinity();
     const double gap = least_zone_gap(robot, zones, horizon, heading);
     if (!(gap < manners.slow_distance)) return std::numeric_limits<double>::infinity();

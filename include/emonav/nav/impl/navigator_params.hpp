@@ -142,8 +142,8 @@ EMONAV_INLINE costmap::ObservationSource laser_source(const NavigatorParams& par
 
 EMONAV_INLINE costmap::InflationParams inflation(const NavigatorParams& params) {
     costmap::InflationParams p;
-    p.inflation_radius = std::max(params.inflation_radius,
-                                  params.footprint.circumscribed_radius() + params.footprint_padding);
+    p.inflation_radius =
+        std::max(params.inflation_radius, params.footprint.circumscribed_radius() + params.footprint_padding);
     p.cost_scaling_factor = params.cost_scaling_factor;
     return p;
 }

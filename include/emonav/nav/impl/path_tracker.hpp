@@ -14,7 +14,6 @@ inline constexpr std::size_t kPathReserve = 8192;  // poses; a 400 m path at 0.0
 inline constexpr std::size_t kIndexSearch = 40;    // path poses searched ahead of the tracked index per tick
 inline constexpr double kNearRobot = 0.4;          // [m] path poses this close to the robot are not checked for blocks
 
-
 EMONAV_INLINE PathTracker::PathTracker() {
     path_.poses.reserve(kPathReserve);
     remaining_.poses.reserve(kPathReserve);
@@ -53,7 +52,7 @@ EMONAV_INLINE double PathTracker::remaining_length(const core::Vec2& robot) cons
 }
 
 EMONAV_INLINE bool PathTracker::ahead_blocked(const core::Pose2& robot, double distance,
-                                       const std::function<bool(const core::Vec2&)>& blocked) const {
+                                              const std::function<bool(const core::Vec2&)>& blocked) const {
     const auto& poses = path_.poses;
     double along = 0.0;
     for (std::size_t i = index_; i + 1 < poses.size() && along < distance; ++i) {

@@ -30,13 +30,13 @@ EMONAV_INLINE proxemics::ProxemicsParams with_robot_radius(proxemics::ProxemicsP
 /// The tracker's parameters; with a detector, its legs count from the detector's decision threshold (the
 /// model's calibrated one unless the detector's parameters set another).
 EMONAV_INLINE perception::PeopleTrackerParams tracker_params(const NavigatorParams& params,
-                                                      const std::optional<perception::RandomForest>& forest) {
+                                                             const std::optional<perception::RandomForest>& forest) {
     perception::PeopleTrackerParams p = params.tracker;
     if (forest)
-        p.min_leg_probability = params.detector.leg_threshold ? *params.detector.leg_threshold : forest->decision_threshold();
+        p.min_leg_probability =
+            params.detector.leg_threshold ? *params.detector.leg_threshold : forest->decision_threshold();
     return p;
 }
-
 
 EMONAV_INLINE PeopleStage::PeopleStage(const NavigatorParams& params, std::optional<perception::RandomForest> forest)
     : params_(params),
@@ -56,7 +56,7 @@ EMONAV_INLINE PeopleStage::PeopleStage(const NavigatorParams& params, std::optio
 }
 
 EMONAV_INLINE void PeopleStage::update(double t, const core::LaserScan* scan, const core::Pose2& sensor,
-                                const std::vector<proxemics::Person>* external) {
+                                       const std::vector<proxemics::Person>* external) {
     if (external) {
         people_.assign(external->begin(), external->end());
     } else if (detector_ && scan) {
@@ -79,7 +79,8 @@ EMONAV_INLINE void PeopleStage::recall_remembered(double t, const core::LaserSca
         return std::any_of(people_.begin(), people_.end(), [&](const proxemics::Person& q) { return q.id == id; });
     };
     const auto remembered = [&](int id) {
-        return std::any_of(remembered_.begin(), remembered_.end(), [&](const Remembered& r) { return r.person.id == id; });
+        return std::any_of(remembered_.begin(), remembered_.end(),
+                           [&](const Remembered& r) { return r.person.id == id; });
     };
     // Last tick's people (planned_ still holds them) whose tracks have ended: a standing person stays where
     // they stood, a walker walks on at their last velocity.

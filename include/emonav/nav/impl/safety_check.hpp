@@ -14,7 +14,7 @@
 namespace emonav::nav {
 namespace detail {
 
-inline constexpr double kStep = 0.05;        // [s] simulation step of the check
+inline constexpr double kStep = 0.05;  // [s] simulation step of the check
 // [m] a command is blamed only when it keeps this much less clearance than braking would (motion along a
 // wall at the footprint's edge varies the clearance by a millimetre or two; a larger tie lets a slow creep
 // into a wall pass).
@@ -33,16 +33,16 @@ EMONAV_INLINE double toward(double value, double target, double step) {
 
 }  // namespace detail
 
-EMONAV_INLINE SafetyCheck::SafetyCheck(const SafetyParams& params, const SafetyLimits& limits) : params_(params),
-                                       limits_(limits) {
+EMONAV_INLINE SafetyCheck::SafetyCheck(const SafetyParams& params, const SafetyLimits& limits)
+    : params_(params), limits_(limits) {
     params_.validate();
     constexpr std::string_view self = "SafetyLimits";
-    for (const auto& [v, f] : {std::pair{limits.acc_x, "acc_x"}, std::pair{limits.acc_y, "acc_y"},
-                               std::pair{limits.acc_theta, "acc_theta"}, std::pair{limits.max_speed, "max_speed"},
-                               std::pair{limits.control_period, "control_period"}})
+    for (const auto& [v, f] :
+         {std::pair{limits.acc_x, "acc_x"}, std::pair{limits.acc_y, "acc_y"}, std::pair{limits.acc_theta, "acc_theta"},
+          std::pair{limits.max_speed, "max_speed"}, std::pair{limits.control_period, "control_period"}})
         require(std::isfinite(v) && v > 0.0, self, f, v, "must be finite and > 0");
-    require(std::isfinite(limits.robot_radius) && limits.robot_radius >= 0.0, self, "robot_radius",
-            limits.robot_radius, "must be finite and >= 0");
+    require(std::isfinite(limits.robot_radius) && limits.robot_radius >= 0.0, self, "robot_radius", limits.robot_radius,
+            "must be finite and >= 0");
     require(std::isfinite(limits.person_distance) && limits.person_distance >= 0.0, self, "person_distance",
             limits.person_distance, "must be finite and >= 0");
     scan_points_.reserve(1024);
@@ -58,8 +58,8 @@ EMONAV_INLINE double SafetyCheck::reach() const {
 }
 
 EMONAV_INLINE void SafetyCheck::set_obstacles(const core::LaserScan* scan, const core::Pose2& sensor,
-                                              const core::Pose2& robot,
-                                       const costmap::Costmap2D& obstacles, const std::vector<std::uint8_t>* person_beams) {
+                                              const core::Pose2& robot, const costmap::Costmap2D& obstacles,
+                                              const std::vector<std::uint8_t>* person_beams) {
     const double r = reach();
     if (scan) {
         scan_points_.clear();
@@ -111,7 +111,8 @@ void SafetyCheck::simulate(const core::Pose2& robot, const core::Twist2& velocit
     core::Twist2 v = velocity;
     double t = 0.0;
     visit(t, core::Vec2(x, y));
-    const double ax = limits_.acc_x * detail::kStep, ay = limits_.acc_y * detail::kStep, aw = limits_.acc_theta * detail::kStep;
+    const double ax = limits_.acc_x * detail::kStep, ay = limits_.acc_y * detail::kStep,
+                 aw = limits_.acc_theta * detail::kStep;
     const auto advance = [&](const core::Twist2& target) {
         v.vx = detail::toward(v.vx, target.vx, ax);
         v.vy = detail::toward(v.vy, target.vy, ay);
@@ -140,8 +141,9 @@ void SafetyCheck::simulate(const core::Pose2& robot, const core::Twist2& velocit
 }
 
 EMONAV_INLINE SafetyCheck::Clearance SafetyCheck::clearance_of(const core::Pose2& robot, const core::Twist2& velocity,
-                                                        const core::Twist2& u,
-                                                        const std::vector<planning::MovingZone>& people, bool hold) const {
+                                                               const core::Twist2& u,
+                                                               const std::vector<planning::MovingZone>& people,
+                                                               bool hold) const {
     const double keep = limits_.robot_radius + params_.obstacle_margin;
     const double keep_unmapped = keep + params_.unmapped_margin;
     Clearance c;
@@ -149,7 +151,8 @@ EMONAV_INLINE SafetyCheck::Clearance SafetyCheck::clearance_of(const core::Pose2
         for (const core::Vec2& p : scan_points_) c.obstacles = std::min(c.obstacles, (p - q).norm() - keep);
         for (const core::Vec2& p : unmapped_points_)
             c.obstacles = std::min(c.obstacles, (p - q).norm() - keep_unmapped);
-        for (const core::Vec2& p : cell_points_) c.obstacles = std::min(c.obstacles, (p - q).norm() - cell_slack_ - keep);
+        for (const core::Vec2& p : cell_points_)
+            c.obstacles = std::min(c.obstacles, (p - q).norm() - cell_slack_ - keep);
         for (const planning::MovingZone& z : people)
             c.people = std::min(c.people, (z.centre_at(t) - q).norm() - limits_.person_distance);
     });
@@ -157,8 +160,8 @@ EMONAV_INLINE SafetyCheck::Clearance SafetyCheck::clearance_of(const core::Pose2
 }
 
 EMONAV_INLINE core::Twist2 SafetyCheck::not_towards_threats(const core::Pose2& robot, const core::Twist2& velocity,
-                                                     const core::Twist2& cmd,
-                                                     const std::vector<planning::MovingZone>& people) const {
+                                                            const core::Twist2& cmd,
+                                                            const std::vector<planning::MovingZone>& people) const {
     // A threat: a person who comes within person_distance + kThreatMargin of the robot even if it brakes
     // at once. The command may not move towards one (the robot may be walked into, never drive into anyone).
     core::Twist2 out = cmd;
@@ -179,7 +182,7 @@ EMONAV_INLINE core::Twist2 SafetyCheck::not_towards_threats(const core::Pose2& r
 
 EMONAV_INLINE SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const core::Twist2& velocity,
                                                 const core::Twist2& cmd,
-                                         const std::vector<planning::MovingZone>& people) {
+                                                const std::vector<planning::MovingZone>& people) {
     SafetyVerdict verdict;
     verdict.cmd = cmd;
     if (!params_.enabled) return verdict;
@@ -206,8 +209,7 @@ EMONAV_INLINE SafetyVerdict SafetyCheck::filter(const core::Pose2& robot, const 
 }
 
 EMONAV_INLINE double SafetyCheck::person_clearance(const core::Pose2& robot, const core::Twist2& velocity,
-                                                   const core::Twist2& u,
-                                            const planning::MovingZone& person) const {
+                                                   const core::Twist2& u, const planning::MovingZone& person) const {
     double least = std::numeric_limits<double>::infinity();
     simulate(robot, velocity, u, false, [&](double t, const core::Vec2& q) {
         least = std::min(least, (person.centre_at(t) - q).norm() - limits_.person_distance);
@@ -232,7 +234,7 @@ EMONAV_INLINE core::Vec2 SafetyCheck::nearest_visible(const core::Vec2& body_dir
 }
 
 EMONAV_INLINE SafetyVerdict SafetyCheck::safest(const core::Pose2& robot, const core::Twist2& velocity,
-                                         const std::vector<planning::MovingZone>& people) const {
+                                                const std::vector<planning::MovingZone>& people) const {
     SafetyVerdict verdict;
     const core::Twist2 brake;
     verdict.cmd = brake;

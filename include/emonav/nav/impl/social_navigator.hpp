@@ -10,16 +10,16 @@
 #include <optional>
 #include <string>
 
-#include "emonav/nav/detail/costmap_stage.hpp"
 #include "emonav/core/error.hpp"
 #include "emonav/costmap/cost_values.hpp"
+#include "emonav/nav/detail/costmap_stage.hpp"
+#include "emonav/nav/detail/path_tracker.hpp"
+#include "emonav/nav/detail/people_stage.hpp"
 #include "emonav/nav/manners.hpp"
 #include "emonav/nav/recovery_ladder.hpp"
 #include "emonav/nav/safety_check.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"
 #include "emonav/planning/dwa_planner.hpp"
-#include "emonav/nav/detail/path_tracker.hpp"
-#include "emonav/nav/detail/people_stage.hpp"
 
 namespace emonav::nav {
 
@@ -40,12 +40,12 @@ EMONAV_INLINE std::string_view to_string(NavStatus s) {
 
 namespace detail {
 
-inline constexpr double kTurnInPlace = 0.5;  // [rad/s] the back-off rung's turn when nothing in particular blocks
+inline constexpr double kTurnInPlace = 0.5;       // [rad/s] the back-off rung's turn when nothing in particular blocks
 inline constexpr double kBackoffInfluence = 2.5;  // [m] people within this push the back-off
 inline constexpr double kBackoffLookahead = 1.0;  // [s] ... from where they will be this much later
 inline constexpr double kNearBlocker = 0.5;  // [m] a person blocking the plan stops the robot within this of their zone
 inline constexpr double kSpeedLimitLookahead = 0.5;  // [m] the slow-down applies along the path this far ahead
-inline constexpr double kMinReplanInterval = 0.2;  // [s] between early replans (a blocked path, no local trajectory)
+inline constexpr double kMinReplanInterval = 0.2;    // [s] between early replans (a blocked path, no local trajectory)
 inline constexpr double kEscapeRadius = 0.5;  // [m] a plan may start this far from a robot standing on a blocked cell
 
 // The params as the navigator uses them: the footprint copied into the nested structs, the DWA's goal
@@ -247,8 +247,8 @@ struct SocialNavigator::Impl {
         for (int my = w.min_y; my < w.max_y; ++my)
             for (int mx = w.min_x; mx < w.max_x; ++mx) {
                 const std::uint8_t c = map.cost(static_cast<unsigned>(mx), static_cast<unsigned>(my));
-                const bool startable = c < costmap::cost::inscribed ||
-                                       (c == costmap::cost::unknown && params.dijkstra.allow_unknown);
+                const bool startable =
+                    c < costmap::cost::inscribed || (c == costmap::cost::unknown && params.dijkstra.allow_unknown);
                 if (!startable) continue;
                 const core::Vec2 at = map.map_to_world(mx, my);
                 const double d = (at - robot.position).norm();
@@ -298,8 +298,7 @@ struct SocialNavigator::Impl {
         planning::DwaState state{in.robot_pose, in.velocity};
         state.speed_limit_axis = tracker.direction_ahead(in.robot_pose.position, detail::kSpeedLimitLookahead);
         state.speed_limit = speed_limit_near_people(in.robot_pose.position, people.zones(), params.dwa.sim_time,
-                                                    params.dwa.max_vel_trans, params.manners,
-                                                    state.speed_limit_axis);
+                                                    params.dwa.max_vel_trans, params.manners, state.speed_limit_axis);
         out.speed_limit = state.speed_limit;
         dwa.compute(state, tracker.remaining(), maps.local(), people.zones(), dwa_result);
         out.local_status = dwa_result.status;
@@ -334,7 +333,8 @@ struct SocialNavigator::Impl {
         blockers.clear();
         if (plan_blocked_by_people) {
             for (const PlannedPerson& p : people.people())
-                if (!p.walker && tracker.passes_within(p.person.position, p.effective_radius)) blockers.push_back(p.person.id);
+                if (!p.walker && tracker.passes_within(p.person.position, p.effective_radius))
+                    blockers.push_back(p.person.id);
         }
         const bool dwa_stuck = params.local_controller == LocalController::dwa &&
                                (dwa_result.status == planning::DwaStatus::no_valid_trajectory ||
@@ -356,7 +356,8 @@ struct SocialNavigator::Impl {
         if (plan_blocked_by_people)
             for (int id : blockers)
                 if (const PlannedPerson* p = people.find(id);
-                    p && (p->person.position - in.robot_pose.position).norm() - p->effective_radius < detail::kNearBlocker)
+                    p &&
+                    (p->person.position - in.robot_pose.position).norm() - p->effective_radius < detail::kNearBlocker)
                     people_block = true;
         const bool stuck = dwa_stuck || people_block || stall;
         bool can_shrink = false, walkers_block = false;
@@ -371,15 +372,9 @@ struct SocialNavigator::Impl {
         if (rung == Rung::wait && before != Rung::wait) ++stats.waits;
         if (rung == Rung::back_off && before != Rung::back_off) ++stats.backoffs;
         switch (rung) {
-            case Rung::none:
-                out.status = NavStatus::navigating;
-                return planned;
-            case Rung::wait:
-                out.status = NavStatus::waiting;
-                return safest(in);
-            case Rung::back_off:
-                out.status = NavStatus::backing_off;
-                return back_off(in);
+            case Rung::none: out.status = NavStatus::navigating; return planned;
+            case Rung::wait: out.status = NavStatus::waiting; return safest(in);
+            case Rung::back_off: out.status = NavStatus::backing_off; return back_off(in);
             case Rung::shrink:
                 out.status = NavStatus::shrinking;
                 if (ladder.shrink_due()) shrink_blockers();
@@ -481,7 +476,7 @@ struct SocialNavigator::Impl {
 };
 
 EMONAV_INLINE SocialNavigator::SocialNavigator(const costmap::Costmap2D& static_map, const NavigatorParams& params,
-                                        std::optional<perception::RandomForest> forest)
+                                               std::optional<perception::RandomForest> forest)
     : impl_(std::make_unique<Impl>(static_map, params, std::move(forest))) {}
 EMONAV_INLINE SocialNavigator::~SocialNavigator() = default;
 EMONAV_INLINE SocialNavigator::SocialNavigator(SocialNavigator&&) noexcept = default;

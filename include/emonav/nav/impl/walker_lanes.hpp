@@ -12,7 +12,7 @@
 
 namespace emonav::nav {
 EMONAV_INLINE bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLane& walker, const core::Vec2& robot,
-                           double robot_speed, const PredictionParams& prediction) {
+                                  double robot_speed, const PredictionParams& prediction) {
     if (!(robot_speed > 0.0)) return false;
     const double horizon = prediction.plan_horizon;
     const double arrival = (cell_centre - robot).norm() / robot_speed;
@@ -34,8 +34,8 @@ EMONAV_INLINE bool in_walker_lane(const core::Vec2& cell_centre, const WalkerLan
 }
 
 EMONAV_INLINE void draw_walker_lane(costmap::Costmap2D& map, const WalkerLane& walker, const core::Vec2& robot,
-                             const core::Vec2& travel, double robot_speed, const PredictionParams& prediction,
-                             const MannersParams& manners) {
+                                    const core::Vec2& travel, double robot_speed, const PredictionParams& prediction,
+                                    const MannersParams& manners) {
     if (!(robot_speed > 0.0) || map.cell_count() == 0) return;
     const double horizon = prediction.plan_horizon;
     const double speed = walker.velocity.norm();
@@ -73,8 +73,7 @@ EMONAV_INLINE void draw_walker_lane(costmap::Costmap2D& map, const WalkerLane& w
             } else if (side_sign != 0.0) {
                 const core::Vec2 w = c - walker.position;
                 const double along = w.dot(heading), across = w.dot(left);
-                if (along >= -r_max && along <= length + r_max && across * side_sign > 0.0 &&
-                    std::abs(across) <= band)
+                if (along >= -r_max && along <= length + r_max && across * side_sign > 0.0 && std::abs(across) <= band)
                     value = side_value;
             }
             if (value > old) map.set_cost(ux, uy, value);

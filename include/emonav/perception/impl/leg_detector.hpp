@@ -11,8 +11,8 @@ namespace emonav::perception {
 
 EMONAV_INLINE void LegDetectorParams::validate() const {
     segmentation.validate();
-    require(min_probability >= 0.0 && min_probability <= 1.0, "LegDetectorParams", "min_probability",
-            min_probability, "must lie in [0, 1]");
+    require(min_probability >= 0.0 && min_probability <= 1.0, "LegDetectorParams", "min_probability", min_probability,
+            "must lie in [0, 1]");
     if (leg_threshold)
         require(*leg_threshold >= 0.0 && *leg_threshold <= 1.0, "LegDetectorParams", "leg_threshold", *leg_threshold,
                 "must lie in [0, 1]");
@@ -28,9 +28,8 @@ EMONAV_INLINE const LegDetectorParams& checked(const LegDetectorParams& p) {
 EMONAV_INLINE LegDetector::LegDetector(RandomForest forest, const LegDetectorParams& params)
     : forest_(std::move(forest)), params_(detail::checked(params)), segmenter_(params.segmentation) {
     require(!forest_.empty(), "LegDetector", "forest", "empty", "needs a trained or loaded forest");
-    require(forest_.input_count() == static_cast<std::size_t>(kLegFeatureCount), "LegDetector",
-            "forest.input_count()", forest_.input_count(),
-            "does not match the leg feature count " + std::to_string(kLegFeatureCount));
+    require(forest_.input_count() == static_cast<std::size_t>(kLegFeatureCount), "LegDetector", "forest.input_count()",
+            forest_.input_count(), "does not match the leg feature count " + std::to_string(kLegFeatureCount));
 }
 
 EMONAV_INLINE const std::vector<LegCandidate>& LegDetector::detect(const core::LaserScan& scan) {

@@ -12,6 +12,8 @@
 namespace emonav::perception {
 namespace detail {
 
+// A table, five names a row.
+// clang-format off
 inline constexpr std::array<std::string_view, kLegFeatureCount> kNames = {
     "num_points",     "std",           "avg_median_dev",  "width",          "linearity",
     "circularity",    "radius",        "boundary_length", "boundary_regularity", "mean_curvature",
@@ -19,6 +21,7 @@ inline constexpr std::array<std::string_view, kLegFeatureCount> kNames = {
     "occluded_prev",  "occluded_next", "prev_jump",       "next_jump",      "circle_rms",
     "linearity_rms",  "aspect",        "angular_width",   "beam_fill",      "density_ratio",
     "depth_extent",   "bulge",         "occlusion_depth_prev", "occlusion_depth_next"};
+// clang-format on
 
 inline constexpr double kTwoPi = 2.0 * core::kPi;
 
@@ -62,16 +65,18 @@ EMONAV_INLINE int leg_feature_index(std::string_view name) {
 }
 
 EMONAV_INLINE std::vector<int> leg_feature_indices(LegFeatureSet set) {
+    // A table, six features a row.
+    // clang-format off
     if (set == LegFeatureSet::portable)
         return {kStd,          kAvgMedianDev, kWidth,        kRadius,          kIav,        kStdIav,
                 kOccludedPrev, kOccludedNext, kPrevJump,     kNextJump,        kCircleRms,  kLinearityRms,
                 kAspect,       kAngularWidth, kDensityRatio, kDepthExtent,     kBulge,      kOcclusionDepthPrev,
                 kOcclusionDepthNext};
+    // clang-format on
     std::vector<int> out;
     for (int i = 0; i < kLegFeatureCount; ++i) {
         if (set == LegFeatureSet::lt17 && i > kOccludedNext) break;
-        if (set == LegFeatureSet::robust && (i == kNumPoints || i == kDistance || i == kDistancePerPoint))
-            continue;
+        if (set == LegFeatureSet::robust && (i == kNumPoints || i == kDistance || i == kDistancePerPoint)) continue;
         out.push_back(i);
     }
     return out;
@@ -157,7 +162,7 @@ EMONAV_INLINE CircleFit circle_fit(const std::vector<core::Vec2>& p, const Momen
 
 /// Segment lengths along the boundary, and the angles at the interior points.
 struct Boundary {
-    double length = 0.0, regularity = 0.0;          // sum and sample std of the n - 1 segment lengths
+    double length = 0.0, regularity = 0.0;             // sum and sample std of the n - 1 segment lengths
     double mean_curvature = 0.0, mean_ang_diff = 0.0;  // over the n - 2 interior triples
     double mean_iav = 0.0, std_iav = 0.0;
 };
@@ -202,7 +207,7 @@ struct Neighbours {
 };
 
 EMONAV_INLINE Neighbours neighbours_of(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
-                                const std::vector<core::Vec2>& p) {
+                                       const std::vector<core::Vec2>& p) {
     Neighbours nb;
     const double r_first = scan.ranges[c.first_beam];
     const double r_last = scan.ranges[c.last_beam];
@@ -235,7 +240,7 @@ EMONAV_INLINE double bulge_of(const std::vector<core::Vec2>& p, double width) {
 /// Copies the points of cluster `c` into `pts` (reserving `pts` and `scratch` once per scan size: no
 /// cluster is larger than the scan).
 EMONAV_INLINE void gather_points(const core::LaserScan& scan, const Segmentation& seg, const Cluster& c,
-                          std::vector<core::Vec2>& pts, std::vector<double>& scratch) {
+                                 std::vector<core::Vec2>& pts, std::vector<double>& scratch) {
     if (pts.capacity() < scan.ranges.size()) {
         pts.reserve(scan.ranges.size());
         scratch.reserve(scan.ranges.size());
@@ -264,16 +269,16 @@ EMONAV_INLINE double depth_extent(const core::LaserScan& scan, const Segmentatio
 
 /// What the features of one cluster are made of.
 struct ClusterMeasures {
-    std::size_t n = 0;                // number of points
+    std::size_t n = 0;  // number of points
     Moments moments;
     CircleFit circle;
     Boundary boundary;
     Neighbours neighbours;
-    double median_deviation = 0.0;    // mean distance from the median point
-    double width = 0.0;               // first to last point
-    double distance = 0.0;            // of the median point from the sensor
-    double angle_increment = 0.0;     // |scan.angle_increment|
-    double span = 0.0;                // last_beam - first_beam
+    double median_deviation = 0.0;  // mean distance from the median point
+    double width = 0.0;             // first to last point
+    double distance = 0.0;          // of the median point from the sensor
+    double angle_increment = 0.0;   // |scan.angle_increment|
+    double span = 0.0;              // last_beam - first_beam
     double depth_extent = 0.0;
     double bulge = 0.0;
 };
@@ -306,8 +311,7 @@ EMONAV_INLINE void fill_features(const ClusterMeasures& s, double* f) {
     f[kAspect] = m.lambda_max > 0.0 ? m.lambda_min / m.lambda_max : 0.0;
     f[kAngularWidth] = s.span * s.angle_increment * s.distance;
     f[kBeamFill] = nd / (s.span + 1.0);
-    f[kDensityRatio] =
-        s.width > 1e-9 ? std::min(10.0, (nd - 1.0) * s.angle_increment * s.distance / s.width) : 10.0;
+    f[kDensityRatio] = s.width > 1e-9 ? std::min(10.0, (nd - 1.0) * s.angle_increment * s.distance / s.width) : 10.0;
     f[kDepthExtent] = s.depth_extent;
     f[kBulge] = s.bulge;
     f[kOcclusionDepthPrev] = s.neighbours.depth_prev;
@@ -324,7 +328,7 @@ EMONAV_INLINE double LegFeatureExtractor::median(std::size_t axis) {
 }
 
 EMONAV_INLINE void LegFeatureExtractor::compute(const core::LaserScan& scan, const Segmentation& seg, std::size_t k,
-                                         float* out) {
+                                                float* out) {
     require(k < seg.clusters.size(), "LegFeatureExtractor::compute", "cluster", k, "out of range");
     require(seg.points.size() == scan.ranges.size() && seg.valid.size() == scan.ranges.size(),
             "LegFeatureExtractor::compute", "segmentation size", seg.points.size(), "does not match the scan");

@@ -22,7 +22,8 @@ EMONAV_INLINE void PeopleTrackerParams::validate() const {
     require(max_legs >= 2, s, "max_legs", max_legs, "must be >= 2");
     require(detail::positive_finite(max_leg_pairing_distance), s, "max_leg_pairing_distance", max_leg_pairing_distance,
             "must be finite and > 0 [m]");
-    require(detail::positive_finite(measurement_std), s, "measurement_std", measurement_std, "must be finite and > 0 [m]");
+    require(detail::positive_finite(measurement_std), s, "measurement_std", measurement_std,
+            "must be finite and > 0 [m]");
     require(std::isfinite(single_leg_std) && single_leg_std >= 0.0, s, "single_leg_std", single_leg_std,
             "must be finite and >= 0 [m]");
     require(std::isfinite(association_std) && association_std >= 0.0, s, "association_std", association_std,
@@ -33,8 +34,10 @@ EMONAV_INLINE void PeopleTrackerParams::validate() const {
     require(detail::positive_finite(initial_velocity_std), s, "initial_velocity_std", initial_velocity_std,
             "must be finite and > 0 [m/s]");
     require(confirm_hits >= 1, s, "confirm_hits", confirm_hits, "must be >= 1");
-    require(detail::positive_finite(max_missed_time), s, "max_missed_time", max_missed_time, "must be finite and > 0 [s]");
-    require(detail::positive_finite(max_position_std), s, "max_position_std", max_position_std, "must be finite and > 0 [m]");
+    require(detail::positive_finite(max_missed_time), s, "max_missed_time", max_missed_time,
+            "must be finite and > 0 [s]");
+    require(detail::positive_finite(max_position_std), s, "max_position_std", max_position_std,
+            "must be finite and > 0 [m]");
     require(std::isfinite(birth_exclusion_radius) && birth_exclusion_radius >= 0.0, s, "birth_exclusion_radius",
             birth_exclusion_radius, "must be finite and >= 0 [m]");
     require(single_leg_birth_probability >= 0.0 && single_leg_birth_probability <= 1.0, s,
@@ -139,8 +142,7 @@ EMONAV_INLINE void PeopleTracker::associate(const std::vector<LegCandidate>& leg
     const double assoc_var = params_.association_std * params_.association_std;
     cost_.resize(2 * T * L);
     for (std::size_t i = 0; i < T; ++i) {
-        const Eigen::Matrix2d S =
-            tracks_[i].covariance.topLeftCorner<2, 2>() + assoc_var * Eigen::Matrix2d::Identity();
+        const Eigen::Matrix2d S = tracks_[i].covariance.topLeftCorner<2, 2>() + assoc_var * Eigen::Matrix2d::Identity();
         const Eigen::Matrix2d Sinv = S.inverse();
         for (std::size_t j = 0; j < L; ++j) {
             const Eigen::Vector2d d = legs[static_cast<std::size_t>(legs_[j])].position - tracks_[i].state.head<2>();

@@ -25,7 +25,8 @@ EMONAV_INLINE void ForestParams::validate() const {
 }
 
 EMONAV_INLINE void RandomForest::set_decision_threshold(double threshold) {
-    require(threshold >= 0.0 && threshold <= 1.0, "RandomForest", "decision_threshold", threshold, "must lie in [0, 1]");
+    require(threshold >= 0.0 && threshold <= 1.0, "RandomForest", "decision_threshold", threshold,
+            "must lie in [0, 1]");
     decision_threshold_ = threshold;
 }
 

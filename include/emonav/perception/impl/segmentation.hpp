@@ -48,7 +48,7 @@ EMONAV_INLINE void Segmenter::link_by_grid(const Segmentation& out, double d2, d
     // within that range is checked until one linking pair is found (or none exists).
     grid_.clear();
     cells_.clear();
-    if (grid_.capacity() < out.valid.size()) grid_.reserve(out.valid.size());      // once per scan size
+    if (grid_.capacity() < out.valid.size()) grid_.reserve(out.valid.size());  // once per scan size
     if (cells_.capacity() < out.valid.size() + 1) cells_.reserve(out.valid.size() + 1);
     for (std::size_t i = 0; i < out.valid.size(); ++i) {
         if (!out.valid[i]) continue;
@@ -157,7 +157,7 @@ EMONAV_INLINE void Segmenter::segment(const core::LaserScan& scan, Segmentation&
     // a scan with a tiny angle increment (or many points nearer than d) makes it quadratic. Then the
     // grid search below (same components, cost linear in the points for any spread-out scan) is used.
     std::size_t work = 0;
-    bool far = false;  // a point too far out for integer grid cells
+    bool far = false;                                       // a point too far out for integer grid cells
     const double cell = d / std::sqrt(2.0) * (1.0 - 1e-9);  // two points in one cell are closer than d
     for (std::size_t i = 0; i < n; ++i) {
         if (!out.valid[i]) continue;

@@ -57,11 +57,11 @@ private:
     }
     static constexpr std::int32_t kBlocked = -1;  // distance of a blocked cell (below every distance)
     costmap::CellWindow window_;
-    std::int32_t stride_ = 0;            // window width + 2
-    std::vector<std::int32_t> dist_;     // bordered grid; blocked cells and the border hold kBlocked
+    std::int32_t stride_ = 0;         // window width + 2
+    std::vector<std::int32_t> dist_;  // bordered grid; blocked cells and the border hold kBlocked
     // Circular bucket queue (max edge weight 7 < 8 buckets): bucket d & 7 holds cells queued at distance d.
     std::array<std::vector<std::int32_t>, 8> buckets_;
-    std::size_t queued_ = 0;             // entries in all buckets, stale ones included
+    std::size_t queued_ = 0;  // entries in all buckets, stale ones included
     int seeds_ = 0;
 };
 

@@ -18,8 +18,8 @@ namespace emonav::planning::detail {
 /// through a cell corner (within 1e-9 of the step parameter) and `check_corners` is set, the two cells
 /// beside the corner must be traversable too. Returns false (leaving `cost` untouched) otherwise.
 /// `lut` holds 256 entries. Both points must be finite.
-inline bool segment_cost(const costmap::Costmap2D& map, const double* lut, const core::Vec2& a,
-                         const core::Vec2& b, bool check_corners, double& cost) {
+inline bool segment_cost(const costmap::Costmap2D& map, const double* lut, const core::Vec2& a, const core::Vec2& b,
+                         bool check_corners, double& cost) {
     const double res = map.resolution();
     const double ax = (a.x() - map.origin().x()) / res;
     const double ay = (a.y() - map.origin().y()) / res;
@@ -35,10 +35,10 @@ inline bool segment_cost(const costmap::Costmap2D& map, const double* lut, const
     const long step_y = dy > 0.0 ? 1 : -1;
     const double delta_x = dx != 0.0 ? 1.0 / std::fabs(dx) : inf;
     const double delta_y = dy != 0.0 ? 1.0 / std::fabs(dy) : inf;
-    double next_x = dx > 0.0 ? (static_cast<double>(cx) + 1.0 - ax) * delta_x
+    double next_x = dx > 0.0   ? (static_cast<double>(cx) + 1.0 - ax) * delta_x
                     : dx < 0.0 ? (ax - static_cast<double>(cx)) * delta_x
                                : inf;
-    double next_y = dy > 0.0 ? (static_cast<double>(cy) + 1.0 - ay) * delta_y
+    double next_y = dy > 0.0   ? (static_cast<double>(cy) + 1.0 - ay) * delta_y
                     : dy < 0.0 ? (ay - static_cast<double>(cy)) * delta_y
                                : inf;
     constexpr double corner_eps = 1e-9;

@@ -2,9 +2,9 @@
 // DijkstraPlanner: from the optimal cell path to a smooth world-frame path (cost-bounded line-of-sight
 // shortcuts), then to poses.
 #pragma once
-#include "emonav/core/inline.hpp"
 #include <algorithm>
 #include <cmath>
+#include "emonav/core/inline.hpp"
 
 #include "emonav/planning/detail/grid_segment.hpp"
 #include "emonav/planning/dijkstra_planner.hpp"
@@ -16,8 +16,8 @@ namespace detail {
 /// (found by doubling, then bisection) whose straight segment is traversable and costs at most the
 /// replaced part of the polyline times (1 + tol). Writes the kept vertices and their prefix costs.
 EMONAV_INLINE void pull_string(const costmap::Costmap2D& map, const double* lut, bool check_corners, double tol,
-                        const std::vector<core::Vec2>& pts, const std::vector<double>& prefix, std::vector<core::Vec2>& out,
-                        std::vector<double>& out_prefix) {
+                               const std::vector<core::Vec2>& pts, const std::vector<double>& prefix,
+                               std::vector<core::Vec2>& out, std::vector<double>& out_prefix) {
     out.clear();
     out_prefix.clear();
     const std::size_t n = pts.size();
@@ -34,7 +34,7 @@ EMONAV_INLINE void pull_string(const costmap::Costmap2D& map, const double* lut,
         };
         std::size_t lo = i + 1;  // the polyline's own segment is always acceptable
         double lo_cost = prefix[i + 1] - prefix[i];
-        std::size_t hi = n;      // first index known to fail (or n)
+        std::size_t hi = n;  // first index known to fail (or n)
         for (std::size_t step = 2; i + step < n; step *= 2) {
             if (shortcut(i + step, seg)) {
                 lo = i + step;
@@ -72,14 +72,20 @@ EMONAV_INLINE void pull_string(const costmap::Costmap2D& map, const double* lut,
 /// string move from cell centres towards the obstacle corners they wrap. Every accepted move lowers the
 /// cost, so the polyline's cost never increases. Rewrites `prefix` to the new prefix costs.
 EMONAV_INLINE void refine_vertices(const costmap::Costmap2D& map, const double* lut, bool check_corners,
-                            std::vector<core::Vec2>& pts, std::vector<double>& prefix, std::vector<double>& seg) {
+                                   std::vector<core::Vec2>& pts, std::vector<double>& prefix,
+                                   std::vector<double>& seg) {
     const std::size_t n = pts.size();
     if (n < 3) return;
     seg.resize(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) seg[i] = prefix[i + 1] - prefix[i];
     const double res = map.resolution();
-    static constexpr double dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071067811865476, 0.7071067811865476},
-                                          {-0.7071067811865476, 0.7071067811865476}, {0.7071067811865476, -0.7071067811865476},
+    static constexpr double dirs[8][2] = {{1, 0},
+                                          {-1, 0},
+                                          {0, 1},
+                                          {0, -1},
+                                          {0.7071067811865476, 0.7071067811865476},
+                                          {-0.7071067811865476, 0.7071067811865476},
+                                          {0.7071067811865476, -0.7071067811865476},
                                           {-0.7071067811865476, -0.7071067811865476}};
     for (double step = 0.5; step >= 1.0 / 16.0; step *= 0.5) {
         for (std::size_t i = 1; i + 1 < n; ++i) {
@@ -110,7 +116,8 @@ EMONAV_INLINE void refine_vertices(const costmap::Costmap2D& map, const double* 
 }  // namespace detail
 
 EMONAV_INLINE void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap, const core::Pose2& start,
-                                        const core::Pose2& goal, const core::Vec2& end_point, PlanResult& result) {
+                                               const core::Pose2& goal, const core::Vec2& end_point,
+                                               PlanResult& result) {
     const bool corners = !params_.allow_corner_cutting;
     // The staircase polyline: start point, the cell centres, the end point, with its exact cost integral.
     points_.clear();
@@ -132,8 +139,8 @@ EMONAV_INLINE void DijkstraPlanner::build_path(const costmap::Costmap2D& costmap
     push_point(start.position, 0.0);
     for (std::size_t k = 0; k < cell_path_.size(); ++k) {
         const std::size_t idx = cell_path_[k];
-        const core::Vec2 centre = costmap.map_to_world(static_cast<long>(idx % stride_) - 1,
-                                                       static_cast<long>(idx / stride_) - 1);
+        const core::Vec2 centre =
+            costmap.map_to_world(static_cast<long>(idx % stride_) - 1, static_cast<long>(idx / stride_) - 1);
         if (k == 0) {
             detail::segment_cost(costmap, cost_lut_, points_.back(), centre, corners, c);  // inside the start cell
         } else {

@@ -348,15 +348,14 @@ EMONAV_INLINE void DijkstraPlanner::extract_cell_path(std::size_t end) {
 }
 
 EMONAV_INLINE PlanResult DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start,
-                                        const core::Pose2& goal) {
+                                               const core::Pose2& goal) {
     PlanResult result;
     plan(costmap, start, goal, result);
     return result;
 }
 
 EMONAV_INLINE void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, const core::Pose2& start,
-                                         const core::Pose2& goal,
-                                  PlanResult& result) {
+                                         const core::Pose2& goal, PlanResult& result) {
     start.validate("DijkstraPlanner::plan start");
     goal.validate("DijkstraPlanner::plan goal");
     const auto t0 = std::chrono::steady_clock::now();
@@ -368,8 +367,7 @@ EMONAV_INLINE void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, cons
             result.cost = 0.0;
             result.path_cost = 0.0;
         }
-        result.time_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     };
     result.expanded = 0;
     result.end_cell = {};
@@ -418,8 +416,7 @@ EMONAV_INLINE void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, cons
     if (candidates_.empty()) return finish(PlanStatus::goal_in_obstacle);
 
     const std::size_t target = candidates_.front();
-    const bool reached =
-        params_.use_astar ? search_astar(start_idx, target) : search_dijkstra(start_idx, target, true);
+    const bool reached = params_.use_astar ? search_astar(start_idx, target) : search_dijkstra(start_idx, target, true);
     result.expanded = expanded_;
     std::size_t end = target;
     if (!reached) {
@@ -443,8 +440,7 @@ EMONAV_INLINE void DijkstraPlanner::plan(const costmap::Costmap2D& costmap, cons
 }
 
 EMONAV_INLINE double DijkstraPlanner::path_cost(const costmap::Costmap2D& costmap, const core::Vec2& from,
-                                                const Path& path,
-                                         std::size_t first) const {
+                                                const Path& path, std::size_t first) const {
     constexpr double kBlocked = std::numeric_limits<double>::infinity();
     if (first >= path.poses.size() || !from.allFinite()) return kBlocked;
     const bool corners = !params_.allow_corner_cutting;

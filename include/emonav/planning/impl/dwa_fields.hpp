@@ -2,24 +2,26 @@
 // DwaPlanner's critics' fields: the clearance around the robot, escape mode, and the path, goal, front
 // and escape distance fields seeded from a walk along the global path.
 #pragma once
-#include "emonav/core/inline.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "emonav/core/inline.hpp"
 
-#include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/costmap/cost_values.hpp"
+#include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/planning/dwa_planner.hpp"
 
 namespace emonav::planning {
 
 EMONAV_INLINE bool DwaPlanner::prepare_fields(const DwaState& state, const costmap::Cell& robot_cell, double fastest,
-                                       const Path& global_path, const costmap::Costmap2D& local, DwaResult& out) {
+                                              const Path& global_path, const costmap::Costmap2D& local,
+                                              DwaResult& out) {
     // Clearance around everything the samples can reach, and escape mode when the robot starts in a
     // high-cost cell.
     const double res = local.resolution();
     const double reach = fastest * params_.sim_time;
-    const int clearance_half = static_cast<int>(std::ceil((reach + params_.footprint.circumscribed_radius()) / res)) + 2;
+    const int clearance_half =
+        static_cast<int>(std::ceil((reach + params_.footprint.circumscribed_radius()) / res)) + 2;
     const int field_half = std::max(static_cast<int>(std::ceil(params_.field_radius / res)),
                                     static_cast<int>(std::ceil((reach + params_.forward_point_distance) / res)) + 2);
     clearance_.compute(local, dwa::square_window(local, robot_cell, clearance_half), params_.unknown_is_obstacle);
@@ -104,8 +106,9 @@ EMONAV_INLINE std::size_t DwaPlanner::closest_path_index(const Path& global_path
 }
 
 EMONAV_INLINE DwaPlanner::PathWalk DwaPlanner::seed_path_field(const Path& global_path, std::size_t closest,
-                                                        const costmap::Cell& robot_cell, int field_half,
-                                                        const costmap::CellWindow& window, const costmap::Costmap2D& local) {
+                                                               const costmap::Cell& robot_cell, int field_half,
+                                                               const costmap::CellWindow& window,
+                                                               const costmap::Costmap2D& local) {
     // Walks the path from the closest pose in steps of half a cell until it first leaves `window`, seeding
     // the path field with its free cells; the local goal is the last free one. When the path leaves the
     // window inside a blocked stretch (e.g. through a person's zone that extends past the window), the walk

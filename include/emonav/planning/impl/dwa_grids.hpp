@@ -29,7 +29,8 @@ EMONAV_INLINE void ChamferField::reset(const costmap::Costmap2D& map, const cost
     const std::size_t n = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(window.height() + 2);
     dist_.assign(n, kBlocked);  // no reallocation once capacity suffices; the border stays blocked
     for (int my = window.min_y; my < window.max_y; ++my) {
-        const std::uint8_t* row = map.data() + map.index(static_cast<unsigned>(window.min_x), static_cast<unsigned>(my));
+        const std::uint8_t* row =
+            map.data() + map.index(static_cast<unsigned>(window.min_x), static_cast<unsigned>(my));
         std::int32_t* out = dist_.data() + local(window.min_x, my);
         for (int i = 0; i < w; ++i) out[i] = row[i] >= block_from ? kBlocked : kUnreachable;
     }
@@ -84,7 +85,6 @@ EMONAV_INLINE void ChamferField::propagate() {
     }
 }
 
-
 EMONAV_INLINE void ClearanceField::reserve(std::size_t cells, std::size_t side) {
     d2_.reserve(cells);
     scratch_.g.reserve(cells);
@@ -95,7 +95,7 @@ EMONAV_INLINE void ClearanceField::reserve(std::size_t cells, std::size_t side) 
 }
 
 EMONAV_INLINE void ClearanceField::compute(const costmap::Costmap2D& map, const costmap::CellWindow& window,
-                                    bool unknown_is_obstacle) {
+                                           bool unknown_is_obstacle) {
     window_ = window;
     const std::size_t w = static_cast<std::size_t>(window.width());
     d2_.resize(window.cell_count());

@@ -73,8 +73,10 @@ EMONAV_INLINE void DwaParams::validate() const {
     detail::require_positive(max_vel_theta, "max_vel_theta");
     detail::require_non_negative(min_vel_trans, detail::kParams, "min_vel_trans");
     detail::require_non_negative(min_vel_theta, detail::kParams, "min_vel_theta");
-    require(min_vel_trans <= max_vel_trans, detail::kParams, "min_vel_trans", min_vel_trans, "must be <= max_vel_trans");
-    require(min_vel_theta <= max_vel_theta, detail::kParams, "min_vel_theta", min_vel_theta, "must be <= max_vel_theta");
+    require(min_vel_trans <= max_vel_trans, detail::kParams, "min_vel_trans", min_vel_trans,
+            "must be <= max_vel_trans");
+    require(min_vel_theta <= max_vel_theta, detail::kParams, "min_vel_theta", min_vel_theta,
+            "must be <= max_vel_theta");
     detail::require_positive(acc_lim_x, "acc_lim_x");
     detail::require_positive(acc_lim_y, "acc_lim_y");
     detail::require_positive(acc_lim_theta, "acc_lim_theta");

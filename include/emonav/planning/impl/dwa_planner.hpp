@@ -10,13 +10,12 @@
 #include <cmath>
 #include <string>
 
-#include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/core/error.hpp"
 #include "emonav/costmap/cost_values.hpp"
+#include "emonav/planning/detail/dwa_common.hpp"
 
 namespace emonav::planning {
 namespace detail {
-
 
 EMONAV_INLINE double move_toward(double value, double target, double step) {
     if (std::abs(target - value) <= step) return target;
@@ -114,9 +113,9 @@ EMONAV_INLINE void DwaPlanner::prepare_buffers() {
 EMONAV_INLINE void DwaPlanner::reserve_for(const costmap::Costmap2D& local) {
     // Upper bounds of the windows for this resolution, so that the grids never grow mid-run.
     const double res = local.resolution();
-    const double top_speed =
-        std::max(params_.max_vel_trans, std::hypot(std::max(params_.max_vel_x, -params_.min_vel_x),
-                                                    std::max(params_.max_vel_y, -params_.min_vel_y)));
+    const double top_speed = std::max(
+        params_.max_vel_trans,
+        std::hypot(std::max(params_.max_vel_x, -params_.min_vel_x), std::max(params_.max_vel_y, -params_.min_vel_y)));
     const double reach = top_speed * params_.sim_time;
     const std::size_t half = static_cast<std::size_t>(
         std::max(std::ceil(params_.field_radius / res), std::ceil((reach + params_.forward_point_distance) / res) + 2));
@@ -152,8 +151,10 @@ EMONAV_INLINE void DwaPlanner::brake(const DwaState& state, DwaStatus status, Dw
     const double T = params_.control_period;
     const core::Twist2& v = state.velocity;
     out.status = status;
-    out.cmd.vx = std::clamp(detail::move_toward(v.vx, 0.0, params_.acc_lim_x * T), params_.min_vel_x, params_.max_vel_x);
-    out.cmd.vy = std::clamp(detail::move_toward(v.vy, 0.0, params_.acc_lim_y * T), params_.min_vel_y, params_.max_vel_y);
+    out.cmd.vx =
+        std::clamp(detail::move_toward(v.vx, 0.0, params_.acc_lim_x * T), params_.min_vel_x, params_.max_vel_x);
+    out.cmd.vy =
+        std::clamp(detail::move_toward(v.vy, 0.0, params_.acc_lim_y * T), params_.min_vel_y, params_.max_vel_y);
     out.cmd.wz = std::clamp(detail::move_toward(v.wz, 0.0, params_.acc_lim_theta * T), -params_.max_vel_theta,
                             params_.max_vel_theta);
     // Keep the planar speed cap (the braked vector only shrinks, so this is a no-op unless the robot
@@ -186,13 +187,14 @@ EMONAV_INLINE void DwaPlanner::update_oscillation(const core::Pose2& pose, const
 }
 
 EMONAV_INLINE bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose2& goal,
-                                         const costmap::Cell& robot_cell,
-                                  const costmap::Costmap2D& local, DwaResult& out) {
+                                         const costmap::Cell& robot_cell, const costmap::Costmap2D& local,
+                                         DwaResult& out) {
     out.local_goal = out.carrot = goal.position;
     // Clearance around the robot for the in-place turn (one period of braking motion at most).
-    const int half = static_cast<int>(std::ceil((params_.footprint.circumscribed_radius() +
-                                                 state.velocity.speed() * params_.control_period) /
-                                                local.resolution())) + 2;
+    const int half = static_cast<int>(std::ceil(
+                         (params_.footprint.circumscribed_radius() + state.velocity.speed() * params_.control_period) /
+                         local.resolution())) +
+                     2;
     clearance_.compute(local, dwa::square_window(local, robot_cell, half), params_.unknown_is_obstacle);
     const double T = params_.control_period;
     const core::Twist2& v = state.velocity;
@@ -203,8 +205,8 @@ EMONAV_INLINE bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose
     double target = 0.0;
     if (std::abs(err) > params_.yaw_goal_tolerance) {
         // The fastest turn that can still stop on the goal heading, and no overshoot within one period.
-        const double mag = std::min({params_.max_vel_theta, std::sqrt(2.0 * params_.acc_lim_theta * std::abs(err)),
-                                     std::abs(err) / T});
+        const double mag = std::min(
+            {params_.max_vel_theta, std::sqrt(2.0 * params_.acc_lim_theta * std::abs(err)), std::abs(err) / T});
         target = err > 0.0 ? mag : -mag;
     }
     cmd.wz = std::clamp(detail::move_toward(v.wz, target, params_.acc_lim_theta * T), -params_.max_vel_theta,
@@ -244,12 +246,12 @@ EMONAV_INLINE bool DwaPlanner::goal_mode(const DwaState& state, const core::Pose
 }
 
 EMONAV_INLINE void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
-                                DwaResult& out) {
+                                       DwaResult& out) {
     compute(state, global_path, local, no_zones_, out);
 }
 
 EMONAV_INLINE void DwaPlanner::compute(const DwaState& state, const Path& global_path, const costmap::Costmap2D& local,
-                                const std::vector<MovingZone>& zones, DwaResult& out) {
+                                       const std::vector<MovingZone>& zones, DwaResult& out) {
     validate_inputs(state, global_path, local, zones);  // nothing is changed before this
     begin_result(state, out);
     if (global_path.empty()) {
@@ -290,17 +292,17 @@ EMONAV_INLINE void DwaPlanner::compute(const DwaState& state, const Path& global
 
 EMONAV_INLINE void DwaPlanner::validate_inputs(const DwaState& state, const Path& global_path,
                                                const costmap::Costmap2D& local,
-                                        const std::vector<MovingZone>& zones) const {
+                                               const std::vector<MovingZone>& zones) const {
     state.pose.validate("DwaState.pose");
     state.velocity.validate("DwaState.velocity");
-    require(!(state.speed_limit <= 0.0) && !std::isnan(state.speed_limit), "DwaState", "speed_limit",
-            state.speed_limit, "must be > 0 (infinity: no limit)");
+    require(!(state.speed_limit <= 0.0) && !std::isnan(state.speed_limit), "DwaState", "speed_limit", state.speed_limit,
+            "must be > 0 (infinity: no limit)");
     require(state.speed_limit_axis.allFinite(), "DwaState", "speed_limit_axis", state.speed_limit_axis.transpose(),
             "must be finite");
     for (std::size_t i = 0; i < global_path.poses.size(); ++i) {
         if (!global_path.poses[i].is_finite())
-            throw field_error("Path", "poses[" + std::to_string(i) + "]",
-                              global_path.poses[i].position.transpose(), "must be finite (x, y and yaw)");
+            throw field_error("Path", "poses[" + std::to_string(i) + "]", global_path.poses[i].position.transpose(),
+                              "must be finite (x, y and yaw)");
     }
     for (const MovingZone& z : zones) z.validate("DwaPlanner::compute: zone");
     require(local.cell_count() > 0, "DwaPlanner::compute", "local.cell_count()", local.cell_count(),

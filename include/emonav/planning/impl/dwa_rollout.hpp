@@ -2,13 +2,13 @@
 // DwaPlanner's forward simulation of one sample: the poses over the horizon, their grid checks (normal
 // and escape mode), the people checks in time, and the pose checks under the footprint.
 #pragma once
-#include "emonav/core/inline.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "emonav/core/inline.hpp"
 
-#include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/costmap/cost_values.hpp"
+#include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/planning/dwa_planner.hpp"
 
 namespace emonav::planning {
@@ -34,8 +34,7 @@ EMONAV_INLINE bool DwaPlanner::footprint_collides(const costmap::Costmap2D& loca
 }
 
 EMONAV_INLINE bool DwaPlanner::pose_bad(const costmap::Costmap2D& local, const core::Pose2& pose, bool& off_map,
-                                        bool& collision,
-                                 float& clearance_d2, std::uint8_t& centre_cost) const {
+                                        bool& collision, float& clearance_d2, std::uint8_t& centre_cost) const {
     costmap::Cell cell;
     off_map = !local.world_to_map(pose.position, cell);
     collision = false;
@@ -52,7 +51,8 @@ EMONAV_INLINE DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costma
     // world_to_map, inlined: the same floor((w - origin) / resolution) cell.
     const double fx = std::floor((x - local.origin().x()) / local.resolution());
     const double fy = std::floor((y - local.origin().y()) / local.resolution());
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(local.size_x()) && fy < static_cast<double>(local.size_y()))) {
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(local.size_x()) &&
+          fy < static_cast<double>(local.size_y()))) {
         c.off_map = true;
         return c;
     }
@@ -60,13 +60,13 @@ EMONAV_INLINE DwaPlanner::PoseCheck DwaPlanner::check_pose(const costmap::Costma
     c.my = static_cast<int>(fy);
     c.cost = local.data()[static_cast<std::size_t>(c.my) * local.size_x() + static_cast<std::size_t>(c.mx)];
     c.d2 = clearance_.at(c.mx, c.my);
-    c.collision = c.d2 <= inscribed_d2_ ||
-                  (c.d2 <= circumscribed_d2_ && footprint_collides(local, core::Pose2(x, y, yaw), c.d2));
+    c.collision =
+        c.d2 <= inscribed_d2_ || (c.d2 <= circumscribed_d2_ && footprint_collides(local, core::Pose2(x, y, yaw), c.d2));
     return c;
 }
 
 EMONAV_INLINE DwaPlanner::Rollout DwaPlanner::rollout(const core::Pose2& start, const core::Twist2& twist,
-                                               const costmap::Costmap2D& local) {
+                                                      const costmap::Costmap2D& local) {
     // One step of the constant twist in the body frame (core::integrate, exact arc), composed steps_
     // times; the heading turns by a precomputed rotation instead of a sin/cos per step.
     const core::Pose2 delta = core::integrate(core::Pose2(), twist, dt_);
@@ -99,8 +99,8 @@ EMONAV_INLINE void DwaPlanner::check_grid(const costmap::Costmap2D& local, Rollo
         const std::size_t i = static_cast<std::size_t>(k);
         const PoseCheck p = check_pose(local, traj_x_[i], traj_y_[i], traj_yaw_[i]);
         if (p.off_map || p.collision || p.cost >= costmap::cost::inscribed) {
-            r.rejection = p.off_map ? DwaRejection::off_map
-                                    : (p.collision ? DwaRejection::collision : DwaRejection::inscribed);
+            r.rejection =
+                p.off_map ? DwaRejection::off_map : (p.collision ? DwaRejection::collision : DwaRejection::inscribed);
             return;
         }
         r.max_cost = std::max(r.max_cost, static_cast<double>(p.cost));
@@ -139,7 +139,8 @@ EMONAV_INLINE void DwaPlanner::check_grid_escaping(const costmap::Costmap2D& loc
             // Heading deeper in fails; one cell of slack absorbs the chamfer metric's anisotropy along
             // a straight line through the grid.
             if (k == 0) start_depth = least_depth = depth;
-            if (depth == detail::ChamferField::kUnreachable || depth > least_depth + detail::ChamferField::kUnitsPerCell) {
+            if (depth == detail::ChamferField::kUnreachable ||
+                depth > least_depth + detail::ChamferField::kUnitsPerCell) {
                 r.rejection = DwaRejection::escape_failed;
                 return;
             }
@@ -155,7 +156,8 @@ EMONAV_INLINE void DwaPlanner::check_grid_escaping(const costmap::Costmap2D& loc
             r.rejection = DwaRejection::escape_failed;
             return;
         }
-        r.escape_time = params_.sim_time + dwa::field_metres(previous_depth, local.resolution()) / params_.max_vel_trans;
+        r.escape_time =
+            params_.sim_time + dwa::field_metres(previous_depth, local.resolution()) / params_.max_vel_trans;
     }
 }
 

@@ -2,17 +2,16 @@
 // DwaPlanner's sampling stages: the dynamic window and its samples, the zones that can matter, the
 // end-point critics, and the choice of a sample by forward simulation in order of partial score.
 #pragma once
-#include "emonav/core/inline.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "emonav/core/inline.hpp"
 
 #include "emonav/planning/detail/dwa_common.hpp"
 #include "emonav/planning/dwa_planner.hpp"
 
 namespace emonav::planning {
 namespace detail {
-
 
 inline constexpr double kEps = 1e-9;
 
@@ -48,8 +47,9 @@ EMONAV_INLINE double DwaPlanner::sample_window(const DwaState& state, double goa
     // Never cap below the slowest planar speed the window can reach (the window would be empty).
     cap = std::max(cap, slowest) + detail::kEps;
     // The cap along an axis, in the body frame: |v . axis| <= axis_cap.
-    const core::Vec2 axis = along_axis ? core::Vec2(state.pose.rotation().inverse() * state.speed_limit_axis.normalized())
-                                       : core::Vec2::Zero();
+    const core::Vec2 axis = along_axis
+                                ? core::Vec2(state.pose.rotation().inverse() * state.speed_limit_axis.normalized())
+                                : core::Vec2::Zero();
     double axis_cap = 0.0;
     if (along_axis) {
         // The least |v . axis| over the window's box: 0 when the box straddles the line v . axis = 0, else
@@ -72,7 +72,8 @@ EMONAV_INLINE double DwaPlanner::sample_window(const DwaState& state, double goa
             if (speed > cap) continue;
             if (along_axis && std::abs(vx_values_[ix] * axis.x() + vy_values_[iy] * axis.y()) > axis_cap) continue;
             for (std::size_t iw = 0; iw < nw; ++iw) {
-                if (speed + detail::kEps < params_.min_vel_trans && std::abs(wz_values_[iw]) + detail::kEps < params_.min_vel_theta)
+                if (speed + detail::kEps < params_.min_vel_trans &&
+                    std::abs(wz_values_[iw]) + detail::kEps < params_.min_vel_theta)
                     continue;
                 Sample s;
                 s.twist = {vx_values_[ix], vy_values_[iy], wz_values_[iw]};
@@ -104,8 +105,7 @@ EMONAV_INLINE void DwaPlanner::select_zones(const DwaState& state, const std::ve
 }
 
 EMONAV_INLINE void DwaPlanner::score_end_points(const DwaState& state, double goal_dist,
-                                                const costmap::Costmap2D& local,
-                                         DwaResult& out) {
+                                                const costmap::Costmap2D& local, DwaResult& out) {
     const double res = local.resolution();
     const DwaCriticWeights& w = params_.weights;
     const double align_scale = goal_dist <= params_.forward_point_distance ? 0.0 : 1.0;
@@ -168,9 +168,8 @@ EMONAV_INLINE std::int64_t DwaPlanner::choose_sample(const DwaState& state, cons
     soft_walkers_ = false;
     fill_heap();
     std::int64_t best = select_by_rollout(state, local, out);
-    const bool walkers = std::any_of(zones_.begin(), zones_.end(), [](const ActiveZone& z) {
-        return z.zone->velocity.squaredNorm() > 0.0;
-    });
+    const bool walkers = std::any_of(zones_.begin(), zones_.end(),
+                                     [](const ActiveZone& z) { return z.zone->velocity.squaredNorm() > 0.0; });
     if (best < 0 && out.person_rejections > 0 && walkers) {
         // Caught by a walker: the least intrusive way out of their path.
         soft_walkers_ = true;
@@ -215,8 +214,8 @@ EMONAV_INLINE std::int64_t DwaPlanner::select_by_rollout(const DwaState& state, 
             }
             continue;
         }
-        const double total = s.scores.total + w.obstacle * r.max_cost + w.escape * r.escape_time +
-                             w.people * r.people + w.people_intrusion * r.people_intrusion;
+        const double total = s.scores.total + w.obstacle * r.max_cost + w.escape * r.escape_time + w.people * r.people +
+                             w.people_intrusion * r.people_intrusion;
         if (total < best_total) {
             best_total = total;
             best = i;

@@ -97,8 +97,7 @@ EMONAV_INLINE NoiseMode parse_noise_mode(std::string_view text, std::string_view
 }
 
 EMONAV_INLINE NoisyEmotionSource::NoisyEmotionSource(EmotionLookup truth, const ConfusionMatrix& matrix,
-                                                     std::uint32_t seed,
-                                              NoiseMode mode)
+                                                     std::uint32_t seed, NoiseMode mode)
     : truth_(std::move(truth)), matrix_(matrix), mode_(mode), rng_(seed) {
     if (!truth_) throw Error("NoisyEmotionSource: truth lookup is empty");
     matrix_.validate();

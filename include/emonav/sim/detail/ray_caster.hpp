@@ -30,8 +30,7 @@ struct Circle {
 };
 
 /// Smallest t > 0 with origin + t*dir on segment [a, b]; INFINITY when none. `dir` is a unit vector.
-inline double ray_segment(const core::Vec2& origin, const core::Vec2& dir, const core::Vec2& a,
-                          const core::Vec2& b) {
+inline double ray_segment(const core::Vec2& origin, const core::Vec2& dir, const core::Vec2& a, const core::Vec2& b) {
     const core::Vec2 e = b - a;
     const double denom = dir.x() * e.y() - dir.y() * e.x();
     if (denom == 0.0) return INFINITY;  // parallel: a grazing ray never counts as a return

@@ -50,9 +50,11 @@ inline core::Vec2 ped_force(const core::Vec2& r, const core::Vec2& vb, const Soc
     const double h = 1e-3;
     const core::Vec2 dx(h, 0.0), dy(0.0, h);
     const double gx = (ped_potential(r + dx, vb, p.ped_step, p.ped_v0, p.ped_sigma) -
-                       ped_potential(r - dx, vb, p.ped_step, p.ped_v0, p.ped_sigma)) / (2.0 * h);
+                       ped_potential(r - dx, vb, p.ped_step, p.ped_v0, p.ped_sigma)) /
+                      (2.0 * h);
     const double gy = (ped_potential(r + dy, vb, p.ped_step, p.ped_v0, p.ped_sigma) -
-                       ped_potential(r - dy, vb, p.ped_step, p.ped_v0, p.ped_sigma)) / (2.0 * h);
+                       ped_potential(r - dy, vb, p.ped_step, p.ped_v0, p.ped_sigma)) /
+                      (2.0 * h);
     return {-gx, -gy};
 }
 
@@ -88,11 +90,11 @@ inline double outline_distance(const std::vector<core::Vec2>& poly, const core::
 /// What a walker reacts to.
 template <typename People>
 struct NeighboursT {
-    const People& people;        ///< every pedestrian (position, velocity)
-    std::size_t self;            ///< index of the walker itself
-    core::Vec2 robot_position;   ///< [m]
-    core::Vec2 robot_velocity;   ///< [m/s] world frame
-    double robot_radius;         ///< [m]
+    const People& people;                                ///< every pedestrian (position, velocity)
+    std::size_t self;                                    ///< index of the walker itself
+    core::Vec2 robot_position;                           ///< [m]
+    core::Vec2 robot_velocity;                           ///< [m/s] world frame
+    double robot_radius;                                 ///< [m]
     const std::vector<std::vector<core::Vec2>>& solids;  ///< static outlines
 };
 using Neighbours = NeighboursT<std::vector<PersonState>>;

@@ -12,13 +12,13 @@ namespace emonav::sim {
 
 /// Ranges of the random scenarios. Every field is a range bound the generator samples uniformly within.
 struct RandomScenarioParams {
-    double min_room_size = 6.0;    ///< [m] smallest room side; emonav soak default 6 (>= 4)
-    double max_room_size = 14.0;   ///< [m] largest room side; emonav soak default 14 (>= min_room_size)
-    int min_people = 1;            ///< [people] >= 0
-    int max_people = 20;           ///< [people] >= min_people, <= 64
-    int max_obstacles = 4;         ///< [boxes] 0 .. this many boxes of 0.3-1.5 m sides; <= 32
-    int max_furniture = 6;         ///< [pieces] 0 .. this many tables and chairs; <= 32
-    double duration = 45.0;        ///< [s] episode time limit; > 0
+    double min_room_size = 6.0;   ///< [m] smallest room side; emonav soak default 6 (>= 4)
+    double max_room_size = 14.0;  ///< [m] largest room side; emonav soak default 14 (>= min_room_size)
+    int min_people = 1;           ///< [people] >= 0
+    int max_people = 20;          ///< [people] >= min_people, <= 64
+    int max_obstacles = 4;        ///< [boxes] 0 .. this many boxes of 0.3-1.5 m sides; <= 32
+    int max_furniture = 6;        ///< [pieces] 0 .. this many tables and chairs; <= 32
+    double duration = 45.0;       ///< [s] episode time limit; > 0
     /// [m] free radius kept around the robot's start and goal (no box, furniture or standing person);
     /// emonav 1.0, > 0
     double clearance = 1.0;

@@ -21,12 +21,12 @@ namespace emonav::sim {
 
 /// One scan of a recording with its ground truth. References are valid during the sink call only.
 struct ScanRecord {
-    double time = 0.0;                          ///< [s] simulated time of the scan
-    const core::LaserScan& scan;                ///< the scan (ranges: see World::laser_scan)
-    const BeamLabels& labels;                   ///< per beam: 1 leg (or a person's clothing), 0 other, -1 none
-    core::Pose2 sensor_pose;                    ///< [m, rad] the laser in the world (ground truth)
-    core::Pose2 sensor_odom;                    ///< [m, rad] the laser in the odometry frame
-    const std::vector<PersonState>& people;     ///< ground truth, world frame
+    double time = 0.0;                       ///< [s] simulated time of the scan
+    const core::LaserScan& scan;             ///< the scan (ranges: see World::laser_scan)
+    const BeamLabels& labels;                ///< per beam: 1 leg (or a person's clothing), 0 other, -1 none
+    core::Pose2 sensor_pose;                 ///< [m, rad] the laser in the world (ground truth)
+    core::Pose2 sensor_odom;                 ///< [m, rad] the laser in the odometry frame
+    const std::vector<PersonState>& people;  ///< ground truth, world frame
 };
 
 /// Runs `scenario` with straight_to_goal at `speed` [m/s] (0: the robot stands still) until the goal or

@@ -17,9 +17,9 @@ namespace emonav::sim {
 
 /// What to run.
 struct SoakParams {
-    int scenarios = 200;          ///< [episodes] >= 1
-    std::uint64_t seed = 1;       ///< scenario k uses soak_episode_seed(seed, k)
-    int jobs = 1;                 ///< [threads] >= 1, each with its own Runner; results do not depend on it
+    int scenarios = 200;             ///< [episodes] >= 1
+    std::uint64_t seed = 1;          ///< scenario k uses soak_episode_seed(seed, k)
+    int jobs = 1;                    ///< [threads] >= 1, each with its own Runner; results do not depend on it
     RandomScenarioParams generator;  ///< the random scenarios' ranges
 
     /// Throws emonav::Error naming SoakParams, the field and the value when out of range.
@@ -31,17 +31,17 @@ struct SoakEpisode {
     std::uint64_t seed = 0;
     int people = 0;
     bool reached_goal = false;
-    double sim_time_s = 0.0;        ///< [s] simulated
-    double wall_time_s = 0.0;       ///< [s]
-    int world_collisions = 0;       ///< robot contact onsets with anything (Box2D)
-    int robot_caused_contacts = 0;  ///< of those, onsets the robot caused (ContactStats)
-    int other_contacts = 0;         ///< onsets the other body caused (a walker ignoring the robot)
-    int people_collisions = 0;      ///< metrics: surface distance < 0 onsets
+    double sim_time_s = 0.0;              ///< [s] simulated
+    double wall_time_s = 0.0;             ///< [s]
+    int world_collisions = 0;             ///< robot contact onsets with anything (Box2D)
+    int robot_caused_contacts = 0;        ///< of those, onsets the robot caused (ContactStats)
+    int other_contacts = 0;               ///< onsets the other body caused (a walker ignoring the robot)
+    int people_collisions = 0;            ///< metrics: surface distance < 0 onsets
     EpisodeEnd end = EpisodeEnd::slow;    ///< goal, or the time limit's reason
     bool feasible_without_people = true;  ///< a path exists on the static map
-    long zone_shrink_steps = 0;     ///< the navigator's deliberate zone shrinks
-    bool psych_violation = false;   ///< SII above the comfort threshold at some step
-    std::size_t rss_bytes = 0;      ///< process resident set after the episode [bytes] (0 if unknown)
+    long zone_shrink_steps = 0;           ///< the navigator's deliberate zone shrinks
+    bool psych_violation = false;         ///< SII above the comfort threshold at some step
+    std::size_t rss_bytes = 0;            ///< process resident set after the episode [bytes] (0 if unknown)
 };
 
 /// Totals over a soak run.
@@ -51,20 +51,20 @@ struct SoakReport {
     int time_limit = 0;                 ///< episodes ending at the scenario's duration
     int episodes_with_collision = 0;    ///< world or people collisions > 0
     int world_collisions = 0;
-    int robot_caused_contacts = 0;      ///< over all episodes
+    int robot_caused_contacts = 0;  ///< over all episodes
     int other_contacts = 0;
     int people_collisions = 0;
     /// Episodes per end (index: EpisodeEnd goal, stuck, blocked, infeasible, slow).
     std::array<int, 5> ends{};
-    int feasible = 0;                   ///< episodes feasible without people
-    int feasible_reached_goal = 0;      ///< of those, episodes that reached the goal
-    int psych_violations = 0;           ///< episodes with psych_violation
+    int feasible = 0;               ///< episodes feasible without people
+    int feasible_reached_goal = 0;  ///< of those, episodes that reached the goal
+    int psych_violations = 0;       ///< episodes with psych_violation
     /// Per true emotion (index: happy, neutral, angry): people met, and people whose TRUE zone the robot
     /// entered at least once.
     std::array<int, 3> people_by_emotion{};
     std::array<int, 3> zone_violations_by_emotion{};
-    double wall_time_s = 0.0;           ///< whole run [s]
-    double max_episode_wall_s = 0.0;    ///< slowest episode [s]
+    double wall_time_s = 0.0;         ///< whole run [s]
+    double max_episode_wall_s = 0.0;  ///< slowest episode [s]
 };
 
 /// The seed of episode `k` (0-based) of a soak seeded `seed`: a hash of the pair (splitmix64 twice), below

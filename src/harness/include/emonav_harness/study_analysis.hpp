@@ -15,39 +15,39 @@ namespace emonav::sim {
 /// One cell: one emotion (or all) under one condition.
 struct StudyCell {
     StudyCondition condition;
-    int episodes = 0;                 ///< rows in the cell
-    double violation_rate = 0.0;      ///< fraction with max SII_true > 0.14
-    double phys_violation_rate = 0.0; ///< fraction with a physical-safety violation
-    double collision_rate = 0.0;      ///< fraction with at least one collision (Box2D contact)
-    double mean_collisions = 0.0;     ///< mean collision count
-    double goal_rate = 0.0;           ///< fraction that reached the goal
-    double path_length_m = 0.0;       ///< mean path length of the episodes that reached the goal [m] (NaN if none)
-    double time_s = 0.0;              ///< mean time to the goal of the same episodes [s] (NaN if none)
-    double max_sii = 0.0;             ///< mean of the per-episode max SII_true
+    int episodes = 0;                  ///< rows in the cell
+    double violation_rate = 0.0;       ///< fraction with max SII_true > 0.14
+    double phys_violation_rate = 0.0;  ///< fraction with a physical-safety violation
+    double collision_rate = 0.0;       ///< fraction with at least one collision (Box2D contact)
+    double mean_collisions = 0.0;      ///< mean collision count
+    double goal_rate = 0.0;            ///< fraction that reached the goal
+    double path_length_m = 0.0;        ///< mean path length of the episodes that reached the goal [m] (NaN if none)
+    double time_s = 0.0;               ///< mean time to the goal of the same episodes [s] (NaN if none)
+    double max_sii = 0.0;              ///< mean of the per-episode max SII_true
 };
 
 /// A condition minus blind, paired on the same episodes.
 struct StudyComparison {
-    StudyCondition condition;         ///< the condition compared with blind
-    int pairs = 0;                    ///< paired episodes
-    double violation_diff = 0.0;      ///< mean(violation_c - violation_blind) (each 0 or 1)
+    StudyCondition condition;                       ///< the condition compared with blind
+    int pairs = 0;                                  ///< paired episodes
+    double violation_diff = 0.0;                    ///< mean(violation_c - violation_blind) (each 0 or 1)
     double violation_lo = 0.0, violation_hi = 0.0;  ///< bootstrap 95 % interval of it
-    long only_condition = 0;          ///< pairs where only the condition violated
-    long only_blind = 0;              ///< pairs where only blind violated
-    double violation_p = 1.0;         ///< McNemar exact two-sided p
-    int path_pairs = 0;               ///< pairs where both reached the goal
-    double path_diff_m = 0.0;         ///< mean(path_c - path_blind) over path_pairs [m] (NaN if none)
-    double path_lo = 0.0, path_hi = 0.0;  ///< bootstrap 95 % interval of it [m]
-    double path_p = 1.0;              ///< Wilcoxon signed-rank two-sided p
+    long only_condition = 0;                        ///< pairs where only the condition violated
+    long only_blind = 0;                            ///< pairs where only blind violated
+    double violation_p = 1.0;                       ///< McNemar exact two-sided p
+    int path_pairs = 0;                             ///< pairs where both reached the goal
+    double path_diff_m = 0.0;                       ///< mean(path_c - path_blind) over path_pairs [m] (NaN if none)
+    double path_lo = 0.0, path_hi = 0.0;            ///< bootstrap 95 % interval of it [m]
+    double path_p = 1.0;                            ///< Wilcoxon signed-rank two-sided p
 };
 
 /// Everything about one emotion (or all emotions together, emotion = unknown stands for "all").
 struct StudyGroup {
     proxemics::Emotion emotion = proxemics::Emotion::unknown;
-    bool has_family = false;                ///< whether the group is restricted to `family`
+    bool has_family = false;  ///< whether the group is restricted to `family`
     StudyFamily family = StudyFamily::passing_standing;
-    int episodes = 0;                       ///< distinct episodes
-    std::vector<StudyCell> cells;           ///< one per condition, in StudyConfig::conditions() order
+    int episodes = 0;                          ///< distinct episodes
+    std::vector<StudyCell> cells;              ///< one per condition, in StudyConfig::conditions() order
     std::vector<StudyComparison> comparisons;  ///< every non-blind condition minus blind
     /// The cell of `kind` with `accuracy` (nullptr if absent).
     const StudyCell* cell(StudyConditionKind kind, double accuracy = 1.0) const;
@@ -57,11 +57,11 @@ struct StudyGroup {
 
 /// The analysis of a study.
 struct StudySummary {
-    int episodes = 0;                 ///< distinct episodes
+    int episodes = 0;  ///< distinct episodes
     std::vector<StudyCondition> conditions;
-    std::vector<StudyGroup> emotions; ///< happy, neutral, angry (those present)
-    StudyGroup overall;               ///< all emotions
-    std::vector<StudyGroup> families; ///< per family and emotion (those present), family-major
+    std::vector<StudyGroup> emotions;  ///< happy, neutral, angry (those present)
+    StudyGroup overall;                ///< all emotions
+    std::vector<StudyGroup> families;  ///< per family and emotion (those present), family-major
 };
 
 /// Analyses `rows` (any order; episodes paired by their `episode` index). Bootstrap intervals use

@@ -49,15 +49,16 @@ StudyFamily parse_study_family(std::string_view text, std::string_view where = "
 /// `length`; which ranges a family reads is listed in docs/study.md (others are ignored by it).
 struct StudyFamilyParams {
     StudyFamily family = StudyFamily::passing_standing;
-    double weight = 1.0;                 ///< [-] relative probability of the family, >= 0
-    StudyRange length{8.0, 12.0};        ///< [m] start-to-goal distance (episodes of 8-12 m)
-    StudyRange width{4.0, 6.0};          ///< [m] room or corridor width
+    double weight = 1.0;                   ///< [-] relative probability of the family, >= 0
+    StudyRange length{8.0, 12.0};          ///< [m] start-to-goal distance (episodes of 8-12 m)
+    StudyRange width{4.0, 6.0};            ///< [m] room or corridor width
     StudyRange person_distance{3.5, 6.0};  ///< [m] along the line from the start to the person / group / crossing point
     StudyRange lateral_offset{0.2, 0.9};   ///< [m] person's (group centre's) offset from the line; random side
-    StudyRange group_size{2.0, 4.0};     ///< [people] group family only
-    StudyRange group_radius{0.45, 0.65}; ///< [m] F-formation radius (people on a circle facing its centre)
-    StudyRange furniture{3.0, 6.0};      ///< [pieces] cluttered_room only: tables and chairs
-    StudyRange timing_jitter{-2.0, 2.0}; ///< [s] crossing only: walker's arrival at the crossing point relative to the robot's
+    StudyRange group_size{2.0, 4.0};       ///< [people] group family only
+    StudyRange group_radius{0.45, 0.65};   ///< [m] F-formation radius (people on a circle facing its centre)
+    StudyRange furniture{3.0, 6.0};        ///< [pieces] cluttered_room only: tables and chairs
+    StudyRange timing_jitter{
+        -2.0, 2.0};  ///< [s] crossing only: walker's arrival at the crossing point relative to the robot's
 
     /// The defaults of `family` (docs/study.md: widths and offsets per family).
     static StudyFamilyParams defaults(StudyFamily family);
@@ -84,9 +85,9 @@ struct StudyCondition {
 
 /// A whole study.
 struct StudyConfig {
-    std::string source;                  ///< the file it was loaded from ("" = built in)
-    int episodes = 200;                  ///< [-] episodes (each run under every condition), >= 1
-    std::uint64_t seed = 1;              ///< study seed; episode i's seed derives from (seed, i) only
+    std::string source;      ///< the file it was loaded from ("" = built in)
+    int episodes = 200;      ///< [-] episodes (each run under every condition), >= 1
+    std::uint64_t seed = 1;  ///< study seed; episode i's seed derives from (seed, i) only
     /// Recogniser accuracies [-] in (0, 1]; 1.0 is the aware condition, each value below 1 adds a noisy
     /// condition. Default 1.0, 0.85 (an emotion recogniser on Pepper in related work) and 0.6. Blind always runs.
     std::vector<double> accuracies{1.0, 0.85, 0.6};
@@ -95,15 +96,18 @@ struct StudyConfig {
     /// Age-group weights [-] child, adult, elderly (drawn per person). Default 0.2 / 0.6 / 0.2 (engineering
     /// choice: mostly adults, every group present).
     std::array<double, 3> age_weights{0.2, 0.6, 0.2};
-    StudyRange walker_speed{0.6, 1.3};   ///< [m/s] desired speed of walkers; engineering choice around and below pedsim's mean 1.34 m/s (indoors, people slow down)
-    StudyRange laser_noise{0.005, 0.02}; ///< [m] laser range noise std (Gazebo Hokuyo 0.01)
-    double duration = 40.0;              ///< [s] episode time limit (12 m at 0.5 m/s is 24 s, plus detours)
-    double map_resolution = 0.05;        ///< [m] planner grid resolution
-    std::string laser = "dense";         ///< laser preset: dense | pepper
-    PeopleSource people_source = PeopleSource::ground_truth;  ///< study default: noisy ground truth (docs/study.md: speed)
-    LocalPlanner local_planner = LocalPlanner::follower;      ///< study default: the carrot follower
-    std::string leg_model;               ///< forest file for the detector ("" = the shipped model, perception::default_leg_model_path())
-    int bootstrap_resamples = 2000;      ///< bootstrap resamples of the confidence intervals, >= 100
+    StudyRange walker_speed{0.6, 1.3};    ///< [m/s] desired speed of walkers; engineering choice around and below
+                                          ///< pedsim's mean 1.34 m/s (indoors, people slow down)
+    StudyRange laser_noise{0.005, 0.02};  ///< [m] laser range noise std (Gazebo Hokuyo 0.01)
+    double duration = 40.0;               ///< [s] episode time limit (12 m at 0.5 m/s is 24 s, plus detours)
+    double map_resolution = 0.05;         ///< [m] planner grid resolution
+    std::string laser = "dense";          ///< laser preset: dense | pepper
+    PeopleSource people_source =
+        PeopleSource::ground_truth;                       ///< study default: noisy ground truth (docs/study.md: speed)
+    LocalPlanner local_planner = LocalPlanner::follower;  ///< study default: the carrot follower
+    std::string
+        leg_model;  ///< forest file for the detector ("" = the shipped model, perception::default_leg_model_path())
+    int bootstrap_resamples = 2000;  ///< bootstrap resamples of the confidence intervals, >= 100
     /// The families (only those listed are drawn; weight 0 disables one). Default: all five, weight 1.
     std::vector<StudyFamilyParams> families = default_families();
 

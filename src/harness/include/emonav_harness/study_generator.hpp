@@ -12,15 +12,15 @@ namespace emonav::sim {
 
 /// One drawn episode: the scenario (every person's emotion_known = true) and what was drawn.
 struct StudyEpisode {
-    int index = 0;                 ///< episode index in [0, episodes)
+    int index = 0;  ///< episode index in [0, episodes)
     StudyFamily family = StudyFamily::passing_standing;
-    std::uint64_t seed = 0;        ///< the episode's seed (also the scenario's world seed)
+    std::uint64_t seed = 0;                                    ///< the episode's seed (also the scenario's world seed)
     proxemics::Emotion emotion = proxemics::Emotion::neutral;  ///< every person's true emotion
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;      ///< the first (or only) person's age group
-    int people = 1;                ///< number of people
-    double walker_speed = 0.0;     ///< [m/s] desired speed of the walker (0 when everyone stands)
-    double laser_noise = 0.0;      ///< [m] laser range noise std
-    Scenario scenario;             ///< validated
+    int people = 1;                                            ///< number of people
+    double walker_speed = 0.0;  ///< [m/s] desired speed of the walker (0 when everyone stands)
+    double laser_noise = 0.0;   ///< [m] laser range noise std
+    Scenario scenario;          ///< validated
 };
 
 /// The seed of episode `index` of a study seeded `study_seed` (a SplitMix64 mix of both): independent of

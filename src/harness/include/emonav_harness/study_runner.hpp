@@ -24,25 +24,25 @@ struct StudyRow {
     proxemics::Emotion emotion = proxemics::Emotion::neutral;  ///< true emotion of every person
     proxemics::AgeGroup age = proxemics::AgeGroup::adult;      ///< first person's age group
     int people = 1;
-    double walker_speed = 0.0;   ///< [m/s]
-    double laser_noise = 0.0;    ///< [m]
+    double walker_speed = 0.0;  ///< [m/s]
+    double laser_noise = 0.0;   ///< [m]
     StudyConditionKind condition = StudyConditionKind::aware;
-    double accuracy = 1.0;       ///< [-]
+    double accuracy = 1.0;  ///< [-]
     bool reached_goal = false;
-    int collisions = 0;          ///< Box2D contact onsets robot vs anything
-    int person_collisions = 0;   ///< surface contacts with people (metrics)
-    double max_sii = 0.0;        ///< max SII with each person's TRUE zone
-    bool violation = false;      ///< max_sii > 0.14 (EpisodeMetrics::psych_violation)
-    bool phys_violation = false; ///< SII > 0.54 or a surface contact (EpisodeMetrics::phys_violation)
-    double path_length_m = 0.0;  ///< [m]
-    double straight_m = 0.0;     ///< [m] straight-line start-to-goal distance (detour = path - straight)
-    double time_s = 0.0;         ///< [s] episode time (to the goal when reached, else the limit)
+    int collisions = 0;                   ///< Box2D contact onsets robot vs anything
+    int person_collisions = 0;            ///< surface contacts with people (metrics)
+    double max_sii = 0.0;                 ///< max SII with each person's TRUE zone
+    bool violation = false;               ///< max_sii > 0.14 (EpisodeMetrics::psych_violation)
+    bool phys_violation = false;          ///< SII > 0.54 or a surface contact (EpisodeMetrics::phys_violation)
+    double path_length_m = 0.0;           ///< [m]
+    double straight_m = 0.0;              ///< [m] straight-line start-to-goal distance (detour = path - straight)
+    double time_s = 0.0;                  ///< [s] episode time (to the goal when reached, else the limit)
     double min_center_distance_m = 0.0;   ///< [m] minimum robot-person centre distance
     double min_surface_distance_m = 0.0;  ///< [m] minimum robot-person surface distance (negative: overlap)
     double time_above_threshold_s = 0.0;  ///< [s] time with SII_true > 0.14
-    int true_zone_entries = 0;   ///< entries into a person's true zone
-    int plan_failures = 0;       ///< global planner failures
-    double wall_time_s = 0.0;    ///< [s] wall-clock time of the run (not written to the CSV)
+    int true_zone_entries = 0;            ///< entries into a person's true zone
+    int plan_failures = 0;                ///< global planner failures
+    double wall_time_s = 0.0;             ///< [s] wall-clock time of the run (not written to the CSV)
 };
 
 /// How the study's loop is set up: every RunnerParams field the study relies on is set explicitly from
@@ -81,8 +81,8 @@ struct StudyRunOptions {
 /// parallel. The result holds episodes x conditions rows, row e * conditions + c for the e-th episode of
 /// the shard (the episode itself for the default shard 0/1) and condition c, identical for
 /// any number of jobs. With PeopleSource::detector `forest` is used when given, else config.leg_model is
-/// loaded once (empty: the shipped model, perception::default_leg_model_path()). Throws emonav::Error (the first one a worker hit, after every worker has stopped) when the
-/// config is invalid or an episode fails.
+/// loaded once (empty: the shipped model, perception::default_leg_model_path()). Throws emonav::Error (the first one a
+/// worker hit, after every worker has stopped) when the config is invalid or an episode fails.
 std::vector<StudyRow> run_study(const StudyConfig& config, const StudyRunOptions& options = {},
                                 const perception::RandomForest* forest = nullptr);
 
