@@ -14,13 +14,13 @@
 /// | `reached_goal` | true / false | RunResult::reached_goal equals it |
 /// | `max_collisions` | integer >= 0 | robot contact onsets with anything (Box2D) <= it |
 /// | `max_person_collisions` | integer >= 0 | metric surface contacts with people <= it |
-/// | `max_robot_caused_contacts` | integer >= 0 | contact onsets the robot caused (ContactStats::robot_caused: it moved
-/// towards the other body) <= it | | `max_sii_below` | number in [0, 1] | the episode's max SII (true zones) < it | |
-/// `max_sii_above` | number in [0, 1] | the episode's max SII (true zones) > it | | `min_center_distance_above` |
-/// number >= 0 [m] | the minimum robot-person centre distance > it | | `min_surface_distance_above` | number [m] | the
-/// minimum robot-person surface distance > it | | `max_time_to_goal_s` | number > 0 [s] | the goal is reached no later
-/// than it | | `shorter_than` | a scenario name | the path is shorter than that scenario's in the same run (skipped
-/// when that scenario is not run) |
+/// | `max_robot_caused_contacts` | integer >= 0 | contacts the robot caused (moving towards the other body) <= it |
+/// | `max_sii_below` | number in [0, 1] | the episode's max SII (true zones) < it |
+/// | `max_sii_above` | number in [0, 1] | the episode's max SII (true zones) > it |
+/// | `min_center_distance_above` | number >= 0 [m] | the minimum robot-person centre distance > it |
+/// | `min_surface_distance_above` | number [m] | the minimum robot-person surface distance > it |
+/// | `max_time_to_goal_s` | number > 0 [s] | the goal is reached no later than it |
+/// | `shorter_than` | a scenario name | the path is shorter than that scenario's in this run (skipped if not run) |
 
 #include <cstddef>
 #include <functional>
