@@ -183,31 +183,21 @@ EmotionPerson to_msg(const en::proxemics::Person& p) {
 }
 
 std_msgs::ColorRGBA emotion_colour(en::proxemics::Emotion e, float alpha) {
-    std_msgs::ColorRGBA c;
-    c.a = alpha;
+    const auto rgba = [alpha](float r, float g, float b) {
+        std_msgs::ColorRGBA c;
+        c.r = r;
+        c.g = g;
+        c.b = b;
+        c.a = alpha;
+        return c;
+    };
     switch (e) {
-        case en::proxemics::Emotion::happy:
-            c.r = 0.1f;
-            c.g = 0.75f;
-            c.b = 0.2f;
-            break;
-        case en::proxemics::Emotion::neutral:
-            c.r = 0.2f;
-            c.g = 0.4f;
-            c.b = 0.9f;
-            break;
-        case en::proxemics::Emotion::angry:
-            c.r = 0.9f;
-            c.g = 0.1f;
-            c.b = 0.1f;
-            break;
-        case en::proxemics::Emotion::unknown:
-            c.r = 0.55f;
-            c.g = 0.55f;
-            c.b = 0.55f;
-            break;
+        case en::proxemics::Emotion::happy: return rgba(0.1f, 0.75f, 0.2f);
+        case en::proxemics::Emotion::neutral: return rgba(0.2f, 0.4f, 0.9f);
+        case en::proxemics::Emotion::angry: return rgba(0.9f, 0.1f, 0.1f);
+        case en::proxemics::Emotion::unknown: break;
     }
-    return c;
+    return rgba(0.55f, 0.55f, 0.55f);
 }
 
 void people_markers(const std::vector<en::nav::PlannedPerson>& people, const std::string& frame, const ros::Time& stamp,
